@@ -1,0 +1,235 @@
+/*
+ * fretwear: wear of a plane elastic contact under fretting with partial slip.
+ *
+ * The method is Goryacheva's "wear contact problem with partial slippage":
+ * two bodies of the same material pressed by a normal load P (per unit
+ * length) while a tangential load oscillates between -Q* and Q* (Q* < mu P).
+ * A central stick zone |x| < c* never wears; the slip zones c* <= |x| <= a(N)
+ * wear by Archard's law, so the pressure moves into the stick zone, the
+ * contact widens and the stress at x = -c* grows.
+ *
+ * Conventions of the whole API
+ *   - Every function returns an int status (FW_OK = 0 or a positive fw_status)
+ *     unless it says otherwise. Nothing here prints, exits or aborts.
+ *   - Handles are opaque. A handle's last error message (what was wrong, with
+ *     the value) is read with fw_params_errmsg / fw_case_errmsg; a failed call
+ *     leaves the handle as it was and usable.
+ *   - Units: results are in the unit system the parameters were given in.
+ *     Dimensionless (the paper's (6.1)): lengths in R, pressure and shear
+ *     p-bar = 2p/(pi E*), q-bar = 2q/(pi mu E*), slip s-bar = s/(mu R),
+ *     wear w-bar = w/R, stress sigma-bar = 2 sigma/(pi E*), W-bar = W/R^2.
+ *     SI: m, Pa, m (slip and wear), m^2 (W, per unit length), Pa (stress).
+ *   - W(N) is one-sided: the integral of w over [c*, a(N)] (as the paper's
+ *     Fig. 2). The removed volume is (1 - gamma) W(N).
+ *   - Arrays: the caller owns every array; lengths are passed as size_t.
+ *   - Thread safety: no global mutable state; distinct handles may be used
+ *     from distinct threads at once. One handle is not to be used by two
+ *     threads at the same time.
+ *   - The library never changes the process's BLAS threading. With OpenBLAS
+ *     on a small machine set OPENBLAS_NUM_THREADS=1 (small solves are faster).
+ */
+#ifndef FRETWEAR_H
+#define FRETWEAR_H
+
+#include <stddef.h>
+#include "fretwear_version.h"
+
+#if defined(FW_BUILDING_LIBRARY) && defined(__GNUC__)
+#define FW_API __attribute__((visibility("default")))
+#else
+#define FW_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- status */
+
+/* One list gives the enum and fw_strerror (values are never renumbered). */
+#define FW_STATUS_LIST(X)                                                     \
+  X(FW_OK, 0, "success")                                                     \
+  X(FW_ERR_NULL, 1, "a required pointer argument is NULL")                   \
+  X(FW_ERR_BAD_PARAM, 2, "a parameter value is out of range or not finite")  \
+  X(FW_ERR_MISSING_PARAM, 3, "a constant the request needs was not given")   \
+  X(FW_ERR_UNKNOWN_KEY, 4, "unknown or wrong-unit-system parameter key")     \
+  X(FW_ERR_MESH, 5, "the mesh cannot resolve the case")                      \
+  X(FW_ERR_NO_CONVERGENCE, 6, "an iteration did not converge")               \
+  X(FW_ERR_STEP_REJECTED, 7, "the step was rejected; state unchanged")       \
+  X(FW_ERR_SINGULAR, 8, "a linear system is singular")                       \
+  X(FW_ERR_NOMEM, 9, "out of memory")                                        \
+  X(FW_ERR_BAD_ARGUMENT, 10, "an argument of the call is invalid")           \
+  X(FW_ERR_DOMAIN, 11, "a result was requested outside its domain")
+
+#define FW_STATUS_ENUM_ENTRY(name, value, text) name = value,
+typedef enum { FW_STATUS_LIST(FW_STATUS_ENUM_ENTRY) FW_STATUS_END_ } fw_status;
+#undef FW_STATUS_ENUM_ENTRY
+
+/* Static text for a status code ("unknown status" for a value not listed).
+ * Never NULL; the string is owned by the library. */
+FW_API const char *fw_strerror(int status);
+
+/* ---------------------------------------------------------------- version */
+
+/* FW_VERSION_NUMBER of the library actually linked (the header's macro is the
+ * version compiled against). */
+FW_API int fw_version_number(void);
+/* "major.minor.patch", owned by the library. */
+FW_API const char *fw_version_string(void);
+
+/* ---------------------------------------------------------------- parameters */
+
+typedef enum {
+  FW_UNITS_DIMENSIONLESS = 0, /* the paper's (6.1) set */
+  FW_UNITS_SI = 1             /* E, nu, R, d, P, Q*, mu, K_w, gamma, kappa, k_t */
+} fw_units;
+
+/* Parameter keys. Fixed numbers, never renumbered or removed. A key belongs
+ * to one unit system (or to both: gamma, mu, the solver keys); setting a key
+ * of the other system is FW_ERR_UNKNOWN_KEY. */
+typedef enum {
+  /* dimensionless (6.1) */
+  FW_P_BAR = 0,     /* 2P/(pi R E*) > 0 */
+  FW_Q_BAR = 1,     /* 2(mu P - Q*)/(pi mu R E*), 0 < Q-bar <= P-bar */
+  FW_KW_BAR = 2,    /* pi mu E* K_w / 2 >= 0 */
+  FW_D_BAR = 3,     /* d/R >= 0: half-width of the flat part */
+  FW_KAPPA_BAR = 4, /* pi E* / (2 kappa) >= 0; needed only if gamma > 0 */
+  FW_KT_BAR = 5,    /* pi E* / (2 k_t) >= 0; needed only if gamma > 0 */
+  /* both systems */
+  FW_GAMMA = 16, /* share of wear kept as third body, 0 <= gamma < 1 */
+  FW_MU = 17,    /* friction coefficient; dimensionless: only for stresses */
+  /* SI */
+  FW_E = 32,      /* Young's modulus of both bodies, Pa */
+  FW_NU = 33,     /* Poisson's ratio, 0 <= nu < 0.5 */
+  FW_R = 34,      /* radius of the rounded edges, m */
+  FW_D = 35,      /* half-width of the flat part, m */
+  FW_P = 36,      /* normal load per unit length, N/m */
+  FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m */
+  FW_KW = 38,     /* Archard wear coefficient, 1/Pa */
+  FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
+  FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
+  /* solver */
+  FW_NODES = 64, /* number of mesh elements n (an integer), default 200 */
+  FW_SCHEME = 65 /* time scheme of fw_step_block, an fw_scheme value */
+} fw_param;
+
+/* Time schemes for blocks of cycles (values of FW_SCHEME). */
+typedef enum {
+  FW_SCHEME_TRAPEZOID = 0, /* the paper's (6.3) with dN for 1 (default);
+                              rings for blocks far beyond the fastest wear
+                              time scale */
+  FW_SCHEME_BDF2 = 1       /* variable-step BDF2: L-stable, second order */
+} fw_scheme;
+
+typedef struct fw_params fw_params;
+
+/* Create an empty parameter set for one unit system. *out receives a new
+ * object owned by the caller (free with fw_params_destroy). */
+FW_API int fw_params_create(fw_units units, fw_params **out);
+/* Free; NULL is allowed. */
+FW_API void fw_params_destroy(fw_params *prm);
+/* Set one value (units as documented at the key). Values are checked against
+ * fw_param_bounds at once; relations between values (Q* < mu P, ...) are
+ * checked by fw_case_create. A refused value leaves the set unchanged. */
+FW_API int fw_params_set(fw_params *prm, fw_param key, double value);
+/* Read a value back; FW_ERR_MISSING_PARAM if it was never set. */
+FW_API int fw_params_get(const fw_params *prm, fw_param key, double *value);
+/* Closed bounds [lo, hi] a key accepts (hi may be +HUGE_VAL); an open bound
+ * is reported as the nearest representable value inside it. */
+FW_API int fw_param_bounds(fw_param key, double *lo, double *hi);
+/* Name of a key as used in case files ("P_bar", "Q_star", ...); NULL if the
+ * key is unknown. Owned by the library. */
+FW_API const char *fw_param_name(fw_param key);
+/* Last error of this parameter set (also set by a failed fw_case_create).
+ * Owned by prm, valid until the next call on prm; "" when none. */
+FW_API const char *fw_params_errmsg(const fw_params *prm);
+
+/* ---------------------------------------------------------------- case */
+
+typedef struct fw_case fw_case;
+
+/* Build a case from a complete parameter set: the stick zone c*, q*(x), the
+ * asymptotic state, the mesh, and the initial contact (N = 0) from the
+ * discrete contact solver. On failure *out = NULL and the reason is in
+ * fw_params_errmsg(prm). The case keeps no reference to prm. */
+FW_API int fw_case_create(fw_params *prm, fw_case **out);
+/* Free; NULL is allowed. */
+FW_API void fw_case_destroy(fw_case *c);
+/* Last error of this case; owned by the case, "" when none. */
+FW_API const char *fw_case_errmsg(const fw_case *c);
+
+/* One load cycle with the paper's scheme: the trapezoid rule (6.3) in N with
+ * dN = 1, the contact (6.2) and slip (6.4) solved by Newton. */
+FW_API int fw_step_cycle(fw_case *c);
+/* A block of dN cycles (dN > 0, not necessarily integer) with the case's
+ * FW_SCHEME: by default the same trapezoid rule with dN in place of 1. If
+ * Newton fails, or the step would decrease the wear or make a slip-zone
+ * pressure markedly negative, the case is left exactly as it was and
+ * FW_ERR_STEP_REJECTED or FW_ERR_NO_CONVERGENCE is returned: retry with a
+ * smaller dN. */
+FW_API int fw_step_block(fw_case *c, double dN);
+
+/* ---------------------------------------------------------------- results */
+
+/* Fields at caller-given points x[0..n-1] (the contact is symmetric; x < 0
+ * is allowed). out[0..n-1] receives the values, in the case's units. */
+typedef enum {
+  FW_FIELD_PRESSURE = 0, /* p(x,N) >= 0; 0 outside |x| <= a(N) */
+  FW_FIELD_SHEAR = 1,    /* q(x,N) at Q = Q* (3.3); needs mu in SI only */
+  FW_FIELD_SLIP = 2,     /* slip amplitude s(x,N) (6.4); 0 in the stick zone */
+  FW_FIELD_WEAR = 3,     /* total linear wear w(x,N) */
+  FW_FIELD_SIGMA_XX = 4  /* surface stress sigma_xx(x,N) (4.10), needs mu;
+                            defined on the whole line */
+} fw_field;
+
+FW_API int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
+                        double *out);
+/* Named shortcuts for fw_get_field. */
+FW_API int fw_get_pressure(fw_case *c, size_t n, const double *x, double *out);
+FW_API int fw_get_shear(fw_case *c, size_t n, const double *x, double *out);
+FW_API int fw_get_slip(fw_case *c, size_t n, const double *x, double *out);
+FW_API int fw_get_wear(fw_case *c, size_t n, const double *x, double *out);
+FW_API int fw_get_sigma_xx(fw_case *c, size_t n, const double *x, double *out);
+
+/* The asymptotic state N -> infinity (5.1)-(5.7) in closed form, at x:
+ * FW_FIELD_PRESSURE p_inf (unbounded at x = +-c*, where +inf is NOT returned:
+ * FW_ERR_DOMAIN), FW_FIELD_SHEAR q_inf (5.4), FW_FIELD_SIGMA_XX sigma_inf
+ * (5.6), FW_FIELD_WEAR w_inf (5.7), FW_FIELD_SLIP: 0. */
+FW_API int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
+                                   const double *x, double *out);
+
+typedef enum {
+  FW_SCALAR_N = 0,             /* cycles done */
+  FW_SCALAR_A = 1,             /* half-width a(N) */
+  FW_SCALAR_C_STAR = 2,        /* stick-zone half-width c* */
+  FW_SCALAR_W = 3,             /* W(N) = int_{c*}^{a(N)} w dx (one side) */
+  FW_SCALAR_W_REMOVED = 4,     /* (1 - gamma) W(N) */
+  FW_SCALAR_A0 = 5,            /* a(0), closed form */
+  FW_SCALAR_A_INF = 6,         /* a_inf: w_inf(c*) = 0 */
+  FW_SCALAR_W_INF = 7,         /* W_inf (one side) */
+  FW_SCALAR_W_REMOVED_INF = 8, /* (1 - gamma) W_inf, independent of gamma */
+  FW_SCALAR_P_MAX = 9,         /* max p(x,N) over the mesh nodes */
+  FW_SCALAR_P_MIN_RAW = 10,    /* min nodal p before clipping (<= 0 shows the
+                                  undershoot the getters clip away) */
+  FW_SCALAR_A0_DISCRETE = 11,  /* a(0) of the discrete contact solver */
+  FW_SCALAR_DN_LAST = 12,      /* block size of the last accepted step */
+  FW_SCALAR_NEWTON_ITERS = 13  /* Newton iterations of the last step */
+} fw_scalar;
+
+FW_API int fw_get_scalar(fw_case *c, fw_scalar key, double *value);
+/* Named shortcuts for fw_get_scalar. */
+FW_API int fw_get_cycles(fw_case *c, double *N);
+FW_API int fw_get_half_width(fw_case *c, double *a);
+FW_API int fw_get_stick_half_width(fw_case *c, double *c_star);
+FW_API int fw_get_wear_volume(fw_case *c, double *W);
+FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
+
+/* Mesh nodes in [0, a(N)] of the current state: *count receives the number
+ * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,
+ * starting at 0 and ending at a(N)). Useful for plotting profiles. */
+FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* FRETWEAR_H */

@@ -1,0 +1,33 @@
+set(FW_SOURCES
+  errors.c params.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
+  stress.c asymptotic.c case.c)
+
+# One set of objects gives the installed shared library (only fw_ symbols
+# visible) and a static archive the unit tests link to reach internal modules.
+add_library(fretwear_objects OBJECT ${FW_SOURCES})
+set_target_properties(fretwear_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+target_compile_definitions(fretwear_objects PRIVATE FW_BUILDING_LIBRARY)
+target_include_directories(fretwear_objects PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_link_libraries(fretwear_objects PUBLIC GSL::gsl LAPACK::LAPACK m)
+
+add_library(fretwear SHARED $<TARGET_OBJECTS:fretwear_objects>)
+add_library(fretwear::fretwear ALIAS fretwear)
+set_target_properties(fretwear PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(fretwear PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fretwear PRIVATE GSL::gsl LAPACK::LAPACK m)
+
+add_library(fretwear_internal STATIC $<TARGET_OBJECTS:fretwear_objects>)
+target_include_directories(fretwear_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fretwear_internal PUBLIC fretwear_objects)
+
+install(TARGETS fretwear LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/include/fretwear.h
+              ${PROJECT_BINARY_DIR}/include/fretwear_version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

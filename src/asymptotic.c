@@ -1,0 +1,96 @@
+/* The asymptotic state N -> infinity (section 5) for the flat punch with
+ * rounded edges, in closed form. With A = P-bar - Q-bar (= 2 Q* / (pi mu R E*)):
+ *   p_inf = pi-bar(x, c*) + A / (pi sqrt(c*^2 - x^2)), |x| < c*   (5.1), C2
+ *   q_inf = A / (pi sqrt(c*^2 - x^2)),                |x| < c*   (5.4)
+ *   sigma_inf = -p_inf (|x| < c*),
+ *             = -(2 mu/pi) A sign(x) / sqrt(x^2 - c*^2) (|x| > c*) (5.6)
+ * The wear (5.7) needs int_{-c*}^{c*} p_inf(t) ln|...| dt; its derivative in
+ * x > c* is the outer Hilbert transform F(x) + A/sqrt(x^2 - c*^2) of the
+ * punch pressure of half-width c* (profile.c). So with
+ *   Phi(x) = f(x) - H(x) - A acosh(x/c*),  Phi' = f' - F - A/sqrt(x^2-c*^2),
+ *   (1 - gamma) w_inf(x) = Phi(a_inf) - Phi(x),  c* <= |x| <= a_inf,
+ * a_inf is the root of Phi(a) = Phi(c*) (w_inf(c*) = 0) and, integrating by
+ * parts, the removed volume (one side) is
+ *   (1 - gamma) W_inf = int_{c*}^{a_inf} x Phi'(x) dx
+ *                     = [x^3/3 - d x^2/2 - M(x) - A sqrt(x^2 - c*^2)].
+ * Phi' < 0 just outside c* and increases, so the root is unique. Nothing of
+ * the third body (gamma, kappa, k_t) enters, as section 5 states. */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include "fw_internal.h"
+
+typedef struct { double A, d, c; } asym;
+
+static double Phi(double x, const asym *s) {
+  return fw_profile_f(x, s->d) - fw_punch_outer_H(x, s->c, s->d) -
+         s->A * acosh(x / s->c);
+}
+
+static double Phi_gap(double x, void *p) {
+  const asym *s = p;
+  return Phi(x, s) - Phi(s->c, s);
+}
+
+static double volume_primitive(double x, const asym *s) {
+  return x * x * x / 3.0 - 0.5 * s->d * x * x -
+         fw_punch_outer_M(x, s->c, s->d) - s->A * sqrt((x - s->c) * (x + s->c));
+}
+
+int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
+                  double *W_removed_inf, char *msg) {
+  asym s = {P - Q, d, cstar};
+  if (!(s.A > 0)) { /* Q* = 0: no slip, no wear */
+    *a_inf = cstar;
+    *W_removed_inf = 0;
+    return FW_OK;
+  }
+  double lo = cstar * (1 + 1e-9), hi = 2 * cstar;
+  while (Phi_gap(hi, &s) < 0) hi *= 2;
+  while (Phi_gap(lo, &s) > 0) lo = cstar + 0.5 * (lo - cstar);
+  gsl_function F = {Phi_gap, &s};
+  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs) return fw_error(msg, FW_ERR_NOMEM, "out of memory (root solver)");
+  int status = gsl_root_fsolver_set(rs, &F, lo, hi);
+  for (int it = 0; status == GSL_SUCCESS && it < 200; it++) {
+    status = gsl_root_fsolver_iterate(rs);
+    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(rs),
+                               gsl_root_fsolver_x_upper(rs), 0.0,
+                               4 * GSL_DBL_EPSILON) == GSL_SUCCESS)
+      break;
+  }
+  *a_inf = gsl_root_fsolver_root(rs);
+  gsl_root_fsolver_free(rs);
+  if (status != GSL_SUCCESS)
+    return fw_error(msg, FW_ERR_NO_CONVERGENCE, "a_inf: %s",
+                    gsl_strerror(status));
+  *W_removed_inf = volume_primitive(*a_inf, &s) - volume_primitive(cstar, &s);
+  return FW_OK;
+}
+
+double fw_asym_shear(double x, double P, double Q, double cstar) {
+  double ax = fabs(x);
+  if (ax >= cstar) return 0.0;
+  return (P - Q) / (M_PI * sqrt((cstar - ax) * (cstar + ax)));
+}
+
+double fw_asym_pressure(double x, double P, double Q, double d, double cstar) {
+  if (fabs(x) >= cstar) return 0.0;
+  return fw_punch_pressure(x, cstar, d) + fw_asym_shear(x, P, Q, cstar);
+}
+
+double fw_asym_sigma(double x, double P, double Q, double d, double cstar,
+                     double mu) {
+  double ax = fabs(x);
+  if (ax < cstar) return -fw_asym_pressure(x, P, Q, d, cstar);
+  double sg = x > 0 ? 1.0 : -1.0;
+  return -(2.0 * mu / M_PI) * (P - Q) * sg / sqrt((ax - cstar) * (ax + cstar));
+}
+
+double fw_asym_wear_removed(double x, double P, double Q, double d,
+                            double cstar, double a_inf) {
+  double ax = fabs(x);
+  if (ax <= cstar || ax >= a_inf) return 0.0;
+  asym s = {P - Q, d, cstar};
+  return Phi(a_inf, &s) - Phi(ax, &s);
+}

@@ -1,0 +1,320 @@
+/* The API surface of a case: create (the closed forms, the mesh and the
+ * initial contact), stepping, getters with the unit conversions, destroy.
+ * Internal lengths are scaled by the closed-form a(0) (fw_internal.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "fw_internal.h"
+
+#define XMAX_MARGIN 1.05 /* mesh end over a_inf */
+
+static int setup(fw_case *c, char *msg) {
+  const fw_model *m = &c->model;
+  int st = fw_halfwidth_solve(m->P, m->d, &c->a0, msg);
+  if (st) return st;
+  double L = c->a0, L2 = L * L;
+  c->P = m->P / L2;
+  c->d = m->d / L;
+  c->Kw = m->Kw * L;
+  c->kappa = m->kappa * L;
+  c->kt = m->kt * L;
+  c->gamma = m->gamma;
+  double Q = m->Q / L2;
+  if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg))) return st;
+  if ((st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
+                          &c->W_inf_removed, msg)))
+    return st;
+  c->xmax = XMAX_MARGIN * c->a_inf;
+  if ((st = fw_mesh_build(&c->mesh, m->nodes, c->d, c->cstar, c->xmax, msg)))
+    return st;
+  const double *X = c->mesh.X;
+  int M = c->mesh.M, ic = c->mesh.ic, inside = 0;
+  for (int i = ic + 1; i <= M && X[i] < 1.0; i++) inside++;
+  if (inside < 2)
+    return fw_error(msg, FW_ERR_MESH,
+                    "the slip zone a(0) - c* = %.3g a(0) holds %d mesh nodes "
+                    "at nodes = %d; at least 2 are needed: raise nodes",
+                    1.0 - c->cstar, inside, m->nodes);
+  c->qstar = calloc((size_t)M + 1, sizeof *c->qstar);
+  if (!c->qstar || fw_state_alloc(&c->st, M) || fw_state_alloc(&c->trial, M) ||
+      fw_work_alloc(&c->wk, &c->mesh))
+    return fw_error(msg, FW_ERR_NOMEM, "out of memory (%d nodes)", M + 1);
+  for (int i = 0; i < ic; i++) c->qstar[i] = fw_stick_qstar(X[i], c->cstar, c->d);
+  /* N = 0: the wear-free contact from the closed form as first guess */
+  c->edge = FW_EDGE_FRACTION * c->mesh.h_travel;
+  fw_state *tr = &c->trial;
+  tr->a = 1.0;
+  tr->m = 0;
+  while (X[tr->m] < 1.0 - c->edge) tr->m++;
+  for (int i = 0; i < tr->m; i++) tr->p[i] = fw_punch_pressure(X[i], 1.0, c->d);
+  tr->pb = fw_punch_pressure(1.0 - c->edge, 1.0, c->d);
+  memset(c->wk.bhist, 0, ((size_t)M + 1) * sizeof *c->wk.bhist); /* w = 0 */
+  if ((st = fw_contact_solve(c, &c->st, tr, 0.0, 0.0, msg))) return st;
+  fw_state tmp = c->st;
+  c->st = *tr;
+  *tr = tmp;
+  c->a0_discrete = c->st.a;
+  return FW_OK;
+}
+
+void fw_case_destroy(fw_case *c) {
+  if (!c) return;
+  fw_mesh_free(&c->mesh);
+  fw_state_free(&c->st);
+  fw_state_free(&c->trial);
+  fw_work_free(&c->wk);
+  free(c->qstar);
+  free(c);
+}
+
+int fw_case_create(fw_params *prm, fw_case **out) {
+  if (!out) return FW_ERR_NULL;
+  *out = NULL;
+  if (!prm) return FW_ERR_NULL;
+  char *msg = fw_params_msgbuf(prm);
+  fw_case *c = calloc(1, sizeof *c);
+  if (!c) return fw_error(msg, FW_ERR_NOMEM, "out of memory (case)");
+  int st = fw_params_to_model(prm, &c->model, msg);
+  if (!st) st = setup(c, msg);
+  if (st) {
+    fw_case_destroy(c);
+    return st;
+  }
+  msg[0] = '\0';
+  *out = c;
+  return FW_OK;
+}
+
+const char *fw_case_errmsg(const fw_case *c) {
+  return c ? c->msg : "NULL case handle";
+}
+
+static int step(fw_case *c, double dN, int scheme) {
+  if (!c) return FW_ERR_NULL;
+  if (!(dN > 0) || !isfinite(dN))
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "block dN = %g must be finite and > 0", dN);
+  int st = fw_wear_step(c, dN, scheme);
+  if (!st) c->msg[0] = '\0';
+  return st;
+}
+
+int fw_step_block(fw_case *c, double dN) {
+  return step(c, dN, c ? c->model.scheme : 0);
+}
+
+int fw_step_cycle(fw_case *c) { return step(c, 1.0, FW_SCHEME_TRAPEZOID); }
+
+/* ------------------------------------------------------------ getters */
+
+/* Linear interpolation of v on ascending nodes t[0..n-1] at |x|; 0 beyond. */
+static double interp(const double *t, const double *v, int n, double x) {
+  double ax = fabs(x);
+  if (ax >= t[n - 1]) return ax == t[n - 1] ? v[n - 1] : 0.0;
+  int lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (t[mid] <= ax) lo = mid; else hi = mid;
+  }
+  return v[lo] + (v[hi] - v[lo]) * (ax - t[lo]) / (t[hi] - t[lo]);
+}
+
+static int check_points(fw_case *c, size_t n, const double *x, double *out) {
+  if (n > 0 && (!x || !out))
+    return fw_error(c->msg, FW_ERR_NULL, "x or out is NULL with n = %zu", n);
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i]))
+      return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "x[%zu] = %g is not finite",
+                      i, x[i]);
+  return FW_OK;
+}
+
+static int need_mu(fw_case *c, const char *what) {
+  if (c->model.has_mu) return FW_OK;
+  return fw_error(c->msg, FW_ERR_MISSING_PARAM,
+                  "%s needs the friction coefficient mu, which this case was "
+                  "not given", what);
+}
+
+int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
+                 double *out) {
+  if (!c) return FW_ERR_NULL;
+  int st = check_points(c, n, x, out);
+  if (st) return st;
+  if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_xx"))) return st;
+  const fw_model *md = &c->model;
+  const fw_state *s = &c->st;
+  int m = s->m, nn = m + 2; /* nodes X_0..X_{m-1}, b, a */
+  double *t = c->wk.t, *v = c->wk.row, *p = c->wk.pc, *q = c->wk.qc;
+  fw_contact_nodes(c, s, t);
+  fw_contact_values(s, s->p, s->pb, 0.0, p);
+  for (int j = 0; j < nn; j++) q[j] = p[j] - (j < m ? c->qstar[j] : 0.0);
+  switch (field) { /* nodal values of the field on t */
+  case FW_FIELD_PRESSURE: memcpy(v, p, (size_t)nn * sizeof *v); break;
+  case FW_FIELD_SHEAR: memcpy(v, q, (size_t)nn * sizeof *v); break;
+  case FW_FIELD_SLIP: fw_contact_values(s, s->s, s->sb, s->s_edge, v); break;
+  case FW_FIELD_WEAR: case FW_FIELD_SIGMA_XX: break;
+  default:
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown field %d", (int)field);
+  }
+  double L = c->a0, xs = 1.0 / (L * md->Lx);
+  for (size_t i = 0; i < n; i++) {
+    double X = x[i] * xs;
+    switch (field) {
+    case FW_FIELD_PRESSURE:
+      out[i] = fmax(0.0, interp(t, v, nn, X)) * L * md->Lp;
+      break;
+    case FW_FIELD_SHEAR: out[i] = interp(t, v, nn, X) * L * md->Lq; break;
+    case FW_FIELD_SLIP:
+      out[i] = fabs(X) < c->cstar ? 0.0 : interp(t, v, nn, X) * L * L * md->Ls;
+      break;
+    case FW_FIELD_WEAR:
+      out[i] = interp(c->mesh.X, s->w, c->mesh.M + 1, X) * L * L * md->Lw;
+      break;
+    default: /* FW_FIELD_SIGMA_XX */
+      out[i] = fw_stress_sigma_xx(m + 1, t, p, q, md->mu, X) * L * md->Lp;
+      break;
+    }
+  }
+  return FW_OK;
+}
+
+int fw_get_pressure(fw_case *c, size_t n, const double *x, double *out) {
+  return fw_get_field(c, FW_FIELD_PRESSURE, n, x, out);
+}
+int fw_get_shear(fw_case *c, size_t n, const double *x, double *out) {
+  return fw_get_field(c, FW_FIELD_SHEAR, n, x, out);
+}
+int fw_get_slip(fw_case *c, size_t n, const double *x, double *out) {
+  return fw_get_field(c, FW_FIELD_SLIP, n, x, out);
+}
+int fw_get_wear(fw_case *c, size_t n, const double *x, double *out) {
+  return fw_get_field(c, FW_FIELD_WEAR, n, x, out);
+}
+int fw_get_sigma_xx(fw_case *c, size_t n, const double *x, double *out) {
+  return fw_get_field(c, FW_FIELD_SIGMA_XX, n, x, out);
+}
+
+int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
+                            const double *x, double *out) {
+  if (!c) return FW_ERR_NULL;
+  int st = check_points(c, n, x, out);
+  if (st) return st;
+  if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_inf"))) return st;
+  const fw_model *md = &c->model;
+  double L = c->a0, xs = 1.0 / (L * md->Lx), Q = md->Q / (L * L);
+  for (size_t i = 0; i < n; i++) {
+    double X = x[i] * xs, r;
+    int singular = fabs(X) == c->cstar;
+    switch (field) {
+    case FW_FIELD_PRESSURE:
+      r = fw_asym_pressure(X, c->P, Q, c->d, c->cstar) * L * md->Lp;
+      break;
+    case FW_FIELD_SHEAR:
+      r = fw_asym_shear(X, c->P, Q, c->cstar) * L * md->Lq;
+      break;
+    case FW_FIELD_SIGMA_XX:
+      r = fw_asym_sigma(X, c->P, Q, c->d, c->cstar, md->mu) * L * md->Lp;
+      break;
+    case FW_FIELD_WEAR:
+      singular = 0;
+      r = fw_asym_wear_removed(X, c->P, Q, c->d, c->cstar, c->a_inf) /
+          (1.0 - c->gamma) * L * L * md->Lw;
+      break;
+    case FW_FIELD_SLIP:
+      singular = 0;
+      r = 0.0;
+      break;
+    default:
+      return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown field %d",
+                      (int)field);
+    }
+    if (singular || !isfinite(r))
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "x[%zu] = %.17g: the asymptotic field is unbounded at "
+                      "x = +-c*", i, x[i]);
+    out[i] = r;
+  }
+  return FW_OK;
+}
+
+/* W(N) = int_{c*}^{a} w dx of the linear interpolant on the fixed mesh. */
+static double wear_volume(const fw_case *c) {
+  const double *X = c->mesh.X, *w = c->st.w;
+  double a = c->st.a, W = 0;
+  for (int k = c->mesh.ic; k < c->mesh.M && X[k] < a; k++) {
+    double x1 = fmin(X[k + 1], a);
+    double w1 = w[k] + (w[k + 1] - w[k]) * (x1 - X[k]) / (X[k + 1] - X[k]);
+    W += 0.5 * (w[k] + w1) * (x1 - X[k]);
+  }
+  return W;
+}
+
+int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
+  if (!c) return FW_ERR_NULL;
+  if (!value) return fw_error(c->msg, FW_ERR_NULL, "value pointer is NULL");
+  const fw_model *md = &c->model;
+  const fw_state *s = &c->st;
+  double L = c->a0, Lx = L * md->Lx, LW = L * L * L * md->LW;
+  double pmax = 0, pmin = HUGE_VAL;
+  switch (key) {
+  case FW_SCALAR_N: *value = s->N; break;
+  case FW_SCALAR_A: *value = s->a * Lx; break;
+  case FW_SCALAR_C_STAR: *value = c->cstar * Lx; break;
+  case FW_SCALAR_W: *value = wear_volume(c) * LW; break;
+  case FW_SCALAR_W_REMOVED:
+    *value = (1.0 - c->gamma) * wear_volume(c) * LW;
+    break;
+  case FW_SCALAR_A0: *value = Lx; break;
+  case FW_SCALAR_A_INF: *value = c->a_inf * Lx; break;
+  case FW_SCALAR_W_INF:
+    *value = c->W_inf_removed / (1.0 - c->gamma) * LW;
+    break;
+  case FW_SCALAR_W_REMOVED_INF: *value = c->W_inf_removed * LW; break;
+  case FW_SCALAR_P_MAX:
+  case FW_SCALAR_P_MIN_RAW:
+    for (int j = 0; j <= s->m; j++) {
+      double pj = j < s->m ? s->p[j] : s->pb;
+      pmax = fmax(pmax, pj);
+      pmin = fmin(pmin, pj);
+    }
+    *value = (key == FW_SCALAR_P_MAX ? pmax : fmin(pmin, 0.0)) * L * md->Lp;
+    break;
+  case FW_SCALAR_A0_DISCRETE: *value = c->a0_discrete * Lx; break;
+  case FW_SCALAR_DN_LAST: *value = s->dN_last; break;
+  case FW_SCALAR_NEWTON_ITERS: *value = s->newton_iters; break;
+  default:
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown scalar key %d",
+                    (int)key);
+  }
+  return FW_OK;
+}
+
+int fw_get_cycles(fw_case *c, double *N) {
+  return fw_get_scalar(c, FW_SCALAR_N, N);
+}
+int fw_get_half_width(fw_case *c, double *a) {
+  return fw_get_scalar(c, FW_SCALAR_A, a);
+}
+int fw_get_stick_half_width(fw_case *c, double *c_star) {
+  return fw_get_scalar(c, FW_SCALAR_C_STAR, c_star);
+}
+int fw_get_wear_volume(fw_case *c, double *W) {
+  return fw_get_scalar(c, FW_SCALAR_W, W);
+}
+int fw_get_removed_volume(fw_case *c, double *W_removed) {
+  return fw_get_scalar(c, FW_SCALAR_W_REMOVED, W_removed);
+}
+
+int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count) {
+  if (!c) return FW_ERR_NULL;
+  if (!count) return fw_error(c->msg, FW_ERR_NULL, "count pointer is NULL");
+  size_t nn = (size_t)c->st.m + 2;
+  *count = nn;
+  if (x) {
+    double Lx = c->a0 * c->model.Lx, *t = c->wk.t;
+    fw_contact_nodes(c, &c->st, t);
+    for (size_t j = 0; j < cap && j < nn; j++) x[j] = t[j] * Lx;
+  }
+  return FW_OK;
+}

@@ -1,0 +1,325 @@
+/* The contact problem of one cycle (6.2) with the load condition, solved
+ * together with the slip (6.4) and the wear step (6.3) by Newton's method in
+ * the nodal pressures and the half-width a(N).
+ *
+ * Discretisation (6.6): p is linear between the nodes t_0 = 0 < ... < t_n = a
+ * with p(a) = 0. The nodes are the fixed mesh nodes X_0..X_{m-1} inside the
+ * contact, then b = a - delta and a, which move with the edge (n = m + 1).
+ * While the contact widens the pressure at the edge rises almost like a step
+ * (method notes), which only a short edge element [b, a] resolves; delta is
+ * a quarter of the mesh spacing where the edge travels. The wear history
+ * stays on the fixed nodes; at b it is interpolated from them. Fixed nodes
+ * in (b, a), and one that b passed by less than JOIN of an element, are
+ * passive: not collocated, their wear stepped with the converged solution.
+ * Collocation at t_0..t_{n-1}:
+ *   R_i = sum_j (ka_j - K_ij) p_j + kappa gamma w_i p_i + (1 - gamma) w_i
+ *         - f(a) + f(x_i)                                            (6.2)
+ *   R_m = sum_j L_j p_j - P/2,  L_j = int phi_j                     (load)
+ * where K_ij = int ln|x_i^2 - t^2| phi_j (kernel.c), ka the same at x = a,
+ * and w_i(p) is the pointwise solution of (6.3) with the slip (6.4) at x_i.
+ * The Jacobian in p is exact; the column in a is a difference quotient (the
+ * residual itself is exact, so Newton still converges to rounding).
+ * The active node set follows a with hysteresis: a fixed node joins when a
+ * passes it by 60 % of the element before it, the last node leaves when a
+ * comes within 5 % of an element of it, so no element gets degenerate. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "fw_internal.h"
+
+#define JOIN 0.50
+#define LEAVE 0.10
+#define NEWTON_MAXIT 40
+#define NEWTON_TOL 1e-12   /* max |dp|, |da| in the scaled units (p, a ~ 1) */
+#define NEWTON_FLOOR 1e-8  /* accepted when the steps stop shrinking */
+
+int fw_state_alloc(fw_state *s, int M) {
+  size_t n = (size_t)M + 1;
+  memset(s, 0, sizeof *s);
+  s->p = calloc(n, sizeof *s->p);
+  s->w = calloc(n, sizeof *s->w);
+  s->w_prev = calloc(n, sizeof *s->w_prev);
+  s->s = calloc(n, sizeof *s->s);
+  return (s->p && s->w && s->w_prev && s->s) ? FW_OK : FW_ERR_NOMEM;
+}
+
+void fw_state_free(fw_state *s) {
+  free(s->p);
+  free(s->w);
+  free(s->w_prev);
+  free(s->s);
+  s->p = s->w = s->w_prev = s->s = NULL;
+}
+
+/* Copy everything but the arrays' identities. */
+void fw_state_copy(fw_state *dst, const fw_state *src, int M) {
+  size_t n = (size_t)M + 1;
+  fw_state keep = *dst;
+  *dst = *src;
+  dst->p = keep.p;
+  dst->w = keep.w;
+  dst->w_prev = keep.w_prev;
+  dst->s = keep.s;
+  memcpy(dst->p, src->p, n * sizeof *dst->p);
+  memcpy(dst->w, src->w, n * sizeof *dst->w);
+  memcpy(dst->w_prev, src->w_prev, n * sizeof *dst->w_prev);
+  memcpy(dst->s, src->s, n * sizeof *dst->s);
+}
+
+int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
+  size_t n = (size_t)mesh->M + 3; /* fixed nodes, b and a */
+  memset(wk, 0, sizeof *wk);
+  wk->M = mesh->M;
+  double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
+                    &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->pc, &wk->qc,
+                    &wk->wc, &wk->sc, &wk->bhist};
+  for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
+    if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
+  size_t nf = (size_t)mesh->M + 1;
+  wk->G = malloc(nf * nf * sizeof *wk->G);
+  wk->K = malloc(n * n * sizeof *wk->K);
+  wk->J = malloc(n * n * sizeof *wk->J);
+  wk->ipiv = malloc(n * sizeof *wk->ipiv);
+  if (!(wk->G && wk->K && wk->J && wk->ipiv)) return FW_ERR_NOMEM;
+  for (size_t i = 0; i < nf; i++)
+    for (size_t k = 0; k < nf; k++)
+      wk->G[i * nf + k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
+  return FW_OK;
+}
+
+void fw_work_free(fw_work *wk) {
+  double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
+                   wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
+                   wk->bhist, wk->G, wk->K, wk->J};
+  for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
+  free(wk->ipiv);
+  memset(wk, 0, sizeof *wk);
+}
+
+void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t) {
+  memcpy(t, c->mesh.X, (size_t)st->m * sizeof *t);
+  t[st->m] = st->a - c->edge;
+  t[st->m + 1] = st->a;
+}
+
+/* Nodal values of a state on its nodes t[0..m+1] (v at a is v_edge). */
+void fw_contact_values(const fw_state *st, const double *fixed, double vb,
+                       double v_edge, double *v) {
+  memcpy(v, fixed, (size_t)st->m * sizeof *v);
+  v[st->m] = vb;
+  v[st->m + 1] = v_edge;
+}
+
+/* Linear interpolation of fixed-node values v at x (0 beyond the mesh). */
+static double fixed_interp(const fw_mesh *mesh, const double *v, double x) {
+  int lo = 0, hi = mesh->M;
+  if (x >= mesh->X[hi]) return 0.0;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (mesh->X[mid] <= x) lo = mid; else hi = mid;
+  }
+  return v[lo] + (v[hi] - v[lo]) * (x - mesh->X[lo]) /
+                     (mesh->X[hi] - mesh->X[lo]);
+}
+
+/* Kernel row of the point x against the unknown nodes t[0..n-1] (n = m+1),
+ * g(x, t_k) from the table for fixed nodes (row ix of G, ix >= 0) or fresh. */
+static void kernel_row(fw_case *c, int m, double x, int ix, double *row) {
+  fw_work *wk = &c->wk;
+  size_t ld = (size_t)wk->M + 1;
+  if (ix >= 0)
+    memcpy(wk->grow, wk->G + (size_t)ix * ld, (size_t)m * sizeof *wk->grow);
+  else
+    for (int k = 0; k < m; k++) wk->grow[k] = fw_kernel_g(x, wk->t[k]);
+  wk->grow[m] = fw_kernel_g(x, wk->t[m]);
+  wk->grow[m + 1] = fw_kernel_g(x, wk->t[m + 1]);
+  fw_kernel_log_row(m + 1, wk->t, wk->grow, row);
+}
+
+/* K (n x n, column-major) at the collocation points, and the rows ka at a
+ * and kc at c*. */
+static void assemble_kernel(fw_case *c, const fw_state *tr) {
+  fw_work *wk = &c->wk;
+  int m = tr->m, n = m + 1;
+  fw_contact_nodes(c, tr, wk->t);
+  for (int i = 0; i < n; i++) {
+    kernel_row(c, m, wk->t[i], i < m ? i : -1, wk->row);
+    for (int j = 0; j < n; j++) wk->K[i + (size_t)j * n] = wk->row[j];
+  }
+  kernel_row(c, m, tr->a, -1, wk->ka);
+  kernel_row(c, m, c->cstar, c->mesh.ic, wk->kc);
+}
+
+/* Wear history B at collocation point i: the node's own, or interpolated
+ * at b. */
+static double history(const fw_case *c, int i, double x, int m) {
+  return i < m ? c->wk.bhist[i] : fixed_interp(&c->mesh, c->wk.bhist, x);
+}
+
+/* Residual (and, if jac, the Jacobian columns in p) of the cycle equations
+ * at the trial (pc, a); fills wc, sc at the collocation points. Returns -1 if
+ * the pointwise wear equation has no solution. */
+static int residual(fw_case *c, const fw_state *tr, double h, double *r,
+                    int jac) {
+  fw_work *wk = &c->wk;
+  int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic;
+  double a = tr->a, gkt = c->gamma * c->kt;
+  const double *p = wk->pc;
+  assemble_kernel(c, tr);
+  fw_slip_sigma(c, n, wk->K, wk->kc, p, wk->qc, wk->sig);
+  for (int i = 0; i < n; i++) {
+    double w = 0, s = 0, dws = 0, dwp = 0;
+    if (i > ic) {
+      double B = history(c, i, wk->t[i], m);
+      if (fw_wear_point(B, h, gkt, p[i], wk->sig[i], &w, &s, &dws, &dwp))
+        return -1;
+    }
+    wk->wc[i] = w;
+    wk->sc[i] = s;
+    wk->dws[i] = dws; /* dw_i/dsigma_i */
+    wk->dwp[i] = dwp; /* dw_i/dp_i at fixed sigma */
+  }
+  double load = 0;
+  for (int i = 0; i < n; i++) {
+    double sum = 0;
+    for (int j = 0; j < n; j++)
+      sum += (wk->ka[j] - wk->K[i + (size_t)j * n]) * p[j];
+    double w = wk->wc[i];
+    r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
+           fw_profile_f(a, c->d) + fw_profile_f(wk->t[i], c->d);
+    double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
+    load += 0.5 * hl * p[i];
+    if (jac) {
+      double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma);
+      for (int j = 0; j < n; j++) {
+        double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
+        double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
+        wk->J[i + (size_t)j * n1] = wk->ka[j] - wk->K[i + (size_t)j * n] +
+                                    cw * dwdp +
+                                    (i == j ? c->kappa * c->gamma * w : 0);
+      }
+      wk->J[n + (size_t)i * n1] = 0.5 * hl;
+    }
+  }
+  r[n] = load - 0.5 * c->P;
+  return 0;
+}
+
+/* Move the active fixed nodes after a changed (hysteresis, see top). The
+ * pressure of a joining node is read off the element it splits. */
+static int update_active(const fw_case *c, fw_state *tr) {
+  const double *X = c->mesh.X;
+  double *p = c->wk.pc, b = tr->a - c->edge;
+  int M = c->mesh.M;
+  while (tr->m < M && b - X[tr->m] > JOIN * (X[tr->m] - X[tr->m - 1])) {
+    int k = tr->m; /* p[k] is p_b now; the new node splits [X_{k-1}, b] */
+    double pb = p[k];
+    p[k] = p[k - 1] + (pb - p[k - 1]) * (X[k] - X[k - 1]) / (b - X[k - 1]);
+    p[k + 1] = pb;
+    tr->m++;
+  }
+  while (tr->m > c->mesh.ic + 2 &&
+         b - X[tr->m - 1] < LEAVE * (X[tr->m - 1] - X[tr->m - 2])) {
+    tr->m--;
+    p[tr->m] = p[tr->m + 1];
+  }
+  if (tr->a >= X[M] || !(b > X[tr->m - 1])) return -1;
+  return 0;
+}
+
+/* After convergence: scatter the collocation values into the state, step the
+ * passive fixed nodes (inside the contact, not collocated) and clear the
+ * nodes beyond it. */
+static int finish(fw_case *c, const fw_state *cs, fw_state *tr, double h) {
+  fw_work *wk = &c->wk;
+  const double *X = c->mesh.X;
+  int m = tr->m, n = m + 1;
+  double gkt = c->gamma * c->kt;
+  memcpy(tr->p, wk->pc, (size_t)m * sizeof *tr->p);
+  memcpy(tr->w, wk->wc, (size_t)m * sizeof *tr->w);
+  memcpy(tr->s, wk->sc, (size_t)m * sizeof *tr->s);
+  tr->pb = wk->pc[m];
+  tr->wb = wk->wc[m];
+  tr->sb = wk->sc[m];
+  tr->s_edge = 0; /* slip at x = a: the row ka - kc of (6.4); p(a) = 0 */
+  for (int j = 0; j < n; j++) tr->s_edge += (wk->ka[j] - wk->kc[j]) * wk->qc[j];
+  wk->pc[n] = 0;
+  int k = m;
+  for (; k <= c->mesh.M && X[k] < tr->a; k++) {
+    double sig = 0, w, s, dws, dwp, x = X[k];
+    kernel_row(c, m, x, k, wk->row);
+    for (int j = 0; j < n; j++) sig += (wk->row[j] - wk->kc[j]) * wk->qc[j];
+    int e = x < wk->t[m] ? m - 1 : m; /* element of t holding x */
+    double p = wk->pc[e] + (wk->pc[e + 1] - wk->pc[e]) * (x - wk->t[e]) /
+                               (wk->t[e + 1] - wk->t[e]);
+    if (fw_wear_point(wk->bhist[k], h, gkt, p, sig, &w, &s, &dws, &dwp))
+      return -1;
+    tr->p[k] = p;
+    tr->w[k] = w;
+    tr->s[k] = s;
+  }
+  for (; k <= c->mesh.M; k++) {
+    tr->p[k] = tr->s[k] = 0; /* out of contact: wear as committed */
+    tr->w[k] = cs->w[k];
+  }
+  return 0;
+}
+
+int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
+                     double dN, char *msg) {
+  fw_work *wk = &c->wk;
+  const int one = 1;
+  double prev_step = HUGE_VAL;
+  memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
+  wk->pc[tr->m] = tr->pb;
+  for (int it = 1; it <= NEWTON_MAXIT; it++) {
+    int m = tr->m, n = m + 1, n1 = n + 1, info = 0;
+    if (residual(c, tr, h, wk->rhs, 1))
+      return fw_error(msg, FW_ERR_STEP_REJECTED,
+                      "block dN = %.6g too large for the third-body term "
+                      "(1 - dN K_w gamma k_t p^2 <= 0)", dN);
+    /* a-column by a difference quotient of the exact residual */
+    fw_state ta = *tr;
+    double da = 1e-7 * tr->a;
+    ta.a += da;
+    residual(c, &ta, h, wk->r0, 0);
+    for (int i = 0; i < n1; i++)
+      wk->J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
+    for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
+    dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
+    if (info != 0)
+      return fw_error(msg, FW_ERR_SINGULAR,
+                      "contact Jacobian singular (dgesv info = %d, n = %d)",
+                      info, n1);
+    double step = 0;
+    for (int j = 0; j < n; j++) {
+      wk->pc[j] += wk->rhs[j];
+      step = fmax(step, fabs(wk->rhs[j]));
+    }
+    tr->a += wk->rhs[n];
+    step = fmax(step, fabs(wk->rhs[n]));
+    if (!isfinite(step) || update_active(c, tr))
+      return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                      "Newton left the mesh at iteration %d (a = %.6g of "
+                      "mesh end %.6g, dN = %.6g)",
+                      it, tr->a * c->a0, c->xmax * c->a0, dN);
+    /* converged: at the tolerance, or stagnating at the rounding floor of
+     * the kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where
+     * the slip-zone pressure vanishes and the edge is weakly determined) */
+    int done = step <= NEWTON_TOL ||
+               (step <= NEWTON_FLOOR && step > 0.25 * prev_step);
+    prev_step = step;
+    if (done && tr->m == m) {
+      tr->newton_iters = it;
+      residual(c, tr, h, wk->rhs, 0); /* w, s at the final (p, a) */
+      if (finish(c, cs, tr, h))
+        return fw_error(msg, FW_ERR_STEP_REJECTED,
+                        "block dN = %.6g too large for the third-body term",
+                        dN);
+      return FW_OK;
+    }
+  }
+  return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                  "Newton did not converge in %d iterations (dN = %.6g)",
+                  NEWTON_MAXIT, dN);
+}

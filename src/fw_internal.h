@@ -1,0 +1,210 @@
+/* Private types and module interfaces of fretwear, shared by src/ only.
+ *
+ * Internally everything is in the paper's dimensionless units (6.1) with the
+ * corrections of the method notes (s-bar = s/(mu R), k_t-bar = pi E* / (2 k_t)),
+ * further rescaled by the closed-form initial half-width a(0) so that lengths
+ * and pressures are O(1) in the linear systems: x = a0 X, p = a0 P, w = a0^2 W,
+ * s = a0^2 S, K_w -> K_w a0, kappa -> kappa a0, k_t -> k_t a0 (the equations
+ * (6.2)-(6.5) keep their form). The API converts on the way in and out.
+ */
+#ifndef FW_INTERNAL_H
+#define FW_INTERNAL_H
+
+#include <stddef.h>
+#include <gsl/gsl_math.h> /* M_PI under strict C99 */
+#include "fretwear.h"
+
+#define FW_MSG_LEN 256
+
+/* ---- errors.c */
+/* Format a message into buf (FW_MSG_LEN bytes) and return status. */
+int fw_error(char *buf, int status, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* ---- params.c */
+/* The dimensionless model every case is reduced to (6.1). */
+typedef struct {
+  double P, Q, Kw, d, gamma, kappa, kt; /* bars */
+  double mu;                            /* NAN when not given */
+  int has_mu;
+  int nodes;
+  int scheme; /* fw_scheme of fw_step_block */
+  fw_units units;
+  /* SI scales (1 for dimensionless): x_SI = Lx * x_bar etc. */
+  double Lx, Lp, Lq, Ls, Lw, LW;
+} fw_model;
+
+/* Validate prm and reduce it to a dimensionless model; message into msg. */
+int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg);
+/* The message buffer of a parameter set (fw_case_create reports there). */
+char *fw_params_msgbuf(fw_params *prm);
+
+/* ---- profile.c: flat punch with rounded edges (7.1), R = 1 */
+double fw_profile_f(double x, double d);
+double fw_profile_df(double x, double d);
+/* Left side of the half-width equation a^2 acos(d/a) - d sqrt(a^2-d^2). */
+double fw_halfwidth_lhs(double a, double d);
+/* Solve fw_halfwidth_lhs(a, d) = pi*load for a > d (load > 0), bracketing
+ * root finder; returns status, message into msg. */
+int fw_halfwidth_solve(double load, double d, double *a, char *msg);
+/* Contact pressure pi-bar(x, a) of half-width a (C1), |x| <= a. */
+double fw_punch_pressure(double x, double a, double d);
+/* Outer Hilbert transform F(x) = int_{-a}^{a} pi-bar(t,a)/(x-t) dt, x >= a,
+ * and its antiderivatives H(x) = int F, M(x) = int x F (additive constants
+ * arbitrary but fixed). */
+double fw_punch_outer_F(double x, double a, double d);
+double fw_punch_outer_H(double x, double a, double d);
+double fw_punch_outer_M(double x, double a, double d);
+
+/* ---- stick.c: (3.6), (3.7), (7.2) */
+/* c* from (7.2); q*(x) = pi-bar(x, c*). */
+int fw_stick_solve(double Q, double d, double *cstar, char *msg);
+double fw_stick_qstar(double x, double cstar, double d);
+
+/* ---- mesh.c */
+typedef struct {
+  int M;      /* fixed nodes X[0..M], X[0] = 0 */
+  double *X;
+  int ic;     /* index of c* */
+  int id;     /* index of d (0 when d = 0) */
+  double h_travel; /* spacing of the uniform segment the edge travels in */
+} fw_mesh;
+int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
+                  char *msg);
+void fw_mesh_free(fw_mesh *mesh);
+
+/* ---- kernel.c: exact integrals over piecewise-linear functions */
+/* G2(u) = u^2 ln|u| / 2 - 3 u^2 / 4, the second antiderivative of ln|u|. */
+double fw_kernel_G2(double u);
+/* g(x, t) = G2(x - t) + G2(x + t). */
+double fw_kernel_g(double x, double t);
+/* phi(u) = u ln|u|. */
+double fw_kernel_phi(double u);
+/* Coefficients of int_0^a ln|x^2 - t^2| p(t) dt for p linear on nodes
+ * t[0..m] with p(t[m]) = 0: the value is sum_j row[j] p_j, j < m, where
+ * row[j] = (g_{j-1} - g_j)/h_{j-1} + (g_{j+1} - g_j)/h_j, g_k = g(x, t_k)
+ * given in gk[0..m]. */
+void fw_kernel_log_row(int m, const double *t, const double *gk, double *row);
+/* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
+ * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */
+double fw_kernel_hilbert(int m, const double *t, const double *q, double x);
+
+/* ---- lapack */
+void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
+            int *ipiv, double *b, const int *ldb, int *info);
+void dgetrs_(const char *trans, const int *n, const int *nrhs,
+             const double *a, const int *lda, const int *ipiv, double *b,
+             const int *ldb, int *info);
+
+/* ---- the state of one cycle on the fixed mesh */
+typedef struct {
+  double N;      /* cycles */
+  double a;      /* contact half-width */
+  int m;         /* active fixed nodes X[0..m-1]; then b = a - delta, a */
+  double *p;     /* nodal pressure on fixed nodes (0 beyond the contact) */
+  double *w;     /* nodal wear */
+  double *w_prev; /* nodal wear before the last step (BDF2 history) */
+  double *s;     /* nodal slip */
+  double pb, wb, sb; /* p, w, s at the moving node b = a - delta */
+  double s_edge; /* slip at the moving edge x = a */
+  double dN_last;
+  int newton_iters;
+} fw_state;
+
+/* Work arrays of the contact solver, sized for all fixed nodes plus b, a. */
+typedef struct {
+  int M;
+  double *G;    /* (M+1) x (M+1): g(X_i, X_k), row-major by i */
+  double *t;    /* current nodes t[0..m+1]: X_0..X_{m-1}, b, a */
+  double *grow; /* g(x, t_k) for one x */
+  double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */
+  double *ka;   /* the same row at x = a */
+  double *kc;   /* the same row at x = c* */
+  double *J;    /* (n+1)^2 Jacobian, column-major */
+  double *rhs, *r0, *sig;  /* residual, difference-quotient residual, (6.4) */
+  double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
+  double *pc, *qc, *wc, *sc; /* p, q, w, s at the collocation points */
+  double *bhist; /* wear history B of the step at the fixed nodes (wear.c) */
+  int *ipiv;
+} fw_work;
+
+/* ---- case struct */
+struct fw_case {
+  fw_model model;
+  fw_mesh mesh;
+  double a0;     /* closed-form a(0), the internal length scale (bars) */
+  double cstar;  /* scaled */
+  double a_inf, W_inf_removed; /* scaled, (1-gamma) W_inf one side */
+  double xmax;   /* scaled end of the fixed mesh */
+  double a0_discrete; /* scaled a(0) of the discrete solver */
+  double edge;   /* delta = a - b, scaled */
+  /* scaled model constants */
+  double P, Kw, kappa, kt, gamma, d;
+  double *qstar; /* nodal q*(X_i), 0 beyond c* */
+  fw_state st;   /* committed state */
+  fw_state trial;
+  fw_work wk;
+  char msg[FW_MSG_LEN];
+};
+
+/* ---- state helpers (contact.c) */
+int fw_state_alloc(fw_state *s, int M);
+void fw_state_free(fw_state *s);
+void fw_state_copy(fw_state *dst, const fw_state *src, int M);
+int fw_work_alloc(fw_work *wk, const fw_mesh *mesh);
+void fw_work_free(fw_work *wk);
+
+/* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
+/* Solve the cycle equations for the trial state given the committed state
+ * cs, the wear history wk.bhist and the step coefficient h of the time
+ * scheme (w = B + h |s| p; h = 0: the wear-free initial contact). dN only
+ * labels messages. trial holds the initial guess on entry. */
+int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *trial,
+                     double h, double dN, char *msg);
+/* Nodes t[0..m+1] of a state: X[0..m-1], b, a. */
+void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t);
+/* Values on those nodes: fixed[0..m-1], vb at b, v_edge at a. */
+void fw_contact_values(const fw_state *st, const double *fixed, double vb,
+                       double v_edge, double *v);
+/* Edge element size over the travel spacing. */
+#define FW_EDGE_FRACTION 0.25
+
+/* ---- slip.c: (6.4), (6.5) */
+/* q[j] = p[j] - q*(t_j) on the n unknown nodes (6.5), and
+ * sig[i] = int_0^a ln|(x_i^2 - t^2)/(c^2 - t^2)| q(t) dt at the collocation
+ * points in the slip zone (0 in the stick zone), given K (n x n, col-major)
+ * and the row kc at c*. */
+void fw_slip_sigma(const fw_case *c, int n, const double *K, const double *kc,
+                   const double *p, double *q, double *sig);
+
+/* ---- wear.c: (6.3) solved pointwise for w given p and sigma */
+/* w = B + h |s| p with s = sigma + gamma kt p w (B, h from the time scheme).
+ * Returns w, and in *dw_dsig and *dw_dp the partial derivatives; *s the slip.
+ * Returns 0, or -1 when the pointwise equation has no solution (block too
+ * large for the third-body term). */
+int fw_wear_point(double B, double h, double gkt, double p, double sig,
+                  double *w, double *s, double *dw_dsig, double *dw_dp);
+
+/* Advance the committed state by a block of dN cycles with a time scheme
+ * (fw_scheme; dN = 1 with the trapezoid rule is the paper's cycle); on any
+ * failure the committed state is untouched. */
+int fw_wear_step(fw_case *c, double dN, int scheme);
+
+/* ---- stress.c: (4.10) */
+double fw_stress_sigma_xx(int m, const double *t, const double *p,
+                          const double *q, double mu, double x);
+
+/* ---- asymptotic.c: (5.1)-(5.7), scaled units */
+int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
+                  double *W_removed_inf, char *msg);
+double fw_asym_pressure(double x, double P, double Q, double d, double cstar);
+double fw_asym_shear(double x, double P, double Q, double cstar);
+double fw_asym_sigma(double x, double P, double Q, double d, double cstar,
+                     double mu);
+double fw_asym_wear_removed(double x, double P, double Q, double d,
+                            double cstar, double a_inf);
+
+#endif

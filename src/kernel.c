@@ -1,0 +1,48 @@
+/* Exact integrals of the two kernels of the method over piecewise-linear
+ * functions on nodes 0 = t_0 < ... < t_m = a with value 0 at t_m, extended
+ * evenly to [-a, a].
+ *
+ * Log kernel (6.2), (6.4): integrating by parts twice over every element,
+ *   int_0^a ln|x^2 - t^2| p(t) dt = -sum_k D_k [G2(x - t_k) + G2(x + t_k)],
+ * D_k = s_{k-1} - s_k the jumps of the slope s_k = (p_{k+1} - p_k)/h_k, with
+ * s_{-1} = s_m = 0 (the boundary terms cancel because G1 = u ln|u| - u is odd
+ * and p(a) = 0). Collecting D_k by p_j gives the matrix row of
+ * fw_kernel_log_row.
+ *
+ * Hilbert kernel (4.10): the same summation by parts gives
+ *   PV int_{-a}^{a} q(t)/(t - x) dt = sum_k D_k [phi(x - t_k) + phi(x + t_k)],
+ * phi(u) = u ln|u|, exact on the whole line, finite at the nodes. */
+#include <math.h>
+#include "fw_internal.h"
+
+double fw_kernel_G2(double u) {
+  if (u == 0.0) return 0.0;
+  return u * u * (0.5 * log(fabs(u)) - 0.75);
+}
+
+double fw_kernel_g(double x, double t) {
+  return fw_kernel_G2(x - t) + fw_kernel_G2(x + t);
+}
+
+double fw_kernel_phi(double u) { return u == 0.0 ? 0.0 : u * log(fabs(u)); }
+
+void fw_kernel_log_row(int m, const double *t, const double *gk, double *row) {
+  for (int j = 0; j < m; j++) {
+    double r = (gk[j + 1] - gk[j]) / (t[j + 1] - t[j]);
+    if (j > 0) r += (gk[j - 1] - gk[j]) / (t[j] - t[j - 1]);
+    row[j] = r;
+  }
+}
+
+double fw_kernel_hilbert(int m, const double *t, const double *q, double x) {
+  double sum = 0.0, s_prev = 0.0;
+  for (int k = 0; k <= m; k++) {
+    double qk = k < m ? q[k] : 0.0;
+    double s = k < m ? ((k + 1 < m ? q[k + 1] : 0.0) - qk) / (t[k + 1] - t[k])
+                     : 0.0;
+    double D = s_prev - s;
+    if (D != 0.0) sum += D * (fw_kernel_phi(x - t[k]) + fw_kernel_phi(x + t[k]));
+    s_prev = s;
+  }
+  return sum;
+}

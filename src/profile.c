@@ -1,0 +1,126 @@
+/* The flat punch with rounded edges (7.1), dimensionless with R = 1, and the
+ * closed forms of its contact: f, f', the half-width equation, the pressure
+ * pi-bar(x, a) (section 7, log denominators corrected: method notes C1) and
+ * the outer Hilbert transform of that pressure with two antiderivatives,
+ * which give the slip of q* and the asymptotic wear (5.7) in closed form.
+ * d = 0 is the Hertz cylinder. All functions are homogeneous: scaling x, a, d
+ * by L scales f by L^2 and the pressure by L. */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include "fw_internal.h"
+
+double fw_profile_f(double x, double d) {
+  double u = fabs(x) - d;
+  return u > 0 ? 0.5 * u * u : 0.0;
+}
+
+double fw_profile_df(double x, double d) {
+  double u = fabs(x) - d;
+  if (u <= 0) return 0.0;
+  return x > 0 ? u : -u;
+}
+
+double fw_halfwidth_lhs(double a, double d) {
+  if (a <= d) return 0.0;
+  return a * a * acos(d / a) - d * sqrt(a * a - d * d);
+}
+
+typedef struct { double d, target; } halfwidth_eq;
+
+static double halfwidth_residual(double a, void *p) {
+  const halfwidth_eq *e = p;
+  return fw_halfwidth_lhs(a, e->d) - e->target;
+}
+
+/* The left side grows like (a - d)^(3/2) near a = d and like pi a^2/2 for
+ * large a: a bracketing solver on [d, d + sqrt(2 load) + ...] is safe even
+ * when the root is at d + tiny (Q* -> mu P). */
+int fw_halfwidth_solve(double load, double d, double *a, char *msg) {
+  halfwidth_eq e = {d, M_PI * load};
+  gsl_function F = {halfwidth_residual, &e};
+  double lo = d, hi = d + sqrt(2.0 * load) + 1e-300;
+  while (halfwidth_residual(hi, &e) < 0) hi = d + 2.0 * (hi - d);
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!s) return fw_error(msg, FW_ERR_NOMEM, "out of memory (root solver)");
+  int status = gsl_root_fsolver_set(s, &F, lo, hi);
+  for (int it = 0; status == GSL_SUCCESS && it < 200; it++) {
+    status = gsl_root_fsolver_iterate(s);
+    lo = gsl_root_fsolver_x_lower(s);
+    hi = gsl_root_fsolver_x_upper(s);
+    if (gsl_root_test_interval(lo, hi, 0.0, 4 * GSL_DBL_EPSILON) ==
+        GSL_SUCCESS)
+      break;
+  }
+  *a = gsl_root_fsolver_root(s);
+  gsl_root_fsolver_free(s);
+  if (status != GSL_SUCCESS || !(*a > d))
+    return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                    "half-width equation for load %.6g, d = %.6g: %s", load, d,
+                    gsl_strerror(status));
+  return FW_OK;
+}
+
+/* pi-bar(x, a) = (1/pi^2)[2 sqrt(a^2-x^2) acos(d/a)
+ *   + (x+d) ln|(y1+y)/(1+y1 y)| - (x-d) ln|(y1-y)/(1-y1 y)|],
+ * y = tan(asin(x/a)/2), y1 = tan(asin(d/a)/2). The log terms are 0 x ln 0
+ * at x = -d and x = d; they are taken as their limit 0 there. */
+static double xlog(double coef, double num, double den) {
+  if (coef == 0.0 || num == 0.0) return 0.0;
+  return coef * log(fabs(num / den));
+}
+
+double fw_punch_pressure(double x, double a, double d) {
+  if (fabs(x) >= a) return 0.0;
+  double y = tan(0.5 * asin(x / a));
+  double y1 = tan(0.5 * asin(d / a));
+  double r = 2.0 * sqrt((a - x) * (a + x)) * acos(d / a);
+  if (d > 0) {
+    r += xlog(x + d, y1 + y, 1.0 + y1 * y);
+    r -= xlog(x - d, y1 - y, 1.0 - y1 * y);
+  }
+  return r / (M_PI * M_PI);
+}
+
+/* For x >= a, with k = sqrt(x^2-a^2), b = sqrt(a^2-d^2), al = acos(d/a),
+ * psi = atan(k d/(x b)), beta = atan(b/k):
+ *   F(x) = (2/pi)[-al k + x (pi/2 - psi) - d beta]      (Hertz: x - k)
+ * from the Plemelj solution F(z) = (X(z)/pi) int f'(t)/(sqrt(a^2-t^2)(z-t)),
+ * X = sqrt(z^2-a^2); F(a) = f'(a), F ~ (load)/x at infinity. */
+typedef struct { double k, b, al, psi, beta, acoshx; } outer_terms;
+
+static outer_terms outer(double x, double a, double d) {
+  outer_terms o;
+  o.k = sqrt((x - a) * (x + a));
+  o.b = sqrt((a - d) * (a + d));
+  o.al = acos(d / a);
+  o.psi = atan2(o.k * d, x * o.b);
+  o.beta = atan2(o.b, o.k);
+  o.acoshx = acosh(x / a);
+  return o;
+}
+
+double fw_punch_outer_F(double x, double a, double d) {
+  outer_terms o = outer(x, a, d);
+  return (2.0 / M_PI) * (-o.al * o.k + x * (0.5 * M_PI - o.psi) - d * o.beta);
+}
+
+/* H(x) = (2/pi)[-al (x k - a^2 acosh(x/a))/2 + pi x^2/4
+ *              - (x^2 + d^2) psi/2 - d b acosh(x/a)/2 - d x beta]. */
+double fw_punch_outer_H(double x, double a, double d) {
+  outer_terms o = outer(x, a, d);
+  return (2.0 / M_PI) *
+         (-0.5 * o.al * (x * o.k - a * a * o.acoshx) + 0.25 * M_PI * x * x -
+          0.5 * (x * x + d * d) * o.psi - 0.5 * d * o.b * o.acoshx -
+          d * x * o.beta);
+}
+
+/* M(x) = (2/pi)[-al k^3/3 + pi x^3/6 - x^3 psi/3 - d b k/6
+ *              - d^3 atan(k/b)/6 - d x^2 beta/2]. */
+double fw_punch_outer_M(double x, double a, double d) {
+  outer_terms o = outer(x, a, d);
+  return (2.0 / M_PI) *
+         (-o.al * o.k * o.k * o.k / 3.0 + M_PI * x * x * x / 6.0 -
+          x * x * x * o.psi / 3.0 - d * o.b * o.k / 6.0 -
+          d * d * d * atan2(o.k, o.b) / 6.0 - 0.5 * d * x * x * o.beta);
+}

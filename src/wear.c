@@ -1,0 +1,107 @@
+/* The wear step. Archard's law over a cycle gives (2.3), (6.3): the wear
+ * grows at the rate dw/dN = 2 K_w |s| p. The paper integrates it with the
+ * trapezoid rule and dN = 1,
+ *   w(N + dN) = w(N) + dN K_w [|s(N + dN)| p(N + dN) + |s(N)| p(N)],
+ * which rings (amplification -> -1) for blocks much longer than the decay
+ * time of the fastest wear mode, and then produces negative slip-zone
+ * pressures. The variable-step BDF2 formula is L-stable and also second
+ * order (omega = dN / dN_prev):
+ *   w(N + dN) = [(1 + omega)^2 w(N) - omega^2 w(N - dN_prev)] / (1 + 2 omega)
+ *             + 2 K_w dN (1 + omega)/(1 + 2 omega) |s(N + dN)| p(N + dN).
+ * Either is w = B + h |s| p with B, h known before the step; its first step
+ * (no history) is a trapezoid step. With the third-body slip term
+ * s = sigma + gamma k_t p w (6.4) the wear at a node solves, given p, sigma,
+ *   w (1 - sg h gamma k_t p^2) = B + sg h p sigma,  sg = sign(s).
+ * The pressure enters as it is: the model has no separation condition.
+ * A step is accepted only if it converged and no node's wear decreased and
+ * no slip-zone pressure went markedly negative; the committed state is
+ * touched only on acceptance. */
+#include <math.h>
+#include <string.h>
+#include "fw_internal.h"
+
+int fw_wear_point(double B, double h, double gkt, double p, double sig,
+                  double *w, double *s, double *dw_dsig, double *dw_dp) {
+  for (int sg = 1; sg >= -1; sg -= 2) {
+    double D = 1.0 - sg * h * gkt * p * p;
+    if (!(D > 0)) return -1;
+    double wv = (B + sg * h * p * sig) / D;
+    double sv = sig + gkt * p * wv;
+    if (sg == 1 ? sv >= 0 : sv <= 0) {
+      *w = wv;
+      *s = sv;
+      *dw_dsig = sg * h * p / D;
+      *dw_dp = sg * h * (sig + 2.0 * gkt * p * wv) / D;
+      return 0;
+    }
+  }
+  /* sv changed sign between the branches only through rounding: s = 0 */
+  *w = B;
+  *s = 0;
+  *dw_dsig = *dw_dp = 0;
+  return 0;
+}
+
+/* B at every fixed node and h of the scheme for a block dN. */
+static double history(const fw_case *c, double dN, int scheme, double *B) {
+  const fw_state *cs = &c->st;
+  int M = c->mesh.M;
+  if (scheme == FW_SCHEME_BDF2 && cs->dN_last > 0) {
+    double om = dN / cs->dN_last, den = 1.0 + 2.0 * om;
+    for (int k = 0; k <= M; k++)
+      B[k] = ((1 + om) * (1 + om) * cs->w[k] - om * om * cs->w_prev[k]) / den;
+    return 2.0 * c->Kw * dN * (1 + om) / den;
+  }
+  double h = dN * c->Kw;
+  for (int k = 0; k <= M; k++) B[k] = cs->w[k] + h * fabs(cs->s[k]) * cs->p[k];
+  return h;
+}
+
+/* Relative size of a wear decrease or a negative slip-zone pressure that
+ * marks a ringing (rejected) step; far above the rounding of the Newton
+ * solution (1e-12) and far below any physical change of a step. */
+#define REJECT_TOL 1e-4   /* wear decrease, of the maximum wear */
+#define REJECT_P_TOL 1e-4 /* negative slip-zone pressure, of the peak; the
+                             undershoot next to c* near steady state is
+                             about 1e-7 */
+
+static int check(fw_case *c, const fw_state *tr, double dN) {
+  const fw_state *cs = &c->st;
+  const double *X = c->mesh.X;
+  int M = c->mesh.M;
+  double wmax = 0, pmax = 0, L = c->a0 * c->model.Lx;
+  for (int i = 0; i <= M; i++) {
+    wmax = fmax(wmax, tr->w[i]);
+    pmax = fmax(pmax, tr->p[i]);
+  }
+  for (int i = c->mesh.ic + 1; i <= M && X[i] < tr->a; i++) {
+    if (tr->w[i] < cs->w[i] - REJECT_TOL * wmax)
+      return fw_error(c->msg, FW_ERR_STEP_REJECTED,
+                      "block dN = %.6g rejected: wear would decrease at x = "
+                      "%.6g (the time scheme rings); use a smaller dN",
+                      dN, X[i] * L);
+    if (tr->p[i] < -REJECT_P_TOL * pmax)
+      return fw_error(c->msg, FW_ERR_STEP_REJECTED,
+                      "block dN = %.6g rejected: slip-zone pressure %.3g of "
+                      "the peak at x = %.6g; use a smaller dN",
+                      dN, tr->p[i] / pmax, X[i] * L);
+  }
+  return FW_OK;
+}
+
+int fw_wear_step(fw_case *c, double dN, int scheme) {
+  fw_state *cs = &c->st, *tr = &c->trial;
+  int M = c->mesh.M;
+  double h = history(c, dN, scheme, c->wk.bhist);
+  fw_state_copy(tr, cs, M);
+  int status = fw_contact_solve(c, cs, tr, h, dN, c->msg);
+  if (!status) status = check(c, tr, dN);
+  if (status) return status;
+  memcpy(tr->w_prev, cs->w, ((size_t)M + 1) * sizeof *tr->w_prev);
+  tr->N = cs->N + dN;
+  tr->dN_last = dN;
+  fw_state tmp = *cs; /* commit by swapping the buffers */
+  *cs = *tr;
+  *tr = tmp;
+  return FW_OK;
+}

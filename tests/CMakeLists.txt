@@ -1,0 +1,23 @@
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# fw_add_unit_test(<module>): tests/unit/test_<module>.c, one program per
+# source module, linked against the internal archive (internal headers too).
+function(fw_add_unit_test module)
+  add_executable(test_${module} unit/test_${module}.c)
+  target_include_directories(test_${module} PRIVATE unit)
+  target_link_libraries(test_${module} PRIVATE fretwear_internal PkgConfig::CMOCKA)
+  add_test(NAME unit.${module} COMMAND test_${module})
+  set_tests_properties(unit.${module} PROPERTIES LABELS unit
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endfunction()
+
+file(GLOB FW_UNIT_TESTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/unit
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.c)
+foreach(src IN LISTS FW_UNIT_TESTS)
+  string(REGEX REPLACE "^test_(.*)\\.c$" "\\1" module ${src})
+  fw_add_unit_test(${module})
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,30 @@
+/* The one tolerance helper of the unit tests (CMocka 1.1.5's
+ * assert_float_equal casts to float). */
+#ifndef FW_TEST_UTIL_H
+#define FW_TEST_UTIL_H
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+/* |got - want| <= rtol |want| + atol; on failure print both and the ratio. */
+#define assert_close(got, want, rtol, atol) \
+  fw_assert_close_impl((got), (want), (rtol), (atol), #got, __FILE__, __LINE__)
+
+static inline void fw_assert_close_impl(double got, double want, double rtol,
+                                        double atol, const char *expr,
+                                        const char *file, int line) {
+  double err = fabs(got - want);
+  double tol = rtol * fabs(want) + atol;
+  if (!(err <= tol) || !isfinite(got)) {
+    print_error("%s = %.17g, want %.17g: |err| = %.3g > tol = %.3g\n", expr,
+                got, want, err, tol);
+    _fail(file, line);
+  }
+}
+
+/* Machine epsilon multiples used across the tests. */
+#define FW_EPS 2.220446049250313e-16
+#endif
