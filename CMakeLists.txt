@@ -30,6 +30,7 @@ add_subdirectory(src)
 if(EXISTS ${PROJECT_SOURCE_DIR}/apps/fretwear/CMakeLists.txt) # TEMP until CLI lands
   add_subdirectory(apps/fretwear)
 endif()
+add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -32,6 +32,7 @@
 #define NEWTON_MAXIT 40
 #define NEWTON_TOL 1e-12   /* max |dp|, |da| in the scaled units (p, a ~ 1) */
 #define NEWTON_FLOOR 1e-8  /* accepted when the steps stop shrinking */
+#define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
 
 int fw_state_alloc(fw_state *s, int M) {
   size_t n = (size_t)M + 1;
@@ -77,20 +78,24 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
   wk->G = malloc(nf * nf * sizeof *wk->G);
+  wk->Kfix = malloc(nf * (nf - 1) * sizeof *wk->Kfix);
   wk->K = malloc(n * n * sizeof *wk->K);
   wk->J = malloc(n * n * sizeof *wk->J);
   wk->ipiv = malloc(n * sizeof *wk->ipiv);
-  if (!(wk->G && wk->K && wk->J && wk->ipiv)) return FW_ERR_NOMEM;
-  for (size_t i = 0; i < nf; i++)
-    for (size_t k = 0; k < nf; k++)
-      wk->G[i * nf + k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
+  if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv)) return FW_ERR_NOMEM;
+  for (size_t i = 0; i < nf; i++) {
+    double *gi = wk->G + i * nf;
+    for (size_t k = 0; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
+    for (int j = 0; j < mesh->M; j++)
+      wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi);
+  }
   return FW_OK;
 }
 
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
-                   wk->bhist, wk->G, wk->K, wk->J};
+                   wk->bhist, wk->G, wk->Kfix, wk->K, wk->J};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   memset(wk, 0, sizeof *wk);
@@ -137,15 +142,27 @@ static void kernel_row(fw_case *c, int m, double x, int ix, double *row) {
 }
 
 /* K (n x n, column-major) at the collocation points, and the rows ka at a
- * and kc at c*. */
+ * and kc at c*. Rows of fixed nodes take the columns of fixed elements from
+ * the table Kfix; only the two columns next to the moving nodes and the row
+ * of b are computed (O(n) logarithms). */
 static void assemble_kernel(fw_case *c, const fw_state *tr) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1;
+  size_t nf = (size_t)wk->M + 1;
   fw_contact_nodes(c, tr, wk->t);
-  for (int i = 0; i < n; i++) {
-    kernel_row(c, m, wk->t[i], i < m ? i : -1, wk->row);
-    for (int j = 0; j < n; j++) wk->K[i + (size_t)j * n] = wk->row[j];
+  for (int j = 0; j + 1 < m; j++)
+    memcpy(wk->K + (size_t)j * n, wk->Kfix + (size_t)j * nf,
+           (size_t)m * sizeof *wk->K);
+  for (int i = 0; i < m; i++) {
+    const double *gi = wk->G + (size_t)i * nf;
+    for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
+    wk->grow[m] = fw_kernel_g(wk->t[i], wk->t[m]);
+    wk->grow[m + 1] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
+    for (int j = m - 1; j <= m; j++)
+      wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow);
   }
+  kernel_row(c, m, wk->t[m], -1, wk->row);
+  for (int j = 0; j < n; j++) wk->K[m + (size_t)j * n] = wk->row[j];
   kernel_row(c, m, tr->a, -1, wk->ka);
   kernel_row(c, m, c->cstar, c->mesh.ic, wk->kc);
 }
@@ -265,19 +282,16 @@ static int finish(fw_case *c, const fw_state *cs, fw_state *tr, double h) {
   return 0;
 }
 
-int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
-                     double dN, char *msg) {
+/* Newton's direction: a fresh Jacobian factorised by dgesv, or (chord step)
+ * the factors of the last one reused with dgetrs. rhs holds the residual on
+ * entry and the update on return. */
+static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
+                            char *msg) {
   fw_work *wk = &c->wk;
+  int n = tr->m + 1, n1 = n + 1, info = 0;
   const int one = 1;
-  double prev_step = HUGE_VAL;
-  memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
-  wk->pc[tr->m] = tr->pb;
-  for (int it = 1; it <= NEWTON_MAXIT; it++) {
-    int m = tr->m, n = m + 1, n1 = n + 1, info = 0;
-    if (residual(c, tr, h, wk->rhs, 1))
-      return fw_error(msg, FW_ERR_STEP_REJECTED,
-                      "block dN = %.6g too large for the third-body term "
-                      "(1 - dN K_w gamma k_t p^2 <= 0)", dN);
+  if (fresh) {
+    if (residual(c, tr, h, wk->rhs, 1)) return -1;
     /* a-column by a difference quotient of the exact residual */
     fw_state ta = *tr;
     double da = 1e-7 * tr->a;
@@ -285,12 +299,36 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     residual(c, &ta, h, wk->r0, 0);
     for (int i = 0; i < n1; i++)
       wk->J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
-    for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
+  } else if (residual(c, tr, h, wk->rhs, 0)) {
+    return -1;
+  }
+  for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
+  if (fresh)
     dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
-    if (info != 0)
-      return fw_error(msg, FW_ERR_SINGULAR,
-                      "contact Jacobian singular (dgesv info = %d, n = %d)",
-                      info, n1);
+  else
+    dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
+  if (info != 0)
+    return fw_error(msg, FW_ERR_SINGULAR,
+                    "contact Jacobian singular (dgesv info = %d, n = %d)",
+                    info, n1);
+  return 0;
+}
+
+int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
+                     double dN, char *msg) {
+  fw_work *wk = &c->wk;
+  double prev_step = HUGE_VAL;
+  int fresh = 1;
+  memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
+  wk->pc[tr->m] = tr->pb;
+  for (int it = 1; it <= NEWTON_MAXIT; it++) {
+    int m = tr->m, n = m + 1;
+    int st = newton_direction(c, tr, h, fresh, msg);
+    if (st < 0)
+      return fw_error(msg, FW_ERR_STEP_REJECTED,
+                      "block dN = %.6g too large for the third-body term "
+                      "(1 - dN K_w gamma k_t p^2 <= 0)", dN);
+    if (st) return st;
     double step = 0;
     for (int j = 0; j < n; j++) {
       wk->pc[j] += wk->rhs[j];
@@ -303,12 +341,19 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
                       "Newton left the mesh at iteration %d (a = %.6g of "
                       "mesh end %.6g, dN = %.6g)",
                       it, tr->a * c->a0, c->xmax * c->a0, dN);
-    /* converged: at the tolerance, or stagnating at the rounding floor of
-     * the kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where
-     * the slip-zone pressure vanishes and the edge is weakly determined) */
+    /* Converged when the error left after this step, estimated from the
+     * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
+     * the tolerance, or when the steps stagnate at the rounding floor of the
+     * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
+     * slip-zone pressure vanishes and the edge is weakly determined). */
+    double rho = step / prev_step;
     int done = step <= NEWTON_TOL ||
-               (step <= NEWTON_FLOOR && step > 0.25 * prev_step);
+               (it > 1 && rho < 1 && step * rho / (1 - rho) <= NEWTON_TOL) ||
+               (step <= NEWTON_FLOOR && rho > 0.25);
     prev_step = step;
+    /* chord steps while they contract fast; a new Jacobian otherwise or when
+     * the node set changed */
+    fresh = tr->m != m || rho > CHORD_RATE;
     if (done && tr->m == m) {
       tr->newton_iters = it;
       residual(c, tr, h, wk->rhs, 0); /* w, s at the final (p, a) */

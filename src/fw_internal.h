@@ -88,6 +88,8 @@ double fw_kernel_phi(double u);
  * row[j] = (g_{j-1} - g_j)/h_{j-1} + (g_{j+1} - g_j)/h_j, g_k = g(x, t_k)
  * given in gk[0..m]. */
 void fw_kernel_log_row(int m, const double *t, const double *gk, double *row);
+/* One entry row[j] of fw_kernel_log_row (needs gk, t at j-1, j, j+1). */
+double fw_kernel_log_entry(int j, const double *t, const double *gk);
 /* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
  * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x);
@@ -118,6 +120,8 @@ typedef struct {
 typedef struct {
   int M;
   double *G;    /* (M+1) x (M+1): g(X_i, X_k), row-major by i */
+  double *Kfix; /* (M+1) x M, column-major: the log kernel on the fixed nodes,
+                   valid for a column j while X_{j+1} is an active node */
   double *t;    /* current nodes t[0..m+1]: X_0..X_{m-1}, b, a */
   double *grow; /* g(x, t_k) for one x */
   double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */

@@ -26,12 +26,14 @@ double fw_kernel_g(double x, double t) {
 
 double fw_kernel_phi(double u) { return u == 0.0 ? 0.0 : u * log(fabs(u)); }
 
+double fw_kernel_log_entry(int j, const double *t, const double *gk) {
+  double r = (gk[j + 1] - gk[j]) / (t[j + 1] - t[j]);
+  if (j > 0) r += (gk[j - 1] - gk[j]) / (t[j] - t[j - 1]);
+  return r;
+}
+
 void fw_kernel_log_row(int m, const double *t, const double *gk, double *row) {
-  for (int j = 0; j < m; j++) {
-    double r = (gk[j + 1] - gk[j]) / (t[j + 1] - t[j]);
-    if (j > 0) r += (gk[j - 1] - gk[j]) / (t[j] - t[j - 1]);
-    row[j] = r;
-  }
+  for (int j = 0; j < m; j++) row[j] = fw_kernel_log_entry(j, t, gk);
 }
 
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x) {

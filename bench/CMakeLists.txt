@@ -1,0 +1,3 @@
+# Benchmarks: built with the project, run by hand (not under ctest timing).
+add_executable(bench_cycle bench_cycle.c)
+target_link_libraries(bench_cycle PRIVATE fretwear LAPACK::LAPACK m)
