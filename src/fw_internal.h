@@ -174,7 +174,7 @@ void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t);
 void fw_contact_values(const fw_state *st, const double *fixed, double vb,
                        double v_edge, double *v);
 /* Edge element size over the travel spacing. */
-#define FW_EDGE_FRACTION 0.25
+#define FW_EDGE_FRACTION 0.1
 
 /* ---- slip.c: (6.4), (6.5) */
 /* q[j] = p[j] - q*(t_j) on the n unknown nodes (6.5), and

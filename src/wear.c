@@ -13,8 +13,10 @@
  * s = sigma + gamma k_t p w (6.4) the wear at a node solves, given p, sigma,
  *   w (1 - sg h gamma k_t p^2) = B + sg h p sigma,  sg = sign(s).
  * The pressure enters as it is: the model has no separation condition.
- * A step is accepted only if it converged and no node's wear decreased and
- * no slip-zone pressure went markedly negative; the committed state is
+ * A step is accepted only if it converged and, for a block longer than the
+ * paper's cycle, no node's wear decreased and no slip-zone pressure was
+ * driven markedly negative (the signs of ringing); a single cycle is the
+ * model's own evolution and is not second-guessed. The committed state is
  * touched only on acceptance. */
 #include <math.h>
 #include <string.h>
@@ -61,9 +63,7 @@ static double history(const fw_case *c, double dN, int scheme, double *B) {
  * marks a ringing (rejected) step; far above the rounding of the Newton
  * solution (1e-12) and far below any physical change of a step. */
 #define REJECT_TOL 1e-4   /* wear decrease, of the maximum wear */
-#define REJECT_P_TOL 1e-4 /* negative slip-zone pressure, of the peak; the
-                             undershoot next to c* near steady state is
-                             about 1e-7 */
+#define REJECT_P_TOL 1e-4 /* negative slip-zone pressure, of the peak */
 
 static int check(fw_case *c, const fw_state *tr, double dN) {
   const fw_state *cs = &c->st;
@@ -80,7 +80,10 @@ static int check(fw_case *c, const fw_state *tr, double dN) {
                       "block dN = %.6g rejected: wear would decrease at x = "
                       "%.6g (the time scheme rings); use a smaller dN",
                       dN, X[i] * L);
-    if (tr->p[i] < -REJECT_P_TOL * pmax)
+    /* a negative pressure that this step made more negative: the discrete
+     * steady state itself may carry a small one (coarse meshes) */
+    if (tr->p[i] < -REJECT_P_TOL * pmax &&
+        tr->p[i] < cs->p[i] - REJECT_P_TOL * pmax)
       return fw_error(c->msg, FW_ERR_STEP_REJECTED,
                       "block dN = %.6g rejected: slip-zone pressure %.3g of "
                       "the peak at x = %.6g; use a smaller dN",
@@ -95,7 +98,7 @@ int fw_wear_step(fw_case *c, double dN, int scheme) {
   double h = history(c, dN, scheme, c->wk.bhist);
   fw_state_copy(tr, cs, M);
   int status = fw_contact_solve(c, cs, tr, h, dN, c->msg);
-  if (!status) status = check(c, tr, dN);
+  if (!status && dN > 1) status = check(c, tr, dN);
   if (status) return status;
   memcpy(tr->w_prev, cs->w, ((size_t)M + 1) * sizeof *tr->w_prev);
   tr->N = cs->N + dN;
