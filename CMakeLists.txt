@@ -27,9 +27,7 @@ configure_file(include/fretwear_version.h.in
                ${PROJECT_BINARY_DIR}/include/fretwear_version.h @ONLY)
 
 add_subdirectory(src)
-if(EXISTS ${PROJECT_SOURCE_DIR}/apps/fretwear/CMakeLists.txt) # TEMP until CLI lands
-  add_subdirectory(apps/fretwear)
-endif()
+add_subdirectory(apps/fretwear)
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -18,6 +18,4 @@ foreach(src IN LISTS FW_UNIT_TESTS)
   fw_add_unit_test(${module})
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
+add_subdirectory(cli)

@@ -1,0 +1,13 @@
+# The fretwear command-line tool: case files (INI, libinih) in, profiles
+# (CSV) and a summary (JSON, cJSON) out.
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+
+add_executable(fretwear_cli main.c case_file.c run.c)
+set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear)
+# POSIX: clock_gettime, isatty, setenv, execv, mkdir.
+target_compile_definitions(fretwear_cli PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(fretwear_cli PRIVATE
+  fretwear PkgConfig::INIH PkgConfig::CJSON m)
+
+install(TARGETS fretwear_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,39 @@
+/*
+ * Case files of the fretwear CLI: an INI file with a [case] section (the
+ * physical parameters, in one unit system) and a [solver] section (mesh,
+ * report list and cycle-block controls), read with libinih.
+ */
+#ifndef FRETWEAR_CLI_CASE_FILE_H
+#define FRETWEAR_CLI_CASE_FILE_H
+
+#include <stddef.h>
+
+#include "fretwear.h"
+
+/* Size of the error buffers the CLI passes around. */
+#define CLI_ERR_LEN 512
+
+typedef struct {
+  char name[256];        /* file name without directory and extension */
+  fw_units units;        /* from [case] units (default dimensionless) */
+  fw_params *prm;        /* owned; every [case] key and [solver] nodes */
+  int has_mu;            /* mu given: sigma_xx can be computed */
+  double *report;        /* report cycle counts, ascending, whole numbers */
+  size_t n_report;
+  double dN_ratio;       /* block dN = max(1, dN_ratio * N) */
+  double dN_max;         /* upper bound of dN (HUGE_VAL: none) */
+  int scheme;            /* fw_scheme of the blocks (default BDF2) */
+} case_file;
+
+/* Read and check a case file. On success fills *cf (free with
+ * case_file_free) and returns 0; on failure returns -1, leaves *cf empty and
+ * writes the reason (with the line where there is one) to err. */
+int case_file_read(const char *path, case_file *cf, char *err, size_t errlen);
+
+/* Free what case_file_read allocated; an empty or zeroed *cf is fine. */
+void case_file_free(case_file *cf);
+
+/* "dimensionless" or "si". */
+const char *case_file_units_name(fw_units units);
+
+#endif /* FRETWEAR_CLI_CASE_FILE_H */

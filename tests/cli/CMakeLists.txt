@@ -1,0 +1,88 @@
+# Tests of the fretwear command-line tool (label cli), driven by cmake -P
+# scripts: check_run.cmake runs a case and checks its JSON and CSV output,
+# expect.cmake checks exit status and messages.
+set(CLI $<TARGET_FILE:fretwear_cli>)
+set(DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(WORK ${CMAKE_CURRENT_BINARY_DIR})
+
+# cli_run(<case> <units> <sigma ON|OFF>): a run of tests/cli/<case>.ini.
+function(cli_run case units sigma)
+  add_test(NAME cli.run.${case}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/${case}.ini
+            -DWORKDIR=${WORK}/run_${case} -DREPORTS=100|1000
+            -DUNITS=${units} -DSIGMA=${sigma} -P ${DIR}/check_run.cmake)
+  set_tests_properties(cli.run.${case} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endfunction()
+
+cli_run(small_g0 dimensionless ON)
+cli_run(small_g05 dimensionless ON)
+cli_run(small_nomu dimensionless OFF)
+cli_run(small_si si ON)
+# Without OPENBLAS_NUM_THREADS the CLI sets it and starts itself again.
+set_tests_properties(cli.run.small_si PROPERTIES
+  ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
+
+# cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]):
+# args and substrings are '|'-separated.
+function(cli_expect name rc args)
+  cmake_parse_arguments(X "" "STDOUT;STDERR" "" ${ARGN})
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}" -DRC=${rc}
+            "-DSTDOUT_HAS=${X_STDOUT}" "-DSTDERR_HAS=${X_STDERR}"
+            -P ${DIR}/expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endfunction()
+
+# Refused case files: status 1, "fretwear: <file>: <what>" naming the problem.
+function(cli_refused case what)
+  set(file ${DIR}/refused/${case}.ini)
+  cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
+endfunction()
+
+cli_refused(q_gt_p "Q_bar = ")
+cli_refused(missing_kappa "kappa_bar is missing")
+cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
+cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
+cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
+cli_refused(inf "line 7: d_bar = 'inf': not a finite number")
+cli_refused(section "line 11: unknown section [solvr]")
+cli_refused(outside "line 2: key 'nodes' outside a section")
+cli_refused(units_key "line 9: E ")
+cli_refused(units "line 3: units = 'imperial'")
+cli_refused(profile "line 3: profile = 'hertz'")
+cli_refused(report "line 12: report entry 1e2: the list must be ascending")
+cli_refused(report_empty "line 12: report = '1e2,, 1e3': empty")
+cli_refused(no_report "[solver] report is missing")
+cli_refused(nodes "line 11: nodes = 60.5")
+cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
+cli_refused(syntax "line 9: expected [section] or key = value")
+cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
+cli_refused(bound "line 8: gamma = 1.5")
+cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
+  STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
+
+# Usage errors: status 2 with the usage text.
+cli_expect(usage.none 2 "" STDERR "usage: fretwear run")
+cli_expect(usage.command 2 "walk" STDERR "unknown command 'walk'")
+cli_expect(usage.run_no_file 2 "run" STDERR "run needs a case file")
+cli_expect(usage.option 2 "run|${DIR}/small_g0.ini|--jsn|x"
+  STDERR "unknown option --jsn")
+cli_expect(usage.option_value 2 "run|${DIR}/small_g0.ini|--json"
+  STDERR "--json needs a file name")
+cli_expect(usage.two_files 2 "run|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
+  STDERR "run takes one case file")
+cli_expect(usage.table_none 2 "table" STDERR "table needs case files")
+
+cli_expect(version 0 "--version" STDOUT "fretwear ${PROJECT_VERSION} (library ")
+cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
+cli_expect(json_stdout 0 "run|${DIR}/small_nomu.ini|--json|-"
+  STDOUT "\"case\":|\"history\":|\"W_removed_inf\":")
+cli_expect(table 0 "table|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
+  STDOUT "| case | a(0) | c* | a(100) | (1-gamma)W(100) | a(1e3) |\
+|| small_g0 | || small_g05 | ")
+# A refused case among others: the others are still tabulated, status 1.
+cli_expect(table_refused 1
+  "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"
+  STDOUT "| small_g0 | " STDERR "unknown key 'Kw_barr'")
