@@ -27,6 +27,20 @@ configure_file(include/fretwear_version.h.in
                ${PROJECT_BINARY_DIR}/include/fretwear_version.h @ONLY)
 
 add_subdirectory(src)
+
+# The Fortran module is built when a Fortran compiler exists; the C library
+# and everything else build without one.
+option(FRETWEAR_FORTRAN "Build the Fortran 2003 module if a compiler is found" ON)
+if(FRETWEAR_FORTRAN)
+  include(CheckLanguage)
+  check_language(Fortran)
+  if(CMAKE_Fortran_COMPILER)
+    enable_language(Fortran)
+    add_subdirectory(fortran)
+  else()
+    message(STATUS "fretwear: no Fortran compiler, the Fortran module is skipped")
+  endif()
+endif()
 add_subdirectory(apps/fretwear)
 add_subdirectory(bench)
 if(BUILD_TESTING)

@@ -19,3 +19,6 @@ foreach(src IN LISTS FW_UNIT_TESTS)
 endforeach()
 
 add_subdirectory(cli)
+if(TARGET fretwear_fortran)
+  add_subdirectory(fortran)
+endif()

@@ -1,0 +1,289 @@
+! High-level Fortran 2003 interface to fretwear: derived types with
+! type-bound procedures over the raw bind(C) layer (module fretwear_c).
+! Every procedure takes an optional trailing ierr (as LAPACK's INFO): when it
+! is present the status is returned there (FW_OK = 0 on success) and the
+! message can be read with errmsg(); when it is absent an error stops the
+! program with the library's message. Destroy is explicit and idempotent.
+module fretwear
+  use, intrinsic :: iso_c_binding
+  use, intrinsic :: iso_fortran_env, only: error_unit
+  use fretwear_c
+  implicit none
+  private
+  public :: fw_params_t, fw_case_t, fw_c_string, fw_version
+  ! every constant of the C API, under the same names
+  public :: FW_OK, FW_ERR_NULL, FW_ERR_BAD_PARAM, FW_ERR_MISSING_PARAM, &
+    FW_ERR_UNKNOWN_KEY, FW_ERR_MESH, FW_ERR_NO_CONVERGENCE, &
+    FW_ERR_STEP_REJECTED, FW_ERR_SINGULAR, FW_ERR_NOMEM, FW_ERR_BAD_ARGUMENT, &
+    FW_ERR_DOMAIN, FW_UNITS_DIMENSIONLESS, FW_UNITS_SI, FW_P_BAR, FW_Q_BAR, &
+    FW_KW_BAR, FW_D_BAR, FW_KAPPA_BAR, FW_KT_BAR, FW_GAMMA, FW_MU, FW_E, FW_NU, &
+    FW_R, FW_D, FW_P, FW_Q_STAR, FW_KW, FW_KAPPA, FW_KT, FW_NODES, FW_SCHEME, &
+    FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, FW_FIELD_PRESSURE, FW_FIELD_SHEAR, &
+    FW_FIELD_SLIP, FW_FIELD_WEAR, FW_FIELD_SIGMA_XX, FW_SCALAR_N, FW_SCALAR_A, &
+    FW_SCALAR_C_STAR, FW_SCALAR_W, FW_SCALAR_W_REMOVED, FW_SCALAR_A0, &
+    FW_SCALAR_A_INF, FW_SCALAR_W_INF, FW_SCALAR_W_REMOVED_INF, FW_SCALAR_P_MAX, &
+    FW_SCALAR_P_MIN_RAW, FW_SCALAR_A0_DISCRETE, FW_SCALAR_DN_LAST, &
+    FW_SCALAR_NEWTON_ITERS
+
+  type :: fw_params_t
+    type(c_ptr) :: ptr = c_null_ptr
+  contains
+    procedure :: create => params_create
+    procedure :: set => params_set
+    procedure :: errmsg => params_errmsg
+    procedure :: destroy => params_destroy
+  end type
+
+  type :: fw_case_t
+    type(c_ptr) :: ptr = c_null_ptr
+  contains
+    procedure :: create => case_create
+    procedure :: step_cycle => case_step_cycle
+    procedure :: step_block => case_step_block
+    procedure :: field => case_field
+    procedure :: pressure => case_pressure
+    procedure :: shear => case_shear
+    procedure :: slip => case_slip
+    procedure :: wear => case_wear
+    procedure :: sigma_xx => case_sigma_xx
+    procedure :: asymptotic => case_asymptotic
+    procedure :: scalar => case_scalar
+    procedure :: node_count => case_node_count
+    procedure :: nodes => case_nodes
+    procedure :: errmsg => case_errmsg
+    procedure :: destroy => case_destroy
+  end type
+
+contains
+
+  !> A C string (owned by the library) as a Fortran string.
+  function fw_c_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(:), allocatable :: s
+    character(kind=c_char), pointer :: chars(:)
+    integer :: n
+    interface
+      function strlen(str) bind(C, name="strlen")
+        import :: c_ptr, c_size_t
+        type(c_ptr), value :: str
+        integer(c_size_t) :: strlen
+      end function
+    end interface
+    if (.not. c_associated(p)) then
+      s = ''
+      return
+    end if
+    n = int(strlen(p))
+    call c_f_pointer(p, chars, [n])
+    allocate(character(n) :: s)
+    s = transfer(chars(1:n), s)
+  end function
+
+  !> "major.minor.patch" of the linked library.
+  function fw_version() result(s)
+    character(:), allocatable :: s
+    s = fw_c_string(fw_version_string())
+  end function
+
+  ! Report a status: into ierr if present, else stop with the message.
+  subroutine report(status, msg, ierr)
+    integer(c_int), intent(in) :: status
+    character(*), intent(in) :: msg
+    integer, intent(out), optional :: ierr
+    if (present(ierr)) then
+      ierr = int(status)
+    else if (status /= FW_OK) then
+      write (error_unit, '(a)') 'fretwear: ' // msg
+      error stop 1
+    end if
+  end subroutine
+
+  ! ------------------------------------------------------------ parameters
+
+  subroutine params_create(self, units, ierr)
+    class(fw_params_t), intent(inout) :: self
+    integer, intent(in) :: units
+    integer, intent(out), optional :: ierr
+    integer(c_int) :: st
+    call self%destroy()
+    st = fw_params_create(int(units, c_int), self%ptr)
+    call report(st, fw_c_string(fw_strerror(st)), ierr)
+  end subroutine
+
+  subroutine params_set(self, key, value, ierr)
+    class(fw_params_t), intent(inout) :: self
+    integer, intent(in) :: key
+    real(c_double), intent(in) :: value
+    integer, intent(out), optional :: ierr
+    integer(c_int) :: st
+    st = fw_params_set(self%ptr, int(key, c_int), value)
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  function params_errmsg(self) result(s)
+    class(fw_params_t), intent(in) :: self
+    character(:), allocatable :: s
+    s = fw_c_string(fw_params_errmsg(self%ptr))
+  end function
+
+  subroutine params_destroy(self)
+    class(fw_params_t), intent(inout) :: self
+    call fw_params_destroy(self%ptr)
+    self%ptr = c_null_ptr
+  end subroutine
+
+  ! ------------------------------------------------------------ case
+
+  subroutine case_create(self, prm, ierr)
+    class(fw_case_t), intent(inout) :: self
+    type(fw_params_t), intent(inout) :: prm
+    integer, intent(out), optional :: ierr
+    integer(c_int) :: st
+    call self%destroy()
+    st = fw_case_create(prm%ptr, self%ptr)
+    call report(st, prm%errmsg(), ierr)
+  end subroutine
+
+  subroutine case_step_cycle(self, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(out), optional :: ierr
+    call report(fw_step_cycle(self%ptr), self%errmsg(), ierr)
+  end subroutine
+
+  subroutine case_step_block(self, dN, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: dN
+    integer, intent(out), optional :: ierr
+    call report(fw_step_block(self%ptr, dN), self%errmsg(), ierr)
+  end subroutine
+
+  !> A field (FW_FIELD_*) at the points x; out must be as long as x.
+  subroutine case_field(self, field, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: field
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    real(c_double) :: xc(size(x)), oc(size(x))
+    integer(c_int) :: st
+    if (size(out) < size(x)) then
+      call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
+      return
+    end if
+    xc = x
+    st = fw_get_field(self%ptr, int(field, c_int), size(x, kind=c_size_t), xc, oc)
+    if (st == FW_OK) out(1:size(x)) = oc
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  subroutine case_pressure(self, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    call self%field(int(FW_FIELD_PRESSURE), x, out, ierr)
+  end subroutine
+
+  subroutine case_shear(self, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    call self%field(int(FW_FIELD_SHEAR), x, out, ierr)
+  end subroutine
+
+  subroutine case_slip(self, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    call self%field(int(FW_FIELD_SLIP), x, out, ierr)
+  end subroutine
+
+  subroutine case_wear(self, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    call self%field(int(FW_FIELD_WEAR), x, out, ierr)
+  end subroutine
+
+  subroutine case_sigma_xx(self, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    call self%field(int(FW_FIELD_SIGMA_XX), x, out, ierr)
+  end subroutine
+
+  !> The asymptotic (N -> infinity) field FW_FIELD_* at the points x.
+  subroutine case_asymptotic(self, field, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: field
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    real(c_double) :: xc(size(x)), oc(size(x))
+    integer(c_int) :: st
+    if (size(out) < size(x)) then
+      call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
+      return
+    end if
+    xc = x
+    st = fw_get_asymptotic_field(self%ptr, int(field, c_int), &
+                                 size(x, kind=c_size_t), xc, oc)
+    if (st == FW_OK) out(1:size(x)) = oc
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  !> A scalar FW_SCALAR_* (N, a, c*, W, ...).
+  function case_scalar(self, key, ierr) result(v)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: key
+    integer, intent(out), optional :: ierr
+    real(c_double) :: v
+    v = 0
+    call report(fw_get_scalar(self%ptr, int(key, c_int), v), self%errmsg(), ierr)
+  end function
+
+  !> Number of nodes of the current state (mesh nodes in [0, a(N)]).
+  function case_node_count(self, ierr) result(n)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(out), optional :: ierr
+    integer :: n
+    integer(c_size_t) :: cnt
+    real(c_double) :: dummy(1)
+    cnt = 0
+    call report(fw_get_nodes(self%ptr, 0_c_size_t, dummy, cnt), self%errmsg(), ierr)
+    n = int(cnt)
+  end function
+
+  !> The nodes of the current state into x (size(x) >= node_count()).
+  subroutine case_nodes(self, x, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(out) :: x(:)
+    integer, intent(out), optional :: ierr
+    integer(c_size_t) :: cnt
+    real(c_double) :: xc(size(x))
+    integer(c_int) :: st
+    st = fw_get_nodes(self%ptr, size(x, kind=c_size_t), xc, cnt)
+    if (st == FW_OK .and. cnt > size(x, kind=c_size_t)) then
+      call report(FW_ERR_BAD_ARGUMENT, 'x is shorter than node_count()', ierr)
+      return
+    end if
+    if (st == FW_OK) x = xc
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  function case_errmsg(self) result(s)
+    class(fw_case_t), intent(in) :: self
+    character(:), allocatable :: s
+    s = fw_c_string(fw_case_errmsg(self%ptr))
+  end function
+
+  subroutine case_destroy(self)
+    class(fw_case_t), intent(inout) :: self
+    call fw_case_destroy(self%ptr)
+    self%ptr = c_null_ptr
+  end subroutine
+end module fretwear

@@ -1,0 +1,223 @@
+! Raw Fortran 2003 interface to the fretwear C API: one bind(C) interface per
+! function of include/fretwear.h, constants as parameters with the header's
+! values. Handles are type(c_ptr) passed by value; strings come back as C
+! pointers (see fw_c_string in module fretwear for a Fortran string).
+module fretwear_c
+  use, intrinsic :: iso_c_binding
+  implicit none
+  private :: c_int, c_double, c_size_t, c_ptr, c_char
+
+  ! status codes (FW_STATUS_LIST)
+  integer(c_int), parameter :: FW_OK = 0, FW_ERR_NULL = 1, FW_ERR_BAD_PARAM = 2, &
+    FW_ERR_MISSING_PARAM = 3, FW_ERR_UNKNOWN_KEY = 4, FW_ERR_MESH = 5, &
+    FW_ERR_NO_CONVERGENCE = 6, FW_ERR_STEP_REJECTED = 7, FW_ERR_SINGULAR = 8, &
+    FW_ERR_NOMEM = 9, FW_ERR_BAD_ARGUMENT = 10, FW_ERR_DOMAIN = 11
+  ! unit systems (fw_units)
+  integer(c_int), parameter :: FW_UNITS_DIMENSIONLESS = 0, FW_UNITS_SI = 1
+  ! parameter keys (fw_param)
+  integer(c_int), parameter :: FW_P_BAR = 0, FW_Q_BAR = 1, FW_KW_BAR = 2, &
+    FW_D_BAR = 3, FW_KAPPA_BAR = 4, FW_KT_BAR = 5, FW_GAMMA = 16, FW_MU = 17, &
+    FW_E = 32, FW_NU = 33, FW_R = 34, FW_D = 35, FW_P = 36, FW_Q_STAR = 37, &
+    FW_KW = 38, FW_KAPPA = 39, FW_KT = 40, FW_NODES = 64, FW_SCHEME = 65
+  ! time schemes (fw_scheme)
+  integer(c_int), parameter :: FW_SCHEME_TRAPEZOID = 0, FW_SCHEME_BDF2 = 1
+  ! fields (fw_field)
+  integer(c_int), parameter :: FW_FIELD_PRESSURE = 0, FW_FIELD_SHEAR = 1, &
+    FW_FIELD_SLIP = 2, FW_FIELD_WEAR = 3, FW_FIELD_SIGMA_XX = 4
+  ! scalars (fw_scalar)
+  integer(c_int), parameter :: FW_SCALAR_N = 0, FW_SCALAR_A = 1, &
+    FW_SCALAR_C_STAR = 2, FW_SCALAR_W = 3, FW_SCALAR_W_REMOVED = 4, &
+    FW_SCALAR_A0 = 5, FW_SCALAR_A_INF = 6, FW_SCALAR_W_INF = 7, &
+    FW_SCALAR_W_REMOVED_INF = 8, FW_SCALAR_P_MAX = 9, FW_SCALAR_P_MIN_RAW = 10, &
+    FW_SCALAR_A0_DISCRETE = 11, FW_SCALAR_DN_LAST = 12, &
+    FW_SCALAR_NEWTON_ITERS = 13
+
+  interface
+    function fw_strerror(status) bind(C, name="fw_strerror")
+      import :: c_int, c_ptr
+      integer(c_int), value :: status
+      type(c_ptr) :: fw_strerror
+    end function
+    function fw_version_number() bind(C, name="fw_version_number")
+      import :: c_int
+      integer(c_int) :: fw_version_number
+    end function
+    function fw_version_string() bind(C, name="fw_version_string")
+      import :: c_ptr
+      type(c_ptr) :: fw_version_string
+    end function
+
+    function fw_params_create(units, out) bind(C, name="fw_params_create")
+      import :: c_int, c_ptr
+      integer(c_int), value :: units
+      type(c_ptr) :: out
+      integer(c_int) :: fw_params_create
+    end function
+    subroutine fw_params_destroy(prm) bind(C, name="fw_params_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: prm
+    end subroutine
+    function fw_params_set(prm, key, value) bind(C, name="fw_params_set")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: prm
+      integer(c_int), value :: key
+      real(c_double), value :: value
+      integer(c_int) :: fw_params_set
+    end function
+    function fw_params_get(prm, key, value) bind(C, name="fw_params_get")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: prm
+      integer(c_int), value :: key
+      real(c_double) :: value
+      integer(c_int) :: fw_params_get
+    end function
+    function fw_param_bounds(key, lo, hi) bind(C, name="fw_param_bounds")
+      import :: c_int, c_double
+      integer(c_int), value :: key
+      real(c_double) :: lo, hi
+      integer(c_int) :: fw_param_bounds
+    end function
+    function fw_param_name(key) bind(C, name="fw_param_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: key
+      type(c_ptr) :: fw_param_name
+    end function
+    function fw_params_errmsg(prm) bind(C, name="fw_params_errmsg")
+      import :: c_ptr
+      type(c_ptr), value :: prm
+      type(c_ptr) :: fw_params_errmsg
+    end function
+
+    function fw_case_create(prm, out) bind(C, name="fw_case_create")
+      import :: c_int, c_ptr
+      type(c_ptr), value :: prm
+      type(c_ptr) :: out
+      integer(c_int) :: fw_case_create
+    end function
+    subroutine fw_case_destroy(c) bind(C, name="fw_case_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: c
+    end subroutine
+    function fw_case_errmsg(c) bind(C, name="fw_case_errmsg")
+      import :: c_ptr
+      type(c_ptr), value :: c
+      type(c_ptr) :: fw_case_errmsg
+    end function
+    function fw_step_cycle(c) bind(C, name="fw_step_cycle")
+      import :: c_int, c_ptr
+      type(c_ptr), value :: c
+      integer(c_int) :: fw_step_cycle
+    end function
+    function fw_step_block(c, dN) bind(C, name="fw_step_block")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double), value :: dN
+      integer(c_int) :: fw_step_block
+    end function
+
+    function fw_get_field(c, field, n, x, out) bind(C, name="fw_get_field")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_int), value :: field
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_field
+    end function
+    function fw_get_pressure(c, n, x, out) bind(C, name="fw_get_pressure")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_pressure
+    end function
+    function fw_get_shear(c, n, x, out) bind(C, name="fw_get_shear")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_shear
+    end function
+    function fw_get_slip(c, n, x, out) bind(C, name="fw_get_slip")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_slip
+    end function
+    function fw_get_wear(c, n, x, out) bind(C, name="fw_get_wear")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_wear
+    end function
+    function fw_get_sigma_xx(c, n, x, out) bind(C, name="fw_get_sigma_xx")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_sigma_xx
+    end function
+    function fw_get_asymptotic_field(c, field, n, x, out) &
+        bind(C, name="fw_get_asymptotic_field")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_int), value :: field
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_asymptotic_field
+    end function
+    function fw_get_scalar(c, key, value) bind(C, name="fw_get_scalar")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      integer(c_int), value :: key
+      real(c_double) :: value
+      integer(c_int) :: fw_get_scalar
+    end function
+    function fw_get_cycles(c, v) bind(C, name="fw_get_cycles")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double) :: v
+      integer(c_int) :: fw_get_cycles
+    end function
+    function fw_get_half_width(c, v) bind(C, name="fw_get_half_width")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double) :: v
+      integer(c_int) :: fw_get_half_width
+    end function
+    function fw_get_stick_half_width(c, v) bind(C, name="fw_get_stick_half_width")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double) :: v
+      integer(c_int) :: fw_get_stick_half_width
+    end function
+    function fw_get_wear_volume(c, v) bind(C, name="fw_get_wear_volume")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double) :: v
+      integer(c_int) :: fw_get_wear_volume
+    end function
+    function fw_get_removed_volume(c, v) bind(C, name="fw_get_removed_volume")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double) :: v
+      integer(c_int) :: fw_get_removed_volume
+    end function
+    function fw_get_nodes(c, cap, x, count) bind(C, name="fw_get_nodes")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: cap
+      real(c_double), intent(out) :: x(*)
+      integer(c_size_t) :: count
+      integer(c_int) :: fw_get_nodes
+    end function
+  end interface
+end module fretwear_c

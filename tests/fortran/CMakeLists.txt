@@ -1,0 +1,14 @@
+# Fortran tests (label fortran): the module against the C API on the same
+# case, and errors through ierr.
+add_executable(fortran_twin twin.f90)
+target_link_libraries(fortran_twin PRIVATE fretwear_fortran)
+add_executable(fortran_twin_c twin.c)
+target_link_libraries(fortran_twin_c PRIVATE fretwear)
+add_test(NAME fortran.twin
+  COMMAND ${CMAKE_COMMAND} -DF=$<TARGET_FILE:fortran_twin>
+          -DC=$<TARGET_FILE:fortran_twin_c> -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+add_executable(fortran_errors errors.f90)
+target_link_libraries(fortran_errors PRIVATE fretwear_fortran)
+add_test(NAME fortran.errors COMMAND fortran_errors)
+set_tests_properties(fortran.twin fortran.errors PROPERTIES LABELS fortran
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
