@@ -20,6 +20,8 @@
 #include <gsl/gsl_roots.h>
 #include "fw_internal.h"
 
+#define ASYM_MIN_RATIO 1e-4 /* (P - Q)/Q: W_inf still good to 1e-4 there */
+
 typedef struct { double A, d, c; } asym;
 
 static double Phi(double x, const asym *s) {
@@ -45,6 +47,13 @@ int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
     *W_removed_inf = 0;
     return FW_OK;
   }
+  /* Phi and the volume are differences of O(c^2), O(c^3) terms taken at
+   * a_inf and c*: below this ratio, about Q* / (mu P), they lose all digits */
+  if (s.A < ASYM_MIN_RATIO * Q)
+    return fw_error(msg, FW_ERR_DOMAIN,
+                    "Q*/(mu P) = %.3g is below %.0e: the asymptotic closed "
+                    "forms lose their accuracy there",
+                    s.A / P, ASYM_MIN_RATIO);
   double lo = cstar * (1 + 1e-9), hi = 2 * cstar;
   while (Phi_gap(hi, &s) < 0) hi *= 2;
   while (Phi_gap(lo, &s) > 0) lo = cstar + 0.5 * (lo - cstar);

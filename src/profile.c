@@ -21,9 +21,23 @@ double fw_profile_df(double x, double d) {
   return x > 0 ? u : -u;
 }
 
+/* a^2 acos(d/a) - d sqrt(a^2 - d^2) = (a^2/2)(u - sin u), u = 2 acos(d/a),
+ * with u - sin u by its series for small u: the printed form cancels as
+ * a -> d (Q* -> mu P), losing all digits at a/d - 1 ~ 1e-8. */
 double fw_halfwidth_lhs(double a, double d) {
   if (a <= d) return 0.0;
-  return a * a * acos(d / a) - d * sqrt(a * a - d * d);
+  double u = 2.0 * atan2(sqrt((a - d) * (a + d)), d), u_sin;
+  if (u < 0.5) { /* u^3/3! - u^5/5! + ...: terms fall by u^2/90 at least */
+    double term = u * u * u / 6.0, u2 = u * u;
+    u_sin = 0;
+    for (int k = 4; fabs(term) > 1e-18 * u_sin || k == 4; k += 2) {
+      u_sin += term;
+      term *= -u2 / (k * (k + 1));
+    }
+  } else {
+    u_sin = u - sin(u);
+  }
+  return 0.5 * a * a * u_sin;
 }
 
 typedef struct { double d, target; } halfwidth_eq;
@@ -33,14 +47,26 @@ static double halfwidth_residual(double a, void *p) {
   return fw_halfwidth_lhs(a, e->d) - e->target;
 }
 
-/* The left side grows like (a - d)^(3/2) near a = d and like pi a^2/2 for
- * large a: a bracketing solver on [d, d + sqrt(2 load) + ...] is safe even
- * when the root is at d + tiny (Q* -> mu P). */
+/* The left side grows like (2 sqrt(2 d)/3) (a - d)^(3/2) near a = d and like
+ * pi a^2/2 for large a: the upper bracket d + sqrt(2 load) + the near-d
+ * estimate, doubled until it holds, brackets the root even when it is at
+ * d + tiny (Q* -> mu P). */
 int fw_halfwidth_solve(double load, double d, double *a, char *msg) {
+  if (!(load > 0) || !isfinite(load))
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "half-width equation: load %.6g must be finite and > 0",
+                    load);
   halfwidth_eq e = {d, M_PI * load};
   gsl_function F = {halfwidth_residual, &e};
-  double lo = d, hi = d + sqrt(2.0 * load) + 1e-300;
-  while (halfwidth_residual(hi, &e) < 0) hi = d + 2.0 * (hi - d);
+  double near_d = d > 0 ? cbrt(pow(1.5 * M_PI * load, 2) / (8.0 * d)) : 0;
+  double lo = d, hi = d + sqrt(2.0 * load) + near_d;
+  for (int k = 0; halfwidth_residual(hi, &e) < 0; k++) {
+    if (k == 60 || !(hi > d))
+      return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                      "half-width equation for load %.6g, d = %.6g: no "
+                      "bracket", load, d);
+    hi = d + 2.0 * (hi - d);
+  }
   gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!s) return fw_error(msg, FW_ERR_NOMEM, "out of memory (root solver)");
   int status = gsl_root_fsolver_set(s, &F, lo, hi);

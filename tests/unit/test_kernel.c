@@ -1,0 +1,351 @@
+/* Unit tests of kernel.c: the exact element integrals of the log kernel
+ * (6.2), (6.4) and of the Hilbert kernel (4.10) over piecewise-linear
+ * functions, and the antiderivative G2 of ln|u|.
+ *
+ * Reference: GSL adaptive quadrature of the same integrals of a piecewise-
+ * linear function interpolated here (qagp with the nodes and x as
+ * breakpoints handles the integrable log singularity; the Cauchy principal
+ * value is done by qawc on a window around x, or by the symmetric form
+ * int_0^r (q(x+s) - q(x-s))/s ds when x is a node, i.e. a kink). Nodes are
+ * deliberately nonuniform. Tolerances: 2 x GSL's abserr (an estimate) plus
+ * the rounding of the library's sums bounded term by term (below).
+ */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fw_internal.h"
+#include "fw_test_util.h"
+
+#define QREL 1e-12
+#define QLIMIT 2000
+/* Absolute target of the quadratures, QREL times the size of the integrand
+ * (set by each test before integrating): an integral that is 0 by symmetry
+ * cannot meet a relative target. */
+static double qabs_scale = 0.0;
+
+/* ------------------------------------------------------------ helpers */
+
+typedef double (*fn1)(double t, void *par);
+
+typedef struct {
+  fn1 g;
+  void *par;
+  double x;  /* pole */
+  int mode;  /* 0: g(t), 1: g(t)/(t - x), 2: (g(x+s) - g(x-s))/s */
+} adapter;
+
+static double gsl_adapter_value(double t, void *p) {
+  const adapter *A = p;
+  switch (A->mode) {
+  case 1: return A->g(t, A->par) / (t - A->x);
+  case 2: return (A->g(A->x + t, A->par) - A->g(A->x - t, A->par)) / t;
+  default: return A->g(t, A->par);
+  }
+}
+
+/* int over [pts[0], pts[n-1]] of g with breakpoints pts (GSL qagp). */
+static double quad(fn1 g, void *par, const double *pts, int n, double *err) {
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(QLIMIT);
+  adapter A = {g, par, 0.0, 0};
+  gsl_function F = {gsl_adapter_value, &A};
+  double r = NAN;
+  int st = gsl_integration_qagp(&F, (double *)pts, (size_t)n, QREL * qabs_scale, QREL,
+                                QLIMIT, w, &r, err);
+  gsl_integration_workspace_free(w);
+  assert_int_equal(st, GSL_SUCCESS);
+  return r;
+}
+
+/* Principal value int_lo^hi g(t)/(t - x) dt, g smooth between the sorted
+ * breakpoints br[0..n-1] (br[0] = lo, br[n-1] = hi), x anywhere. Inside,
+ * a window [x - r, x + r] within one smooth piece goes to GSL qawc (weight
+ * 1/(t - x)); if x is itself a breakpoint (a kink of g) the window is done in
+ * the symmetric form int_0^r (g(x+s) - g(x-s))/s ds (bounded integrand); the
+ * rest is an ordinary qagp of g(t)/(t - x). *err sums the abserr. */
+static double pv(fn1 g, void *par, const double *br, int n, double x,
+                 double *err) {
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(QLIMIT);
+  double lo = br[0], hi = br[n - 1], res = 0, e = 0, r = 0;
+  *err = 0;
+  int st;
+  adapter A = {g, par, x, 1};
+  gsl_function F = {gsl_adapter_value, &A};
+  if (x > lo && x < hi) {
+    int at_break = 0;
+    r = HUGE_VAL;
+    for (int k = 0; k < n; k++) {
+      if (br[k] == x) at_break = 1;
+      else if (fabs(br[k] - x) < r) r = fabs(br[k] - x);
+    }
+    r *= 0.5;
+    if (at_break) {
+      A.mode = 2;
+      st = gsl_integration_qags(&F, 0.0, r, QREL * qabs_scale, QREL, QLIMIT, w, &res, &e);
+    } else {
+      A.mode = 0;
+      st = gsl_integration_qawc(&F, x - r, x + r, x, QREL * qabs_scale, QREL, QLIMIT, w,
+                                &res, &e);
+    }
+    assert_int_equal(st, GSL_SUCCESS);
+    *err += e;
+    A.mode = 1;
+    /* left and right remainders with the breakpoints outside the window */
+    double pts[64];
+    int m = 0;
+    for (int k = 0; k < n && br[k] < x - r; k++) pts[m++] = br[k];
+    pts[m++] = x - r;
+    if (m >= 2) {
+      double v;
+      st = gsl_integration_qagp(&F, pts, (size_t)m, QREL * qabs_scale, QREL, QLIMIT, w, &v,
+                                &e);
+      assert_int_equal(st, GSL_SUCCESS);
+      res += v;
+      *err += e;
+    }
+    m = 0;
+    pts[m++] = x + r;
+    for (int k = 0; k < n; k++)
+      if (br[k] > x + r) pts[m++] = br[k];
+    if (m >= 2) {
+      double v;
+      st = gsl_integration_qagp(&F, pts, (size_t)m, QREL * qabs_scale, QREL, QLIMIT, w, &v,
+                                &e);
+      assert_int_equal(st, GSL_SUCCESS);
+      res += v;
+      *err += e;
+    }
+  } else {
+    A.mode = 1;
+    st = gsl_integration_qagp(&F, (double *)br, (size_t)n, QREL * qabs_scale, QREL, QLIMIT,
+                              w, &res, &e);
+    assert_int_equal(st, GSL_SUCCESS);
+    *err = e;
+  }
+  gsl_integration_workspace_free(w);
+  return res;
+}
+
+/* A piecewise-linear function on t[0..m], value v[k] at t[k], v[m] = 0,
+ * evaluated at |t| (even extension) and 0 beyond t[m]. */
+typedef struct {
+  int m;
+  const double *t, *v;
+} pwlin;
+
+static double pwlin_value(double t, void *par) {
+  const pwlin *s = par;
+  double u = fabs(t);
+  if (u >= s->t[s->m]) return 0.0;
+  int k = 0;
+  while (s->t[k + 1] < u) k++;
+  double vk1 = k + 1 < s->m ? s->v[k + 1] : 0.0;
+  return s->v[k] + (vk1 - s->v[k]) * (u - s->t[k]) / (s->t[k + 1] - s->t[k]);
+}
+
+typedef struct { pwlin p; double x; } logint;
+static double log_integrand(double t, void *par) {
+  const logint *s = par;
+  double u = s->x * s->x - t * t;
+  /* at the singular point itself (a breakpoint, never evaluated by
+   * Gauss-Kronrod, but be safe) */
+  if (u == 0.0) return 0.0;
+  return log(fabs(u)) * pwlin_value(t, (void *)&s->p);
+}
+
+/* Node sets: nonuniform, in units of a; scaled to a = 1 and to the paper's
+ * a ~ 5e-3. */
+#define M1 6
+static const double T1[M1 + 1] = {0.0, 0.13, 0.31, 0.38, 0.62, 0.9, 1.0};
+static const double V1[M1] = {0.8, 0.75, 0.6, 0.58, 0.41, 0.2};
+static const double SCALES[2] = {1.0, 5.000570483361561e-3};
+
+/* int_0^a ln|x^2 - t^2| p(t) dt: the row of fw_kernel_log_row dotted with
+ * the nodal p against quadrature, for x at 0, inside the first element, at an
+ * interior node, between nodes, at a and beyond a (and negative: the kernel
+ * is even in x). Rounding of the row: each entry is a sum of differences of
+ * g values over element lengths, so its error is <= 4 eps (|g_{j-1}| +
+ * 2|g_j| + |g_{j+1}|)/h_min; times |p_j| summed: the bound B below. */
+static void test_log_row_against_quadrature(void **state) {
+  (void)state;
+  for (int sc = 0; sc < 2; sc++) {
+    double L = SCALES[sc], t[M1 + 1], v[M1];
+    for (int k = 0; k <= M1; k++) t[k] = L * T1[k];
+    for (int k = 0; k < M1; k++) v[k] = L * V1[k]; /* p ~ a as in the paper */
+    double hmin = HUGE_VAL;
+    for (int k = 0; k < M1; k++) hmin = fmin(hmin, t[k + 1] - t[k]);
+    const double xs[] = {0.0,    0.05 * L, 0.38 * L, 0.5 * L, 0.95 * L,
+                         1.0 * L, 1.3 * L,  -0.5 * L, 3.0 * L};
+    for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+      double x = xs[i], g[M1 + 1], row[M1];
+      for (int k = 0; k <= M1; k++) g[k] = fw_kernel_g(x, t[k]);
+      fw_kernel_log_row(M1, t, g, row);
+      double val = 0, B = 0;
+      for (int j = 0; j < M1; j++) {
+        val += row[j] * v[j];
+        double gs = (j > 0 ? fabs(g[j - 1]) : 0) + 2 * fabs(g[j]) + fabs(g[j + 1]);
+        B += 4 * FW_EPS * gs / hmin * fabs(v[j]) + 2 * FW_EPS * fabs(row[j] * v[j]);
+      }
+      /* breakpoints: the nodes and |x| if inside */
+      double br[M1 + 3];
+      int n = 0;
+      for (int k = 0; k <= M1; k++) {
+        br[n++] = t[k];
+        if (k < M1 && fabs(x) > t[k] && fabs(x) < t[k + 1]) br[n++] = fabs(x);
+      }
+      logint li = {{M1, t, v}, x};
+      double err, ref = quad(log_integrand, &li, br, n, &err);
+      assert_close(val, ref, 0, 2 * err + B);
+    }
+  }
+}
+
+/* PV int_{-a}^{a} q(t)/(t - x) dt of the even extension: fw_kernel_hilbert
+ * against the principal-value quadrature, x at a node (a kink), between
+ * nodes, at the edge node a, outside [-a, a]; x = 0 gives 0 by symmetry
+ * (the integrand q(t)/t is odd); x < 0 gives minus the value at -x.
+ * Rounding: sum_k D_k [phi(x - t_k) + phi(x + t_k)], so
+ * B = 4 eps sum |D_k| (|phi(x - t_k)| + |phi(x + t_k)|) with D_k the slope
+ * jumps, computed here from the nodal data. */
+static void test_hilbert_against_quadrature(void **state) {
+  (void)state;
+  for (int sc = 0; sc < 2; sc++) {
+    double L = SCALES[sc], t[M1 + 1], v[M1];
+    for (int k = 0; k <= M1; k++) t[k] = L * T1[k];
+    for (int k = 0; k < M1; k++) v[k] = V1[k] * (k % 2 ? 1.0 : 0.7);
+    /* breakpoints of the even extension on [-a, a] */
+    double br[2 * M1 + 1];
+    int n = 0;
+    for (int k = M1; k >= 1; k--) br[n++] = -t[k];
+    for (int k = 0; k <= M1; k++) br[n++] = t[k];
+    double vmax = 0;
+    for (int k = 0; k < M1; k++) vmax = fmax(vmax, fabs(v[k]));
+    qabs_scale = vmax;
+    pwlin q = {M1, t, v};
+    const double xs[] = {0.38 * L, 0.5 * L, 0.05 * L, 0.13 * L, 1.0 * L,
+                         0.999 * L, 1.3 * L, 4.0 * L};
+    for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+      double x = xs[i], B = 0, sp = 0;
+      for (int k = 0; k <= M1; k++) {
+        double vk = k < M1 ? v[k] : 0, vk1 = k + 1 < M1 ? v[k + 1] : 0;
+        double s = k < M1 ? (vk1 - vk) / (t[k + 1] - t[k]) : 0;
+        B += 4 * FW_EPS * fabs(sp - s) *
+             (fabs(fw_kernel_phi(x - t[k])) + fabs(fw_kernel_phi(x + t[k])));
+        sp = s;
+      }
+      double err, ref = pv(pwlin_value, &q, br, n, x, &err);
+      double got = fw_kernel_hilbert(M1, t, v, x);
+      assert_close(got, ref, 0, 2 * err + B);
+      /* odd in x: the same terms with phi(-u) = -phi(u) exactly */
+      assert_close(fw_kernel_hilbert(M1, t, v, -x), -got, 0, B);
+      double errm, refm = pv(pwlin_value, &q, br, n, -x, &errm);
+      assert_close(fw_kernel_hilbert(M1, t, v, -x), refm, 0, 2 * errm + B);
+    }
+    /* x = 0: exactly 0 (phi odd), the quadrature agrees within abserr */
+    double err, ref = pv(pwlin_value, &q, br, n, 0.0, &err);
+    assert_close(fw_kernel_hilbert(M1, t, v, 0.0), 0.0, 0, 0);
+    assert_close(ref, 0.0, 0, 2 * err + 64 * FW_EPS * vmax);
+    qabs_scale = 0.0;
+  }
+}
+
+/* Closed form for one element (m = 1, nodes 0, a): q = 1 - |t|/a, the
+ * triangle on [-a, a]. With int_{-a}^{a} dt/(t - x) = ln|(a - x)/(a + x)|
+ * and int_{-a}^{a} |t|/(t - x) dt = int_0^a [t/(t - x) - t/(t + x)] dt
+ * = x ln|(a^2 - x^2)/x^2|,
+ *   PV int q(t)/(t - x) dt = ln|(a - x)/(a + x)| - (x/a) ln|(a^2 - x^2)/x^2|. */
+static void test_hilbert_triangle_closed_form(void **state) {
+  (void)state;
+  const double as[2] = {1.0, 5e-3};
+  for (int i = 0; i < 2; i++) {
+    double a = as[i], t[2] = {0.0, a}, v[1] = {1.0};
+    const double xs[] = {0.3 * a, 0.77 * a, 1.6 * a, -0.4 * a, 5 * a};
+    for (size_t k = 0; k < sizeof xs / sizeof *xs; k++) {
+      double x = xs[k];
+      double I0 = log(fabs((a - x) / (a + x)));
+      double I1 = x * log(fabs((a - x) * (a + x) / (x * x)));
+      double want = I0 - I1 / a;
+      /* condition: terms of size ~|ln| cancel to O(1); 16 eps (1 + |I0|
+       * + |I1|/a) */
+      assert_close(fw_kernel_hilbert(1, t, v, x), want, 0,
+                   16 * FW_EPS * (1 + fabs(I0) + fabs(I1) / a));
+    }
+  }
+}
+
+/* G2'' = ln|u| and G2' = u ln|u| - u by centred differences, with the
+ * leading truncation term taken out so the check is sharp. With f = G2:
+ * f''' = 1/u, f'''' = -1/u^2, f^(5) = 2/u^3, f^(6) = -6/u^4, so
+ *   D2(h) = ln|u| - h^2/(12 u^2) + R2, |R2| <= h^4 6/(360 (|u| - h)^4),
+ *   D1(h) = u ln|u| - u + h^2/(6 u) + R1, |R1| <= h^4 2/(120 (|u| - h)^3),
+ * plus rounding 8 eps max|G2|/h^2 resp. 4 eps max|G2|/(2h). The step h is a
+ * power of 2 below 1e-2 |u| and the u are short binary fractions, so u +- h
+ * are exact and the differences exactly symmetric (asserted). */
+static void test_G2_derivatives(void **state) {
+  (void)state;
+  const double us[] = {-3.0, -0.375, 0.0009765625, 0.0703125, 0.90625,
+                       2.5, 17.0, 0.0048828125, -0.001953125};
+  for (size_t i = 0; i < sizeof us / sizeof *us; i++) {
+    double u = us[i], au = fabs(u);
+    double h = ldexp(1.0, (int)floor(log2(1e-2 * au)));
+    double up = u + h, um = u - h;
+    assert_true(up - u == h && u - um == h); /* exact steps */
+    double Gp = fw_kernel_G2(up), G0 = fw_kernel_G2(u), Gm = fw_kernel_G2(um);
+    double Gmax = fmax(fabs(Gp), fmax(fabs(G0), fabs(Gm)));
+    double d2 = (Gp - 2 * G0 + Gm) / (h * h);
+    assert_close(d2, log(au) - h * h / (12 * u * u), 0,
+                 pow(h / (au - h), 4) / 60 + 8 * FW_EPS * Gmax / (h * h));
+    double d1 = (Gp - Gm) / (2 * h);
+    assert_close(d1, u * log(au) - u + h * h / (6 * u), 0,
+                 pow(h, 4) / (60 * pow(au - h, 3)) + 4 * FW_EPS * Gmax / (2 * h));
+  }
+  /* G2 is continuous at 0 (u^2 ln|u| -> 0) and even */
+  assert_close(fw_kernel_G2(1e-150), 0.0, 0, 1e-296);
+  assert_true(fw_kernel_G2(0.0) == 0.0);
+  assert_true(fw_kernel_G2(-0.37) == fw_kernel_G2(0.37));
+  /* phi(u) = u ln|u| = G2'(u) + u: the same first difference */
+  double u = 0.3125, h = 0.001953125;
+  double d1 = (fw_kernel_G2(u + h) - fw_kernel_G2(u - h)) / (2 * h);
+  assert_close(fw_kernel_phi(u), d1 - h * h / (6 * u) + u, 0,
+               pow(h, 4) / (60 * pow(u - h, 3)) +
+                   4 * FW_EPS * fabs(fw_kernel_G2(u + h)) / h);
+  assert_true(fw_kernel_phi(0.0) == 0.0);
+  assert_true(fw_kernel_phi(-0.3) == -fw_kernel_phi(0.3));
+}
+
+/* g(x, t) = G2(x - t) + G2(x + t) is the kernel of int ln|x^2 - t^2|: its
+ * second t-derivative is ln|x - t| + ln|x + t| = ln|x^2 - t^2|; as above
+ *   D2 = ln|x^2 - t^2| - (h^2/12)(1/(x-t)^2 + 1/(x+t)^2) + R,
+ *   |R| <= h^4 (2 * 6)/(360 r^4), r = min|x -+ t| - h. */
+static void test_g_second_t_derivative(void **state) {
+  (void)state;
+  const double xt[][2] = {{0.40625, 0.09375}, {0.40625, 0.90625},
+                          {0.0048828125, 0.001953125}, {1.0, 0.0}};
+  for (size_t i = 0; i < sizeof xt / sizeof *xt; i++) {
+    double x = xt[i][0], t = xt[i][1];
+    double r0 = fmin(fabs(x - t), fabs(x + t));
+    double h = ldexp(1.0, (int)floor(log2(1e-2 * r0)));
+    assert_true((t + h) - t == h && t - (t - h) == h);
+    double gp = fw_kernel_g(x, t + h), g0 = fw_kernel_g(x, t),
+           gm = fw_kernel_g(x, t - h);
+    double d2 = (gp - 2 * g0 + gm) / (h * h);
+    double r = r0 - h;
+    double gmax = fmax(fabs(gp), fmax(fabs(g0), fabs(gm)));
+    double want = log(fabs(x * x - t * t)) -
+                  h * h / 12 * (1 / ((x - t) * (x - t)) + 1 / ((x + t) * (x + t)));
+    assert_close(d2, want, 0, pow(h / r, 4) / 30 + 8 * FW_EPS * gmax / (h * h));
+  }
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_log_row_against_quadrature),
+      cmocka_unit_test(test_hilbert_against_quadrature),
+      cmocka_unit_test(test_hilbert_triangle_closed_form),
+      cmocka_unit_test(test_G2_derivatives),
+      cmocka_unit_test(test_g_second_t_derivative),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

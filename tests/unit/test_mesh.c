@@ -1,0 +1,139 @@
+/* Unit tests of mesh.c: the fixed mesh on [0, xmax] in the scaled units of
+ * the case (lengths over a(0), so a(0) = 1): strictly increasing nodes from
+ * 0 to xmax, d, c* and a(0) = 1 exactly nodes (X[id] = d, X[ic] = c*), a
+ * uniform travel segment [1, xmax] of spacing h_travel, grading towards c*
+ * and a(0), and the refusal of too few elements.
+ *
+ * The geometry is taken from the paper's two cases (d = 0.002, P-bar =
+ * 0.631e-5, Q-bar = 0.31e-5 or 0.788e-6) through the closed forms, scaled
+ * by a(0) as case.c does (xmax = 1.05 a_inf / a(0)), plus the Hertz case
+ * d = 0 and an O(1) one. */
+#include <gsl/gsl_errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fw_internal.h"
+#include "fw_test_util.h"
+
+typedef struct { double d, c, xmax; } geom;
+
+static geom paper_geom(double Q, double d) {
+  char msg[FW_MSG_LEN];
+  double a0, c, ainf, W;
+  assert_int_equal(fw_halfwidth_solve(0.631e-5, d, &a0, msg), FW_OK);
+  assert_int_equal(fw_stick_solve(Q, d, &c, msg), FW_OK);
+  assert_int_equal(fw_asym_solve(0.631e-5, Q, d, c, &ainf, &W, msg), FW_OK);
+  geom g = {d / a0, c / a0, 1.05 * ainf / a0};
+  return g;
+}
+
+static void check_mesh(geom g, int n) {
+  char msg[FW_MSG_LEN] = "";
+  fw_mesh mesh = {0};
+  assert_int_equal(fw_mesh_build(&mesh, n, g.d, g.c, g.xmax, msg), FW_OK);
+  assert_non_null(mesh.X);
+  /* n elements: M = n (the leftover of the rounding goes to [c*, a(0)]) */
+  assert_int_equal(mesh.M, n);
+  const double *X = mesh.X;
+  assert_true(X[0] == 0.0);
+  assert_true(X[mesh.M] == g.xmax);
+  for (int i = 0; i < mesh.M; i++) assert_true(X[i + 1] > X[i]);
+  /* d, c* exact nodes at the advertised indices; d = 0 -> id = 0 */
+  assert_true(mesh.id >= 0 && mesh.id < mesh.ic && mesh.ic < mesh.M);
+  assert_true(X[mesh.id] == g.d);
+  assert_true(X[mesh.ic] == g.c);
+  if (g.d == 0.0) assert_int_equal(mesh.id, 0);
+  /* a(0) = 1 is a node */
+  int i1 = -1;
+  for (int i = 0; i <= mesh.M; i++)
+    if (X[i] == 1.0) i1 = i;
+  assert_true(i1 > mesh.ic && i1 < mesh.M);
+  /* the travel segment [1, xmax] is uniform with spacing h_travel: every
+   * node there is 1 + (xmax - 1) i/k rounded (<= 2 eps xmax each), so every
+   * element equals h_travel to 4 eps xmax (+ the rounding of h_travel) */
+  int k = mesh.M - i1;
+  assert_true(k >= 4);
+  assert_close(mesh.h_travel * k, g.xmax - 1.0, 2 * FW_EPS, 0);
+  for (int i = i1; i < mesh.M; i++)
+    assert_close(X[i + 1] - X[i], mesh.h_travel, 0,
+                 4 * FW_EPS * g.xmax + 2 * FW_EPS * mesh.h_travel);
+  /* [0, d] uniform (when present) */
+  if (mesh.id > 0) {
+    double h0 = g.d / mesh.id;
+    for (int i = 0; i < mesh.id; i++)
+      assert_close(X[i + 1] - X[i], h0, 0, 4 * FW_EPS * g.d);
+  }
+  /* grading: [d, c*] clusters towards c* (element sizes decrease), [c*, 1]
+   * towards both ends (the first and the last element are the smallest of
+   * the segment, the sizes rise to the middle); the travel segment is finer
+   * than the middle of [c*, 1] */
+  for (int i = mesh.id; i + 1 < mesh.ic; i++) /* sizes decrease (to rounding) */
+    assert_true(X[i + 2] - X[i + 1] <= X[i + 1] - X[i] + 4 * FW_EPS * g.c);
+  assert_true(X[mesh.ic] - X[mesh.ic - 1] < X[mesh.id + 1] - X[mesh.id]);
+  double hmid = 0;
+  for (int i = mesh.ic; i < i1; i++) hmid = fmax(hmid, X[i + 1] - X[i]);
+  assert_true(X[mesh.ic + 1] - X[mesh.ic] < hmid);
+  assert_true(X[i1] - X[i1 - 1] < hmid);
+  assert_true(mesh.h_travel < hmid);
+  fw_mesh_free(&mesh);
+  assert_null(mesh.X);
+}
+
+static void test_mesh_paper_cases(void **state) {
+  (void)state;
+  const double Qs[2] = {0.31e-5, 0.788e-6};
+  for (int q = 0; q < 2; q++) {
+    geom g = paper_geom(Qs[q], 0.002);
+    /* the scaled geometry is as expected: d < c* < a(0) = 1 < xmax */
+    assert_true(0 < g.d && g.d < g.c && g.c < 1.0 && 1.0 < g.xmax);
+    const int ns[3] = {200, 60, 1000};
+    for (int k = 0; k < 3; k++) check_mesh(g, ns[k]);
+  }
+}
+
+static void test_mesh_hertz_and_unit_cases(void **state) {
+  (void)state;
+  geom h = paper_geom(0.31e-5, 0.0); /* Hertz, d = 0 */
+  assert_true(h.d == 0.0);
+  check_mesh(h, 200);
+  check_mesh(h, 40);
+  geom o = {0.3, 0.55, 1.4};
+  check_mesh(o, 200);
+  check_mesh(o, 25);
+}
+
+/* Too few elements: FW_ERR_MESH with a message naming the node count, and
+ * nothing allocated. */
+static void test_mesh_refuses_too_few_nodes(void **state) {
+  (void)state;
+  geom g = paper_geom(0.31e-5, 0.002);
+  const int ns[3] = {8, 3, 1};
+  for (int k = 0; k < 3; k++) {
+    char msg[FW_MSG_LEN] = "";
+    fw_mesh mesh = {0};
+    assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg),
+                     FW_ERR_MESH);
+    assert_null(mesh.X);
+    assert_non_null(strstr(msg, "nodes"));
+    char num[32];
+    snprintf(num, sizeof num, "%d", ns[k]);
+    assert_non_null(strstr(msg, num));
+  }
+  /* a travel segment too short for the weight it gets at this n */
+  char msg[FW_MSG_LEN] = "";
+  fw_mesh mesh = {0};
+  assert_int_equal(fw_mesh_build(&mesh, 200, g.d, g.c, 1.0005, msg),
+                   FW_ERR_MESH);
+  assert_null(mesh.X);
+  assert_non_null(strstr(msg, "nodes"));
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_mesh_paper_cases),
+      cmocka_unit_test(test_mesh_hertz_and_unit_cases),
+      cmocka_unit_test(test_mesh_refuses_too_few_nodes),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
