@@ -1,0 +1,135 @@
+// C++17 wrapper of the fretwear C API: RAII, move-only handles, std::vector
+// in and out, errors as fretwear::error carrying the status and the
+// library's message. Header only; link the C library.
+#ifndef FRETWEAR_HPP
+#define FRETWEAR_HPP
+
+#include <fretwear.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fretwear {
+
+class error : public std::runtime_error {
+ public:
+  error(int status, const std::string &msg)
+      : std::runtime_error(msg.empty() ? fw_strerror(status) : msg),
+        status_(status) {}
+  int status() const noexcept { return status_; }
+
+ private:
+  int status_;
+};
+
+class params {
+ public:
+  explicit params(fw_units units) {
+    int st = fw_params_create(units, &p_);
+    if (st != FW_OK) throw error(st, fw_strerror(st));
+  }
+  params(params &&o) noexcept : p_(std::exchange(o.p_, nullptr)) {}
+  params &operator=(params &&o) noexcept {
+    std::swap(p_, o.p_);
+    return *this;
+  }
+  params(const params &) = delete;
+  params &operator=(const params &) = delete;
+  ~params() { fw_params_destroy(p_); }
+
+  params &set(fw_param key, double value) {
+    check(fw_params_set(p_, key, value));
+    return *this;
+  }
+  double get(fw_param key) const {
+    double v = 0;
+    check(fw_params_get(p_, key, &v));
+    return v;
+  }
+  fw_params *get_c() const noexcept { return p_; }
+
+ private:
+  void check(int st) const {
+    if (st != FW_OK) throw error(st, fw_params_errmsg(p_));
+  }
+  fw_params *p_ = nullptr;
+};
+
+class contact_case {
+ public:
+  explicit contact_case(params &prm) {
+    int st = fw_case_create(prm.get_c(), &c_);
+    if (st != FW_OK) throw error(st, fw_params_errmsg(prm.get_c()));
+  }
+  contact_case(contact_case &&o) noexcept : c_(std::exchange(o.c_, nullptr)) {}
+  contact_case &operator=(contact_case &&o) noexcept {
+    std::swap(c_, o.c_);
+    return *this;
+  }
+  contact_case(const contact_case &) = delete;
+  contact_case &operator=(const contact_case &) = delete;
+  ~contact_case() { fw_case_destroy(c_); }
+
+  void step_cycle() { check(fw_step_cycle(c_)); }
+  void step_block(double dN) { check(fw_step_block(c_, dN)); }
+  // Like step_block, but returns the status for FW_ERR_STEP_REJECTED and
+  // FW_ERR_NO_CONVERGENCE (the case is unchanged; retry smaller) and throws
+  // only for other errors.
+  int try_step_block(double dN) {
+    int st = fw_step_block(c_, dN);
+    if (st != FW_OK && st != FW_ERR_STEP_REJECTED &&
+        st != FW_ERR_NO_CONVERGENCE)
+      throw error(st, fw_case_errmsg(c_));
+    return st;
+  }
+
+  std::vector<double> field(fw_field f, const std::vector<double> &x) {
+    std::vector<double> out(x.size());
+    check(fw_get_field(c_, f, x.size(), x.data(), out.data()));
+    return out;
+  }
+  std::vector<double> pressure(const std::vector<double> &x) {
+    return field(FW_FIELD_PRESSURE, x);
+  }
+  std::vector<double> shear(const std::vector<double> &x) {
+    return field(FW_FIELD_SHEAR, x);
+  }
+  std::vector<double> slip(const std::vector<double> &x) {
+    return field(FW_FIELD_SLIP, x);
+  }
+  std::vector<double> wear(const std::vector<double> &x) {
+    return field(FW_FIELD_WEAR, x);
+  }
+  std::vector<double> sigma_xx(const std::vector<double> &x) {
+    return field(FW_FIELD_SIGMA_XX, x);
+  }
+  std::vector<double> asymptotic(fw_field f, const std::vector<double> &x) {
+    std::vector<double> out(x.size());
+    check(fw_get_asymptotic_field(c_, f, x.size(), x.data(), out.data()));
+    return out;
+  }
+  double scalar(fw_scalar key) {
+    double v = 0;
+    check(fw_get_scalar(c_, key, &v));
+    return v;
+  }
+  std::vector<double> nodes() {
+    size_t n = 0;
+    check(fw_get_nodes(c_, 0, nullptr, &n));
+    std::vector<double> x(n);
+    check(fw_get_nodes(c_, n, x.data(), &n));
+    return x;
+  }
+  fw_case *get_c() const noexcept { return c_; }
+
+ private:
+  void check(int st) {
+    if (st != FW_OK) throw error(st, fw_case_errmsg(c_));
+  }
+  fw_case *c_ = nullptr;
+};
+
+}  // namespace fretwear
+#endif

@@ -1,0 +1,89 @@
+// The C++ wrapper against the C API on the same case (identical doubles),
+// its exceptions (status and message), and its move-only handles.
+#include <fretwear.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <type_traits>
+
+static int failures = 0;
+#define EXPECT(cond)                                              \
+  do {                                                            \
+    if (!(cond)) {                                                \
+      std::printf("FAILED %s:%d: %s\n", __FILE__, __LINE__, #cond); \
+      failures++;                                                 \
+    }                                                             \
+  } while (0)
+
+static void paper(fretwear::params &p) {
+  p.set(FW_P_BAR, 0.631e-5).set(FW_Q_BAR, 0.31e-5).set(FW_KW_BAR, 0.0495)
+      .set(FW_D_BAR, 0.002).set(FW_GAMMA, 0.0).set(FW_MU, 0.5)
+      .set(FW_NODES, 60).set(FW_SCHEME, FW_SCHEME_BDF2);
+}
+
+int main() {
+  static_assert(!std::is_copy_constructible<fretwear::contact_case>::value,
+                "cases are move-only");
+  static_assert(std::is_nothrow_move_constructible<fretwear::contact_case>::value,
+                "cases move without throwing");
+  fretwear::params prm(FW_UNITS_DIMENSIONLESS);
+  paper(prm);
+  fretwear::contact_case cs(prm);
+
+  // the same case through the C API
+  fw_case *c = nullptr;
+  EXPECT(fw_case_create(prm.get_c(), &c) == FW_OK);
+  for (int k = 1; k <= 20; k++) {
+    cs.step_block(10.0 * k);
+    EXPECT(fw_step_block(c, 10.0 * k) == FW_OK);
+  }
+  std::vector<double> x = {0.0, 2e-3, 4e-3, 5e-3, -6e-3};
+  auto p = cs.pressure(x), s = cs.sigma_xx(x);
+  std::vector<double> pc(x.size()), sc(x.size());
+  fw_get_pressure(c, x.size(), x.data(), pc.data());
+  fw_get_sigma_xx(c, x.size(), x.data(), sc.data());
+  EXPECT(p == pc);  // bit for bit: the wrapper adds no arithmetic
+  EXPECT(s == sc);
+  double a = 0;
+  fw_get_half_width(c, &a);
+  EXPECT(cs.scalar(FW_SCALAR_A) == a);
+  EXPECT(cs.nodes().size() > 2 && cs.nodes().back() == a);
+  fw_case_destroy(c);
+
+  // errors are exceptions with the status and the library's message
+  try {
+    prm.set(FW_GAMMA, 1.5);
+    EXPECT(false);
+  } catch (const fretwear::error &e) {
+    EXPECT(e.status() == FW_ERR_BAD_PARAM);
+    EXPECT(std::strstr(e.what(), "gamma") != nullptr);
+  }
+  try {
+    cs.step_block(-1);
+    EXPECT(false);
+  } catch (const fretwear::error &e) {
+    EXPECT(e.status() == FW_ERR_BAD_ARGUMENT);
+  }
+  fretwear::params nomu(FW_UNITS_DIMENSIONLESS);
+  paper(nomu);
+  fretwear::params bad(FW_UNITS_DIMENSIONLESS);
+  bad.set(FW_P_BAR, 0.631e-5).set(FW_Q_BAR, 0.7e-5).set(FW_KW_BAR, 0.05)
+      .set(FW_D_BAR, 0.002).set(FW_GAMMA, 0);
+  try {
+    fretwear::contact_case refused(bad);
+    EXPECT(false);
+  } catch (const fretwear::error &e) {
+    EXPECT(e.status() == FW_ERR_BAD_PARAM);
+    EXPECT(std::strstr(e.what(), "Q_bar") != nullptr);
+  }
+
+  // moving keeps the state; the moved-from handle is empty and safe
+  double N = cs.scalar(FW_SCALAR_N);
+  fretwear::contact_case moved(std::move(cs));
+  EXPECT(moved.scalar(FW_SCALAR_N) == N);
+  cs = std::move(moved);  // and back
+  EXPECT(cs.scalar(FW_SCALAR_N) == N);
+  std::printf(failures ? "%d C++ checks failed\n" : "C++ wrapper checks passed\n",
+              failures);
+  return failures != 0;
+}
