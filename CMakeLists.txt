@@ -42,6 +42,30 @@ if(FRETWEAR_FORTRAN)
   endif()
 endif()
 add_subdirectory(apps/fretwear)
+
+# The installed package: find_package(fretwear) and pkg-config.
+include(CMakePackageConfigHelpers)
+set(FW_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fretwear)
+install(EXPORT fretwearTargets NAMESPACE fretwear:: DESTINATION ${FW_CMAKE_DIR})
+configure_package_config_file(cmake/fretwearConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/fretwearConfig.cmake INSTALL_DESTINATION ${FW_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fretwearConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fretwearConfig.cmake
+              ${PROJECT_BINARY_DIR}/fretwearConfigVersion.cmake
+        DESTINATION ${FW_CMAKE_DIR})
+# relocatable .pc files: the prefix relative to their own directory
+file(RELATIVE_PATH FW_PC_UP
+  ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(cmake/fretwear.pc.in ${PROJECT_BINARY_DIR}/fretwear.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/fretwear.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(TARGET fretwear_fortran)
+  configure_file(cmake/fretwear-fortran.pc.in
+                 ${PROJECT_BINARY_DIR}/fretwear-fortran.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/fretwear-fortran.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -27,7 +27,9 @@ add_library(fretwear_internal STATIC $<TARGET_OBJECTS:fretwear_objects>)
 target_include_directories(fretwear_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fretwear_internal PUBLIC fretwear_objects)
 
-install(TARGETS fretwear LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fretwear EXPORT fretwearTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/include/fretwear.h
               ${PROJECT_BINARY_DIR}/include/fretwear_version.h
+              ${PROJECT_SOURCE_DIR}/bindings/cpp/fretwear.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

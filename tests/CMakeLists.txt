@@ -28,3 +28,16 @@ if(CMAKE_CXX_COMPILER)
   enable_language(CXX)
   add_subdirectory(cpp)
 endif()
+
+# Programs outside the source tree against the installed package.
+if(TARGET fretwear_fortran)
+  set(FW_CONSUMER_FORTRAN ON)
+else()
+  set(FW_CONSUMER_FORTRAN OFF)
+endif()
+add_test(NAME consumers.installed
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+          -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumers
+          -DFORTRAN=${FW_CONSUMER_FORTRAN}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.cmake)
+set_tests_properties(consumers.installed PROPERTIES LABELS consumers)

@@ -4,7 +4,8 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 
 add_executable(fretwear_cli main.c case_file.c run.c)
-set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear)
+set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # POSIX: clock_gettime, isatty, setenv, execv, mkdir.
 target_compile_definitions(fretwear_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(fretwear_cli PRIVATE

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(fretwear_consumer_c LANGUAGES C)
+find_package(fretwear 0.1 REQUIRED)
+add_executable(consumer_c main.c)
+target_link_libraries(consumer_c PRIVATE fretwear::fretwear)

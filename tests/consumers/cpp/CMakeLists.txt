@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(fretwear_consumer_cpp LANGUAGES CXX)
+find_package(fretwear 0.1 REQUIRED)
+add_executable(consumer_cpp main.cpp)
+set_target_properties(consumer_cpp PROPERTIES CXX_STANDARD 17)
+target_link_libraries(consumer_cpp PRIVATE fretwear::fretwear)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(fretwear_consumer_fortran LANGUAGES Fortran)
+find_package(fretwear 0.1 REQUIRED)
+add_executable(consumer_fortran main.f90)
+target_link_libraries(consumer_fortran PRIVATE fretwear::fretwear_fortran)
