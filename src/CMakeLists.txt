@@ -8,6 +8,11 @@ add_library(fretwear_objects OBJECT ${FW_SOURCES})
 set_target_properties(fretwear_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 target_compile_definitions(fretwear_objects PRIVATE FW_BUILDING_LIBRARY)
+# Debug information in every build type: it does not change the code, and
+# the ABI check (abidiff against abi/libfretwear.abi) reads the types from it.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(fretwear_objects PRIVATE -g)
+endif()
 target_include_directories(fretwear_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)

@@ -41,3 +41,11 @@ add_test(NAME consumers.installed
           -DFORTRAN=${FW_CONSUMER_FORTRAN}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.cmake)
 set_tests_properties(consumers.installed PROPERTIES LABELS consumers)
+
+# The built library against the recorded ABI (abi/README.md).
+find_program(ABIDIFF abidiff)
+if(ABIDIFF)
+  add_test(NAME abi.baseline
+    COMMAND ${ABIDIFF} ${PROJECT_SOURCE_DIR}/abi/libfretwear.abi $<TARGET_FILE:fretwear>)
+  set_tests_properties(abi.baseline PROPERTIES LABELS abi)
+endif()
