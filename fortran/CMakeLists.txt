@@ -6,7 +6,8 @@ add_library(fretwear::fretwear_fortran ALIAS fretwear_fortran)
 set(FW_FORTRAN_MODDIR ${PROJECT_BINARY_DIR}/fortran/mod)
 set_target_properties(fretwear_fortran PROPERTIES
   Fortran_MODULE_DIRECTORY ${FW_FORTRAN_MODDIR}
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  INSTALL_RPATH "$ORIGIN") # finds libfretwear beside it once installed
 # .mod files are compiler-specific: installed under a directory named for it
 set(FW_FORTRAN_MODDIR_INSTALL
   ${CMAKE_INSTALL_INCLUDEDIR}/fretwear/${CMAKE_Fortran_COMPILER_ID}-${CMAKE_Fortran_COMPILER_VERSION}
