@@ -46,6 +46,9 @@ set_tests_properties(consumers.installed PROPERTIES LABELS consumers)
 find_program(ABIDIFF abidiff)
 if(ABIDIFF)
   add_test(NAME abi.baseline
-    COMMAND ${ABIDIFF} ${PROJECT_SOURCE_DIR}/abi/libfretwear.abi $<TARGET_FILE:fretwear>)
+    COMMAND ${ABIDIFF}
+            --headers-dir1 ${PROJECT_SOURCE_DIR}/include
+            --headers-dir2 ${PROJECT_SOURCE_DIR}/include
+            ${PROJECT_SOURCE_DIR}/abi/libfretwear.abi $<TARGET_FILE:fretwear>)
   set_tests_properties(abi.baseline PROPERTIES LABELS abi)
 endif()
