@@ -157,7 +157,7 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
   default:
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown field %d", (int)field);
   }
-  double L = c->a0, xs = 1.0 / (L * md->Lx);
+  double L = c->a0, xs = 1.0 / (L * md->Lx), cs = c->cstar * L * md->Lx;
   for (size_t i = 0; i < n; i++) {
     double X = x[i] * xs;
     switch (field) {
@@ -166,7 +166,8 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
       break;
     case FW_FIELD_SHEAR: out[i] = interp(t, v, nn, X) * L * md->Lq; break;
     case FW_FIELD_SLIP:
-      out[i] = fabs(X) < c->cstar ? 0.0 : interp(t, v, nn, X) * L * L * md->Ls;
+      /* the stick zone by the c* the caller sees, so s(+-c*) = 0 exactly */
+      out[i] = fabs(x[i]) <= cs ? 0.0 : interp(t, v, nn, X) * L * L * md->Ls;
       break;
     case FW_FIELD_WEAR:
       out[i] = interp(c->mesh.X, s->w, c->mesh.M + 1, X) * L * L * md->Lw;
@@ -203,9 +204,16 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
   if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_inf"))) return st;
   const fw_model *md = &c->model;
   double L = c->a0, xs = 1.0 / (L * md->Lx), Q = md->Q / (L * L);
+  double cs = c->cstar * L * md->Lx; /* c* as the caller sees it */
   for (size_t i = 0; i < n; i++) {
-    double X = x[i] * xs, r;
-    int singular = fabs(X) == c->cstar;
+    /* which side of c* a point is on is decided in the caller's units; the
+     * scaled point is kept on that side (scaling may move it by an ulp) */
+    double ax = fabs(x[i]), X = x[i] * xs, r;
+    int singular = ax == cs;
+    if (ax < cs && fabs(X) >= c->cstar)
+      X = copysign(nextafter(c->cstar, 0.0), x[i]);
+    if (ax > cs && fabs(X) <= c->cstar)
+      X = copysign(nextafter(c->cstar, HUGE_VAL), x[i]);
     switch (field) {
     case FW_FIELD_PRESSURE:
       r = fw_asym_pressure(X, c->P, Q, c->d, c->cstar) * L * md->Lp;

@@ -7,8 +7,9 @@
  * contact, then b = a - delta and a, which move with the edge (n = m + 1).
  * While the contact widens the pressure at the edge rises almost like a step
  * (method notes), which only a short edge element [b, a] resolves; delta is
- * a quarter of the mesh spacing where the edge travels. The wear history
- * stays on the fixed nodes; at b it is interpolated from them. Fixed nodes
+ * half the mesh spacing where the edge travels. The wear history
+ * stays on the fixed nodes and the last b; at the new b it is interpolated
+ * from them (so a step of dN -> 0 changes nothing). Fixed nodes
  * in (b, a), and one that b passed by less than JOIN of an element, are
  * passive: not collocated, their wear stepped with the converged solution.
  * Collocation at t_0..t_{n-1}:
@@ -115,18 +116,6 @@ void fw_contact_values(const fw_state *st, const double *fixed, double vb,
   v[st->m + 1] = v_edge;
 }
 
-/* Linear interpolation of fixed-node values v at x (0 beyond the mesh). */
-static double fixed_interp(const fw_mesh *mesh, const double *v, double x) {
-  int lo = 0, hi = mesh->M;
-  if (x >= mesh->X[hi]) return 0.0;
-  while (hi - lo > 1) {
-    int mid = (lo + hi) / 2;
-    if (mesh->X[mid] <= x) lo = mid; else hi = mid;
-  }
-  return v[lo] + (v[hi] - v[lo]) * (x - mesh->X[lo]) /
-                     (mesh->X[hi] - mesh->X[lo]);
-}
-
 /* Kernel row of the point x against the unknown nodes t[0..n-1] (n = m+1),
  * g(x, t_k) from the table for fixed nodes (row ix of G, ix >= 0) or fresh. */
 static void kernel_row(fw_case *c, int m, double x, int ix, double *row) {
@@ -167,10 +156,10 @@ static void assemble_kernel(fw_case *c, const fw_state *tr) {
   kernel_row(c, m, c->cstar, c->mesh.ic, wk->kc);
 }
 
-/* Wear history B at collocation point i: the node's own, or interpolated
- * at b. */
+/* Wear history B at collocation point i: the node's own, or at b that of
+ * the field the last state left, its own b included (wear.c). */
 static double history(const fw_case *c, int i, double x, int m) {
-  return i < m ? c->wk.bhist[i] : fixed_interp(&c->mesh, c->wk.bhist, x);
+  return i < m ? c->wk.bhist[i] : fw_wear_history_at(c, x);
 }
 
 /* Residual (and, if jac, the Jacobian columns in p) of the cycle equations

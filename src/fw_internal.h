@@ -111,6 +111,7 @@ typedef struct {
   double *w_prev; /* nodal wear before the last step (BDF2 history) */
   double *s;     /* nodal slip */
   double pb, wb, sb; /* p, w, s at the moving node b = a - delta */
+  double b_prev, wb_prev; /* b and w(b) of the state before the last step */
   double s_edge; /* slip at the moving edge x = a */
   double dN_last;
   int newton_iters;
@@ -132,6 +133,7 @@ typedef struct {
   double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
   double *pc, *qc, *wc, *sc; /* p, q, w, s at the collocation points */
   double *bhist; /* wear history B of the step at the fixed nodes (wear.c) */
+  double hc0, hc1, hr; /* B = hc0 w(N) + hc1 w(N - dN_prev) + hr |s| p(N) */
   int *ipiv;
 } fw_work;
 
@@ -174,7 +176,7 @@ void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t);
 void fw_contact_values(const fw_state *st, const double *fixed, double vb,
                        double v_edge, double *v);
 /* Edge element size over the travel spacing. */
-#define FW_EDGE_FRACTION 0.1
+#define FW_EDGE_FRACTION 0.5
 
 /* ---- slip.c: (6.4), (6.5) */
 /* q[j] = p[j] - q*(t_j) on the n unknown nodes (6.5), and
@@ -196,6 +198,9 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
  * (fw_scheme; dN = 1 with the trapezoid rule is the paper's cycle); on any
  * failure the committed state is untouched. */
 int fw_wear_step(fw_case *c, double dN, int scheme);
+/* The history B of the current step at any x, from the fixed nodes and the
+ * committed state's own b (valid after fw_wear_step set up the step). */
+double fw_wear_history_at(const fw_case *c, double x);
 
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,

@@ -44,19 +44,61 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
   return 0;
 }
 
-/* B at every fixed node and h of the scheme for a block dN. */
-static double history(const fw_case *c, double dN, int scheme, double *B) {
+/* B = c0 w(N) + c1 w(N - dN_prev) + hr |s(N)| p(N) at every fixed node for a
+ * block dN, and h of the scheme. */
+static double history(fw_case *c, double dN, int scheme) {
   const fw_state *cs = &c->st;
-  int M = c->mesh.M;
+  fw_work *wk = &c->wk;
+  double h;
   if (scheme == FW_SCHEME_BDF2 && cs->dN_last > 0) {
     double om = dN / cs->dN_last, den = 1.0 + 2.0 * om;
-    for (int k = 0; k <= M; k++)
-      B[k] = ((1 + om) * (1 + om) * cs->w[k] - om * om * cs->w_prev[k]) / den;
-    return 2.0 * c->Kw * dN * (1 + om) / den;
+    wk->hc0 = (1 + om) * (1 + om) / den;
+    wk->hc1 = -om * om / den;
+    wk->hr = 0;
+    h = 2.0 * c->Kw * dN * (1 + om) / den;
+  } else {
+    h = dN * c->Kw;
+    wk->hc0 = 1;
+    wk->hc1 = 0;
+    wk->hr = h;
   }
-  double h = dN * c->Kw;
-  for (int k = 0; k <= M; k++) B[k] = cs->w[k] + h * fabs(cs->s[k]) * cs->p[k];
+  for (int k = 0; k <= c->mesh.M; k++)
+    wk->bhist[k] = wk->hc0 * cs->w[k] + wk->hc1 * cs->w_prev[k] +
+                   wk->hr * fabs(cs->s[k]) * cs->p[k];
   return h;
+}
+
+/* Linear interpolation on the fixed mesh with one extra node (xb, vb): the
+ * moving node b of an earlier state carries its own value. */
+static int interval(const fw_mesh *mesh, double x) {
+  int lo = 0, hi = mesh->M;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (mesh->X[mid] <= x) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+static double lin(double x0, double v0, double x1, double v1, double x) {
+  return v0 + (v1 - v0) * (x - x0) / (x1 - x0);
+}
+
+static double with_node(const fw_mesh *mesh, const double *v, double xb,
+                        double vb, double x) {
+  int k = interval(mesh, x);
+  const double *X = mesh->X;
+  if (xb > X[k] && xb < X[k + 1])
+    return x <= xb ? lin(X[k], v[k], xb, vb, x) : lin(xb, vb, X[k + 1], v[k + 1], x);
+  return lin(X[k], v[k], X[k + 1], v[k + 1], x);
+}
+
+double fw_wear_history_at(const fw_case *c, double x) {
+  const fw_state *cs = &c->st;
+  const fw_work *wk = &c->wk;
+  double bn = cs->a - c->edge, Bb = wk->hc0 * cs->wb + wk->hr * fabs(cs->sb) * cs->pb;
+  if (wk->hc1 != 0)
+    Bb += wk->hc1 * with_node(&c->mesh, cs->w_prev, cs->b_prev, cs->wb_prev, bn);
+  return with_node(&c->mesh, wk->bhist, bn, Bb, x);
 }
 
 /* Relative size of a wear decrease or a negative slip-zone pressure that
@@ -95,12 +137,14 @@ static int check(fw_case *c, const fw_state *tr, double dN) {
 int fw_wear_step(fw_case *c, double dN, int scheme) {
   fw_state *cs = &c->st, *tr = &c->trial;
   int M = c->mesh.M;
-  double h = history(c, dN, scheme, c->wk.bhist);
+  double h = history(c, dN, scheme);
   fw_state_copy(tr, cs, M);
   int status = fw_contact_solve(c, cs, tr, h, dN, c->msg);
   if (!status && dN > 1) status = check(c, tr, dN);
   if (status) return status;
   memcpy(tr->w_prev, cs->w, ((size_t)M + 1) * sizeof *tr->w_prev);
+  tr->b_prev = cs->a - c->edge;
+  tr->wb_prev = cs->wb;
   tr->N = cs->N + dN;
   tr->dN_last = dN;
   fw_state tmp = *cs; /* commit by swapping the buffers */
