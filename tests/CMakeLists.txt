@@ -19,6 +19,7 @@ foreach(src IN LISTS FW_UNIT_TESTS)
 endforeach()
 
 add_subdirectory(cli)
+add_subdirectory(threads)
 if(TARGET fretwear_fortran)
   add_subdirectory(fortran)
 endif()

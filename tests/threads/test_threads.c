@@ -1,0 +1,72 @@
+/* Two cases run at once in two threads give bit-identical results to the
+ * same cases run one after the other: no global mutable state. */
+#define _POSIX_C_SOURCE 200809L
+#include <pthread.h>
+#include <stdio.h>
+#include <string.h>
+#include "fretwear.h"
+
+#define NX 64
+
+typedef struct {
+  double Q, gamma;
+  int status;
+  double a, W, p[NX], s[NX];
+} job;
+
+static void *run(void *arg) {
+  job *j = arg;
+  fw_params *prm;
+  fw_case *c = NULL;
+  double x[NX];
+  for (int i = 0; i < NX; i++) x[i] = -6e-3 + 12e-3 * i / (NX - 1);
+  fw_params_create(FW_UNITS_DIMENSIONLESS, &prm);
+  const struct { fw_param k; double v; } set[] = {
+      {FW_P_BAR, 0.631e-5}, {FW_Q_BAR, j->Q}, {FW_KW_BAR, 0.0495},
+      {FW_D_BAR, 0.002}, {FW_GAMMA, j->gamma}, {FW_KAPPA_BAR, 1.1},
+      {FW_KT_BAR, 0.57}, {FW_MU, 0.5}, {FW_NODES, 100},
+      {FW_SCHEME, FW_SCHEME_BDF2}};
+  j->status = FW_OK;
+  for (size_t i = 0; i < sizeof set / sizeof set[0] && !j->status; i++)
+    j->status = fw_params_set(prm, set[i].k, set[i].v);
+  if (!j->status) j->status = fw_case_create(prm, &c);
+  for (double N = 0; !j->status && N < 1e5;) {
+    double dN = N < 50 ? 1 : 0.02 * N;
+    int st;
+    while ((st = fw_step_block(c, dN)) == FW_ERR_STEP_REJECTED ||
+           st == FW_ERR_NO_CONVERGENCE)
+      dN /= 2;
+    j->status = st ? st : fw_get_cycles(c, &N);
+  }
+  if (!j->status) j->status = fw_get_half_width(c, &j->a);
+  if (!j->status) j->status = fw_get_wear_volume(c, &j->W);
+  if (!j->status) j->status = fw_get_pressure(c, NX, x, j->p);
+  if (!j->status) j->status = fw_get_sigma_xx(c, NX, x, j->s);
+  fw_case_destroy(c);
+  fw_params_destroy(prm);
+  return NULL;
+}
+
+int main(void) {
+  job seq[2] = {{0.31e-5, 0.5, 0, 0, 0, {0}, {0}}, {0.788e-6, 0.0, 0, 0, 0, {0}, {0}}};
+  job par[2];
+  memcpy(par, seq, sizeof par);
+  for (int k = 0; k < 2; k++) run(&seq[k]);
+  pthread_t t[2];
+  for (int k = 0; k < 2; k++)
+    if (pthread_create(&t[k], NULL, run, &par[k])) return 2;
+  for (int k = 0; k < 2; k++) pthread_join(t[k], NULL);
+  int bad = 0;
+  for (int k = 0; k < 2; k++) {
+    if (seq[k].status || par[k].status) {
+      printf("case %d: status %d / %d\n", k, seq[k].status, par[k].status);
+      bad = 1;
+    }
+    if (memcmp(&seq[k], &par[k], sizeof seq[k]) != 0) {
+      printf("case %d: threaded results differ from sequential\n", k);
+      bad = 1;
+    }
+  }
+  puts(bad ? "FAILED" : "two threads: bit-identical to sequential runs");
+  return bad;
+}
