@@ -28,46 +28,9 @@
 
 #include "fw_internal.h"
 #include "fw_test_util.h"
-
-#define QREL 1e-12
-#define QLIMIT 2000
-/* Absolute target of the quadratures, QREL times the size of the integrand
- * (set by each test before integrating): an integral that is 0 by symmetry
- * cannot meet a relative target. */
-static double qabs_scale = 0.0;
+#include "fw_test_quad.h"
 
 /* ------------------------------------------------------------ helpers */
-
-typedef double (*fn1)(double t, void *par);
-
-typedef struct {
-  fn1 g;
-  void *par;
-  double x;  /* pole */
-  int mode;  /* 0: g(t), 1: g(t)/(t - x), 2: (g(x+s) - g(x-s))/s */
-} adapter;
-
-static double gsl_adapter_value(double t, void *p) {
-  const adapter *A = p;
-  switch (A->mode) {
-  case 1: return A->g(t, A->par) / (t - A->x);
-  case 2: return (A->g(A->x + t, A->par) - A->g(A->x - t, A->par)) / t;
-  default: return A->g(t, A->par);
-  }
-}
-
-/* int over [pts[0], pts[n-1]] of g with breakpoints pts (GSL qagp). */
-static double quad(fn1 g, void *par, const double *pts, int n, double *err) {
-  gsl_integration_workspace *w = gsl_integration_workspace_alloc(QLIMIT);
-  adapter A = {g, par, 0.0, 0};
-  gsl_function F = {gsl_adapter_value, &A};
-  double r = NAN;
-  int st = gsl_integration_qagp(&F, (double *)pts, (size_t)n, QREL * qabs_scale, QREL,
-                                QLIMIT, w, &r, err);
-  gsl_integration_workspace_free(w);
-  assert_int_equal(st, GSL_SUCCESS);
-  return r;
-}
 
 /* Integrals of functions with inverse-square-root end singularities at +-c
  * (p_inf, q_inf): the pieces touching an end go to GSL qaws with the weight
@@ -132,23 +95,10 @@ static double se_integral(fn1 g, void *par, const double *br0, int n0,
   *err = 0;
   if (!isnan(x) && x > br[0] && x < br[n - 1]) {
     /* window around x inside one piece (or centred at a breakpoint) */
-    int at_break = 0;
-    double r = HUGE_VAL;
-    for (int k = 0; k < n; k++) {
-      if (br[k] == x) at_break = 1;
-      else if (fabs(br[k] - x) < r) r = fabs(br[k] - x);
-    }
-    r *= 0.5;
+    double r;
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(QLIMIT);
-    adapter A = {g, par, x, at_break ? 2 : 0};
-    gsl_function F = {gsl_adapter_value, &A};
-    int st = at_break ? gsl_integration_qags(&F, 0.0, r, QREL * qabs_scale,
-                                             QREL, QLIMIT, w, &res, &e)
-                      : gsl_integration_qawc(&F, x - r, x + r, x,
-                                             QREL * qabs_scale, QREL, QLIMIT,
-                                             w, &res, &e);
+    res = pv_window(g, par, br, n, x, w, &r, &e);
     gsl_integration_workspace_free(w);
-    assert_int_equal(st, GSL_SUCCESS);
     *err += e;
     /* insert x - r, x + r and drop breakpoints inside the window */
     double nb[18];
