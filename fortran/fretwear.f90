@@ -164,6 +164,17 @@ contains
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
+    call fields(self, .false., field, x, out, ierr)
+  end subroutine
+
+  ! The current (asymptotic = .false.) or asymptotic field at x.
+  subroutine fields(self, asymptotic, field, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    logical, intent(in) :: asymptotic
+    integer, intent(in) :: field
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
     real(c_double) :: xc(size(x)), oc(size(x))
     integer(c_int) :: st
     if (size(out) < size(x)) then
@@ -171,7 +182,12 @@ contains
       return
     end if
     xc = x
-    st = fw_get_field(self%ptr, int(field, c_int), size(x, kind=c_size_t), xc, oc)
+    if (asymptotic) then
+      st = fw_get_asymptotic_field(self%ptr, int(field, c_int), &
+                                   size(x, kind=c_size_t), xc, oc)
+    else
+      st = fw_get_field(self%ptr, int(field, c_int), size(x, kind=c_size_t), xc, oc)
+    end if
     if (st == FW_OK) out(1:size(x)) = oc
     call report(st, self%errmsg(), ierr)
   end subroutine
@@ -223,17 +239,7 @@ contains
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
-    real(c_double) :: xc(size(x)), oc(size(x))
-    integer(c_int) :: st
-    if (size(out) < size(x)) then
-      call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
-      return
-    end if
-    xc = x
-    st = fw_get_asymptotic_field(self%ptr, int(field, c_int), &
-                                 size(x, kind=c_size_t), xc, oc)
-    if (st == FW_OK) out(1:size(x)) = oc
-    call report(st, self%errmsg(), ierr)
+    call fields(self, .true., field, x, out, ierr)
   end subroutine
 
   !> A scalar FW_SCALAR_* (N, a, c*, W, ...).
