@@ -42,6 +42,7 @@ if(FRETWEAR_FORTRAN)
   endif()
 endif()
 add_subdirectory(apps/fretwear)
+add_subdirectory(apps/paper_figures)
 
 # The installed package: find_package(fretwear) and pkg-config.
 include(CMakePackageConfigHelpers)

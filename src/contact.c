@@ -5,11 +5,11 @@
  * Discretisation (6.6): p is linear between the nodes t_0 = 0 < ... < t_n = a
  * with p(a) = 0. The nodes are the fixed mesh nodes X_0..X_{m-1} inside the
  * contact, then b = a - delta and a, which move with the edge (n = m + 1).
- * While the contact widens the pressure at the edge rises almost like a step
- * (method notes), which only a short edge element [b, a] resolves; delta is
- * half the mesh spacing where the edge travels. The wear history
- * stays on the fixed nodes and the last b; at the new b it is interpolated
- * from them (so a step of dN -> 0 changes nothing). Fixed nodes
+ * While the contact widens the pressure at the edge rises almost like a step,
+ * which only a short edge element [b, a] resolves; delta is half the mesh
+ * spacing where the edge travels. The wear history stays on the fixed nodes
+ * and the last b; at the new b it is interpolated from them (so a step of
+ * dN -> 0 changes nothing). Fixed nodes
  * in (b, a), and one that b passed by less than JOIN of an element, are
  * passive: not collocated, their wear stepped with the converged solution.
  * Collocation at t_0..t_{n-1}:

@@ -1,7 +1,7 @@
 /* Private types and module interfaces of fretwear, shared by src/ only.
  *
  * Internally everything is in the paper's dimensionless units (6.1) with the
- * corrections of the method notes (s-bar = s/(mu R), k_t-bar = pi E* / (2 k_t)),
+ * corrections listed in the README (s-bar = s/(mu R), k_t-bar = pi E* / (2 k_t)),
  * further rescaled by the closed-form initial half-width a(0) so that lengths
  * and pressures are O(1) in the linear systems: x = a0 X, p = a0 P, w = a0^2 W,
  * s = a0^2 S, K_w -> K_w a0, kappa -> kappa a0, k_t -> k_t a0 (the equations

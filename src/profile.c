@@ -1,6 +1,6 @@
 /* The flat punch with rounded edges (7.1), dimensionless with R = 1, and the
  * closed forms of its contact: f, f', the half-width equation, the pressure
- * pi-bar(x, a) (section 7, log denominators corrected: method notes C1) and
+ * pi-bar(x, a) (section 7, log denominators corrected: README correction 1) and
  * the outer Hilbert transform of that pressure with two antiderivatives,
  * which give the slip of q* and the asymptotic wear (5.7) in closed form.
  * d = 0 is the Hertz cylinder. All functions are homogeneous: scaling x, a, d

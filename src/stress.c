@@ -1,4 +1,4 @@
-/* Surface stress (4.10), dimensionless (method notes C7):
+/* Surface stress (4.10), dimensionless (README, correction 7):
  *   sigma-bar(x) = -p-bar(x) + mu (2/pi) PV int_{-a}^{a} q-bar(t)/(t - x) dt,
  * on the whole line, integrated exactly for the piecewise-linear q of the
  * mesh (kernel.c). Positive is tensile; with Q = +Q* the tensile peak is on

@@ -53,3 +53,5 @@ if(ABIDIFF)
             ${PROJECT_SOURCE_DIR}/abi/libfretwear.abi $<TARGET_FILE:fretwear>)
   set_tests_properties(abi.baseline PROPERTIES LABELS abi)
 endif()
+
+add_subdirectory(repro)

@@ -11,7 +11,7 @@
  *  - the numerical evolution (BDF2 blocks dN = max(1, 0.02 N) to N = 1e6,
  *    n = 200) against those closed forms, with tolerances from the
  *    discretisation error measured at n = 200 and n = 400;
- *  - the paper's claims (section 7) and method notes section 2: running-in
+ *  - the paper's claims (section 7) and the known behaviour of the solution: running-in
  *    takes about 1e5 cycles for gamma = 0 and twice as long for gamma = 0.5
  *    (gamma acts as a time scale 1/(1 - gamma)); a_inf and the removed
  *    volume do not depend on gamma;
@@ -384,7 +384,7 @@ static void test_evolution_reaches_asymptotic_state(void **state) {
 
 /* Running-in is faster with complete removal of the particles (section 7):
  * the cycles to come within 1 % of the total change a_inf - a(0) are fewer
- * for gamma = 0 than for 0.5, and (method notes section 2) about 1e5 for
+ * for gamma = 0 than for 0.5, and (known behaviour of the solution) about 1e5 for
  * gamma = 0 and longer by 1/(1 - gamma) = 2 for gamma = 0.5. Measured: 1.086e5
  * and 2.172e5 (Q_bar = 0.31e-5), 9.45e4 and 1.891e5 (0.788e-6), ratios 2.000.
  * Asserted: N1(gamma = 0) in [5e4, 2e5] and the ratio in [1.8, 2.2] (the

@@ -400,8 +400,8 @@ static void same_profile(const double *si, const double *dl, double scale,
 }
 
 /* An SI case (E, nu, R, d, P, Q*, mu, Kw, gamma, kappa, kt) and its
- * dimensionless twin built here with the corrected scalings of method notes
- * C3 give the same state after TWIN_CYCLES cycles and a few BDF2-free
+ * dimensionless twin built here with the corrected scalings (README
+ * correction 3) give the same state after TWIN_CYCLES cycles and a few BDF2-free
  * trapezoid blocks: a, c*, W, p, q, s, w, sigma agree after converting units
  * (x = R x-bar, p = (pi E* / 2) p-bar, q = (pi mu E* / 2) q-bar, s = mu R s-bar,
  * w = R w-bar, W = R^2 W-bar, sigma = (pi E* / 2) sigma-bar).

@@ -3,7 +3,7 @@
  *
  * Independent references:
  *  - the stick zone: s = 0 for |x| <= c* and no wear there (section 3);
- *  - the Hertz initial slip in closed form (method notes section 2, units of
+ *  - the Hertz initial slip in closed form (the known Hertz result, units of
  *    C3), for c* <= x <= a(0):
  *      s(x, 0) = [x sqrt(x^2 - c^2) - c^2 ln((x + sqrt(x^2 - c^2))/c)] / 2;
  *  - for the punch (d > 0) the same construction in closed form: (6.4) at
@@ -214,7 +214,7 @@ static void test_slip_references_agree(void **state) {
 }
 
 /* The Hertz initial slip (d = 0) against the closed form, second order in
- * the mesh (method notes section 2). Measured errors (of max s) on [c*, a0]
+ * the mesh (the known Hertz result). Measured errors (of max s) on [c*, a0]
  * at n = 50, 100, 200, 400: Q_bar = 0.31e-5: 3.19e-3, 8.64e-4, 2.25e-4,
  * 5.70e-5 (orders 1.88, 1.94, 1.98); Q_bar = 0.788e-6: 4.92e-3, 1.12e-3,
  * 2.68e-4, 6.63e-5 (orders 2.13, 2.07, 2.02).
