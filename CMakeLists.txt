@@ -3,6 +3,11 @@ project(fretwear VERSION 0.1.0 LANGUAGES C
         DESCRIPTION "Fretting wear of a partial-slip contact, cycle by cycle and as N -> infinity")
 
 include(GNUInstallDirs)
+# `ctest -T memcheck -L unit` runs the unit tests under valgrind memcheck:
+# any leak or invalid access fails the test.
+set(MEMORYCHECK_COMMAND_OPTIONS
+    "--leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect --error-exitcode=1"
+    CACHE STRING "valgrind options of ctest -T memcheck")
 include(CTest)
 
 set(CMAKE_C_STANDARD 99)
