@@ -329,7 +329,8 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                       "Newton left the mesh at iteration %d (a = %.6g of "
                       "mesh end %.6g, dN = %.6g)",
-                      it, tr->a * c->a0, c->xmax * c->a0, dN);
+                      it, tr->a * c->a0 * c->model.Lx,
+                      c->xmax * c->a0 * c->model.Lx, dN);
     /* Converged when the error left after this step, estimated from the
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the

@@ -42,9 +42,10 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
   cnt[2] += n - used;
   if (cnt[2] < 4 || cnt[3] < 4)
     return fw_error(msg, FW_ERR_MESH,
-                    "nodes = %d is too few for this case (%d elements in the "
-                    "slip zone, %d where the edge travels; 4 each needed)",
-                    n, cnt[2], cnt[3]);
+                    "nodes = %d is too few for this case: the slip zone "
+                    "(%.3g of a(0) wide) gets %d elements and the edge's "
+                    "travel (%.3g of a(0)) %d; 4 each are needed",
+                    n, 1.0 - c, cnt[2] > 0 ? cnt[2] : 0, xmax - 1.0, cnt[3]);
   mesh->M = cnt[0] + cnt[1] + cnt[2] + cnt[3];
   mesh->h_travel = (xmax - 1.0) / cnt[3];
   mesh->X = malloc((size_t)(mesh->M + 1) * sizeof *mesh->X);

@@ -20,6 +20,7 @@ endforeach()
 
 add_subdirectory(cli)
 add_subdirectory(threads)
+add_subdirectory(robust)
 if(TARGET fretwear_fortran)
   add_subdirectory(fortran)
 endif()

@@ -1,0 +1,7 @@
+# Robustness (label extreme): extreme inputs with GSL's aborting default
+# error handler in place.
+add_executable(test_extreme_inputs test_extreme_inputs.c)
+target_link_libraries(test_extreme_inputs PRIVATE fretwear m)
+add_test(NAME extreme.inputs COMMAND test_extreme_inputs)
+set_tests_properties(extreme.inputs PROPERTIES LABELS extreme TIMEOUT 120
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
