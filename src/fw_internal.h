@@ -44,7 +44,6 @@ char *fw_params_msgbuf(fw_params *prm);
 
 /* ---- profile.c: flat punch with rounded edges (7.1), R = 1 */
 double fw_profile_f(double x, double d);
-double fw_profile_df(double x, double d);
 /* Left side of the half-width equation a^2 acos(d/a) - d sqrt(a^2-d^2). */
 double fw_halfwidth_lhs(double a, double d);
 /* Solve fw_halfwidth_lhs(a, d) = pi*load for a > d (load > 0), bracketing
@@ -52,10 +51,9 @@ double fw_halfwidth_lhs(double a, double d);
 int fw_halfwidth_solve(double load, double d, double *a, char *msg);
 /* Contact pressure pi-bar(x, a) of half-width a (C1), |x| <= a. */
 double fw_punch_pressure(double x, double a, double d);
-/* Outer Hilbert transform F(x) = int_{-a}^{a} pi-bar(t,a)/(x-t) dt, x >= a,
- * and its antiderivatives H(x) = int F, M(x) = int x F (additive constants
- * arbitrary but fixed). */
-double fw_punch_outer_F(double x, double a, double d);
+/* Antiderivatives H(x) = int F, M(x) = int x F of the outer Hilbert
+ * transform F(x) = int_{-a}^{a} pi-bar(t,a)/(x-t) dt, x >= a (additive
+ * constants arbitrary but fixed; F in profile.c). */
 double fw_punch_outer_H(double x, double a, double d);
 double fw_punch_outer_M(double x, double a, double d);
 

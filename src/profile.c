@@ -1,8 +1,8 @@
 /* The flat punch with rounded edges (7.1), dimensionless with R = 1, and the
- * closed forms of its contact: f, f', the half-width equation, the pressure
+ * closed forms of its contact: f, the half-width equation, the pressure
  * pi-bar(x, a) (section 7, log denominators corrected: README correction 1) and
- * the outer Hilbert transform of that pressure with two antiderivatives,
- * which give the slip of q* and the asymptotic wear (5.7) in closed form.
+ * two antiderivatives of the outer Hilbert transform of that pressure, which
+ * give the asymptotic wear (5.7) and its volume in closed form.
  * d = 0 is the Hertz cylinder. All functions are homogeneous: scaling x, a, d
  * by L scales f by L^2 and the pressure by L. */
 #include <math.h>
@@ -13,12 +13,6 @@
 double fw_profile_f(double x, double d) {
   double u = fabs(x) - d;
   return u > 0 ? 0.5 * u * u : 0.0;
-}
-
-double fw_profile_df(double x, double d) {
-  double u = fabs(x) - d;
-  if (u <= 0) return 0.0;
-  return x > 0 ? u : -u;
 }
 
 /* a^2 acos(d/a) - d sqrt(a^2 - d^2) = (a^2/2)(u - sin u), u = 2 acos(d/a),
@@ -108,11 +102,14 @@ double fw_punch_pressure(double x, double a, double d) {
   return r / (M_PI * M_PI);
 }
 
-/* For x >= a, with k = sqrt(x^2-a^2), b = sqrt(a^2-d^2), al = acos(d/a),
- * psi = atan(k d/(x b)), beta = atan(b/k):
- *   F(x) = (2/pi)[-al k + x (pi/2 - psi) - d beta]      (Hertz: x - k)
- * from the Plemelj solution F(z) = (X(z)/pi) int f'(t)/(sqrt(a^2-t^2)(z-t)),
- * X = sqrt(z^2-a^2); F(a) = f'(a), F ~ (load)/x at infinity. */
+/* The outer Hilbert transform F(x) = int_{-a}^{a} pi-bar(t,a)/(x-t) dt, for
+ * x >= a, follows from the Plemelj solution
+ * F(z) = (X(z)/pi) int f'(t)/(sqrt(a^2-t^2)(z-t)) dt, X = sqrt(z^2-a^2):
+ * with k = sqrt(x^2-a^2), b = sqrt(a^2-d^2), al = acos(d/a),
+ * psi = atan(k d/(x b)), beta = atan(b/k),
+ *   F(x) = (2/pi)[-al k + x (pi/2 - psi) - d beta]      (Hertz: x - k),
+ * F(a) = f'(a), F ~ (load)/x at infinity. The library needs only its
+ * antiderivatives H and M (the tests check H' = F, M' = x F). */
 typedef struct { double k, b, al, psi, beta, acoshx; } outer_terms;
 
 static outer_terms outer(double x, double a, double d) {
@@ -124,11 +121,6 @@ static outer_terms outer(double x, double a, double d) {
   o.beta = atan2(o.b, o.k);
   o.acoshx = acosh(x / a);
   return o;
-}
-
-double fw_punch_outer_F(double x, double a, double d) {
-  outer_terms o = outer(x, a, d);
-  return (2.0 / M_PI) * (-o.al * o.k + x * (0.5 * M_PI - o.psi) - d * o.beta);
 }
 
 /* H(x) = (2/pi)[-al (x k - a^2 acosh(x/a))/2 + pi x^2/4

@@ -23,6 +23,15 @@
 
 /* ------------------------------------------------------------ helpers */
 
+/* The closed form of the outer Hilbert transform F (derived in profile.c's
+ * comment), written out here: the tests check it against quadrature and that
+ * fw_punch_outer_H' = F and fw_punch_outer_M' = x F. */
+static double outer_F(double x, double a, double d) {
+  double k = sqrt((x - a) * (x + a)), b = sqrt((a - d) * (a + d));
+  double psi = atan2(k * d, x * b), beta = atan2(b, k);
+  return (2.0 / M_PI) * (-acos(d / a) * k + x * (0.5 * M_PI - psi) - d * beta);
+}
+
 /* (7.1) as printed, R = 1, written out here independently of profile.c. */
 static double f71(double x, double d) {
   if (x < -d) return 0.5 * (x + d) * (x + d);
@@ -92,48 +101,9 @@ static void test_profile_matches_71(void **state) {
       /* (|x| - d)^2/2 vs (x -+ d)^2/2: one subtraction differs in rounding
        * (|x| - d exact vs x + d exact for x < 0 by sign symmetry), so 2 eps */
       assert_close(fw_profile_f(xs[i], d), f71(xs[i], d), 2 * FW_EPS, 0);
-      assert_close(fw_profile_df(xs[i], d), df71(xs[i], d), 2 * FW_EPS, 0);
     }
-    /* even f, odd f' (exact: |x| is exact) */
+    /* even f (exact: |x| is exact) */
     assert_true(fw_profile_f(-1.3 * d, d) == fw_profile_f(1.3 * d, d));
-    assert_true(fw_profile_df(-1.3 * d, d) == -fw_profile_df(1.3 * d, d));
-  }
-}
-
-/* f' = df/dx by centred differences. On each quadratic piece the centred
- * difference is exact apart from rounding (f''' = 0), so the tolerance is the
- * rounding 2 eps max|f| / (2h) x 2 (two rounded values and the division).
- * Straddling the kink of f' at |x| = d the truncation error is exactly
- * [f'']h/4 = h/4 (f'' jumps from 0 to 1), the stated bound there. */
-static void test_profile_derivative_consistent(void **state) {
-  (void)state;
-  const double ds[3] = {0.0, 0.002, 0.7};
-  for (int k = 0; k < 3; k++) {
-    double d = ds[k], L = d > 0 ? d : 1.0;
-    double h = 1e-5 * L;
-    const double xs[] = {-3 * L, -1.7 * L, -0.5 * L, 0.3 * L, 1.2 * L, 5 * L};
-    for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
-      double x = xs[i];
-      if (fabs(fabs(x) - d) <= h) continue;
-      /* the step actually taken: xp - xm is exact (Sterbenz), so for a
-       * quadratic the quotient is exactly f' at (xp + xm)/2, which is off x
-       * by <= eps|x| (f'' = 1); plus the rounding of the two values */
-      double xp = x + h, xm = x - h;
-      double fp = fw_profile_f(xp, d), fm = fw_profile_f(xm, d);
-      double cd = (fp - fm) / (xp - xm);
-      double tol = 4 * FW_EPS * fmax(fabs(fp), fabs(fm)) / (xp - xm) +
-                   2 * FW_EPS * fabs(x);
-      assert_close(fw_profile_df(x, d), cd, 0, tol + 4 * FW_EPS * fabs(cd));
-    }
-    if (d > 0) {
-      double x = d;
-      double xp = x + h, xm = x - h;
-      double cd = (fw_profile_f(xp, d) - fw_profile_f(xm, d)) / (xp - xm);
-      /* exactly h/4 + f'(d) = h/4, up to the rounding of f(d + h) = h^2/2
-       * (and of xp, xm: 2 eps d with f'' <= 1) */
-      assert_close(cd, fw_profile_df(x, d) + 0.25 * h, 0,
-                   4 * FW_EPS * h * h / (xp - xm) + 2 * FW_EPS * d);
-    }
   }
 }
 
@@ -387,15 +357,15 @@ static void test_outer_F_by_quadrature(void **state) {
     for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
       double x = xs[i], err;
       double F = -pv(p_of, &s, br, n, x, &err);
-      assert_close(fw_punch_outer_F(x, a, dd), F, 0, 2 * err + 64 * FW_EPS * x);
+      assert_close(outer_F(x, a, dd), F, 0, 2 * err + 64 * FW_EPS * x);
       /* negative x: F is odd (the integral of an even p) */
       double Fm = -pv(p_of, &s, br, n, -x, &err);
-      assert_close(-fw_punch_outer_F(x, a, dd), Fm, 0, 2 * err + 64 * FW_EPS * x);
+      assert_close(-outer_F(x, a, dd), Fm, 0, 2 * err + 64 * FW_EPS * x);
     }
     /* Hertz closed form (Johnson 2.4): x - sqrt(x^2 - a^2) for p = sqrt/pi */
     if (dd == 0.0)
       for (double x = a; x < 10 * a; x *= 1.37)
-        assert_close(fw_punch_outer_F(x, a, 0.0), x - sqrt(x * x - a * a), 0,
+        assert_close(outer_F(x, a, 0.0), x - sqrt(x * x - a * a), 0,
                      8 * FW_EPS * x);
   }
 }
@@ -415,7 +385,7 @@ static void test_outer_F_limits(void **state) {
     punch s = cases[k];
     double a = s.a, dd = s.d;
     /* 4 eps: a - d in both, (2/pi)(pi/2) roundings */
-    assert_close(fw_punch_outer_F(a, a, dd), df71(a, dd), 4 * FW_EPS, 0);
+    assert_close(outer_F(a, a, dd), df71(a, dd), 4 * FW_EPS, 0);
     double br[4], e1, e2;
     int n = pressure_breaks(a, dd, br);
     double load = quad(p_of, &s, br, n, &e1);
@@ -424,7 +394,7 @@ static void test_outer_F_limits(void **state) {
     for (int i = 0; i < 2; i++) {
       double x = xs[i], r = a / x;
       double bound = m2 * r * r / (x * x) / (1 - r * r);
-      assert_close(x * fw_punch_outer_F(x, a, dd), load + m2 / (x * x), 0,
+      assert_close(x * outer_F(x, a, dd), load + m2 / (x * x), 0,
                    bound + 2 * e1 + 2 * e2 / (x * x) + 16 * FW_EPS * x * x);
     }
   }
@@ -445,14 +415,14 @@ static void test_outer_H_M_derivatives(void **state) {
     const double xs[] = {1.2 * a, 1.7 * a, 3 * a, 8 * a};
     for (int i = 0; i < 4; i++) {
       double x = xs[i], h = 1e-4 * x, h2 = 1e-2 * x;
-      double F = fw_punch_outer_F(x, a, dd);
-      double F2 = fabs(fw_punch_outer_F(x + h2, a, dd) - 2 * F +
-                       fw_punch_outer_F(x - h2, a, dd)) /
+      double F = outer_F(x, a, dd);
+      double F2 = fabs(outer_F(x + h2, a, dd) - 2 * F +
+                       outer_F(x - h2, a, dd)) /
                   (h2 * h2);
       /* (xF)'' = 2F' + x F''; |F'| <= |F(x+h2) - F(x-h2)|/(2 h2) + h2^2 F'''
        * ... bounded in the same way with a factor 2 */
-      double F1 = fabs(fw_punch_outer_F(x + h2, a, dd) -
-                       fw_punch_outer_F(x - h2, a, dd)) /
+      double F1 = fabs(outer_F(x + h2, a, dd) -
+                       outer_F(x - h2, a, dd)) /
                   (2 * h2);
       double Hp = fw_punch_outer_H(x + h, a, dd), Hm = fw_punch_outer_H(x - h, a, dd);
       double dH = (Hp - Hm) / (2 * h);
@@ -472,7 +442,6 @@ int main(void) {
   gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_profile_matches_71),
-      cmocka_unit_test(test_profile_derivative_consistent),
       cmocka_unit_test(test_pressure_hertz_limit),
       cmocka_unit_test(test_pressure_even_and_edge),
       cmocka_unit_test(test_pressure_integrates_to_load),
