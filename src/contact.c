@@ -9,9 +9,9 @@
  * which only a short edge element [b, a] resolves; delta is half the mesh
  * spacing where the edge travels. The wear history stays on the fixed nodes
  * and the last b; at the new b it is interpolated from them (so a step of
- * dN -> 0 changes nothing). Fixed nodes
- * in (b, a), and one that b passed by less than JOIN of an element, are
- * passive: not collocated, their wear stepped with the converged solution.
+ * dN -> 0 changes nothing). Fixed nodes in (b, a), and one that b passed by
+ * less than JOIN of an element, are passive: not collocated, their wear
+ * stepped with the converged solution.
  * Collocation at t_0..t_{n-1}:
  *   R_i = sum_j (ka_j - K_ij) p_j + kappa gamma w_i p_i + (1 - gamma) w_i
  *         - f(a) + f(x_i)                                            (6.2)
@@ -20,9 +20,9 @@
  * and w_i(p) is the pointwise solution of (6.3) with the slip (6.4) at x_i.
  * The Jacobian in p is exact; the column in a is a difference quotient (the
  * residual itself is exact, so Newton still converges to rounding).
- * The active node set follows a with hysteresis: a fixed node joins when a
- * passes it by 60 % of the element before it, the last node leaves when a
- * comes within 5 % of an element of it, so no element gets degenerate. */
+ * The active node set follows b with hysteresis: a fixed node joins when b
+ * passes it by JOIN of the element before it, the last one leaves when b
+ * comes within LEAVE of an element of it, so no element gets degenerate. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
