@@ -381,7 +381,8 @@ static int parse_file(parser *ps) {
   return 0;
 }
 
-int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
+int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
+                          char *err, size_t errlen) {
   parser ps;
   int rc;
   memset(cf, 0, sizeof *cf);
@@ -394,17 +395,25 @@ int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
   ps.cf = cf;
   ps.err = err;
   ps.errlen = errlen;
-  ps.fp = fopen(path, "r");
-  if (ps.fp == NULL) {
-    snprintf(err, errlen, "cannot open: %s", strerror(errno));
-    return -1;
-  }
+  ps.fp = fp;
   rc = parse_file(&ps);
-  fclose(ps.fp);
   if (rc == 0)
     rc = finish(&ps);
   if (rc != 0)
     case_file_free(cf);
+  return rc;
+}
+
+int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
+  FILE *fp = fopen(path, "r");
+  int rc;
+  if (fp == NULL) {
+    memset(cf, 0, sizeof *cf);
+    snprintf(err, errlen, "cannot open: %s", strerror(errno));
+    return -1;
+  }
+  rc = case_file_read_stream(fp, path, cf, err, errlen);
+  fclose(fp);
   return rc;
 }
 

@@ -7,6 +7,7 @@
 #define FRETWEAR_CLI_CASE_FILE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "fretwear.h"
 
@@ -29,6 +30,10 @@ typedef struct {
  * case_file_free) and returns 0; on failure returns -1, leaves *cf empty and
  * writes the reason (with the line where there is one) to err. */
 int case_file_read(const char *path, case_file *cf, char *err, size_t errlen);
+
+/* The same from an open stream; path only names the case (its file stem). */
+int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
+                          char *err, size_t errlen);
 
 /* Free what case_file_read allocated; an empty or zeroed *cf is fine. */
 void case_file_free(case_file *cf);
