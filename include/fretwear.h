@@ -100,7 +100,7 @@ typedef enum {
   FW_MU = 17,    /* friction coefficient; dimensionless: only for stresses */
   /* SI */
   FW_E = 32,      /* Young's modulus of both bodies, Pa */
-  FW_NU = 33,     /* Poisson's ratio, 0 <= nu < 0.5 */
+  FW_NU = 33,     /* Poisson's ratio, -1 < nu < 0.5 */
   FW_R = 34,      /* radius of the rounded edges, m */
   FW_D = 35,      /* half-width of the flat part, m */
   FW_P = 36,      /* normal load per unit length, N/m */
@@ -163,19 +163,21 @@ FW_API const char *fw_case_errmsg(const fw_case *c);
 FW_API int fw_step_cycle(fw_case *c);
 /* A block of dN cycles (dN > 0, not necessarily integer) with the case's
  * FW_SCHEME: by default the same trapezoid rule with dN in place of 1. If
- * Newton fails, or the step would decrease the wear or make a slip-zone
- * pressure markedly negative, the case is left exactly as it was and
- * FW_ERR_STEP_REJECTED or FW_ERR_NO_CONVERGENCE is returned: retry with a
- * smaller dN. */
+ * Newton fails, or (dN > 1) the step would decrease the wear or drive a
+ * slip-zone pressure below -1e-4 of the peak (the signs of a scheme that
+ * rings), the case is left exactly as it was and FW_ERR_STEP_REJECTED or
+ * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN. */
 FW_API int fw_step_block(fw_case *c, double dN);
 
 /* ---------------------------------------------------------------- results */
 
 /* Fields at caller-given points x[0..n-1] (the contact is symmetric; x < 0
- * is allowed). out[0..n-1] receives the values, in the case's units. */
+ * is allowed). out[0..n-1] receives the values, in the case's units; on an
+ * error the status says why and out is not to be used. */
 typedef enum {
   FW_FIELD_PRESSURE = 0, /* p(x,N) >= 0; 0 outside |x| <= a(N) */
-  FW_FIELD_SHEAR = 1,    /* q(x,N) at Q = Q* (3.3); needs mu in SI only */
+  FW_FIELD_SHEAR = 1,    /* q(x,N) at Q = Q* (3.3); dimensionless q-bar
+                            needs no mu */
   FW_FIELD_SLIP = 2,     /* slip amplitude s(x,N) (6.4); 0 in the stick zone */
   FW_FIELD_WEAR = 3,     /* total linear wear w(x,N) */
   FW_FIELD_SIGMA_XX = 4  /* surface stress sigma_xx(x,N) (4.10), needs mu;
