@@ -1,5 +1,5 @@
 set(FW_SOURCES
-  errors.c params.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
+  errors.c params.c roots.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
   stress.c asymptotic.c case.c)
 
 # One set of objects gives the installed shared library (only fw_ symbols

@@ -16,11 +16,9 @@
  * Phi' < 0 just outside c* and increases, so the root is unique. Nothing of
  * the third body (gamma, kappa, k_t) enters, as section 5 states. */
 #include <math.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include "fw_internal.h"
 
-#define ASYM_MIN_RATIO 1e-4 /* (P - Q)/Q: W_inf still good to 1e-4 there */
+#define ASYM_MIN_RATIO 1e-4 /* Q* / (mu P): W_inf still good to 1e-4 there */
 
 typedef struct { double A, d, c; } asym;
 
@@ -42,37 +40,19 @@ static double volume_primitive(double x, const asym *s) {
 int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
                   double *W_removed_inf, char *msg) {
   asym s = {P - Q, d, cstar};
-  if (!(s.A > 0)) { /* Q* = 0: no slip, no wear */
-    *a_inf = cstar;
-    *W_removed_inf = 0;
-    return FW_OK;
-  }
   /* Phi and the volume are differences of O(c^2), O(c^3) terms taken at
-   * a_inf and c*: below this ratio, about Q* / (mu P), they lose all digits */
-  if (s.A < ASYM_MIN_RATIO * Q)
+   * a_inf and c*: below this Q* / (mu P) = A / P they lose all digits */
+  if (!(s.A >= ASYM_MIN_RATIO * P))
     return fw_error(msg, FW_ERR_DOMAIN,
                     "Q*/(mu P) = %.3g is below %.0e: the asymptotic closed "
                     "forms lose their accuracy there",
                     s.A / P, ASYM_MIN_RATIO);
   double lo = cstar * (1 + 1e-9), hi = 2 * cstar;
-  while (Phi_gap(hi, &s) < 0) hi *= 2;
-  while (Phi_gap(lo, &s) > 0) lo = cstar + 0.5 * (lo - cstar);
-  gsl_function F = {Phi_gap, &s};
-  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!rs) return fw_error(msg, FW_ERR_NOMEM, "out of memory (root solver)");
-  int status = gsl_root_fsolver_set(rs, &F, lo, hi);
-  for (int it = 0; status == GSL_SUCCESS && it < 200; it++) {
-    status = gsl_root_fsolver_iterate(rs);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(rs),
-                               gsl_root_fsolver_x_upper(rs), 0.0,
-                               4 * GSL_DBL_EPSILON) == GSL_SUCCESS)
-      break;
-  }
-  *a_inf = gsl_root_fsolver_root(rs);
-  gsl_root_fsolver_free(rs);
-  if (status != GSL_SUCCESS)
-    return fw_error(msg, FW_ERR_NO_CONVERGENCE, "a_inf: %s",
-                    gsl_strerror(status));
+  for (int k = 0; k < 60 && Phi_gap(hi, &s) < 0; k++) hi *= 2;
+  for (int k = 0; k < 60 && Phi_gap(lo, &s) > 0; k++)
+    lo = cstar + 0.5 * (lo - cstar);
+  int st = fw_root_bracketed(Phi_gap, &s, lo, hi, a_inf, "a_inf", msg);
+  if (st) return st;
   *W_removed_inf = volume_primitive(*a_inf, &s) - volume_primitive(cstar, &s);
   return FW_OK;
 }

@@ -42,6 +42,12 @@ int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg);
 /* The message buffer of a parameter set (fw_case_create reports there). */
 char *fw_params_msgbuf(fw_params *prm);
 
+/* ---- roots.c */
+/* Root of f in [lo, hi] (f(lo), f(hi) finite, of opposite sign, checked);
+ * what names the equation in messages. */
+int fw_root_bracketed(double (*f)(double, void *), void *par, double lo,
+                      double hi, double *root, const char *what, char *msg);
+
 /* ---- profile.c: flat punch with rounded edges (7.1), R = 1 */
 double fw_profile_f(double x, double d);
 /* Left side of the half-width equation a^2 acos(d/a) - d sqrt(a^2-d^2). */

@@ -6,8 +6,6 @@
  * d = 0 is the Hertz cylinder. All functions are homogeneous: scaling x, a, d
  * by L scales f by L^2 and the pressure by L. */
 #include <math.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include "fw_internal.h"
 
 double fw_profile_f(double x, double d) {
@@ -51,7 +49,6 @@ int fw_halfwidth_solve(double load, double d, double *a, char *msg) {
                     "half-width equation: load %.6g must be finite and > 0",
                     load);
   halfwidth_eq e = {d, M_PI * load};
-  gsl_function F = {halfwidth_residual, &e};
   double near_d = d > 0 ? cbrt(pow(1.5 * M_PI * load, 2) / (8.0 * d)) : 0;
   double lo = d, hi = d + sqrt(2.0 * load) + near_d;
   for (int k = 0; halfwidth_residual(hi, &e) < 0; k++) {
@@ -61,24 +58,13 @@ int fw_halfwidth_solve(double load, double d, double *a, char *msg) {
                       "bracket", load, d);
     hi = d + 2.0 * (hi - d);
   }
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!s) return fw_error(msg, FW_ERR_NOMEM, "out of memory (root solver)");
-  int status = gsl_root_fsolver_set(s, &F, lo, hi);
-  for (int it = 0; status == GSL_SUCCESS && it < 200; it++) {
-    status = gsl_root_fsolver_iterate(s);
-    lo = gsl_root_fsolver_x_lower(s);
-    hi = gsl_root_fsolver_x_upper(s);
-    if (gsl_root_test_interval(lo, hi, 0.0, 4 * GSL_DBL_EPSILON) ==
-        GSL_SUCCESS)
-      break;
-  }
-  *a = gsl_root_fsolver_root(s);
-  gsl_root_fsolver_free(s);
-  if (status != GSL_SUCCESS || !(*a > d))
+  int st = fw_root_bracketed(halfwidth_residual, &e, lo, hi, a,
+                             "half-width equation", msg);
+  if (!st && !(*a > d))
     return fw_error(msg, FW_ERR_NO_CONVERGENCE,
-                    "half-width equation for load %.6g, d = %.6g: %s", load, d,
-                    gsl_strerror(status));
-  return FW_OK;
+                    "half-width equation for load %.6g, d = %.6g: root at d",
+                    load, d);
+  return st;
 }
 
 /* pi-bar(x, a) = (1/pi^2)[2 sqrt(a^2-x^2) acos(d/a)

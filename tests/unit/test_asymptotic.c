@@ -310,11 +310,15 @@ static void test_ainf_trend_with_Q(void **state) {
   }
   assert_true(ai[1] > ai[0]); /* Q-bar = 0.788e-6 < 0.31e-5 */
   assert_true(Wi[1] > Wi[0]);
-  /* Q-bar = P-bar (Q* = 0): no slip, no wear */
-  acase s = make_case(0.631e-5, 0.631e-5, 0.002);
-  double a, W;
-  assert_int_equal(fw_asym_solve(s.P, s.Q, s.d, s.c, &a, &W, msg), FW_OK);
-  assert_true(a == s.c && W == 0.0);
+  /* Q-bar = P-bar (Q* = 0) and Q* / (mu P) below 1e-4: refused, named */
+  const double ratios[2] = {0.0, 0.5e-4};
+  for (int k = 0; k < 2; k++) {
+    acase s = make_case(0.631e-5, 0.631e-5 * (1 - ratios[k]), 0.002);
+    double a, W;
+    assert_int_equal(fw_asym_solve(s.P, s.Q, s.d, s.c, &a, &W, msg),
+                     FW_ERR_DOMAIN);
+    assert_non_null(strstr(msg, "Q*/(mu P)"));
+  }
 }
 
 /* p_inf: int_0^{c*} p_inf = P-bar/2 (load), and the contact equation
