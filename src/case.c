@@ -160,6 +160,10 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
   double L = c->a0, xs = 1.0 / (L * md->Lx), cs = c->cstar * L * md->Lx;
   for (size_t i = 0; i < n; i++) {
     double X = x[i] * xs;
+    if (!isfinite(X))
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "x[%zu] = %g is too far out for this case's units", i,
+                      x[i]);
     switch (field) {
     case FW_FIELD_PRESSURE:
       out[i] = fmax(0.0, interp(t, v, nn, X)) * L * md->Lp;
@@ -176,6 +180,10 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
       out[i] = fw_stress_sigma_xx(m + 1, t, p, q, md->mu, X) * L * md->Lp;
       break;
     }
+    if (!isfinite(out[i]))
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "x[%zu] = %g: the field is not representable there", i,
+                      x[i]);
   }
   return FW_OK;
 }

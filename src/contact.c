@@ -285,7 +285,7 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
     fw_state ta = *tr;
     double da = 1e-7 * tr->a;
     ta.a += da;
-    residual(c, &ta, h, wk->r0, 0);
+    if (residual(c, &ta, h, wk->r0, 0)) return -1;
     for (int i = 0; i < n1; i++)
       wk->J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
   } else if (residual(c, tr, h, wk->rhs, 0)) {
@@ -346,8 +346,8 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     fresh = tr->m != m || rho > CHORD_RATE;
     if (done && tr->m == m) {
       tr->newton_iters = it;
-      residual(c, tr, h, wk->rhs, 0); /* w, s at the final (p, a) */
-      if (finish(c, cs, tr, h))
+      /* w, s at the final (p, a) */
+      if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term",
                         dN);

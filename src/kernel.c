@@ -36,14 +36,34 @@ void fw_kernel_log_row(int m, const double *t, const double *gk, double *row) {
   for (int j = 0; j < m; j++) row[j] = fw_kernel_log_entry(j, t, gk);
 }
 
+/* Outside the contact the terms phi(x - t) + phi(x + t) ~ 2 x ln|x| cancel
+ * in the sum (sum_k D_k = 0); with u = t/x they are
+ *   phi(x - t) + phi(x + t) - 2 phi(x) = x psi(u),
+ *   psi(u) = (1 - u) ln(1 - u) + (1 + u) ln(1 + u) = sum_j u^(2j)/(j(2j-1)),
+ * which keeps the far field (~ -2 Q* / (pi x)) accurate at any distance. */
+static double psi(double u) {
+  if (fabs(u) < 0.25) { /* the series: terms fall by u^2 <= 1/16 */
+    double u2 = u * u, term = u2, sum = 0;
+    for (int j = 1; term > 1e-18 * sum || j == 1; j++) {
+      sum += term / (j * (2.0 * j - 1));
+      term *= u2;
+    }
+    return sum;
+  }
+  return (1 - u) * log1p(-u) + (1 + u) * log1p(u);
+}
+
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x) {
   double sum = 0.0, s_prev = 0.0;
+  int outside = fabs(x) > t[m];
   for (int k = 0; k <= m; k++) {
     double qk = k < m ? q[k] : 0.0;
     double s = k < m ? ((k + 1 < m ? q[k + 1] : 0.0) - qk) / (t[k + 1] - t[k])
                      : 0.0;
     double D = s_prev - s;
-    if (D != 0.0) sum += D * (fw_kernel_phi(x - t[k]) + fw_kernel_phi(x + t[k]));
+    if (D != 0.0)
+      sum += D * (outside ? x * psi(t[k] / x)
+                          : fw_kernel_phi(x - t[k]) + fw_kernel_phi(x + t[k]));
     s_prev = s;
   }
   return sum;

@@ -26,7 +26,7 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
                   double *w, double *s, double *dw_dsig, double *dw_dp) {
   for (int sg = 1; sg >= -1; sg -= 2) {
     double D = 1.0 - sg * h * gkt * p * p;
-    if (!(D > 0)) return -1;
+    if (!(D > 0)) continue; /* no solution with this sign of s */
     double wv = (B + sg * h * p * sig) / D;
     double sv = sig + gkt * p * wv;
     if (sg == 1 ? sv >= 0 : sv <= 0) {
@@ -37,6 +37,7 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
       return 0;
     }
   }
+  if (!(1.0 - h * gkt * p * p > 0)) return -1; /* neither sign of s works */
   /* sv changed sign between the branches only through rounding: s = 0 */
   *w = B;
   *s = 0;
@@ -68,8 +69,7 @@ static double history(fw_case *c, double dN, int scheme) {
   return h;
 }
 
-/* Linear interpolation on the fixed mesh with one extra node (xb, vb): the
- * moving node b of an earlier state carries its own value. */
+/* The fixed element [X_k, X_k+1] holding x (binary search). */
 static int interval(const fw_mesh *mesh, double x) {
   int lo = 0, hi = mesh->M;
   while (hi - lo > 1) {
@@ -83,6 +83,8 @@ static double lin(double x0, double v0, double x1, double v1, double x) {
   return v0 + (v1 - v0) * (x - x0) / (x1 - x0);
 }
 
+/* Linear interpolation on the fixed mesh with one extra node (xb, vb): the
+ * moving node b of an earlier state carries its own value. */
 static double with_node(const fw_mesh *mesh, const double *v, double xb,
                         double vb, double x) {
   int k = interval(mesh, x);

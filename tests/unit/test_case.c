@@ -494,6 +494,34 @@ static void test_sigma_needs_mu(void **state) {
   fw_case_destroy(c);
 }
 
+/* Far from the contact the surface stress is that of a point force: the
+ * Hilbert transform of q tends to -(total shear)/x, so
+ * x sigma-bar(x) -> -(2 mu/pi) * 2 int_0^a q-bar dx, the integral taken from
+ * the getters (trapezoid rule, exact for the piecewise-linear q), up to
+ * O((a/x)^2) = 1e-6 at x = 1e3 a. Checked out to x = 1e30 a (the far-field
+ * sum must not cancel); tolerance 1e-6 relative plus 1e3 eps for the
+ * summation over ~100 nodes. */
+static void test_sigma_far_field(void **state) {
+  (void)state;
+  fw_case *c = make(FWT_Q_BAR_HI, 0, FWT_D_BAR, 100, 1);
+  size_t n = 0;
+  assert_int_equal(fw_get_nodes(c, 0, NULL, &n), FW_OK);
+  double *t = malloc(2 * n * sizeof *t), *q = t + n;
+  assert_non_null(t);
+  assert_int_equal(fw_get_nodes(c, n, t, &n), FW_OK);
+  assert_int_equal(fw_get_shear(c, n, t, q), FW_OK);
+  double Q = 0;
+  for (size_t i = 0; i + 1 < n; i++) Q += (q[i] + q[i + 1]) * (t[i + 1] - t[i]);
+  double a = scalar(c, FW_SCALAR_A), want = -(2 * MU / M_PI) * Q;
+  for (double f = 1e3; f <= 1e30; f *= 1e3) {
+    double x = -f * a, sg = 0;
+    assert_int_equal(fw_get_sigma_xx(c, 1, &x, &sg), FW_OK);
+    assert_close(x * sg, want, 1e-6 + 1e3 * FW_EPS, 0);
+  }
+  free(t);
+  fw_case_destroy(c);
+}
+
 /* sigma_xx is defined on the whole line and finite: at the nodes (including
  * +-c* and +-a), at 2001 points of [-20 a, 20 a], at N = 0 and after 2e4
  * cycles. Far from the contact it is the field of the total shear Q* only:
@@ -652,6 +680,7 @@ int main(void) {
       cmocka_unit_test(test_asymptotic_domain_at_c_star),
       cmocka_unit_test(test_sigma_needs_mu),
       cmocka_unit_test(test_sigma_defined_everywhere),
+      cmocka_unit_test(test_sigma_far_field),
       cmocka_unit_test(test_null_handle_everywhere),
       cmocka_unit_test(test_getter_arguments),
       cmocka_unit_test(test_strerror),
