@@ -210,8 +210,9 @@ typedef enum {
   FW_SCALAR_A_INF = 6,         /* a_inf: w_inf(c*) = 0 */
   FW_SCALAR_W_INF = 7,         /* W_inf (one side) */
   FW_SCALAR_W_REMOVED_INF = 8, /* (1 - gamma) W_inf, independent of gamma */
-  FW_SCALAR_P_MAX = 9,         /* max p(x,N) over the mesh nodes */
-  FW_SCALAR_P_MIN_RAW = 10,    /* min nodal p before clipping (<= 0 shows the
+  FW_SCALAR_P_MAX = 9,         /* max p(x,N) over the unknown nodes */
+  FW_SCALAR_P_MIN_RAW = 10,    /* min(0, min nodal p before clipping) over the
+                                  unknown nodes (< 0 shows the
                                   undershoot the getters clip away) */
   FW_SCALAR_A0_DISCRETE = 11,  /* a(0) of the discrete contact solver */
   FW_SCALAR_DN_LAST = 12,      /* block size of the last accepted step */

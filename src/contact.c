@@ -32,7 +32,6 @@
 #define LEAVE 0.10
 #define NEWTON_MAXIT 40
 #define NEWTON_TOL 1e-12   /* max |dp|, |da| in the scaled units (p, a ~ 1) */
-#define NEWTON_FLOOR 1e-8  /* accepted when the steps stop shrinking */
 #define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
 
 int fw_state_alloc(fw_state *s, int M) {
@@ -339,7 +338,7 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     double rho = step / prev_step;
     int done = step <= NEWTON_TOL ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= NEWTON_TOL) ||
-               (step <= NEWTON_FLOOR && rho > 0.25);
+               (step <= FW_NEWTON_FLOOR && rho > 0.25);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
      * the node set changed */

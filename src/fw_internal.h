@@ -168,6 +168,9 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh);
 void fw_work_free(fw_work *wk);
 
 /* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
+/* Newton stops when its updates (p, a in the scaled units) stagnate below
+ * this; the tests derive their tolerances from it. */
+#define FW_NEWTON_FLOOR 1e-8
 /* Solve the cycle equations for the trial state given the committed state
  * cs, the wear history wk.bhist and the step coefficient h of the time
  * scheme (w = B + h |s| p; h = 0: the wear-free initial contact). dN only

@@ -1,5 +1,7 @@
 /* The one tolerance helper of the unit tests (CMocka 1.1.5's
- * assert_float_equal casts to float). */
+ * assert_float_equal casts to float). GSL's default error handler, which
+ * aborts, stays installed in every test program: a library path that
+ * reached it would fail the test. */
 #ifndef FW_TEST_UTIL_H
 #define FW_TEST_UTIL_H
 #include <math.h>

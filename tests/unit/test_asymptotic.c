@@ -485,7 +485,6 @@ static void test_hertz_limit(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_ainf_root_of_57),
       cmocka_unit_test(test_wear_profile_and_volume),

@@ -1,8 +1,8 @@
 /* Unit tests of contact.c: the discrete contact problem (6.2) with the load
  * condition, solved by Newton in (p, a).
  *
- * Independent references: the closed-form half-width equations of method
- * notes C4 (evaluated here in long double), the Hertz limit d = 0
+ * Independent references: the closed-form half-width equations (README
+ * correction 4; evaluated here in long double), the Hertz limit d = 0
  * (a(0)^2 = 2 P-bar, c*^2 = 2 Q-bar, p = sqrt(a^2 - x^2)/pi), the closed-form
  * initial pressure pi-bar(x, a0) (C1; profile.c, itself tested against
  * quadrature in test_profile.c), mesh refinement (observed orders from
@@ -147,9 +147,9 @@ static void orders_within(const double *e, double lo, double hi) {
  * delta = FW_EDGE_FRACTION h_travel proportional to 1/n (shrinking only delta
  * at fixed n cuts it, measured), so first order is what this discretisation
  * gives; linear elements cannot give more than second order. Asserted:
- * orders in [0.8, 2.5] and each error below 1.5 x the measured one. (Method
- * notes section 3 report second order and 6e-6 at n = 200 for a mesh with a
- * as a graded node: this solver is first order, 1.4e-4 at n = 200.)
+ * orders in [0.8, 2.5] and each error below 1.5 x the measured one. (A mesh
+ * with a as a graded node reaches second order, about 6e-6 at n = 200; this
+ * solver's moving edge element is first order, 1.4e-4 at n = 200.)
  *
  * Measured p errors (of p(0)): 1.52e-2, 7.59e-3, 3.72e-3, 1.84e-3 (order
  * 1.0), largest just beside x = d, where dp/dx has a log singularity the

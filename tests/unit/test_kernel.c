@@ -216,7 +216,6 @@ static void test_g_second_t_derivative(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_log_row_against_quadrature),
       cmocka_unit_test(test_hilbert_against_quadrature),

@@ -129,7 +129,6 @@ static void test_mesh_refuses_too_few_nodes(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mesh_paper_cases),
       cmocka_unit_test(test_mesh_hertz_and_unit_cases),

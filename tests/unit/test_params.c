@@ -1,7 +1,7 @@
 /* Unit tests of params.c (and the refusals of fw_case_create): the bounds of
  * every key, unit systems, integer keys, the relations checked when a case
- * is built, NULL pointers, and the SI <-> dimensionless reduction (method
- * notes C3) checked by running an SI case against its dimensionless twin.
+ * is built, NULL pointers, and the SI <-> dimensionless reduction (README
+ * correction 3) checked by running an SI case against its dimensionless twin.
  *
  * Independent references: the bounds reported by fw_param_bounds are
  * probed with the neighbouring doubles (nextafter), NaN and +-inf; messages
@@ -411,8 +411,8 @@ static void same_profile(const double *si, const double *dl, double scale,
  * library's reduction by at most a rounding each, x-bar -> x is exact
  * because R is a power of two, and each output passes through at most three
  * roundings of unit factors in the library and two in this test. Measured:
- * every profile bit-identical (difference 0) with the C3 formulas written
- * as in the notes. A wrong scaling (the printed s/R or
+ * every profile bit-identical (difference 0) with the correction-3 formulas
+ * written out here. A wrong scaling (the printed s/R or
  * pi mu E* / (2 k_t)) changes the results at order 1 (mu = 0.8 here). */
 static void test_si_matches_dimensionless(void **state) {
   (void)state;

@@ -234,7 +234,7 @@ static void test_pressure_solves_contact_equation(void **state) {
 
 /* The printed pressure (denominators y1 + 1 and y1 - 1) against the
  * corrected one (C1): the printed variant also vanishes at x = a, but misses
- * the load: for the paper's a(0), d by 8.46 % (the notes quote ~8.6 %) and it
+ * the load: for the paper's a(0), d by 8.46 % and it
  * is not even in x. This documents why C1 is needed; the corrected form meets
  * the load to quadrature accuracy (test above). */
 static double printed_raw(double x, double a, double d) {
@@ -439,7 +439,6 @@ static void test_outer_H_M_derivatives(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_profile_matches_71),
       cmocka_unit_test(test_pressure_hertz_limit),

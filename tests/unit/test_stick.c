@@ -246,7 +246,6 @@ static void test_stick_refuses_nonpositive_load(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cstar_satisfies_37),
       cmocka_unit_test(test_qstar_load_and_ends),

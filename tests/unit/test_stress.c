@@ -162,7 +162,6 @@ static void test_sigma_hertz_second_order(void **state) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sigma_against_quadrature),
       cmocka_unit_test(test_sigma_hertz_second_order),

@@ -3,8 +3,8 @@
  * and the acceptance of a step.
  *
  * Independent references:
- *  - the exact invariance of the model under K_w -> 2 K_w, N -> N/2 (method
- *    notes section 2): with identical block sequences (every block halved)
+ *  - the exact invariance of the model under K_w -> 2 K_w, N -> N/2 (K_w and
+ *    N enter (6.3) only as their product): with identical block sequences (every block halved)
  *    the discrete scheme sees the same products K_w dN, so the states agree
  *    to rounding;
  *  - a finer run: blocks of dN cycles against the paper's dN = 1 over
@@ -304,13 +304,12 @@ static void test_refused_step_leaves_state_unchanged(void **state) {
 /* Wear at every fixed mesh node (fw_internal.h: the nodes the wear lives on)
  * and W after every step, against the previous step.
  * Tolerance, per node and step: the solver accepts a step when its Newton
- * updates stagnate below NEWTON_FLOOR = 1e-8 in the scaled pressure
+ * updates stagnate below FW_NEWTON_FLOOR (fw_internal.h) in the scaled pressure
  * (p-bar / a0), and the wear responds to a pressure error dp through
  * w = B + h |s| p with h <= 2 K_w dN (both schemes), so a converged step may
  * move w by up to 2 K_w-bar dN |s-bar| 1e-8 a0 (the slip taken at both ends
  * of the step), plus 1e-13 of w_max for rounding. W: the same bound
  * integrated, taken as the largest nodal bound times the slip-zone width. */
-#define NEWTON_FLOOR 1e-8
 typedef struct {
   double *x, *w0, *w1, *s0, *s1;
   size_t n;
@@ -329,7 +328,7 @@ static int mono_hook(fw_case *c, void *ctx) {
   double wmax = absmax(m->w1, (int)m->n), tmax = 0;
   for (size_t i = 0; i < m->n; i++) {
     double tol = 2 * Kw * dN * fmax(fabs(m->s0[i]), fabs(m->s1[i])) *
-                     NEWTON_FLOOR * m->a0 + 1e-13 * wmax;
+                     FW_NEWTON_FLOOR * m->a0 + 1e-13 * wmax;
     tmax = fmax(tmax, tol);
     double d = m->w1[i] - m->w0[i];
     if (d < 0 && -d / tol > m->worst_ratio) {
