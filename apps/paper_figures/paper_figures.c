@@ -19,6 +19,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -739,6 +740,29 @@ static void collect(const study *s, registry *g) {
 
 static const char *yes(int v) { return v ? "**confirmed**" : "**contradicted**"; }
 
+/* A Markdown table of one quantity of the paper's cases at the profile N
+ * (N > 0) and in the limit: the array and the limit are members of case_run
+ * at the offsets arr and lim; fmt prints one cell. */
+static void limit_table(FILE *f, const case_run *R, const char *fmt,
+                        size_t arr, size_t lim) {
+  fprintf(f, "| case |");
+  for (int k = 1; k < NPROF; k++)
+    fprintf(f, " N = %s |", PROF_LABEL[k]);
+  fprintf(f, " inf |\n|---|");
+  for (int k = 1; k <= NPROF; k++)
+    fprintf(f, "---:|");
+  fprintf(f, "\n");
+  for (int i = 0; i < NPAPER; i++) {
+    const char *base = (const char *)&R[i];
+    const double *v = (const double *)(base + arr);
+    fprintf(f, "| %s |", R[i].def->name);
+    for (int k = 1; k < NPROF; k++)
+      fprintf(f, fmt, v[k]);
+    fprintf(f, fmt, *(const double *)(base + lim));
+    fprintf(f, "\n");
+  }
+}
+
 static void write_numbers(const study *s, const char *path) {
   FILE *f = fopen(path, "w");
   if (!f)
@@ -895,20 +919,9 @@ static void write_numbers(const study *s, const char *path) {
           yes(s->verdict[CL_WEAR_MIDDLE]));
   fprintf(f, "Position of max w in the slip zone, xi = (x - c*)/(a(N) - c*) "
              "(0 at c*, 1 at the edge); criterion 0.2 <= xi <= 0.8 (inside, away from "
-             "both ends).\n\n"
-             "| case |");
-  for (int k = 1; k < NPROF; k++)
-    fprintf(f, " N = %s |", PROF_LABEL[k]);
-  fprintf(f, " inf |\n|---|");
-  for (int k = 1; k <= NPROF; k++)
-    fprintf(f, "---:|");
-  fprintf(f, "\n");
-  for (int i = 0; i < NPAPER; i++) {
-    fprintf(f, "| %s |", R[i].def->name);
-    for (int k = 1; k < NPROF; k++)
-      fprintf(f, " %.3f |", R[i].xiw[k]);
-    fprintf(f, " %.3f |\n", R[i].xiw_inf);
-  }
+             "both ends).\n\n");
+  limit_table(f, R, " %.3f |", offsetof(case_run, xiw),
+              offsetof(case_run, xiw_inf));
   {
     double lo1 = HUGE_VAL, hi1 = -HUGE_VAL, loi = HUGE_VAL, hii = -HUGE_VAL;
     for (int i = 0; i < NPAPER; i++) {
@@ -927,19 +940,9 @@ static void write_numbers(const study *s, const char *path) {
 
   fprintf(f, "\n### 8. |w'(c*+)| grows with N: %s\n\n",
           yes(s->verdict[CL_WEAR_SLOPE]));
-  fprintf(f, "Secant slope w(c* + h)/h, h = 0.02 (a_inf - c*).\n\n| case |");
-  for (int k = 1; k < NPROF; k++)
-    fprintf(f, " N = %s |", PROF_LABEL[k]);
-  fprintf(f, " inf |\n|---|");
-  for (int k = 1; k <= NPROF; k++)
-    fprintf(f, "---:|");
-  fprintf(f, "\n");
-  for (int i = 0; i < NPAPER; i++) {
-    fprintf(f, "| %s |", R[i].def->name);
-    for (int k = 1; k < NPROF; k++)
-      fprintf(f, " %.4g |", R[i].wslope[k]);
-    fprintf(f, " %.4g |\n", R[i].wslope_inf);
-  }
+  fprintf(f, "Secant slope w(c* + h)/h, h = 0.02 (a_inf - c*).\n\n");
+  limit_table(f, R, " %.4g |", offsetof(case_run, wslope),
+              offsetof(case_run, wslope_inf));
 
   fprintf(f, "\n### 9. The maximum tensile sigma_xx moves from x = -a(0) to "
              "x = -c*: %s\n\n",
