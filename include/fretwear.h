@@ -109,8 +109,14 @@ typedef enum {
   FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
   FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
   /* solver */
-  FW_NODES = 64, /* number of mesh elements n (an integer), default 200 */
-  FW_SCHEME = 65 /* time scheme of fw_step_block, an fw_scheme value */
+  FW_NODES = 64,  /* number of mesh elements n (an integer), default 200 */
+  FW_SCHEME = 65, /* time scheme of fw_step_block and fw_advance, an
+                     fw_scheme value */
+  FW_RTOL = 66,   /* relative tolerance of fw_advance's local error per
+                     block, default 1e-4; meaningful down to about 1e-7 (the
+                     edge's discrete events) */
+  FW_ATOL = 67    /* absolute tolerance on the wear w, in the case's wear
+                     units, default 0 (purely relative) */
 } fw_param;
 
 /* Time schemes for blocks of cycles (values of FW_SCHEME). */
@@ -169,6 +175,29 @@ FW_API int fw_step_cycle(fw_case *c);
  * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN. */
 FW_API int fw_step_block(fw_case *c, double dN);
 
+/* Advance to N_target cycles (> the current N) with blocks chosen by local
+ * error control, as an ODE integrator does: each block's local error is
+ * estimated by comparing the implicit solution with an explicit predictor
+ * (Milne's device) on the wear w, the pressure p and the half-width a, and
+ * kept below FW_RTOL times their size (plus FW_ATOL on w); a block that fails
+ * the test, does not converge or rings is rejected (nothing changes) and
+ * retried smaller; accepted blocks grow by at most 2x. The case's FW_SCHEME
+ * is used (FW_SCHEME_BDF2 is recommended: it stays accurate in blocks far
+ * longer than the fastest wear time). The last block ends exactly at
+ * N_target. N_target = +infinity jumps to the closed-form asymptotic state
+ * (5.1)-(5.7): afterwards the getters return p_inf, w_inf, a_inf, W_inf (N is
+ * reported as +HUGE_VAL) and stepping is refused (FW_ERR_DOMAIN). On a
+ * failure (FW_ERR_NO_CONVERGENCE after 30 rejections in a row) the case holds
+ * the last accepted state, consistent, at the N fw_get_cycles reports. */
+FW_API int fw_advance(fw_case *c, double N_target);
+/* Advance as fw_advance until the running-in has ended: a(N) and W(N) have
+ * changed by less than FW_RTOL of themselves over the last decade of N.
+ * FW_SCALAR_N_STEADY then gives the start of that decade (the N at which the
+ * running-in ended, to the tolerance); the case is left at the N where it was
+ * detected (about 10x that). FW_ERR_NO_CONVERGENCE if N_max is reached first
+ * (the case is then at N_max). */
+FW_API int fw_advance_to_steady_state(fw_case *c, double N_max);
+
 /* ---------------------------------------------------------------- results */
 
 /* Fields at caller-given points x[0..n-1] (the contact is symmetric; x < 0
@@ -216,7 +245,12 @@ typedef enum {
                                   undershoot the getters clip away) */
   FW_SCALAR_A0_DISCRETE = 11,  /* a(0) of the discrete contact solver */
   FW_SCALAR_DN_LAST = 12,      /* block size of the last accepted step */
-  FW_SCALAR_NEWTON_ITERS = 13  /* Newton iterations of the last step */
+  FW_SCALAR_NEWTON_ITERS = 13, /* Newton iterations of the last step */
+  FW_SCALAR_N_STEADY = 14,     /* N at which the running-in ended (see
+                                  fw_advance_to_steady_state); FW_ERR_DOMAIN
+                                  until it has been detected */
+  FW_SCALAR_STEPS = 15,        /* accepted steps (cycles or blocks) so far */
+  FW_SCALAR_REJECTED = 16      /* blocks fw_advance rejected so far */
 } fw_scalar;
 
 FW_API int fw_get_scalar(fw_case *c, fw_scalar key, double *value);
@@ -226,6 +260,47 @@ FW_API int fw_get_half_width(fw_case *c, double *a);
 FW_API int fw_get_stick_half_width(fw_case *c, double *c_star);
 FW_API int fw_get_wear_volume(fw_case *c, double *W);
 FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
+
+/* ---------------------------------------------------------------- errors */
+
+/* Every result can say how accurate it is. Two sources, reported apart:
+ *   FW_ERROR_TIME  the error of the stepping in N: each step's local error
+ *                  (Milne's device, as in fw_advance, also for
+ *                  fw_step_cycle and fw_step_block) carried forward with
+ *                  the decay the solution itself shows (errors made during
+ *                  the running-in fade as the state approaches the
+ *                  asymptote); 0 at N = 0 and at N = infinity;
+ *   FW_ERROR_MESH  the discretisation error of the mesh of n elements,
+ *                  by Richardson extrapolation against a companion run on
+ *                  2n elements brought to the same N (fw_estimate_mesh_error;
+ *                  first order assumed: 2 |y(n) - y(2n)|, which also bounds
+ *                  a second-order error, by 1.5x);
+ *   FW_ERROR_TOTAL their sum.
+ * Estimates are absolute, in the units of the result. */
+typedef enum {
+  FW_ERROR_TIME = 0,
+  FW_ERROR_MESH = 1,
+  FW_ERROR_TOTAL = 2
+} fw_error_kind;
+
+/* Bring the mesh-error companion (2n elements, same tolerances) to the
+ * case's N; it is kept and continued by later calls, so estimating along a
+ * run costs one run on 2n elements. Needed before FW_ERROR_MESH or
+ * FW_ERROR_TOTAL is asked for at this N (FW_ERR_DOMAIN otherwise). Memory:
+ * about 4x that of the case. */
+FW_API int fw_estimate_mesh_error(fw_case *c);
+/* Error estimate of a scalar: FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED,
+ * FW_SCALAR_P_MAX; the closed forms (c*, a(0), a_inf, W_inf, ...) and N
+ * report 0, FW_SCALAR_A0_DISCRETE its exact error |a0_discrete - a(0)|.
+ * Other keys: FW_ERR_BAD_ARGUMENT. */
+FW_API int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
+                               double *err);
+/* Error estimate of a field at x[0..n-1]: FW_FIELD_PRESSURE, FW_FIELD_SHEAR
+ * and FW_FIELD_WEAR for every kind (the time part is the estimate's maximum
+ * over the contact, the mesh part pointwise); FW_FIELD_SLIP and
+ * FW_FIELD_SIGMA_XX for FW_ERROR_MESH only. */
+FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
+                              size_t n, const double *x, double *out);
 
 /* Mesh nodes in [0, a(N)] of the current state: *count receives the number
  * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,

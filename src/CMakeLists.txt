@@ -1,6 +1,6 @@
 set(FW_SOURCES
   errors.c params.c roots.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
-  stress.c asymptotic.c case.c)
+  stress.c asymptotic.c case.c step_error.c adapt.c estimate.c)
 
 # One set of objects gives the installed shared library (only fw_ symbols
 # visible) and a static archive the unit tests link to reach internal modules.

@@ -64,7 +64,21 @@ void fw_case_destroy(fw_case *c) {
   fw_state_free(&c->trial);
   fw_work_free(&c->wk);
   free(c->qstar);
+  fw_case_destroy(c->fine);
   free(c);
+}
+
+int fw_case_from_model(const fw_model *m, fw_case **out, char *msg) {
+  fw_case *c = calloc(1, sizeof *c);
+  if (!c) return fw_error(msg, FW_ERR_NOMEM, "out of memory (case)");
+  c->model = *m;
+  int st = setup(c, msg);
+  if (st) {
+    fw_case_destroy(c);
+    return st;
+  }
+  *out = c;
+  return FW_OK;
 }
 
 int fw_case_create(fw_params *prm, fw_case **out) {
@@ -72,17 +86,11 @@ int fw_case_create(fw_params *prm, fw_case **out) {
   *out = NULL;
   if (!prm) return FW_ERR_NULL;
   char *msg = fw_params_msgbuf(prm);
-  fw_case *c = calloc(1, sizeof *c);
-  if (!c) return fw_error(msg, FW_ERR_NOMEM, "out of memory (case)");
-  int st = fw_params_to_model(prm, &c->model, msg);
-  if (!st) st = setup(c, msg);
-  if (st) {
-    fw_case_destroy(c);
-    return st;
-  }
-  msg[0] = '\0';
-  *out = c;
-  return FW_OK;
+  fw_model m;
+  int st = fw_params_to_model(prm, &m, msg);
+  if (!st) st = fw_case_from_model(&m, out, msg);
+  if (!st) msg[0] = '\0';
+  return st;
 }
 
 const char *fw_case_errmsg(const fw_case *c) {
@@ -91,6 +99,9 @@ const char *fw_case_errmsg(const fw_case *c) {
 
 static int step(fw_case *c, double dN, int scheme) {
   if (!c) return FW_ERR_NULL;
+  if (c->at_infinity)
+    return fw_error(c->msg, FW_ERR_DOMAIN,
+                    "the case is at N = infinity (the closed-form asymptote)");
   if (!(dN > 0) || !isfinite(dN))
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "block dN = %g must be finite and > 0", dN);
@@ -142,6 +153,7 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
   int st = check_points(c, n, x, out);
   if (st) return st;
   if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_xx"))) return st;
+  if (c->at_infinity) return fw_get_asymptotic_field(c, field, n, x, out);
   const fw_model *md = &c->model;
   const fw_state *s = &c->st;
   int m = s->m, nn = m + 2; /* nodes X_0..X_{m-1}, b, a */
@@ -254,18 +266,6 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
   return FW_OK;
 }
 
-/* W(N) = int_{c*}^{a} w dx of the linear interpolant on the fixed mesh. */
-static double wear_volume(const fw_case *c) {
-  const double *X = c->mesh.X, *w = c->st.w;
-  double a = c->st.a, W = 0;
-  for (int k = c->mesh.ic; k < c->mesh.M && X[k] < a; k++) {
-    double x1 = fmin(X[k + 1], a);
-    double w1 = w[k] + (w[k + 1] - w[k]) * (x1 - X[k]) / (X[k + 1] - X[k]);
-    W += 0.5 * (w[k] + w1) * (x1 - X[k]);
-  }
-  return W;
-}
-
 int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
   if (!c) return FW_ERR_NULL;
   if (!value) return fw_error(c->msg, FW_ERR_NULL, "value pointer is NULL");
@@ -273,13 +273,26 @@ int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
   const fw_state *s = &c->st;
   double L = c->a0, Lx = L * md->Lx, LW = L * L * L * md->LW;
   double pmax = 0, pmin = HUGE_VAL;
+  if (c->at_infinity) { /* the closed-form asymptote */
+    switch (key) {
+    case FW_SCALAR_N: *value = HUGE_VAL; return FW_OK;
+    case FW_SCALAR_A: key = FW_SCALAR_A_INF; break;
+    case FW_SCALAR_W: key = FW_SCALAR_W_INF; break;
+    case FW_SCALAR_W_REMOVED: key = FW_SCALAR_W_REMOVED_INF; break;
+    case FW_SCALAR_P_MAX:
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "p_inf is unbounded at x = +-c*: no maximum");
+    case FW_SCALAR_P_MIN_RAW: *value = 0; return FW_OK;
+    default: break;
+    }
+  }
   switch (key) {
   case FW_SCALAR_N: *value = s->N; break;
   case FW_SCALAR_A: *value = s->a * Lx; break;
   case FW_SCALAR_C_STAR: *value = c->cstar * Lx; break;
-  case FW_SCALAR_W: *value = wear_volume(c) * LW; break;
+  case FW_SCALAR_W: *value = c->st.W * LW; break;
   case FW_SCALAR_W_REMOVED:
-    *value = (1.0 - c->gamma) * wear_volume(c) * LW;
+    *value = (1.0 - c->gamma) * c->st.W * LW;
     break;
   case FW_SCALAR_A0: *value = Lx; break;
   case FW_SCALAR_A_INF: *value = c->a_inf * Lx; break;
@@ -299,6 +312,15 @@ int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
   case FW_SCALAR_A0_DISCRETE: *value = c->a0_discrete * Lx; break;
   case FW_SCALAR_DN_LAST: *value = s->dN_last; break;
   case FW_SCALAR_NEWTON_ITERS: *value = s->newton_iters; break;
+  case FW_SCALAR_N_STEADY:
+    if (!c->steady_found)
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "no steady state detected yet (N = %.6g); see "
+                      "fw_advance_to_steady_state", s->N);
+    *value = c->N_steady;
+    break;
+  case FW_SCALAR_STEPS: *value = (double)s->steps; break;
+  case FW_SCALAR_REJECTED: *value = (double)c->rejected; break;
   default:
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown scalar key %d",
                     (int)key);
@@ -325,6 +347,9 @@ int fw_get_removed_volume(fw_case *c, double *W_removed) {
 int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count) {
   if (!c) return FW_ERR_NULL;
   if (!count) return fw_error(c->msg, FW_ERR_NULL, "count pointer is NULL");
+  if (c->at_infinity)
+    return fw_error(c->msg, FW_ERR_DOMAIN,
+                    "the case is at N = infinity: the closed form has no mesh");
   size_t nn = (size_t)c->st.m + 2;
   *count = nn;
   if (x) {

@@ -33,38 +33,39 @@
 #define NEWTON_MAXIT 40
 #define NEWTON_TOL 1e-12   /* max |dp|, |da| in the scaled units (p, a ~ 1) */
 #define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
+#define KINK_FLOOR 1e-7    /* alternating Newton updates accepted below */
+
+/* The arrays of a state, in one list for alloc, free and copy. */
+#define STATE_ARRAYS(x) {&(x)->p, &(x)->w, &(x)->w_prev, &(x)->s}
+#define N_STATE_ARRAYS 4
 
 int fw_state_alloc(fw_state *s, int M) {
-  size_t n = (size_t)M + 1;
   memset(s, 0, sizeof *s);
-  s->p = calloc(n, sizeof *s->p);
-  s->w = calloc(n, sizeof *s->w);
-  s->w_prev = calloc(n, sizeof *s->w_prev);
-  s->s = calloc(n, sizeof *s->s);
-  return (s->p && s->w && s->w_prev && s->s) ? FW_OK : FW_ERR_NOMEM;
+  double **arr[N_STATE_ARRAYS] = STATE_ARRAYS(s);
+  for (int k = 0; k < N_STATE_ARRAYS; k++)
+    if (!(*arr[k] = calloc((size_t)M + 1, sizeof **arr[k]))) return FW_ERR_NOMEM;
+  return FW_OK;
 }
 
 void fw_state_free(fw_state *s) {
-  free(s->p);
-  free(s->w);
-  free(s->w_prev);
-  free(s->s);
-  s->p = s->w = s->w_prev = s->s = NULL;
+  double **arr[N_STATE_ARRAYS] = STATE_ARRAYS(s);
+  for (int k = 0; k < N_STATE_ARRAYS; k++) {
+    free(*arr[k]);
+    *arr[k] = NULL;
+  }
 }
 
 /* Copy everything but the arrays' identities. */
 void fw_state_copy(fw_state *dst, const fw_state *src, int M) {
-  size_t n = (size_t)M + 1;
   fw_state keep = *dst;
   *dst = *src;
-  dst->p = keep.p;
-  dst->w = keep.w;
-  dst->w_prev = keep.w_prev;
-  dst->s = keep.s;
-  memcpy(dst->p, src->p, n * sizeof *dst->p);
-  memcpy(dst->w, src->w, n * sizeof *dst->w);
-  memcpy(dst->w_prev, src->w_prev, n * sizeof *dst->w_prev);
-  memcpy(dst->s, src->s, n * sizeof *dst->s);
+  double **d[N_STATE_ARRAYS] = STATE_ARRAYS(dst);
+  double **k[N_STATE_ARRAYS] = STATE_ARRAYS(&keep);
+  double **sr[N_STATE_ARRAYS] = STATE_ARRAYS((fw_state *)src);
+  for (int j = 0; j < N_STATE_ARRAYS; j++) {
+    *d[j] = *k[j];
+    memcpy(*d[j], *sr[j], ((size_t)M + 1) * sizeof **d[j]);
+  }
 }
 
 int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
@@ -73,7 +74,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->M = mesh->M;
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->pc, &wk->qc,
-                    &wk->wc, &wk->sc, &wk->bhist};
+                    &wk->wc, &wk->sc, &wk->bhist, &wk->lerr};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -95,7 +96,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
-                   wk->bhist, wk->G, wk->Kfix, wk->K, wk->J};
+                   wk->bhist, wk->lerr, wk->G, wk->Kfix, wk->K, wk->J};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   memset(wk, 0, sizeof *wk);
@@ -334,11 +335,16 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the
      * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
-     * slip-zone pressure vanishes and the edge is weakly determined). */
+     * slip-zone pressure vanishes and the edge is weakly determined), or
+     * when they alternate between two iterates (rho ~ 1) no farther apart
+     * than KINK_FLOOR: the residual has kinks in a of that size (the wear
+     * history at the new b is interpolated across the last b, a node of it,
+     * and a block of dN -> 0 puts the two on top of each other). */
     double rho = step / prev_step;
     int done = step <= NEWTON_TOL ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= NEWTON_TOL) ||
-               (step <= FW_NEWTON_FLOOR && rho > 0.25);
+               (step <= FW_NEWTON_FLOOR && rho > 0.25) ||
+               (it > 4 && step <= KINK_FLOOR && fabs(rho - 1) < 0.1);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
      * the node set changed */

@@ -32,6 +32,7 @@ typedef struct {
   int has_mu;
   int nodes;
   int scheme; /* fw_scheme of fw_step_block */
+  double rtol, atol; /* fw_advance's tolerances (atol in the caller's w units) */
   fw_units units;
   /* SI scales (1 for dimensionless): x_SI = Lx * x_bar etc. */
   double Lx, Lp, Lq, Ls, Lw, LW;
@@ -119,6 +120,16 @@ typedef struct {
   double s_edge; /* slip at the moving edge x = a */
   double dN_last;
   int newton_iters;
+  /* the error estimate (step_error.c), set on commit */
+  int nhist;            /* earlier states behind this one: 0, 1 or 2 */
+  double a_prev, a_prev2, dN_prev2; /* a of those states; the block before
+                                       dN_last */
+  double p_max, p_max_prev, p_max_prev2; /* max p of this state and those */
+  int m_prev, m_prev2;  /* their active fixed nodes */
+  double W;             /* wear volume of this state (one side) */
+  double vel_a, vel_W, vel_p, vel_w; /* |change| / dN over the last step */
+  double err_a, err_W, err_p, err_w; /* carried time-error estimates */
+  long steps;           /* accepted steps since N = 0 */
 } fw_state;
 
 /* Work arrays of the contact solver, sized for all fixed nodes plus b, a. */
@@ -137,11 +148,13 @@ typedef struct {
   double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
   double *pc, *qc, *wc, *sc; /* p, q, w, s at the collocation points */
   double *bhist; /* wear history B of the step at the fixed nodes (wear.c) */
+  double *lerr;  /* local error of the step's wear at the fixed nodes */
   double hc0, hc1, hr; /* B = hc0 w(N) + hc1 w(N - dN_prev) + hr |s| p(N) */
   int *ipiv;
 } fw_work;
 
 /* ---- case struct */
+#define FW_STEADY_LOG 64
 struct fw_case {
   fw_model model;
   fw_mesh mesh;
@@ -157,8 +170,25 @@ struct fw_case {
   fw_state st;   /* committed state */
   fw_state trial;
   fw_work wk;
+  /* adaptive stepping (adapt.c) */
+  double h_next;     /* block fw_advance tries next; 0: not chosen yet */
+  long rejected;     /* blocks fw_advance rejected */
+  double steady_log[FW_STEADY_LOG][3]; /* (N, a, W) about 10 per decade */
+  int nlog;
+  int steady_found;
+  double N_steady;
+  int at_infinity;   /* fw_advance(c, inf): the closed-form asymptote */
+  struct fw_case *fine; /* mesh-error companion on 2n elements (estimate.c) */
   char msg[FW_MSG_LEN];
 };
+
+/* ---- case.c */
+/* A case from a validated model; message into msg. */
+int fw_case_from_model(const fw_model *m, fw_case **out, char *msg);
+
+/* ---- adapt.c */
+/* Record the committed state in the steady-state log (after every commit). */
+void fw_steady_record(fw_case *c);
 
 /* ---- state helpers (contact.c) */
 int fw_state_alloc(fw_state *s, int M);
@@ -201,13 +231,33 @@ void fw_slip_sigma(const fw_case *c, int n, const double *K, const double *kc,
 int fw_wear_point(double B, double h, double gkt, double p, double sig,
                   double *w, double *s, double *dw_dsig, double *dw_dp);
 
-/* Advance the committed state by a block of dN cycles with a time scheme
- * (fw_scheme; dN = 1 with the trapezoid rule is the paper's cycle); on any
- * failure the committed state is untouched. */
+/* Solve a block of dN cycles with a time scheme (fw_scheme; dN = 1 with the
+ * trapezoid rule is the paper's cycle) into c->trial and estimate its local
+ * error (*err_norm: 1 = at the tolerance); the committed state is untouched. */
+int fw_wear_trial(fw_case *c, double dN, int scheme, double *err_norm);
+/* Make the trial the committed state (with its history and estimates). */
+void fw_wear_commit(fw_case *c);
+/* fw_wear_trial then fw_wear_commit. */
 int fw_wear_step(fw_case *c, double dN, int scheme);
+/* W = int_{c*}^{a} v dx of the linear interpolant of nodal v on the fixed
+ * mesh (scaled units). */
+double fw_wear_volume(const fw_case *c, const double *v, double a);
 /* The history B of the current step at any x, from the fixed nodes and the
  * committed state's own b (valid after fw_wear_step set up the step). */
 double fw_wear_history_at(const fw_case *c, double x);
+
+/* ---- step_error.c: local error of a step by Milne's device, carried
+ * forward as the time-error estimate */
+/* Local error of the trial tr from cs over dN: nodal wear into c->wk.lerr,
+ * the errors of w (max norm), W, a and p (max norm) into tr's err_* (before
+ * carrying: fw_step_error_carry); returns the norm against the tolerances
+ * (1 = at tolerance). */
+double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
+                           double dN, int scheme);
+/* Carry the estimates of cs forward into tr (tr's err_* hold the step's
+ * local errors on entry, the carried totals on return). */
+void fw_step_error_carry(const fw_case *c, const fw_state *cs, fw_state *tr,
+                         double dN);
 
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,

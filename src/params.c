@@ -48,9 +48,12 @@ static const key_info KEYS[] = {
     {FW_KT, "kt", SYS_SI, POS, HUGE_VAL, 0},
     {FW_NODES, "nodes", SYS_BOTH, 16, 4000, 1},
     {FW_SCHEME, "scheme", SYS_BOTH, FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, 1},
+    {FW_RTOL, "rtol", SYS_BOTH, 1e-12, 0.5, 0},
+    {FW_ATOL, "atol", SYS_BOTH, 0, HUGE_VAL, 0},
 };
 #define NKEYS ((int)(sizeof KEYS / sizeof KEYS[0]))
 #define DEFAULT_NODES 200
+#define DEFAULT_RTOL 1e-4
 
 struct fw_params {
   fw_units units;
@@ -228,6 +231,9 @@ int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg) {
   m->nodes = prm->set[in] ? (int)prm->value[in] : DEFAULT_NODES;
   int isch = key_index(FW_SCHEME);
   m->scheme = prm->set[isch] ? (int)prm->value[isch] : FW_SCHEME_TRAPEZOID;
+  int irt = key_index(FW_RTOL), iat = key_index(FW_ATOL);
+  m->rtol = prm->set[irt] ? prm->value[irt] : DEFAULT_RTOL;
+  m->atol = prm->set[iat] ? prm->value[iat] : 0.0;
   return prm->units == FW_UNITS_SI ? from_si(prm, m, msg)
                                    : from_dimensionless(prm, m, msg);
 }

@@ -136,21 +136,47 @@ static int check(fw_case *c, const fw_state *tr, double dN) {
   return FW_OK;
 }
 
-int fw_wear_step(fw_case *c, double dN, int scheme) {
+int fw_wear_trial(fw_case *c, double dN, int scheme, double *err_norm) {
   fw_state *cs = &c->st, *tr = &c->trial;
-  int M = c->mesh.M;
   double h = history(c, dN, scheme);
-  fw_state_copy(tr, cs, M);
+  fw_state_copy(tr, cs, c->mesh.M);
   int status = fw_contact_solve(c, cs, tr, h, dN, c->msg);
   if (!status && dN > 1) status = check(c, tr, dN);
   if (status) return status;
+  tr->N = cs->N + dN;
+  tr->dN_last = dN;
+  tr->W = fw_wear_volume(c, tr->w, tr->a);
+  *err_norm = fw_step_error_local(c, cs, tr, dN, scheme);
+  return FW_OK;
+}
+
+void fw_wear_commit(fw_case *c) {
+  fw_state *cs = &c->st, *tr = &c->trial;
+  int M = c->mesh.M;
+  fw_step_error_carry(c, cs, tr, tr->dN_last);
   memcpy(tr->w_prev, cs->w, ((size_t)M + 1) * sizeof *tr->w_prev);
   tr->b_prev = cs->a - c->edge;
   tr->wb_prev = cs->wb;
-  tr->N = cs->N + dN;
-  tr->dN_last = dN;
   fw_state tmp = *cs; /* commit by swapping the buffers */
   *cs = *tr;
   *tr = tmp;
-  return FW_OK;
+  fw_steady_record(c);
+}
+
+int fw_wear_step(fw_case *c, double dN, int scheme) {
+  double err;
+  int status = fw_wear_trial(c, dN, scheme, &err);
+  if (!status) fw_wear_commit(c);
+  return status;
+}
+
+double fw_wear_volume(const fw_case *c, const double *v, double a) {
+  const double *X = c->mesh.X;
+  double W = 0;
+  for (int k = c->mesh.ic; k < c->mesh.M && X[k] < a; k++) {
+    double x1 = fmin(X[k + 1], a);
+    double v1 = v[k] + (v[k + 1] - v[k]) * (x1 - X[k]) / (X[k + 1] - X[k]);
+    W += 0.5 * (v[k] + v1) * (x1 - X[k]);
+  }
+  return W;
 }

@@ -35,7 +35,8 @@ static const key_row KEYS[] = {
     {FW_P, "P", 0, 1},                 {FW_Q_STAR, "Q_star", 0, 1},
     {FW_KW, "Kw", 0, 1},               {FW_KAPPA, "kappa", 0, 1},
     {FW_KT, "kt", 0, 1},               {FW_NODES, "nodes", 1, 1},
-    {FW_SCHEME, "scheme", 1, 1},
+    {FW_SCHEME, "scheme", 1, 1},       {FW_RTOL, "rtol", 1, 1},
+    {FW_ATOL, "atol", 1, 1},
 };
 #define NKEYS (sizeof KEYS / sizeof KEYS[0])
 
@@ -152,7 +153,7 @@ static void test_wrong_unit_system_key(void **state) {
     }
   }
   /* numbers that are no key at all */
-  const int bad[] = {-1, 6, 15, 18, 31, 41, 63, 66, 1000};
+  const int bad[] = {-1, 6, 15, 18, 31, 41, 63, 68, 1000};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     double lo, hi, v;
     assert_int_equal(fw_params_set(pd, (fw_param)bad[i], 1.0),

@@ -1,0 +1,140 @@
+/* Error estimates of the results (fretwear.h, "errors"): the time part
+ * carried by the step control (step_error.c), the mesh part by Richardson
+ * extrapolation against a companion case on 2n elements brought to the same
+ * N. With y(n) - y = C h^k, the error of y(n) is (y(n) - y(2n)) / (1 - 2^-k):
+ * 2 |y(n) - y(2n)| for k = 1 (a(0), set by the edge element), 4/3 of it for
+ * k = 2 (a(N), W(N) later in the run); the first-order factor bounds both. */
+#include <math.h>
+#include "fw_internal.h"
+
+#define RICHARDSON 2.0 /* 1 / (1 - 2^-1) */
+#define NODES_MAX 4000 /* FW_NODES' upper bound (params.c) */
+
+int fw_estimate_mesh_error(fw_case *c) {
+  if (!c) return FW_ERR_NULL;
+  if (c->at_infinity) return FW_OK; /* closed forms: nothing to estimate */
+  if (!c->fine) {
+    fw_model m = c->model;
+    if (2 * m.nodes > NODES_MAX)
+      return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                      "the mesh-error companion needs 2n = %d elements, more "
+                      "than %d; estimate at nodes <= %d",
+                      2 * m.nodes, NODES_MAX, NODES_MAX / 2);
+    m.nodes *= 2;
+    int st = fw_case_from_model(&m, &c->fine, c->msg);
+    if (st) return st;
+  }
+  int st = fw_advance(c->fine, c->st.N);
+  if (st)
+    return fw_error(c->msg, st, "mesh-error companion (2n elements): %s",
+                    c->fine->msg);
+  c->msg[0] = '\0';
+  return FW_OK;
+}
+
+static int check_kind(fw_case *c, fw_error_kind kind) {
+  if (kind != FW_ERROR_TIME && kind != FW_ERROR_MESH && kind != FW_ERROR_TOTAL)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown error kind %d",
+                    (int)kind);
+  if (kind != FW_ERROR_TIME && !c->at_infinity &&
+      !(c->fine && c->fine->st.N == c->st.N))
+    return fw_error(c->msg, FW_ERR_DOMAIN,
+                    "no mesh-error estimate at N = %.6g: call "
+                    "fw_estimate_mesh_error first", c->st.N);
+  return FW_OK;
+}
+
+/* Time part of a scalar's estimate, in the case's units; -1: not a key with
+ * an estimate. */
+static double scalar_time(const fw_case *c, fw_scalar key) {
+  const fw_state *s = &c->st;
+  const fw_model *md = &c->model;
+  double L = c->a0, LW = L * L * L * md->LW;
+  switch (key) {
+  case FW_SCALAR_A: return s->err_a * L * md->Lx;
+  case FW_SCALAR_W: return s->err_W * LW;
+  case FW_SCALAR_W_REMOVED: return (1.0 - c->gamma) * s->err_W * LW;
+  case FW_SCALAR_P_MAX: return s->err_p * L * md->Lp;
+  case FW_SCALAR_N: case FW_SCALAR_C_STAR: case FW_SCALAR_A0:
+  case FW_SCALAR_A_INF: case FW_SCALAR_W_INF: case FW_SCALAR_W_REMOVED_INF:
+  case FW_SCALAR_A0_DISCRETE:
+    return 0.0;
+  default: return -1.0;
+  }
+}
+
+int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
+                        double *err) {
+  if (!c) return FW_ERR_NULL;
+  if (!err) return fw_error(c->msg, FW_ERR_NULL, "err pointer is NULL");
+  double et = scalar_time(c, key);
+  if (et < 0)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "scalar key %d has no error estimate", (int)key);
+  int st = check_kind(c, kind);
+  if (st) return st;
+  if (c->at_infinity) { /* closed forms, to rounding */
+    *err = 0;
+    return FW_OK;
+  }
+  double em = 0;
+  if (key == FW_SCALAR_A0_DISCRETE) {
+    em = fabs(c->a0_discrete - 1.0) * c->a0 * c->model.Lx; /* exact */
+  } else if (kind != FW_ERROR_TIME &&
+             (key == FW_SCALAR_A || key == FW_SCALAR_W ||
+              key == FW_SCALAR_W_REMOVED || key == FW_SCALAR_P_MAX)) {
+    double v, vf;
+    if ((st = fw_get_scalar(c, key, &v)) || (st = fw_get_scalar(c->fine, key, &vf)))
+      return st;
+    em = RICHARDSON * fabs(v - vf);
+  }
+  *err = kind == FW_ERROR_TIME ? et : kind == FW_ERROR_MESH ? em : et + em;
+  return FW_OK;
+}
+
+int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
+                       size_t n, const double *x, double *out) {
+  if (!c) return FW_ERR_NULL;
+  if (n > 0 && (!x || !out))
+    return fw_error(c->msg, FW_ERR_NULL, "x or out is NULL with n = %zu", n);
+  int timed = field == FW_FIELD_PRESSURE || field == FW_FIELD_SHEAR ||
+              field == FW_FIELD_WEAR;
+  if (!timed && field != FW_FIELD_SLIP && field != FW_FIELD_SIGMA_XX)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown field %d",
+                    (int)field);
+  if (!timed && kind != FW_ERROR_MESH)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "field %d has a mesh-error estimate only", (int)field);
+  int st = check_kind(c, kind);
+  if (st) return st;
+  const fw_state *s = &c->st;
+  const fw_model *md = &c->model;
+  double L = c->a0, Lx = L * md->Lx;
+  double a = s->a * Lx, ea = s->err_a * Lx, cs = c->cstar * Lx;
+  double et = field == FW_FIELD_WEAR    ? s->err_w * L * L * md->Lw
+              : field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
+                                        : s->err_p * L * md->Lp;
+  for (size_t i = 0; i < n; i++) {
+    if (!isfinite(x[i]))
+      return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "x[%zu] = %g is not finite",
+                      i, x[i]);
+    double ax = fabs(x[i]), t = 0, m = 0;
+    if (c->at_infinity) {
+      out[i] = 0;
+      continue;
+    }
+    if (timed && field == FW_FIELD_WEAR) t = ax > cs && ax < a + ea ? et : 0;
+    else if (timed) t = ax <= a + ea ? et : 0;
+    if (kind != FW_ERROR_TIME) {
+      double v, vf;
+      if ((st = fw_get_field(c, field, 1, &x[i], &v)) ||
+          (st = fw_get_field(c->fine, field, 1, &x[i], &vf))) {
+        if (c->fine->msg[0]) fw_error(c->msg, st, "%s", c->fine->msg);
+        return st;
+      }
+      m = RICHARDSON * fabs(v - vf);
+    }
+    out[i] = kind == FW_ERROR_TIME ? t : kind == FW_ERROR_MESH ? m : t + m;
+  }
+  return FW_OK;
+}

@@ -1,0 +1,147 @@
+/* The local error of a step in N by Milne's device, and the time-error
+ * estimate carried through a run.
+ *
+ * The corrector (the step's implicit scheme, wear.c) has the local error
+ *   y(N + h) - y_c = C h^3 y''' + O(h^4),
+ *   C = -1/12 (trapezoid rule), C = -(1 + om)^2 / (6 om (1 + 2 om)) (BDF2 with
+ *   om = h / h1, h1 the block before; -2/9 for om = 1).
+ * The explicit predictor of the wear, the quadratic through w(N - h1), w(N)
+ * with the slope w'(N) = 2 K_w |s| p of the committed state (Hermite), has
+ * y(N + h) - y_p = Cp h^3 y''', Cp = (1 + h1/h)/6, so y_c - y_p =
+ * (Cp - C) h^3 y''' and the corrector's local error is
+ *   le = C / (Cp - C) (w_c - w_p)
+ * with no extra solve. On the first step of a run (no w(N - h1)) the
+ * predictor is w(N) + h w'(N), of first order, and |w_c - w_p| itself is
+ * taken: an overestimate that keeps the first block small.
+ *
+ * The wear is the one differential unknown; p and a are algebraic (the
+ * contact problem given the wear), and, as a DAE integrator may (IDA's
+ * suppressalg), only the wear enters the error test: the L1 norm of its
+ * local error against rtol W + atol (a - c*). L1, because the wear front
+ * at the edge changes steeply with N at a few nodes without weighing on W.
+ *
+ * The local errors of the algebraic unknowns, for the estimates only: p's
+ * and a's from W's through the step's own sensitivity, |delta a| / |delta
+ * W| and max |delta p| / |delta W| over the step; a's and max p's also by
+ * Milne's device with the quadratic through the last three states
+ * (Cp h^3 = h (h + h1)(h + h1 + h2) / 6), when the active node set stayed
+ * the same over them (a node joining is an event of the mesh, no part of
+ * the evolution in N), and the larger of the two taken.
+ *
+ * Carried estimate: errors made early in the running-in fade as the state
+ * approaches the asymptote, at the rate the solution itself settles. Over a
+ * step the carried error is multiplied by rho = (v(N + h) / v(N))^(2h / (h +
+ * h1)) (capped at 1), v the mean rate of change of the quantity over a step
+ * (the exponent turns the ratio over the distance of the steps' midpoints
+ * into one over h), and the step's local error added. */
+#include <math.h>
+#include <string.h>
+#include "fw_internal.h"
+
+static double corrector_constant(const fw_state *cs, double h, int scheme) {
+  if (scheme == FW_SCHEME_BDF2 && cs->dN_last > 0) {
+    double om = h / cs->dN_last;
+    return -(1 + om) * (1 + om) / (6.0 * om * (1 + 2 * om));
+  }
+  return -1.0 / 12.0;
+}
+
+/* Length a fixed node stands for in a sum over the nodes (trapezoid rule). */
+static double node_width(const fw_case *c, int i) {
+  const double *X = c->mesh.X;
+  return 0.5 * ((i < c->mesh.M ? X[i + 1] : X[i]) - (i > 0 ? X[i - 1] : X[i]));
+}
+
+static double ratio(double num, double den) {
+  if (den > 0) return num / den;
+  return num > 0 ? HUGE_VAL : 0.0;
+}
+
+/* max |tr->p - cs->p| over the fixed nodes active in both. */
+static double pressure_change(const fw_state *cs, const fw_state *tr) {
+  int m = tr->m < cs->m ? tr->m : cs->m;
+  double d = 0;
+  for (int i = 0; i < m; i++) d = fmax(d, fabs(tr->p[i] - cs->p[i]));
+  return d;
+}
+
+/* Milne's device for y with the quadratic through the last three states. */
+static double milne3(const fw_state *cs, double h, double C, double y,
+                     double y0, double y1, double y2) {
+  double h1 = cs->dN_last, h2 = cs->dN_prev2, Ch = C * h * h * h;
+  double Cp = h * (h + h1) * (h + h1 + h2) / 6.0;
+  double yp = (h + h1 + h2) * (h + h1) / ((h1 + h2) * h1) * y0 -
+              h * (h + h1 + h2) / (h1 * h2) * y1 +
+              h * (h + h1) / (h2 * (h1 + h2)) * y2;
+  return fabs(Ch / (Cp - Ch) * (y - yp));
+}
+
+static double max_pressure(const fw_state *s) {
+  double pm = s->pb;
+  for (int i = 0; i < s->m; i++) pm = fmax(pm, s->p[i]);
+  return pm;
+}
+
+double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
+                           double h, int scheme) {
+  const fw_model *md = &c->model;
+  int M = c->mesh.M;
+  double C = corrector_constant(cs, h, scheme), *le = c->wk.lerr;
+  double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0;
+  if (cs->nhist >= 1) f = fabs(C / ((1 + h1 / h) / 6.0 - C));
+  for (int i = 0; i <= M; i++) {
+    double r = 2.0 * c->Kw * fabs(cs->s[i]) * cs->p[i], wp = cs->w[i] + r * h;
+    if (cs->nhist >= 1)
+      wp += (cs->w_prev[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
+    le[i] = f * (tr->w[i] - wp);
+    ew = fmax(ew, fabs(le[i]));
+    ew1 += fabs(le[i]) * node_width(c, i);
+  }
+  tr->err_w = ew;
+  tr->err_W = fabs(fw_wear_volume(c, le, tr->a));
+  double dW = fabs(tr->W - cs->W);
+  tr->err_a = ratio(fabs(tr->a - cs->a), dW) * tr->err_W;
+  tr->p_max = max_pressure(tr);
+  int event = tr->m != cs->m || cs->m_prev != cs->m || cs->m_prev2 != cs->m;
+  if (cs->nhist >= 2 && !event) {
+    tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
+                                       cs->a_prev2));
+    tr->err_p = fmax(tr->err_p, milne3(cs, h, C, tr->p_max, cs->p_max,
+                                       cs->p_max_prev, cs->p_max_prev2));
+  }
+  tr->err_p = ratio(pressure_change(cs, tr), dW) * tr->err_W;
+  if (!isfinite(tr->err_a)) tr->err_a = 0; /* no wear change: no error */
+  if (!isfinite(tr->err_p)) tr->err_p = 0;
+  double L = c->a0, atol = md->atol / (L * L * md->Lw);
+  return ratio(ew1, md->rtol * tr->W + atol * (tr->a - c->cstar));
+}
+
+/* Decay of the carried error over a step of h after one of h1. */
+static double decay(double v_new, double v_old, double h, double h1) {
+  if (!(v_old > 0) || !(h1 > 0)) return 1.0;
+  return fmin(1.0, pow(v_new / v_old, 2.0 * h / (h + h1)));
+}
+
+void fw_step_error_carry(const fw_case *c, const fw_state *cs, fw_state *tr,
+                         double h) {
+  int M = c->mesh.M;
+  double h1 = cs->dN_last, dw = 0;
+  for (int i = 0; i <= M; i++) dw = fmax(dw, fabs(tr->w[i] - cs->w[i]));
+  tr->vel_a = fabs(tr->a - cs->a) / h;
+  tr->vel_W = fabs(tr->W - cs->W) / h;
+  tr->vel_p = pressure_change(cs, tr) / h;
+  tr->vel_w = dw / h;
+  tr->err_a += decay(tr->vel_a, cs->vel_a, h, h1) * cs->err_a;
+  tr->err_W += decay(tr->vel_W, cs->vel_W, h, h1) * cs->err_W;
+  tr->err_p += decay(tr->vel_p, cs->vel_p, h, h1) * cs->err_p;
+  tr->err_w += decay(tr->vel_w, cs->vel_w, h, h1) * cs->err_w;
+  tr->a_prev2 = cs->a_prev;
+  tr->a_prev = cs->a;
+  tr->p_max_prev2 = cs->p_max_prev;
+  tr->p_max_prev = cs->p_max;
+  tr->m_prev2 = cs->m_prev;
+  tr->m_prev = cs->m;
+  tr->dN_prev2 = cs->dN_last;
+  tr->nhist = cs->nhist < 2 ? cs->nhist + 1 : 2;
+  tr->steps = cs->steps + 1;
+}
