@@ -18,6 +18,8 @@ module fretwear
     FW_ERR_DOMAIN, FW_UNITS_DIMENSIONLESS, FW_UNITS_SI, FW_P_BAR, FW_Q_BAR, &
     FW_KW_BAR, FW_D_BAR, FW_KAPPA_BAR, FW_KT_BAR, FW_GAMMA, FW_MU, FW_E, FW_NU, &
     FW_R, FW_D, FW_P, FW_Q_STAR, FW_KW, FW_KAPPA, FW_KT, FW_NODES, FW_SCHEME, &
+    FW_RTOL, FW_ATOL, FW_SCALAR_N_STEADY, FW_SCALAR_STEPS, FW_SCALAR_REJECTED, &
+    FW_ERROR_TIME, FW_ERROR_MESH, FW_ERROR_TOTAL, &
     FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, FW_FIELD_PRESSURE, FW_FIELD_SHEAR, &
     FW_FIELD_SLIP, FW_FIELD_WEAR, FW_FIELD_SIGMA_XX, FW_SCALAR_N, FW_SCALAR_A, &
     FW_SCALAR_C_STAR, FW_SCALAR_W, FW_SCALAR_W_REMOVED, FW_SCALAR_A0, &
@@ -40,6 +42,11 @@ module fretwear
     procedure :: create => case_create
     procedure :: step_cycle => case_step_cycle
     procedure :: step_block => case_step_block
+    procedure :: advance => case_advance
+    procedure :: advance_to_steady_state => case_advance_to_steady_state
+    procedure :: estimate_mesh_error => case_estimate_mesh_error
+    procedure :: scalar_error => case_scalar_error
+    procedure :: field_error => case_field_error
     procedure :: field => case_field
     procedure :: pressure => case_pressure
     procedure :: shear => case_shear
@@ -155,6 +162,61 @@ contains
     real(c_double), intent(in) :: dN
     integer, intent(out), optional :: ierr
     call report(fw_step_block(self%ptr, dN), self%errmsg(), ierr)
+  end subroutine
+
+  !> Advance to N_target under error control (huge(1.0_c_double) * 2, i.e.
+  !> +infinity: the closed-form asymptote).
+  subroutine case_advance(self, N_target, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: N_target
+    integer, intent(out), optional :: ierr
+    call report(fw_advance(self%ptr, N_target), self%errmsg(), ierr)
+  end subroutine
+
+  !> Advance until the running-in has ended (FW_SCALAR_N_STEADY), or N_max.
+  subroutine case_advance_to_steady_state(self, N_max, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: N_max
+    integer, intent(out), optional :: ierr
+    call report(fw_advance_to_steady_state(self%ptr, N_max), self%errmsg(), ierr)
+  end subroutine
+
+  !> Bring the mesh-error companion (2n elements) to the case's N.
+  subroutine case_estimate_mesh_error(self, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(out), optional :: ierr
+    call report(fw_estimate_mesh_error(self%ptr), self%errmsg(), ierr)
+  end subroutine
+
+  !> Error estimate (FW_ERROR_*) of a scalar FW_SCALAR_*.
+  function case_scalar_error(self, key, kind, ierr) result(e)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: key, kind
+    integer, intent(out), optional :: ierr
+    real(c_double) :: e
+    e = 0
+    call report(fw_get_scalar_error(self%ptr, int(key, c_int), int(kind, c_int), e), &
+                self%errmsg(), ierr)
+  end function
+
+  !> Error estimate (FW_ERROR_*) of a field FW_FIELD_* at the points x.
+  subroutine case_field_error(self, field, kind, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: field, kind
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    real(c_double) :: xc(size(x)), oc(size(x))
+    integer(c_int) :: st
+    if (size(out) < size(x)) then
+      call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
+      return
+    end if
+    xc = x
+    st = fw_get_field_error(self%ptr, int(field, c_int), int(kind, c_int), &
+                            size(x, kind=c_size_t), xc, oc)
+    if (st == FW_OK) out(1:size(x)) = oc
+    call report(st, self%errmsg(), ierr)
   end subroutine
 
   !> A field (FW_FIELD_*) at the points x; out must be as long as x.

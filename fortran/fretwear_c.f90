@@ -18,7 +18,8 @@ module fretwear_c
   integer(c_int), parameter :: FW_P_BAR = 0, FW_Q_BAR = 1, FW_KW_BAR = 2, &
     FW_D_BAR = 3, FW_KAPPA_BAR = 4, FW_KT_BAR = 5, FW_GAMMA = 16, FW_MU = 17, &
     FW_E = 32, FW_NU = 33, FW_R = 34, FW_D = 35, FW_P = 36, FW_Q_STAR = 37, &
-    FW_KW = 38, FW_KAPPA = 39, FW_KT = 40, FW_NODES = 64, FW_SCHEME = 65
+    FW_KW = 38, FW_KAPPA = 39, FW_KT = 40, FW_NODES = 64, FW_SCHEME = 65, &
+    FW_RTOL = 66, FW_ATOL = 67
   ! time schemes (fw_scheme)
   integer(c_int), parameter :: FW_SCHEME_TRAPEZOID = 0, FW_SCHEME_BDF2 = 1
   ! fields (fw_field)
@@ -30,7 +31,11 @@ module fretwear_c
     FW_SCALAR_A0 = 5, FW_SCALAR_A_INF = 6, FW_SCALAR_W_INF = 7, &
     FW_SCALAR_W_REMOVED_INF = 8, FW_SCALAR_P_MAX = 9, FW_SCALAR_P_MIN_RAW = 10, &
     FW_SCALAR_A0_DISCRETE = 11, FW_SCALAR_DN_LAST = 12, &
-    FW_SCALAR_NEWTON_ITERS = 13
+    FW_SCALAR_NEWTON_ITERS = 13, FW_SCALAR_N_STEADY = 14, FW_SCALAR_STEPS = 15, &
+    FW_SCALAR_REJECTED = 16
+  ! kinds of error estimate (fw_error_kind)
+  integer(c_int), parameter :: FW_ERROR_TIME = 0, FW_ERROR_MESH = 1, &
+    FW_ERROR_TOTAL = 2
 
   interface
     function fw_strerror(status) bind(C, name="fw_strerror")
@@ -113,6 +118,43 @@ module fretwear_c
       type(c_ptr), value :: c
       real(c_double), value :: dN
       integer(c_int) :: fw_step_block
+    end function
+    function fw_advance(c, N_target) bind(C, name="fw_advance")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double), value :: N_target
+      integer(c_int) :: fw_advance
+    end function
+    function fw_advance_to_steady_state(c, N_max) &
+        bind(C, name="fw_advance_to_steady_state")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double), value :: N_max
+      integer(c_int) :: fw_advance_to_steady_state
+    end function
+
+    function fw_estimate_mesh_error(c) bind(C, name="fw_estimate_mesh_error")
+      import :: c_int, c_ptr
+      type(c_ptr), value :: c
+      integer(c_int) :: fw_estimate_mesh_error
+    end function
+    function fw_get_scalar_error(c, key, kind, err) &
+        bind(C, name="fw_get_scalar_error")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      integer(c_int), value :: key, kind
+      real(c_double), intent(out) :: err
+      integer(c_int) :: fw_get_scalar_error
+    end function
+    function fw_get_field_error(c, field, kind, n, x, out) &
+        bind(C, name="fw_get_field_error")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_int), value :: field, kind
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_get_field_error
     end function
 
     function fw_get_field(c, field, n, x, out) bind(C, name="fw_get_field")

@@ -35,6 +35,7 @@ static const param_spec PARAMS[] = {
     {"case", FW_NU},      {"case", FW_R},         {"case", FW_D},
     {"case", FW_P},       {"case", FW_Q_STAR},    {"case", FW_KW},
     {"case", FW_KAPPA},   {"case", FW_KT},        {"solver", FW_NODES},
+    {"solver", FW_RTOL},  {"solver", FW_ATOL},
 };
 #define N_PARAMS (sizeof PARAMS / sizeof PARAMS[0])
 
@@ -147,6 +148,30 @@ static int set_scheme(parser *ps, const char *value) {
   return 1;
 }
 
+/* How the blocks are chosen: adaptive (the default: fw_advance, local error
+ * control against rtol, atol) or growing (dN = max(1, dN_ratio N)). */
+static int set_stepping(parser *ps, const char *value) {
+  if (strcmp(value, "adaptive") == 0)
+    ps->cf->adaptive = 1;
+  else if (strcmp(value, "growing") == 0)
+    ps->cf->adaptive = 0;
+  else
+    return fail(ps, "stepping = '%s': expected adaptive or growing", value);
+  return 1;
+}
+
+/* Whether every report also carries the mesh-error estimate (a companion
+ * run on twice the nodes). */
+static int set_mesh_error(parser *ps, const char *value) {
+  if (strcmp(value, "yes") == 0)
+    ps->cf->mesh_error = 1;
+  else if (strcmp(value, "no") == 0)
+    ps->cf->mesh_error = 0;
+  else
+    return fail(ps, "mesh_error = '%s': expected yes or no", value);
+  return 1;
+}
+
 /* One entry of the report list, already cut out and trimmed. */
 static int add_report(parser *ps, const char *tok) {
   case_file *cf = ps->cf;
@@ -206,6 +231,8 @@ static const option_spec OPTIONS[] = {
     {"case", "profile", set_profile},   {"case", "units", set_units},
     {"solver", "report", set_report},   {"solver", "dN_ratio", set_dN_ratio},
     {"solver", "dN_max", set_dN_max},   {"solver", "scheme", set_scheme},
+    {"solver", "stepping", set_stepping},
+    {"solver", "mesh_error", set_mesh_error},
 };
 #define N_OPTIONS (sizeof OPTIONS / sizeof OPTIONS[0])
 
@@ -391,6 +418,7 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   cf->dN_ratio = 0.02;
   cf->dN_max = HUGE_VAL;
   cf->scheme = FW_SCHEME_BDF2;
+  cf->adaptive = 1;
   set_name(cf, path);
   ps.cf = cf;
   ps.err = err;

@@ -21,7 +21,9 @@ typedef struct {
   int has_mu;            /* mu given: sigma_xx can be computed */
   double *report;        /* report cycle counts, ascending, whole numbers */
   size_t n_report;
-  double dN_ratio;       /* block dN = max(1, dN_ratio * N) */
+  int adaptive;          /* stepping = adaptive (default): fw_advance */
+  int mesh_error;        /* mesh_error = yes: estimate it at every report */
+  double dN_ratio;       /* stepping = growing: dN = max(1, dN_ratio * N) */
   double dN_max;         /* upper bound of dN (HUGE_VAL: none) */
   int scheme;            /* fw_scheme of the blocks (default BDF2) */
 } case_file;

@@ -1,9 +1,11 @@
 /*
- * Running a case: cycle blocks dN = max(1, dN_ratio N) (bounded by dN_max, by
- * the next report N and by twice the last accepted block, so that after a
- * rejection the blocks grow back gradually), halved while the library
- * rejects them; at N = 0 and at every report N a record, and a profile CSV
- * if asked for.
+ * Running a case: by default fw_advance to each report N (blocks under the
+ * library's local error control); with stepping = growing, cycle blocks
+ * dN = max(1, dN_ratio N) (bounded by dN_max, by the next report N and by
+ * twice the last accepted block, so that after a rejection the blocks grow
+ * back gradually), halved while the library rejects them. At N = 0 and at
+ * every report N a record with the error estimates (the mesh part when
+ * mesh_error = yes), and a profile CSV if asked for.
  */
 #include "run.h"
 
@@ -181,11 +183,30 @@ static int profile_fields(runner *r, size_t n, const double *x,
   return 0;
 }
 
+/* The estimated errors written after the fields: of p and of w. */
+static const fw_field ERROR_COLUMNS[] = {FW_FIELD_PRESSURE, FW_FIELD_WEAR};
+#define N_ERROR_COLUMNS (sizeof ERROR_COLUMNS / sizeof ERROR_COLUMNS[0])
+
+/* errors[j * n + i]: the estimated error of ERROR_COLUMNS[j] at x[i], of
+ * the stepping and (mesh_error = yes) of the mesh. */
+static int profile_errors(runner *r, size_t n, const double *x,
+                          double *errors) {
+  fw_error_kind kind = r->cf->mesh_error ? FW_ERROR_TOTAL : FW_ERROR_TIME;
+  size_t j;
+  for (j = 0; j < N_ERROR_COLUMNS; j++) {
+    int st = fw_get_field_error(r->c, ERROR_COLUMNS[j], kind, n, x,
+                                errors + j * n);
+    if (st != FW_OK)
+      return case_error(r, st, "fw_get_field_error");
+  }
+  return 0;
+}
+
 static void write_rows(runner *r, FILE *fp, size_t n, const double *x,
-                       const double *values) {
+                       const double *values, const double *errors) {
   char buf[32];
   size_t i, j;
-  fputs("x,p,q,s,w,sigma_xx\n", fp);
+  fputs("x,p,q,s,w,sigma_xx,p_err,w_err\n", fp);
   for (i = 0; i < n; i++) {
     format_number(buf, sizeof buf, x[i]);
     fputs(buf, fp);
@@ -193,7 +214,13 @@ static void write_rows(runner *r, FILE *fp, size_t n, const double *x,
       format_number(buf, sizeof buf, values[j * n + i]);
       fprintf(fp, ",%s", buf);
     }
-    fputs(r->cf->has_mu ? "\n" : ",\n", fp);
+    if (!r->cf->has_mu)
+      fputc(',', fp);
+    for (j = 0; j < N_ERROR_COLUMNS; j++) {
+      format_number(buf, sizeof buf, errors[j * n + i]);
+      fprintf(fp, ",%s", buf);
+    }
+    fputc('\n', fp);
   }
 }
 
@@ -209,14 +236,15 @@ static int csv_path(runner *r, double N, char *path, size_t cap) {
 }
 
 static int write_csv_file(runner *r, const char *path, size_t n,
-                          const double *x, const double *values) {
+                          const double *x, const double *values,
+                          const double *errors) {
   FILE *fp = fopen(path, "w");
   int bad;
   if (fp == NULL) {
     snprintf(r->err, r->errlen, "%s: %s", path, strerror(errno));
     return -1;
   }
-  write_rows(r, fp, n, x, values);
+  write_rows(r, fp, n, x, values, errors);
   bad = ferror(fp);
   if (fclose(fp) != 0 || bad) {
     snprintf(r->err, r->errlen, "%s: write error", path);
@@ -237,11 +265,12 @@ static int write_profile(runner *r, double N) {
       get_scalar(r, FW_SCALAR_A, "a(N)", &a) != 0 ||
       profile_points(r, a, &x, &n) != 0)
     return -1;
-  values = malloc(n * n_columns(r) * sizeof *values);
+  values = malloc(n * (n_columns(r) + N_ERROR_COLUMNS) * sizeof *values);
   if (values == NULL)
     out_of_memory(r);
-  else if (profile_fields(r, n, x, values) == 0)
-    rc = write_csv_file(r, path, n, x, values);
+  else if (profile_fields(r, n, x, values) == 0 &&
+           profile_errors(r, n, x, values + n * n_columns(r)) == 0)
+    rc = write_csv_file(r, path, n, x, values, values + n * n_columns(r));
   free(values);
   free(x);
   return rc;
@@ -260,6 +289,29 @@ static int make_csv_dir(runner *r) {
 
 /* ------------------------------------------------------------ stepping */
 
+/* The keys of a record's estimated results (RUN_N_ESTIMATED of them). */
+static const fw_scalar ESTIMATED[RUN_N_ESTIMATED] = {
+    FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED, FW_SCALAR_P_MAX};
+
+/* The error estimates of the record's results. */
+static int record_errors(runner *r, run_record *rec) {
+  size_t k;
+  int st;
+  if (r->cf->mesh_error && (st = fw_estimate_mesh_error(r->c)) != FW_OK)
+    return case_error(r, st, "fw_estimate_mesh_error");
+  for (k = 0; k < RUN_N_ESTIMATED; k++) {
+    st = fw_get_scalar_error(r->c, ESTIMATED[k], FW_ERROR_TIME,
+                             &rec->err_time[k]);
+    rec->err_mesh[k] = NAN;
+    if (st == FW_OK && r->cf->mesh_error)
+      st = fw_get_scalar_error(r->c, ESTIMATED[k], FW_ERROR_MESH,
+                               &rec->err_mesh[k]);
+    if (st != FW_OK)
+      return case_error(r, st, "fw_get_scalar_error");
+  }
+  return 0;
+}
+
 /* Append the record of the current state and its CSV. */
 static int record(runner *r, double report_N) {
   run_record *rec = &r->res->history[r->res->n_history];
@@ -269,7 +321,8 @@ static int record(runner *r, double report_N) {
       get_scalar(r, FW_SCALAR_W, "W(N)", &rec->W) != 0 ||
       get_scalar(r, FW_SCALAR_W_REMOVED, "W_removed(N)", &rec->W_removed) !=
           0 ||
-      get_scalar(r, FW_SCALAR_P_MAX, "p_max(N)", &rec->p_max) != 0)
+      get_scalar(r, FW_SCALAR_P_MAX, "p_max(N)", &rec->p_max) != 0 ||
+      record_errors(r, rec) != 0)
     return -1;
   r->res->n_history++;
   return write_profile(r, report_N);
@@ -305,6 +358,10 @@ static int step_block(runner *r, double dN) {
 static int step_to(runner *r, double target) {
   const case_file *cf = r->cf;
   double N, before;
+  if (cf->adaptive) {
+    int st = fw_advance(r->c, target);
+    return st == FW_OK ? 0 : case_error(r, st, "fw_advance");
+  }
   if (get_cycles(r, &N) != 0)
     return -1;
   while (N < target) {
@@ -362,6 +419,14 @@ static int run_created(runner *r) {
   for (k = 0; k < r->cf->n_report; k++)
     if (step_to(r, r->cf->report[k]) != 0 || record(r, r->cf->report[k]) != 0)
       return -1;
+  if (r->cf->adaptive) { /* the library counted the blocks */
+    double steps, rejected;
+    if (get_scalar(r, FW_SCALAR_STEPS, "steps", &steps) != 0 ||
+        get_scalar(r, FW_SCALAR_REJECTED, "rejected", &rejected) != 0)
+      return -1;
+    r->res->steps = (size_t)steps;
+    r->res->rejections = (size_t)rejected;
+  }
   return 0;
 }
 
@@ -410,16 +475,22 @@ static int add_numbers(cJSON *obj, const char *const *names,
 }
 
 static int add_history(cJSON *root, const run_result *res) {
-  static const char *const names[] = {"N", "a", "W", "W_removed", "p_max",
-                                      "wall_s"};
+  static const char *const names[] = {
+      "N",           "a",           "W",           "W_removed",
+      "p_max",       "wall_s",      "a_err_time",  "W_err_time",
+      "W_removed_err_time",         "p_max_err_time",
+      "a_err_mesh",  "W_err_mesh",  "W_removed_err_mesh", "p_max_err_mesh"};
   cJSON *arr = cJSON_AddArrayToObject(root, "history");
   size_t k;
   if (arr == NULL)
     return -1;
   for (k = 0; k < res->n_history; k++) {
     const run_record *h = &res->history[k];
-    const double values[] = {h->N, h->a, h->W, h->W_removed, h->p_max,
-                             h->wall_s};
+    const double values[] = {
+        h->N,           h->a,           h->W,           h->W_removed,
+        h->p_max,       h->wall_s,      h->err_time[0], h->err_time[1],
+        h->err_time[2], h->err_time[3], h->err_mesh[0], h->err_mesh[1],
+        h->err_mesh[2], h->err_mesh[3]};
     cJSON *item = cJSON_CreateObject();
     if (item == NULL)
       return -1;

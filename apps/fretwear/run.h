@@ -1,6 +1,7 @@
 /*
- * Running a case file: cycle blocks up to each report N, profiles as CSV,
- * the summary as JSON.
+ * Running a case file: cycle blocks up to each report N, profiles as CSV
+ * (with the error estimates of p and w), the summary as JSON (with those of
+ * a, W, W_removed and p_max).
  */
 #ifndef FRETWEAR_CLI_RUN_H
 #define FRETWEAR_CLI_RUN_H
@@ -9,9 +10,15 @@
 
 #include "case_file.h"
 
+/* The results of a record that carry error estimates, in this order. */
+#define RUN_N_ESTIMATED 4 /* a, W, W_removed, p_max */
+
 /* The state at one report N (N = 0 first). */
 typedef struct {
   double N, a, W, W_removed, p_max;
+  double err_time[RUN_N_ESTIMATED]; /* estimated errors of a, W, W_removed,
+                                       p_max: of the stepping in N */
+  double err_mesh[RUN_N_ESTIMATED]; /* of the mesh (NAN unless mesh_error) */
   double wall_s; /* seconds since the start of stepping */
 } run_record;
 
@@ -20,7 +27,7 @@ typedef struct {
   run_record *history; /* 1 + n_report records */
   size_t n_history;
   size_t steps;      /* accepted cycle blocks */
-  size_t rejections; /* blocks retried with half the dN */
+  size_t rejections; /* blocks rejected and retried smaller */
 } run_result;
 
 typedef struct {

@@ -85,6 +85,24 @@ class contact_case {
     return st;
   }
 
+  // Adaptive blocks to N (+infinity: the closed-form asymptote).
+  void advance(double N) { check(fw_advance(c_, N)); }
+  void advance_to_steady_state(double N_max) {
+    check(fw_advance_to_steady_state(c_, N_max));
+  }
+  void estimate_mesh_error() { check(fw_estimate_mesh_error(c_)); }
+  double scalar_error(fw_scalar key, fw_error_kind kind) {
+    double e = 0;
+    check(fw_get_scalar_error(c_, key, kind, &e));
+    return e;
+  }
+  std::vector<double> field_error(fw_field f, fw_error_kind kind,
+                                  const std::vector<double> &x) {
+    std::vector<double> out(x.size());
+    check(fw_get_field_error(c_, f, kind, x.size(), x.data(), out.data()));
+    return out;
+  }
+
   std::vector<double> field(fw_field f, const std::vector<double> &x) {
     std::vector<double> out(x.size());
     check(fw_get_field(c_, f, x.size(), x.data(), out.data()));

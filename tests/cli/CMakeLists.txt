@@ -5,12 +5,18 @@ set(CLI $<TARGET_FILE:fretwear_cli>)
 set(DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(WORK ${CMAKE_CURRENT_BINARY_DIR})
 
-# cli_run(<case> <units> <sigma ON|OFF>): a run of tests/cli/<case>.ini.
+# cli_run(<case> <units> <sigma ON|OFF> [<mesh ON|OFF>]): a run of
+# tests/cli/<case>.ini.
 function(cli_run case units sigma)
+  set(mesh OFF)
+  if(ARGC GREATER 3)
+    set(mesh ${ARGV3})
+  endif()
   add_test(NAME cli.run.${case}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/${case}.ini
             -DWORKDIR=${WORK}/run_${case} -DREPORTS=100|1000
-            -DUNITS=${units} -DSIGMA=${sigma} -P ${DIR}/check_run.cmake)
+            -DUNITS=${units} -DSIGMA=${sigma} -DMESH=${mesh}
+            -P ${DIR}/check_run.cmake)
   set_tests_properties(cli.run.${case} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endfunction()
@@ -19,6 +25,8 @@ cli_run(small_g0 dimensionless ON)
 cli_run(small_g05 dimensionless ON)
 cli_run(small_nomu dimensionless OFF)
 cli_run(small_si si ON)
+cli_run(small_mesh dimensionless OFF ON)
+cli_run(small_growing dimensionless ON)
 # Without OPENBLAS_NUM_THREADS the CLI sets it and starts itself again.
 set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
@@ -58,6 +66,9 @@ cli_refused(no_report "[solver] report is missing")
 cli_refused(nodes "line 11: nodes = 60.5")
 cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
 cli_refused(syntax "line 9: expected [section] or key = value")
+cli_refused(stepping "line 12: stepping = 'fast': expected adaptive or growing")
+cli_refused(mesh_error "line 12: mesh_error = 'maybe': expected yes or no")
+cli_refused(rtol "line 12: rtol = 0 is outside")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"

@@ -1,10 +1,12 @@
 # Run one case with --json and --csv-dir and check both outputs.
 #   cmake -DCLI=... -DCASE=file.ini -DWORKDIR=dir -DREPORTS="100|1000"
-#         -DUNITS=dimensionless -DSIGMA=ON|OFF -P check_run.cmake
+#         -DUNITS=dimensionless -DSIGMA=ON|OFF [-DMESH=ON] -P check_run.cmake
 # JSON: the required keys with finite numbers (cJSON writes NaN and inf as
 # null), one history entry for N = 0 and for each report N, a(N), W(N) and
-# the wall time non-decreasing. CSV: a file per N with the header and rows of
-# six fields, x ascending, p >= 0, sigma_xx present exactly when SIGMA.
+# the wall time non-decreasing, error estimates >= 0 (the mesh ones numbers
+# exactly when MESH). CSV: a file per N with the header and rows of eight
+# fields, x ascending, p >= 0, sigma_xx present exactly when SIGMA, the
+# error estimates of p and w >= 0.
 cmake_minimum_required(VERSION 3.25)
 
 get_filename_component(name "${CASE}" NAME_WLE)
@@ -62,6 +64,18 @@ foreach(i RANGE ${last})
     json_expect(NUMBER history ${i} ${key})
     string(JSON ${key} GET "${json}" history ${i} ${key})
   endforeach()
+  foreach(key a W W_removed p_max)
+    json_expect(NUMBER history ${i} ${key}_err_time)
+    string(JSON e GET "${json}" history ${i} ${key}_err_time)
+    if(e LESS 0)
+      message(FATAL_ERROR "history[${i}].${key}_err_time = ${e} < 0")
+    endif()
+    if(MESH)
+      json_expect(NUMBER history ${i} ${key}_err_mesh)
+    else()
+      json_expect(NULL history ${i} ${key}_err_mesh)
+    endif()
+  endforeach()
   list(GET reports ${i} want)
   if(NOT N EQUAL want)
     message(FATAL_ERROR "history[${i}].N = ${N}, expected ${want}")
@@ -91,19 +105,28 @@ foreach(N IN LISTS reports)
     message(FATAL_ERROR "${csv}: only ${n_lines} lines")
   endif()
   list(POP_FRONT lines header)
-  if(NOT header STREQUAL "x,p,q,s,w,sigma_xx")
+  if(NOT header STREQUAL "x,p,q,s,w,sigma_xx,p_err,w_err")
     message(FATAL_ERROR "${csv}: header '${header}'")
   endif()
   set(prev_x "")
   foreach(line IN LISTS lines)
-    string(REPLACE "," ";" fields "${line},")  # keep an empty last field
+    string(REPLACE "," ";" fields "${line}")
+    string(REPLACE ";;" ";-;" fields "${fields}")  # an empty sigma_xx
     list(LENGTH fields n_fields)
-    if(NOT n_fields EQUAL 7)
-      message(FATAL_ERROR "${csv}: row '${line}' has not 6 fields")
+    if(NOT n_fields EQUAL 8)
+      message(FATAL_ERROR "${csv}: row '${line}' has not 8 fields")
     endif()
     list(GET fields 0 x)
     list(GET fields 1 p)
     list(GET fields 5 sigma)
+    if(sigma STREQUAL "-")
+      set(sigma "")
+    endif()
+    list(GET fields 6 p_err)
+    list(GET fields 7 w_err)
+    if(p_err LESS 0 OR w_err LESS 0)
+      message(FATAL_ERROR "${csv}: negative error estimate in '${line}'")
+    endif()
     if(NOT prev_x STREQUAL "" AND NOT x GREATER prev_x)
       message(FATAL_ERROR "${csv}: x = ${x} after ${prev_x}, not ascending")
     endif()

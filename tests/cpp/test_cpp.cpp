@@ -48,6 +48,22 @@ int main() {
   fw_get_half_width(c, &a);
   EXPECT(cs.scalar(FW_SCALAR_A) == a);
   EXPECT(cs.nodes().size() > 2 && cs.nodes().back() == a);
+  // adaptive blocks and the error estimates, the same through both
+  cs.advance(5e3);
+  EXPECT(fw_advance(c, 5e3) == FW_OK);
+  double ea = 0;
+  EXPECT(fw_get_scalar_error(c, FW_SCALAR_A, FW_ERROR_TIME, &ea) == FW_OK);
+  EXPECT(cs.scalar_error(FW_SCALAR_A, FW_ERROR_TIME) == ea && ea > 0);
+  std::vector<double> ep(x.size());
+  fw_get_field_error(c, FW_FIELD_PRESSURE, FW_ERROR_TIME, x.size(), x.data(),
+                     ep.data());
+  EXPECT(cs.field_error(FW_FIELD_PRESSURE, FW_ERROR_TIME, x) == ep);
+  try { /* the mesh part needs fw_estimate_mesh_error first */
+    cs.scalar_error(FW_SCALAR_A, FW_ERROR_MESH);
+    EXPECT(false);
+  } catch (const fretwear::error &e) {
+    EXPECT(e.status() == FW_ERR_DOMAIN);
+  }
   fw_case_destroy(c);
 
   // errors are exceptions with the status and the library's message

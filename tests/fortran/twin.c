@@ -45,6 +45,19 @@ int main(void) {
       printf("\n");
     }
   }
+  /* then adaptive blocks, with the error estimates and the mesh part */
+  if (fw_advance(c, 2e4) || fw_estimate_mesh_error(c)) return 1;
+  const fw_scalar ekeys[2] = {FW_SCALAR_A, FW_SCALAR_W};
+  for (int i = 0; i < 2; i++)
+    for (int k = FW_ERROR_TIME; k <= FW_ERROR_TOTAL; k++) {
+      if (fw_get_scalar_error(c, ekeys[i], (fw_error_kind)k, &v)) return 1;
+      es(v);
+    }
+  printf("\n");
+  if (fw_get_field_error(c, FW_FIELD_PRESSURE, FW_ERROR_TOTAL, 5, x, p))
+    return 1;
+  for (int i = 0; i < 5; i++) es(p[i]);
+  printf("\n");
   fw_case_destroy(c);
   fw_params_destroy(prm);
   return 0;

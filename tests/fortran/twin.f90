@@ -9,6 +9,7 @@ program twin
   type(fw_case_t) :: cs
   real(c_double) :: x(5) = [0.0d0, 1.0d-3, 2.5d-3, 4.0d-3, 4.9d-3], p(5)
   integer :: k, j
+  integer, parameter :: keys(2) = [FW_SCALAR_A, FW_SCALAR_W]
   call prm%create(FW_UNITS_DIMENSIONLESS)
   call prm%set(FW_P_BAR, 0.631d-5)
   call prm%set(FW_Q_BAR, 0.31d-5)
@@ -29,6 +30,13 @@ program twin
       write (*, '(5es24.16e3)') (p(j), j = 1, 5)
     end if
   end do
+  ! then adaptive blocks, with the error estimates and the mesh part
+  call cs%advance(2.0d4)
+  call cs%estimate_mesh_error()
+  write (*, '(6es24.16e3)') ((cs%scalar_error(keys(j), k), k = FW_ERROR_TIME, &
+    FW_ERROR_TOTAL), j = 1, 2)
+  call cs%field_error(FW_FIELD_PRESSURE, FW_ERROR_TOTAL, x, p)
+  write (*, '(5es24.16e3)') (p(j), j = 1, 5)
   call cs%destroy()
   call cs%destroy() ! idempotent
   call prm%destroy()
