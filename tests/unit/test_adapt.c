@@ -1,0 +1,200 @@
+/* fw_advance and fw_advance_to_steady_state (adapt.c), with the time-error
+ * estimates of step_error.c: adaptive runs against the paper's scheme (one
+ * cycle at a time, the trapezoid rule), the K_w N invariance, the steady
+ * state against the closed-form asymptote, N = infinity, bad arguments. The
+ * paper's case on n = 60 elements keeps the reference runs short. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "fw_test_cases.h"
+#include "fw_test_util.h"
+
+#define NODES 60
+#define N_REPORT 3
+static const double REPORT[N_REPORT] = {100, 1000, 3000};
+
+static fw_case *make(double Kw_factor, double rtol) {
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_LO, 0, NODES, FW_SCHEME_BDF2);
+  assert_non_null(p);
+  assert_int_equal(fw_params_set(p, FW_KW_BAR, FWT_KW_BAR * Kw_factor), FW_OK);
+  if (rtol > 0) assert_int_equal(fw_params_set(p, FW_RTOL, rtol), FW_OK);
+  fw_case *c = fwt_case_of(p);
+  assert_non_null(c);
+  return c;
+}
+
+static double scalar(fw_case *c, fw_scalar key) {
+  double v = NAN;
+  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
+  return v;
+}
+
+static double time_error(fw_case *c, fw_scalar key) {
+  double e = NAN;
+  assert_int_equal(fw_get_scalar_error(c, key, FW_ERROR_TIME, &e), FW_OK);
+  assert_true(e >= 0 && isfinite(e));
+  return e;
+}
+
+/* a and W of the paper's scheme at the report N (cycle by cycle). */
+static void reference(double *a, double *W) {
+  fw_case *c = make(1, 0);
+  for (int k = 0, N = 0; k < N_REPORT; k++) {
+    for (; N < REPORT[k]; N++) assert_int_equal(fw_step_cycle(c), FW_OK);
+    a[k] = scalar(c, FW_SCALAR_A);
+    W[k] = scalar(c, FW_SCALAR_W);
+  }
+  fw_case_destroy(c);
+}
+
+/* Adaptive runs meet their tolerance against the paper's scheme: the
+ * relative errors of a(N) and W(N) stay below 3 rtol (measured: at most
+ * 0.6 rtol at rtol 1e-3, 1e-4; 2.7 rtol at n = 200 to N = 1e5, bench/).
+ * The carried estimate bounds the error of W within a factor 2 and
+ * overestimates it by at most 30x (measured: estimate / error 1.0 to 5.1);
+ * a's error, which the controller does not test (a is algebraic), is
+ * bounded within 2x from N = 1000 on (measured 0.6 to 7). */
+static void test_meets_tolerance(void **state) {
+  (void)state;
+  double a_ref[N_REPORT], W_ref[N_REPORT];
+  reference(a_ref, W_ref);
+  const double rtols[] = {1e-3, 1e-4};
+  for (int r = 0; r < 2; r++) {
+    fw_case *c = make(1, rtols[r]);
+    for (int k = 0; k < N_REPORT; k++) {
+      assert_int_equal(fw_advance(c, REPORT[k]), FW_OK);
+      assert_true(scalar(c, FW_SCALAR_N) == REPORT[k]); /* ends on N */
+      double ea = fabs(scalar(c, FW_SCALAR_A) / a_ref[k] - 1);
+      double eW = fabs(scalar(c, FW_SCALAR_W) / W_ref[k] - 1);
+      double sa = time_error(c, FW_SCALAR_A) / a_ref[k];
+      double sW = time_error(c, FW_SCALAR_W) / W_ref[k];
+      printf("rtol %g N %g: a err %.2e est %.2e, W err %.2e est %.2e, "
+             "steps %g rejected %g\n", rtols[r], REPORT[k], ea, sa, eW, sW,
+             scalar(c, FW_SCALAR_STEPS), scalar(c, FW_SCALAR_REJECTED));
+      assert_true(ea <= 3 * rtols[r]);
+      assert_true(eW <= 3 * rtols[r]);
+      assert_true(eW <= 2 * sW && sW <= 30 * eW + 1e-3 * rtols[r]);
+      if (REPORT[k] >= 1000) assert_true(ea <= 2 * sa);
+    }
+    fw_case_destroy(c);
+  }
+}
+
+/* Only K_w N matters (the wear rate scales with K_w): K_w x 1e3 over N/1e3
+ * cycles and K_w x 1e-3 over 1e3 N give the same a and W to the tolerance
+ * (relative 3 rtol), with a first block chosen from the wear rate. */
+static void test_Kw_N_invariance(void **state) {
+  (void)state;
+  const double rtol = 1e-3, N = 3000, factor[2] = {1e3, 1e-3};
+  fw_case *base = make(1, rtol);
+  assert_int_equal(fw_advance(base, N), FW_OK);
+  for (int f = 0; f < 2; f++) {
+    fw_case *c = make(factor[f], rtol);
+    assert_int_equal(fw_advance(c, N / factor[f]), FW_OK);
+    double da = scalar(c, FW_SCALAR_A) / scalar(base, FW_SCALAR_A) - 1;
+    double dW = scalar(c, FW_SCALAR_W) / scalar(base, FW_SCALAR_W) - 1;
+    printf("K_w x %g: a %.2e, W %.2e, steps %g (base %g)\n", factor[f], da, dW,
+           scalar(c, FW_SCALAR_STEPS), scalar(base, FW_SCALAR_STEPS));
+    assert_true(fabs(da) <= 3 * rtol && fabs(dW) <= 3 * rtol);
+    fw_case_destroy(c);
+  }
+  fw_case_destroy(base);
+}
+
+/* The running-in ends (a, W change < rtol over a decade of N); the state
+ * there is the asymptote to the mesh error of a_inf at n = 60 (5.1e-4 for
+ * this case, test_case) plus rtol, and before it is detected N_STEADY is a
+ * domain error. */
+static void test_steady_state(void **state) {
+  (void)state;
+  const double rtol = 1e-3;
+  fw_case *c = make(1, rtol);
+  double v;
+  assert_int_equal(fw_get_scalar(c, FW_SCALAR_N_STEADY, &v), FW_ERR_DOMAIN);
+  assert_int_equal(fw_advance_to_steady_state(c, 1e9), FW_OK);
+  double Ns = scalar(c, FW_SCALAR_N_STEADY), N = scalar(c, FW_SCALAR_N);
+  double ea = scalar(c, FW_SCALAR_A) / scalar(c, FW_SCALAR_A_INF) - 1;
+  double eW = scalar(c, FW_SCALAR_W) / scalar(c, FW_SCALAR_W_INF) - 1;
+  printf("steady from N = %.3g (detected at %.3g): a/a_inf - 1 = %.2e, "
+         "W/W_inf - 1 = %.2e, steps %g\n", Ns, N, ea, eW,
+         scalar(c, FW_SCALAR_STEPS));
+  assert_true(N >= 10 * Ns && N < 1e9);
+  assert_true(fabs(ea) <= 5.1e-4 + rtol);
+  /* the closed form's running-in time to 1 % is 9.5e4 cycles (paper
+   * figures): to 1e-3 it ends later, and not orders of magnitude later */
+  assert_true(Ns > 9.5e4 && Ns < 1e7);
+  /* N_max reached first: no convergence, the case at N_max */
+  fw_case *d = make(1, rtol);
+  assert_int_equal(fw_advance_to_steady_state(d, 1e3), FW_ERR_NO_CONVERGENCE);
+  assert_true(scalar(d, FW_SCALAR_N) == 1e3);
+  assert_non_null(strstr(fw_case_errmsg(d), "N_max"));
+  fw_case_destroy(d);
+  fw_case_destroy(c);
+}
+
+/* N = infinity is the closed-form asymptote: the getters give a_inf, W_inf,
+ * p_inf, w_inf; stepping is refused and the estimates are 0. */
+static void test_infinity(void **state) {
+  (void)state;
+  fw_case *c = make(1, 0);
+  assert_int_equal(fw_advance(c, 500), FW_OK);
+  assert_int_equal(fw_advance(c, HUGE_VAL), FW_OK);
+  assert_true(scalar(c, FW_SCALAR_N) == HUGE_VAL);
+  assert_true(scalar(c, FW_SCALAR_A) == scalar(c, FW_SCALAR_A_INF));
+  assert_true(scalar(c, FW_SCALAR_W) == scalar(c, FW_SCALAR_W_INF));
+  double cs = scalar(c, FW_SCALAR_C_STAR);
+  double x[3] = {0, 0.5 * cs, 1.5 * cs}, p[3], pinf[3], e[3];
+  for (int f = FW_FIELD_PRESSURE; f <= FW_FIELD_WEAR; f++) {
+    assert_int_equal(fw_get_field(c, (fw_field)f, 3, x, p), FW_OK);
+    assert_int_equal(fw_get_asymptotic_field(c, (fw_field)f, 3, x, pinf), FW_OK);
+    for (int i = 0; i < 3; i++) assert_true(p[i] == pinf[i]);
+  }
+  assert_int_equal(fw_get_field_error(c, FW_FIELD_PRESSURE, FW_ERROR_TOTAL, 3,
+                                      x, e), FW_OK);
+  for (int i = 0; i < 3; i++) assert_true(e[i] == 0);
+  assert_true(time_error(c, FW_SCALAR_A) == 0);
+  assert_int_equal(fw_step_cycle(c), FW_ERR_DOMAIN);
+  assert_int_equal(fw_step_block(c, 10), FW_ERR_DOMAIN);
+  assert_int_equal(fw_advance(c, 1e9), FW_ERR_DOMAIN);
+  assert_non_null(strstr(fw_case_errmsg(c), "infinity"));
+  double pm;
+  assert_int_equal(fw_get_scalar(c, FW_SCALAR_P_MAX, &pm), FW_ERR_DOMAIN);
+  fw_case_destroy(c);
+}
+
+/* Bad arguments: a status, a message naming the value, the case usable. */
+static void test_bad_arguments(void **state) {
+  (void)state;
+  fw_case *c = make(1, 0);
+  assert_int_equal(fw_advance(NULL, 10), FW_ERR_NULL);
+  assert_int_equal(fw_advance_to_steady_state(NULL, 10), FW_ERR_NULL);
+  assert_int_equal(fw_advance(c, 100), FW_OK);
+  const double bad[3] = {NAN, 50, -HUGE_VAL};
+  for (int i = 0; i < 3; i++) {
+    assert_int_equal(fw_advance(c, bad[i]), FW_ERR_BAD_ARGUMENT);
+    assert_non_null(strstr(fw_case_errmsg(c), "N_target"));
+    assert_true(scalar(c, FW_SCALAR_N) == 100);
+  }
+  assert_int_equal(fw_advance_to_steady_state(c, HUGE_VAL),
+                   FW_ERR_BAD_ARGUMENT);
+  assert_int_equal(fw_advance(c, 100), FW_OK); /* N_target = N: nothing */
+  assert_int_equal(fw_advance(c, 200), FW_OK);
+  assert_true(scalar(c, FW_SCALAR_N) == 200);
+  fw_case_destroy(c);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_meets_tolerance),
+      cmocka_unit_test(test_Kw_N_invariance),
+      cmocka_unit_test(test_steady_state),
+      cmocka_unit_test(test_infinity),
+      cmocka_unit_test(test_bad_arguments),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

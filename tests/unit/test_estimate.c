@@ -1,0 +1,127 @@
+/* The mesh-error estimates (estimate.c): Richardson against the companion
+ * on 2n elements, checked against the closed form a(0) and against a run
+ * on 4n elements, and the argument checks of the error getters. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "fw_test_cases.h"
+#include "fw_test_util.h"
+
+static fw_case *make(int nodes) {
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, nodes, FW_SCHEME_BDF2);
+  assert_non_null(p);
+  assert_int_equal(fw_params_set(p, FW_RTOL, 1e-4), FW_OK);
+  fw_case *c = fwt_case_of(p);
+  assert_non_null(c);
+  return c;
+}
+
+static double scalar(fw_case *c, fw_scalar key) {
+  double v = NAN;
+  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
+  return v;
+}
+
+static double mesh_error(fw_case *c, fw_scalar key) {
+  double e = NAN;
+  assert_int_equal(fw_get_scalar_error(c, key, FW_ERROR_MESH, &e), FW_OK);
+  assert_true(e >= 0 && isfinite(e));
+  return e;
+}
+
+/* At N = 0 the true error of a(0) is known (closed form): the estimate
+ * 2 |a(n) - a(2n)| bounds it within 3x (first order: about 1x; measured
+ * 1.01). FW_SCALAR_A0_DISCRETE reports that true error itself. Later the
+ * estimate matches the error against a run on 4n elements (whose own error
+ * is 1/4 to 1/16 of it) within 3x at N = 1e3 and 1e4 (measured 1.1 to 2.5). */
+static void test_mesh_error_bounds(void **state) {
+  (void)state;
+  const int n = 60;
+  fw_case *c = make(n), *ref = make(4 * n);
+  assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
+  double a0 = scalar(c, FW_SCALAR_A0), err = fabs(scalar(c, FW_SCALAR_A) - a0);
+  double est = mesh_error(c, FW_SCALAR_A), e0 = mesh_error(c, FW_SCALAR_A0_DISCRETE);
+  printf("N = 0: a error %.3e, estimate %.3e (%.2f)\n", err, est, est / err);
+  assert_true(fabs(e0 - err) <= 1e-12 * a0); /* the same, by rounding */
+  assert_true(err <= est && est <= 3 * err);
+  const double Ns[2] = {1e3, 1e4};
+  const fw_scalar keys[2] = {FW_SCALAR_A, FW_SCALAR_W};
+  for (int k = 0; k < 2; k++) {
+    assert_int_equal(fw_advance(c, Ns[k]), FW_OK);
+    assert_int_equal(fw_advance(ref, Ns[k]), FW_OK);
+    assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
+    for (int q = 0; q < 2; q++) {
+      double e = fabs(scalar(c, keys[q]) - scalar(ref, keys[q]));
+      double s = mesh_error(c, keys[q]);
+      printf("N = %g, %s: error %.3e, estimate %.3e (%.2f)\n", Ns[k],
+             q ? "W" : "a", e, s, s / e);
+      assert_true(e <= 3 * s && s <= 3 * e);
+    }
+  }
+  fw_case_destroy(ref);
+  fw_case_destroy(c);
+}
+
+/* The error getters' arguments: the mesh part needs the companion at this
+ * N; unknown keys, kinds and fields are refused; the total is the sum. */
+static void test_error_getters(void **state) {
+  (void)state;
+  fw_case *c = make(40);
+  double e, x[2] = {0, 1e-3}, out[2];
+  assert_int_equal(fw_get_scalar_error(NULL, FW_SCALAR_A, FW_ERROR_TIME, &e),
+                   FW_ERR_NULL);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A, FW_ERROR_TIME, NULL),
+                   FW_ERR_NULL);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A, FW_ERROR_MESH, &e),
+                   FW_ERR_DOMAIN);
+  assert_non_null(strstr(fw_case_errmsg(c), "fw_estimate_mesh_error"));
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_STEPS, FW_ERROR_TIME, &e),
+                   FW_ERR_BAD_ARGUMENT);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A, (fw_error_kind)7, &e),
+                   FW_ERR_BAD_ARGUMENT);
+  assert_int_equal(fw_get_field_error(c, FW_FIELD_PRESSURE, FW_ERROR_TIME, 2,
+                                      NULL, out), FW_ERR_NULL);
+  assert_int_equal(fw_get_field_error(c, FW_FIELD_SLIP, FW_ERROR_TIME, 2, x,
+                                      out), FW_ERR_BAD_ARGUMENT);
+  assert_int_equal(fw_get_field_error(c, (fw_field)9, FW_ERROR_MESH, 2, x,
+                                      out), FW_ERR_BAD_ARGUMENT);
+  x[1] = NAN;
+  assert_int_equal(fw_get_field_error(c, FW_FIELD_WEAR, FW_ERROR_TIME, 2, x,
+                                      out), FW_ERR_BAD_ARGUMENT);
+  x[1] = 1e-3;
+  assert_int_equal(fw_advance(c, 100), FW_OK);
+  assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
+  for (int f = FW_FIELD_PRESSURE; f <= FW_FIELD_WEAR; f++) {
+    double t[2], m[2], s[2];
+    assert_int_equal(fw_get_field_error(c, (fw_field)f, FW_ERROR_MESH, 2, x, m),
+                     FW_OK);
+    if (f == FW_FIELD_SLIP) continue;
+    assert_int_equal(fw_get_field_error(c, (fw_field)f, FW_ERROR_TIME, 2, x, t),
+                     FW_OK);
+    assert_int_equal(fw_get_field_error(c, (fw_field)f, FW_ERROR_TOTAL, 2, x, s),
+                     FW_OK);
+    for (int i = 0; i < 2; i++) assert_true(s[i] == t[i] + m[i] && s[i] >= 0);
+  }
+  assert_int_equal(fw_advance(c, 200), FW_OK); /* the companion is behind */
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_W, FW_ERROR_TOTAL, &e),
+                   FW_ERR_DOMAIN);
+  fw_case_destroy(c);
+  /* the companion needs 2n <= 4000 */
+  fw_case *big = make(2001);
+  assert_int_equal(fw_estimate_mesh_error(big), FW_ERR_BAD_ARGUMENT);
+  assert_non_null(strstr(fw_case_errmsg(big), "4002"));
+  fw_case_destroy(big);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_mesh_error_bounds),
+      cmocka_unit_test(test_error_getters),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
