@@ -113,8 +113,9 @@ typedef enum {
   FW_SCHEME = 65, /* time scheme of fw_step_block and fw_advance, an
                      fw_scheme value */
   FW_RTOL = 66,   /* relative tolerance of fw_advance's local error per
-                     block, default 1e-4; meaningful down to about 1e-7 (the
-                     edge's discrete events) */
+                     block, default 1e-4; below about 1e-5 the edge's
+                     discrete events (nodes joining the contact) set the
+                     floor */
   FW_ATOL = 67    /* absolute tolerance on the wear w, in the case's wear
                      units, default 0 (purely relative) */
 } fw_param;
