@@ -124,7 +124,6 @@ typedef struct {
   int nhist;            /* earlier states behind this one: 0, 1 or 2 */
   double a_prev, a_prev2, dN_prev2; /* a of those states; the block before
                                        dN_last */
-  double p_max, p_max_prev, p_max_prev2; /* max p of this state and those */
   int m_prev, m_prev2;  /* their active fixed nodes */
   double W;             /* wear volume of this state (one side) */
   double vel_a, vel_W, vel_p, vel_w; /* |change| / dN over the last step */

@@ -21,8 +21,8 @@
  * at the edge changes steeply with N at a few nodes without weighing on W.
  *
  * The local errors of the algebraic unknowns, for the estimates only: p's
- * and a's from W's through the step's own sensitivity, |delta a| / |delta
- * W| and max |delta p| / |delta W| over the step; a's and max p's also by
+ * and a's from W's through the step's own sensitivity, the share
+ * le_W / |delta W| (at most 1) of their change over the step; a's also by
  * Milne's device with the quadratic through the last three states
  * (Cp h^3 = h (h + h1)(h + h1 + h2) / 6), when the active node set stayed
  * the same over them (a node joining is an event of the mesh, no part of
@@ -76,12 +76,6 @@ static double milne3(const fw_state *cs, double h, double C, double y,
   return fabs(Ch / (Cp - Ch) * (y - yp));
 }
 
-static double max_pressure(const fw_state *s) {
-  double pm = s->pb;
-  for (int i = 0; i < s->m; i++) pm = fmax(pm, s->p[i]);
-  return pm;
-}
-
 double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
                            double h, int scheme) {
   const fw_model *md = &c->model;
@@ -99,19 +93,15 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
   }
   tr->err_w = ew;
   tr->err_W = fabs(fw_wear_volume(c, le, tr->a));
-  double dW = fabs(tr->W - cs->W);
-  tr->err_a = ratio(fabs(tr->a - cs->a), dW) * tr->err_W;
-  tr->p_max = max_pressure(tr);
+  /* the share of the step's change of W that is error, at most all of it
+   * (near the steady state W hardly changes and a, p only jitter) */
+  double share = fmin(1.0, ratio(tr->err_W, fabs(tr->W - cs->W)));
+  tr->err_a = share * fabs(tr->a - cs->a);
+  tr->err_p = share * pressure_change(cs, tr);
   int event = tr->m != cs->m || cs->m_prev != cs->m || cs->m_prev2 != cs->m;
-  if (cs->nhist >= 2 && !event) {
+  if (cs->nhist >= 2 && !event)
     tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
                                        cs->a_prev2));
-    tr->err_p = fmax(tr->err_p, milne3(cs, h, C, tr->p_max, cs->p_max,
-                                       cs->p_max_prev, cs->p_max_prev2));
-  }
-  tr->err_p = ratio(pressure_change(cs, tr), dW) * tr->err_W;
-  if (!isfinite(tr->err_a)) tr->err_a = 0; /* no wear change: no error */
-  if (!isfinite(tr->err_p)) tr->err_p = 0;
   double L = c->a0, atol = md->atol / (L * L * md->Lw);
   return ratio(ew1, md->rtol * tr->W + atol * (tr->a - c->cstar));
 }
@@ -137,8 +127,6 @@ void fw_step_error_carry(const fw_case *c, const fw_state *cs, fw_state *tr,
   tr->err_w += decay(tr->vel_w, cs->vel_w, h, h1) * cs->err_w;
   tr->a_prev2 = cs->a_prev;
   tr->a_prev = cs->a;
-  tr->p_max_prev2 = cs->p_max_prev;
-  tr->p_max_prev = cs->p_max;
   tr->m_prev2 = cs->m_prev;
   tr->m_prev = cs->m;
   tr->dN_prev2 = cs->dN_last;
