@@ -419,6 +419,9 @@ static int run_created(runner *r) {
   for (k = 0; k < r->cf->n_report; k++)
     if (step_to(r, r->cf->report[k]) != 0 || record(r, r->cf->report[k]) != 0)
       return -1;
+  /* the steady state, if the run got to where it shows */
+  if (fw_get_scalar(r->c, FW_SCALAR_N_STEADY, &r->res->N_steady) != FW_OK)
+    r->res->N_steady = NAN;
   if (r->cf->adaptive) { /* the library counted the blocks */
     double steps, rejected;
     if (get_scalar(r, FW_SCALAR_STEPS, "steps", &steps) != 0 ||
@@ -507,11 +510,11 @@ static int add_history(cJSON *root, const run_result *res) {
 static cJSON *summary_json(const case_file *cf, const run_result *res) {
   static const char *const names[] = {
       "nodes", "a0",           "a0_discrete", "c_star", "a_inf", "W_inf",
-      "W_removed_inf", "steps", "rejected_steps"};
+      "W_removed_inf", "steps", "rejected_steps", "N_steady"};
   const double values[] = {res->nodes,  res->a0,    res->a0_discrete,
                            res->c_star, res->a_inf, res->W_inf,
                            res->W_removed_inf, (double)res->steps,
-                           (double)res->rejections};
+                           (double)res->rejections, res->N_steady};
   cJSON *root = cJSON_CreateObject();
   if (root == NULL ||
       cJSON_AddStringToObject(root, "case", cf->name) == NULL ||

@@ -24,6 +24,7 @@ typedef struct {
 
 typedef struct {
   double nodes, a0, a0_discrete, c_star, a_inf, W_inf, W_removed_inf;
+  double N_steady; /* where the running-in ended to rtol (NAN: not seen) */
   run_record *history; /* 1 + n_report records */
   size_t n_history;
   size_t steps;      /* accepted cycle blocks */
