@@ -251,7 +251,11 @@ typedef enum {
                                   fw_advance_to_steady_state); FW_ERR_DOMAIN
                                   until it has been detected */
   FW_SCALAR_STEPS = 15,        /* accepted steps (cycles or blocks) so far */
-  FW_SCALAR_REJECTED = 16      /* blocks fw_advance rejected so far */
+  FW_SCALAR_REJECTED = 16,     /* blocks fw_advance rejected so far */
+  FW_SCALAR_ITERATIONS = 17,   /* Newton iterations so far, N = 0's and
+                                  rejected steps' included: the work done */
+  FW_SCALAR_FACTORIZATIONS = 18 /* of them, with a fresh Jacobian (one
+                                   dgesv each; the others reuse its LU) */
 } fw_scalar;
 
 FW_API int fw_get_scalar(fw_case *c, fw_scalar key, double *value);

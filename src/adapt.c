@@ -15,6 +15,10 @@
  * c*); the first steps' estimates are of lower order (overestimates), so
  * the controller then grows the block from there.
  *
+ * Newton starts from the last two states extrapolated to the block's end
+ * and stops at a thousandth of rtol (as CVODE predicts, and ties its
+ * nonlinear tolerance to the error test), not at the rounding floor.
+ *
  * Steady state: the running-in has ended at N_s when a(N) and W(N) changed
  * by less than rtol of themselves (W: plus atol over the slip zone) from
  * N_s to N = 10 N_s or later. A log of (N, a, W) about ten per decade
@@ -28,6 +32,9 @@
 #define FAIL_SHRINK 0.25
 #define MAX_FAILS 30
 #define LOG_RATIO 1.2589254117941673 /* 10^0.1 */
+/* Newton's tolerance over rtol: the iteration error (p, a ~ 1 in the scaled
+ * units) a thousandth of what the block may commit */
+#define NEWTON_SHARE 1e-3
 
 static double atol_W(const fw_case *c, double a) {
   double L = c->a0;
@@ -90,6 +97,7 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     return FW_OK;
   }
   double h = c->h_next > 0 ? c->h_next : first_block(c);
+  double newton_tol = fmax(FW_NEWTON_TOL, NEWTON_SHARE * c->model.rtol);
   int fails = 0;
   while (c->st.N < N_target && !(to_steady && c->steady_found)) {
     double left = N_target - c->st.N, dN = h;
@@ -97,7 +105,7 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     int clipped = dN >= 0.5 * left; /* end on the target, without a sliver */
     if (clipped) dN = dN >= left ? left : 0.5 * left;
     double err = 0;
-    int st = fw_wear_trial(c, dN, c->model.scheme, &err);
+    int st = fw_wear_trial(c, dN, c->model.scheme, newton_tol, 1, &err);
     if (st == FW_OK && err <= 1.0) {
       fw_wear_commit(c);
       fails = 0;

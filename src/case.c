@@ -49,7 +49,7 @@ static int setup(fw_case *c, char *msg) {
   for (int i = 0; i < tr->m; i++) tr->p[i] = fw_punch_pressure(X[i], 1.0, c->d);
   tr->pb = fw_punch_pressure(1.0 - c->edge, 1.0, c->d);
   memset(c->wk.bhist, 0, ((size_t)M + 1) * sizeof *c->wk.bhist); /* w = 0 */
-  if ((st = fw_contact_solve(c, &c->st, tr, 0.0, 0.0, msg))) return st;
+  if ((st = fw_contact_solve(c, &c->st, tr, 0.0, 0.0, FW_NEWTON_TOL, msg))) return st;
   fw_state tmp = c->st;
   c->st = *tr;
   *tr = tmp;
@@ -321,6 +321,8 @@ int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
     break;
   case FW_SCALAR_STEPS: *value = (double)s->steps; break;
   case FW_SCALAR_REJECTED: *value = (double)c->rejected; break;
+  case FW_SCALAR_ITERATIONS: *value = (double)c->iterations; break;
+  case FW_SCALAR_FACTORIZATIONS: *value = (double)c->factorizations; break;
   default:
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown scalar key %d",
                     (int)key);

@@ -31,13 +31,13 @@
 #define JOIN 0.50
 #define LEAVE 0.10
 #define NEWTON_MAXIT 40
-#define NEWTON_TOL 1e-12   /* max |dp|, |da| in the scaled units (p, a ~ 1) */
 #define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
 #define KINK_FLOOR 1e-7    /* alternating Newton updates accepted below */
 
 /* The arrays of a state, in one list for alloc, free and copy. */
-#define STATE_ARRAYS(x) {&(x)->p, &(x)->w, &(x)->w_prev, &(x)->s}
-#define N_STATE_ARRAYS 4
+#define STATE_ARRAYS(x) {&(x)->p, &(x)->w, &(x)->w_prev, &(x)->s, \
+                         &(x)->p_prev}
+#define N_STATE_ARRAYS 5
 
 int fw_state_alloc(fw_state *s, int M) {
   memset(s, 0, sizeof *s);
@@ -292,6 +292,8 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
+  c->iterations++;
+  c->factorizations += fresh;
   if (fresh)
     dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
   else
@@ -304,12 +306,18 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
 }
 
 int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
-                     double dN, char *msg) {
+                     double dN, double tol, char *msg) {
   fw_work *wk = &c->wk;
   double prev_step = HUGE_VAL;
   int fresh = 1;
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
+  /* the node set of the guess's a (a predicted a may have moved b past a
+   * node), so that Newton starts on the right set */
+  if (update_active(c, tr))
+    return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                    "the first guess a = %.6g leaves the mesh (dN = %.6g)",
+                    tr->a * c->a0 * c->model.Lx, dN);
   for (int it = 1; it <= NEWTON_MAXIT; it++) {
     int m = tr->m, n = m + 1;
     int st = newton_direction(c, tr, h, fresh, msg);
@@ -341,8 +349,8 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
      * history at the new b is interpolated across the last b, a node of it,
      * and a block of dN -> 0 puts the two on top of each other). */
     double rho = step / prev_step;
-    int done = step <= NEWTON_TOL ||
-               (it > 1 && rho < 1 && step * rho / (1 - rho) <= NEWTON_TOL) ||
+    int done = step <= tol ||
+               (it > 1 && rho < 1 && step * rho / (1 - rho) <= tol) ||
                (step <= FW_NEWTON_FLOOR && rho > 0.25) ||
                (it > 4 && step <= KINK_FLOOR && fabs(rho - 1) < 0.1);
     prev_step = step;

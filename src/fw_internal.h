@@ -125,6 +125,8 @@ typedef struct {
   double a_prev, a_prev2, dN_prev2; /* a of those states; the block before
                                        dN_last */
   int m_prev, m_prev2;  /* their active fixed nodes */
+  double *p_prev, pb_prev; /* the pressure of the state before (Newton's
+                              first guess extrapolates it) */
   double W;             /* wear volume of this state (one side) */
   double vel_a, vel_W, vel_p, vel_w; /* |change| / dN over the last step */
   double err_a, err_W, err_p, err_w; /* carried time-error estimates */
@@ -172,6 +174,7 @@ struct fw_case {
   /* adaptive stepping (adapt.c) */
   double h_next;     /* block fw_advance tries next; 0: not chosen yet */
   long rejected;     /* blocks fw_advance rejected */
+  long iterations, factorizations; /* Newton's work, rejected steps too */
   double steady_log[FW_STEADY_LOG][3]; /* (N, a, W) about 10 per decade */
   int nlog;
   int steady_found;
@@ -197,15 +200,19 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh);
 void fw_work_free(fw_work *wk);
 
 /* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
-/* Newton stops when its updates (p, a in the scaled units) stagnate below
- * this; the tests derive their tolerances from it. */
+/* Newton stops when its updates (p, a in the scaled units) fall below the
+ * caller's tolerance (FW_NEWTON_TOL for single steps and the initial
+ * contact), or stagnate below FW_NEWTON_FLOOR; the tests derive their
+ * tolerances from these. */
+#define FW_NEWTON_TOL 1e-12
 #define FW_NEWTON_FLOOR 1e-8
 /* Solve the cycle equations for the trial state given the committed state
  * cs, the wear history wk.bhist and the step coefficient h of the time
- * scheme (w = B + h |s| p; h = 0: the wear-free initial contact). dN only
- * labels messages. trial holds the initial guess on entry. */
+ * scheme (w = B + h |s| p; h = 0: the wear-free initial contact), to the
+ * Newton tolerance tol. dN only labels messages. trial holds the initial
+ * guess on entry. */
 int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *trial,
-                     double h, double dN, char *msg);
+                     double h, double dN, double tol, char *msg);
 /* Nodes t[0..m+1] of a state: X[0..m-1], b, a. */
 void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t);
 /* Values on those nodes: fixed[0..m-1], vb at b, v_edge at a. */
@@ -231,12 +238,16 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
                   double *w, double *s, double *dw_dsig, double *dw_dp);
 
 /* Solve a block of dN cycles with a time scheme (fw_scheme; dN = 1 with the
- * trapezoid rule is the paper's cycle) into c->trial and estimate its local
- * error (*err_norm: 1 = at the tolerance); the committed state is untouched. */
-int fw_wear_trial(fw_case *c, double dN, int scheme, double *err_norm);
+ * trapezoid rule is the paper's cycle) into c->trial, Newton to tol from
+ * the committed state (extrapolate = 0) or from the last two states
+ * extrapolated to N + dN, and estimate its local error (*err_norm: 1 = at
+ * the tolerance); the committed state is untouched. */
+int fw_wear_trial(fw_case *c, double dN, int scheme, double tol,
+                  int extrapolate, double *err_norm);
 /* Make the trial the committed state (with its history and estimates). */
 void fw_wear_commit(fw_case *c);
-/* fw_wear_trial then fw_wear_commit. */
+/* fw_wear_trial (Newton to FW_NEWTON_TOL from the committed state) then
+ * fw_wear_commit: the single steps of the API. */
 int fw_wear_step(fw_case *c, double dN, int scheme);
 /* W = int_{c*}^{a} v dx of the linear interpolant of nodal v on the fixed
  * mesh (scaled units). */

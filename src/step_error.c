@@ -125,11 +125,4 @@ void fw_step_error_carry(const fw_case *c, const fw_state *cs, fw_state *tr,
   tr->err_W += decay(tr->vel_W, cs->vel_W, h, h1) * cs->err_W;
   tr->err_p += decay(tr->vel_p, cs->vel_p, h, h1) * cs->err_p;
   tr->err_w += decay(tr->vel_w, cs->vel_w, h, h1) * cs->err_w;
-  tr->a_prev2 = cs->a_prev;
-  tr->a_prev = cs->a;
-  tr->m_prev2 = cs->m_prev;
-  tr->m_prev = cs->m;
-  tr->dN_prev2 = cs->dN_last;
-  tr->nhist = cs->nhist < 2 ? cs->nhist + 1 : 2;
-  tr->steps = cs->steps + 1;
 }

@@ -136,11 +136,30 @@ static int check(fw_case *c, const fw_state *tr, double dN) {
   return FW_OK;
 }
 
-int fw_wear_trial(fw_case *c, double dN, int scheme, double *err_norm) {
+/* Newton's first guess for a block dN: the last two states extrapolated
+ * linearly to N + dN (the committed state itself on a run's first step), as
+ * implicit integrators predict; the pressure of the state before is known
+ * at every fixed node inside its contact (finish() in contact.c), and the
+ * moving node b is kept in the mesh and ahead of the last active node. */
+static void predict(const fw_case *c, const fw_state *cs, fw_state *tr,
+                    double dN) {
+  const double *X = c->mesh.X;
+  if (cs->nhist < 1) return;
+  double r = dN / cs->dN_last, a = cs->a + r * (cs->a - cs->a_prev);
+  if (!(a - c->edge > X[cs->m - 1]) || !(a < X[c->mesh.M])) return;
+  tr->a = a;
+  for (int i = 0; i < cs->m; i++)
+    tr->p[i] = cs->p[i] + r * (cs->p[i] - cs->p_prev[i]);
+  tr->pb = cs->pb + r * (cs->pb - cs->pb_prev);
+}
+
+int fw_wear_trial(fw_case *c, double dN, int scheme, double tol,
+                  int extrapolate, double *err_norm) {
   fw_state *cs = &c->st, *tr = &c->trial;
   double h = history(c, dN, scheme);
   fw_state_copy(tr, cs, c->mesh.M);
-  int status = fw_contact_solve(c, cs, tr, h, dN, c->msg);
+  if (extrapolate) predict(c, cs, tr, dN);
+  int status = fw_contact_solve(c, cs, tr, h, dN, tol, c->msg);
   if (!status && dN > 1) status = check(c, tr, dN);
   if (status) return status;
   tr->N = cs->N + dN;
@@ -153,10 +172,21 @@ int fw_wear_trial(fw_case *c, double dN, int scheme, double *err_norm) {
 void fw_wear_commit(fw_case *c) {
   fw_state *cs = &c->st, *tr = &c->trial;
   int M = c->mesh.M;
+  size_t bytes = ((size_t)M + 1) * sizeof *tr->w;
   fw_step_error_carry(c, cs, tr, tr->dN_last);
-  memcpy(tr->w_prev, cs->w, ((size_t)M + 1) * sizeof *tr->w_prev);
+  /* the history of the next step: the states before it */
+  memcpy(tr->w_prev, cs->w, bytes);
+  memcpy(tr->p_prev, cs->p, bytes);
+  tr->pb_prev = cs->pb;
   tr->b_prev = cs->a - c->edge;
   tr->wb_prev = cs->wb;
+  tr->a_prev2 = cs->a_prev;
+  tr->a_prev = cs->a;
+  tr->m_prev2 = cs->m_prev;
+  tr->m_prev = cs->m;
+  tr->dN_prev2 = cs->dN_last;
+  tr->nhist = cs->nhist < 2 ? cs->nhist + 1 : 2;
+  tr->steps = cs->steps + 1;
   fw_state tmp = *cs; /* commit by swapping the buffers */
   *cs = *tr;
   *tr = tmp;
@@ -165,7 +195,7 @@ void fw_wear_commit(fw_case *c) {
 
 int fw_wear_step(fw_case *c, double dN, int scheme) {
   double err;
-  int status = fw_wear_trial(c, dN, scheme, &err);
+  int status = fw_wear_trial(c, dN, scheme, FW_NEWTON_TOL, 0, &err);
   if (!status) fw_wear_commit(c);
   return status;
 }

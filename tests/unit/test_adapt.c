@@ -188,6 +188,32 @@ static void test_bad_arguments(void **state) {
   fw_case_destroy(c);
 }
 
+/* The work counters: the initial contact's Newton iterations count, every
+ * block adds at least one iteration, no more factorizations than
+ * iterations, and a rejected block's work counts too. */
+static void test_work_counters(void **state) {
+  (void)state;
+  fw_case *c = make(1, 1e-3);
+  double it0 = scalar(c, FW_SCALAR_ITERATIONS);
+  assert_true(it0 >= 1 && scalar(c, FW_SCALAR_FACTORIZATIONS) >= 1);
+  assert_int_equal(fw_advance(c, 1e3), FW_OK);
+  double it = scalar(c, FW_SCALAR_ITERATIONS), fa = scalar(c, FW_SCALAR_FACTORIZATIONS);
+  assert_true(it - it0 >= scalar(c, FW_SCALAR_STEPS));
+  assert_true(fa <= it);
+  /* a trapezoid block far too long fails (it rings or Newton gives up):
+   * the state unchanged, the work counted */
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_LO, 0, NODES, FW_SCHEME_TRAPEZOID);
+  fw_case *t = fwt_case_of(p);
+  assert_non_null(t);
+  double before = scalar(t, FW_SCALAR_ITERATIONS);
+  int st = fw_step_block(t, 1e6);
+  assert_true(st == FW_ERR_STEP_REJECTED || st == FW_ERR_NO_CONVERGENCE);
+  assert_true(scalar(t, FW_SCALAR_ITERATIONS) > before);
+  assert_true(scalar(t, FW_SCALAR_N) == 0 && scalar(t, FW_SCALAR_STEPS) == 0);
+  fw_case_destroy(t);
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_meets_tolerance),
@@ -195,6 +221,7 @@ int main(void) {
       cmocka_unit_test(test_steady_state),
       cmocka_unit_test(test_infinity),
       cmocka_unit_test(test_bad_arguments),
+      cmocka_unit_test(test_work_counters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
