@@ -32,7 +32,8 @@ module fretwear_c
     FW_SCALAR_W_REMOVED_INF = 8, FW_SCALAR_P_MAX = 9, FW_SCALAR_P_MIN_RAW = 10, &
     FW_SCALAR_A0_DISCRETE = 11, FW_SCALAR_DN_LAST = 12, &
     FW_SCALAR_NEWTON_ITERS = 13, FW_SCALAR_N_STEADY = 14, FW_SCALAR_STEPS = 15, &
-    FW_SCALAR_REJECTED = 16
+    FW_SCALAR_REJECTED = 16, FW_SCALAR_ITERATIONS = 17, &
+    FW_SCALAR_FACTORIZATIONS = 18
   ! kinds of error estimate (fw_error_kind)
   integer(c_int), parameter :: FW_ERROR_TIME = 0, FW_ERROR_MESH = 1, &
     FW_ERROR_TOTAL = 2
