@@ -108,9 +108,10 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     int st = fw_wear_trial(c, dN, c->model.scheme, newton_tol, 1, &err);
     if (st == FW_OK && err <= 1.0) {
       fw_wear_commit(c);
-      fails = 0;
       double grow = err > 0 ? SAFETY * pow(err, -1.0 / 3.0) : GROW_MAX;
-      if (!clipped) h = dN * fmin(GROW_MAX, grow);
+      /* no growth right after a rejection (Hairer and Wanner) */
+      if (!clipped) h = dN * fmin(fails ? 1.0 : GROW_MAX, grow);
+      fails = 0;
       continue;
     }
     if (st && st != FW_ERR_STEP_REJECTED && st != FW_ERR_NO_CONVERGENCE &&

@@ -52,6 +52,15 @@ static double node_width(const fw_case *c, int i) {
   return 0.5 * ((i < c->mesh.M ? X[i + 1] : X[i]) - (i > 0 ? X[i - 1] : X[i]));
 }
 
+/* Widen [lo, hi] by the nodes that changed status between the active
+ * counts m0 and m1, and the node before them. */
+static void joined(int m0, int m1, int *lo, int *hi) {
+  if (m0 == m1) return;
+  int a = (m0 < m1 ? m0 : m1) - 1, b = m0 < m1 ? m1 : m0;
+  if (a < *lo) *lo = a;
+  if (b > *hi) *hi = b;
+}
+
 static double ratio(double num, double den) {
   if (den > 0) return num / den;
   return num > 0 ? HUGE_VAL : 0.0;
@@ -83,11 +92,19 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
   double C = corrector_constant(cs, h, scheme), *le = c->wk.lerr;
   double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0;
   if (cs->nhist >= 1) f = fabs(C / ((1 + h1 / h) / 6.0 - C));
+  /* a fixed node that joins or leaves the unknowns changes how its wear
+   * is computed (stepped after the solve, or collocated): the jump is no
+   * part of the evolution in N, so it and the node before it are left out
+   * of the estimates of this step and of the next (whose predictor still
+   * spans the jump) */
+  int lo = M + 1, hi = -1;
+  joined(cs->m, tr->m, &lo, &hi);
+  if (cs->nhist >= 1) joined(cs->m_prev, cs->m, &lo, &hi);
   for (int i = 0; i <= M; i++) {
     double r = 2.0 * c->Kw * fabs(cs->s[i]) * cs->p[i], wp = cs->w[i] + r * h;
     if (cs->nhist >= 1)
       wp += (cs->w_prev[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
-    le[i] = f * (tr->w[i] - wp);
+    le[i] = i >= lo && i <= hi ? 0.0 : f * (tr->w[i] - wp);
     ew = fmax(ew, fabs(le[i]));
     ew1 += fabs(le[i]) * node_width(c, i);
   }
