@@ -232,6 +232,42 @@ FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
  * starting at 0 and ending at a(N)). Useful for plotting profiles. */
 FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
 
+/* ---------------------------------------------------------------- general profiles */
+
+/* Any symmetric profile f(x) = f(-x), non-decreasing for x >= 0 (the
+ * paper's section 1), instead of the flat punch with rounded edges (7.1).
+ * Lengths x and f are in the set's length unit: R (x-bar, f-bar) in the
+ * dimensionless system, metres in SI. A profile replaces d (FW_D_BAR, FW_D)
+ * and, in SI, R (the length unit is then 1 m): a set with a profile and
+ * one of those is refused by fw_case_create, naming the key. f(0) is
+ * subtracted (only differences of f enter). The stick zone (3.6)-(3.7), the
+ * initial half-width and the asymptotic state (5.1)-(5.7) are then computed
+ * by quadrature and root finding (a few ms to a few 100 ms at create); the
+ * stepping is the same as for the closed forms. Results, a(0) included,
+ * are as for the closed forms (FW_SCALAR_A0 is then the quadrature value). */
+
+/* A caller's profile: f(x) and f'(x) at x >= 0 into *f, *fprime; return 0,
+ * or non-zero to report a failure (the library then refuses the case or the
+ * step with FW_ERR_BAD_PARAM, naming x and the code). It must be a pure
+ * function of x: it is called at create and in every step, from the
+ * thread that calls the library; f' must be >= 0 (checked at every call). */
+typedef int (*fw_profile_fn)(double x, void *user, double *f, double *fprime);
+
+/* A table of n points (x[k], f[k]): x[0] = 0, x strictly ascending, f
+ * non-decreasing and not all equal, all finite, n >= 4. It is interpolated
+ * by Steffen's monotone cubic (GSL gsl_interp_steffen), continued
+ * linearly beyond x[n-1]; the case refuses a table that ends before
+ * 1.05 a_inf (the contact's reach). The arrays are copied. A refused table
+ * leaves the set unchanged; the message names the entry. */
+FW_API int fw_params_set_profile_table(fw_params *prm, size_t n,
+                                       const double *x, const double *f);
+/* A function profile; user is passed to fn as is and must stay valid as
+ * long as any case made from the set exists (cases keep fn and user). */
+FW_API int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
+                                          void *user);
+/* Back to the closed form (7.1) (then d, and in SI R, are needed again). */
+FW_API int fw_params_clear_profile(fw_params *prm);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,5 +1,6 @@
 set(FW_SOURCES
   errors.c params.c roots.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
+  profile_table.c profile_general.c stick_general.c asymptotic_general.c
   stress.c asymptotic.c case.c)
 
 # One set of objects gives the installed shared library (only fw_ symbols

@@ -20,6 +20,17 @@
 
 #define ASYM_MIN_RATIO 1e-4 /* Q* / (mu P): W_inf still good to 1e-4 there */
 
+int fw_asym_check_ratio(double P, double A, char *msg) {
+  /* Phi and the volume are differences of O(c^2), O(c^3) terms taken at
+   * a_inf and c*: below this Q* / (mu P) = A / P they lose all digits */
+  if (!(A >= ASYM_MIN_RATIO * P))
+    return fw_error(msg, FW_ERR_DOMAIN,
+                    "Q*/(mu P) = %.3g is below %.0e: the asymptotic state "
+                    "loses its accuracy there",
+                    A / P, ASYM_MIN_RATIO);
+  return FW_OK;
+}
+
 typedef struct { double A, d, c; } asym;
 
 static double Phi(double x, const asym *s) {
@@ -40,18 +51,13 @@ static double volume_primitive(double x, const asym *s) {
 int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
                   double *W_removed_inf, char *msg) {
   asym s = {P - Q, d, cstar};
-  /* Phi and the volume are differences of O(c^2), O(c^3) terms taken at
-   * a_inf and c*: below this Q* / (mu P) = A / P they lose all digits */
-  if (!(s.A >= ASYM_MIN_RATIO * P))
-    return fw_error(msg, FW_ERR_DOMAIN,
-                    "Q*/(mu P) = %.3g is below %.0e: the asymptotic closed "
-                    "forms lose their accuracy there",
-                    s.A / P, ASYM_MIN_RATIO);
+  int st = fw_asym_check_ratio(P, s.A, msg);
+  if (st) return st;
   double lo = cstar * (1 + 1e-9), hi = 2 * cstar;
   for (int k = 0; k < 60 && Phi_gap(hi, &s) < 0; k++) hi *= 2;
   for (int k = 0; k < 60 && Phi_gap(lo, &s) > 0; k++)
     lo = cstar + 0.5 * (lo - cstar);
-  int st = fw_root_bracketed(Phi_gap, &s, lo, hi, a_inf, "a_inf", msg);
+  st = fw_root_bracketed(Phi_gap, &s, lo, hi, a_inf, "a_inf", msg);
   if (st) return st;
   *W_removed_inf = volume_primitive(*a_inf, &s) - volume_primitive(cstar, &s);
   return FW_OK;

@@ -8,9 +8,32 @@
 
 #define XMAX_MARGIN 1.05 /* mesh end over a_inf */
 
+/* A general profile's share of setup: a(0) by quadrature (the length
+ * scale), then the profile in the scaled units; d is the end of its flat
+ * part (only the mesh uses it). */
+static int general_scale(fw_case *c, char *msg) {
+  int st = fw_gprofile_prepare(c->gp, 1.0, msg);
+  if (!st) st = fw_general_halfwidth(c->gp, c->model.P, &c->a0, msg);
+  if (!st) st = fw_gprofile_prepare(c->gp, c->a0, msg);
+  c->model.d = st ? 0.0 : fw_gprofile_flat(c->gp) * c->a0;
+  return st;
+}
+
+/* q* (3.6) or the initial guess of p: pi-bar(x, a) by the closed form or by
+ * quadrature. */
+static int bounded_pressure(fw_case *c, double x, double a, double *p,
+                            char *msg) {
+  if (!c->gp) {
+    *p = fw_punch_pressure(x, a, c->d);
+    return FW_OK;
+  }
+  return fw_general_pressure(c->gp, x, a, p, msg);
+}
+
 static int setup(fw_case *c, char *msg) {
   const fw_model *m = &c->model;
-  int st = fw_halfwidth_solve(m->P, m->d, &c->a0, msg);
+  int st = c->gp ? general_scale(c, msg)
+                 : fw_halfwidth_solve(m->P, m->d, &c->a0, msg);
   if (st) return st;
   double L = c->a0, L2 = L * L;
   c->P = m->P / L2;
@@ -20,11 +43,25 @@ static int setup(fw_case *c, char *msg) {
   c->kt = m->kt * L;
   c->gamma = m->gamma;
   double Q = m->Q / L2;
-  if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg))) return st;
-  if ((st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
-                          &c->W_inf_removed, msg)))
-    return st;
+  if (c->gp) {
+    if ((st = fw_general_halfwidth(c->gp, Q, &c->cstar, msg)) ||
+        (st = fw_gasym_solve(c->gp, c->P, Q, c->cstar, &c->a_inf,
+                             &c->W_inf_removed, msg)))
+      return st;
+    if (!(c->d < c->cstar)) c->d = 0.0; /* the mesh needs d < c* */
+  } else {
+    if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg))) return st;
+    if ((st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
+                            &c->W_inf_removed, msg)))
+      return st;
+  }
   c->xmax = XMAX_MARGIN * c->a_inf;
+  if (c->gp && fw_gprofile_end(c->gp) < c->xmax)
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "the profile table ends at x = %.6g, the case needs it "
+                    "to x = %.6g (1.05 a_inf; a_inf = %.6g)",
+                    fw_gprofile_end(c->gp) * L * m->Lx, c->xmax * L * m->Lx,
+                    c->a_inf * L * m->Lx);
   if ((st = fw_mesh_build(&c->mesh, m->nodes, c->d, c->cstar, c->xmax, msg)))
     return st;
   const double *X = c->mesh.X;
@@ -39,15 +76,18 @@ static int setup(fw_case *c, char *msg) {
   if (!c->qstar || fw_state_alloc(&c->st, M) || fw_state_alloc(&c->trial, M) ||
       fw_work_alloc(&c->wk, &c->mesh))
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (%d nodes)", M + 1);
-  for (int i = 0; i < ic; i++) c->qstar[i] = fw_stick_qstar(X[i], c->cstar, c->d);
+  for (int i = 0; i < ic; i++)
+    if ((st = bounded_pressure(c, X[i], c->cstar, &c->qstar[i], msg)))
+      return st;
   /* N = 0: the wear-free contact from the closed form as first guess */
   c->edge = FW_EDGE_FRACTION * c->mesh.h_travel;
   fw_state *tr = &c->trial;
   tr->a = 1.0;
   tr->m = 0;
   while (X[tr->m] < 1.0 - c->edge) tr->m++;
-  for (int i = 0; i < tr->m; i++) tr->p[i] = fw_punch_pressure(X[i], 1.0, c->d);
-  tr->pb = fw_punch_pressure(1.0 - c->edge, 1.0, c->d);
+  for (int i = 0; i < tr->m; i++)
+    if ((st = bounded_pressure(c, X[i], 1.0, &tr->p[i], msg))) return st;
+  if ((st = bounded_pressure(c, 1.0 - c->edge, 1.0, &tr->pb, msg))) return st;
   memset(c->wk.bhist, 0, ((size_t)M + 1) * sizeof *c->wk.bhist); /* w = 0 */
   if ((st = fw_contact_solve(c, &c->st, tr, 0.0, 0.0, msg))) return st;
   fw_state tmp = c->st;
@@ -64,6 +104,7 @@ void fw_case_destroy(fw_case *c) {
   fw_state_free(&c->trial);
   fw_work_free(&c->wk);
   free(c->qstar);
+  fw_gprofile_free(c->gp);
   free(c);
 }
 
@@ -75,6 +116,8 @@ int fw_case_create(fw_params *prm, fw_case **out) {
   fw_case *c = calloc(1, sizeof *c);
   if (!c) return fw_error(msg, FW_ERR_NOMEM, "out of memory (case)");
   int st = fw_params_to_model(prm, &c->model, msg);
+  if (!st && fw_params_profile(prm))
+    st = fw_gprofile_copy(fw_params_profile(prm), &c->gp, msg);
   if (!st) st = setup(c, msg);
   if (st) {
     fw_case_destroy(c);
@@ -224,18 +267,33 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
       X = copysign(nextafter(c->cstar, HUGE_VAL), x[i]);
     switch (field) {
     case FW_FIELD_PRESSURE:
-      r = fw_asym_pressure(X, c->P, Q, c->d, c->cstar) * L * md->Lp;
+      if (c->gp && (st = fw_gasym_pressure(c->gp, X, c->P, Q, c->cstar, &r,
+                                           c->msg)))
+        return st;
+      if (!c->gp) r = fw_asym_pressure(X, c->P, Q, c->d, c->cstar);
+      r = r * L * md->Lp;
       break;
     case FW_FIELD_SHEAR:
       r = fw_asym_shear(X, c->P, Q, c->cstar) * L * md->Lq;
       break;
     case FW_FIELD_SIGMA_XX:
-      r = fw_asym_sigma(X, c->P, Q, c->d, c->cstar, md->mu) * L * md->Lp;
+      if (c->gp && fabs(X) < c->cstar) { /* -p_inf inside (5.6) */
+        if ((st = fw_gasym_pressure(c->gp, X, c->P, Q, c->cstar, &r, c->msg)))
+          return st;
+        r = -r;
+      } else {
+        r = fw_asym_sigma(X, c->P, Q, c->d, c->cstar, md->mu);
+      }
+      r = r * L * md->Lp;
       break;
     case FW_FIELD_WEAR:
       singular = 0;
-      r = fw_asym_wear_removed(X, c->P, Q, c->d, c->cstar, c->a_inf) /
-          (1.0 - c->gamma) * L * L * md->Lw;
+      if (c->gp && (st = fw_gasym_wear_removed(c->gp, X, c->P, Q, c->cstar,
+                                               c->a_inf, &r, c->msg)))
+        return st;
+      if (!c->gp)
+        r = fw_asym_wear_removed(X, c->P, Q, c->d, c->cstar, c->a_inf);
+      r = r / (1.0 - c->gamma) * L * L * md->Lw;
       break;
     case FW_FIELD_SLIP:
       singular = 0;

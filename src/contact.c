@@ -191,7 +191,7 @@ static int residual(fw_case *c, const fw_state *tr, double h, double *r,
       sum += (wk->ka[j] - wk->K[i + (size_t)j * n]) * p[j];
     double w = wk->wc[i];
     r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
-           fw_profile_f(a, c->d) + fw_profile_f(wk->t[i], c->d);
+           fw_case_profile_f(c, a) + fw_case_profile_f(c, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
     if (jac) {
@@ -350,7 +350,8 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term",
                         dN);
-      return FW_OK;
+      /* a caller's profile function that failed anywhere in the solve */
+      return c->gp ? fw_gprofile_status(c->gp, msg) : FW_OK;
     }
   }
   return fw_error(msg, FW_ERR_NO_CONVERGENCE,

@@ -39,6 +39,10 @@ typedef struct {
 
 /* Validate prm and reduce it to a dimensionless model; message into msg. */
 int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg);
+/* The general profile of a parameter set (profile_general.c), NULL when
+ * none was set. */
+typedef struct fw_gprofile fw_gprofile;
+const fw_gprofile *fw_params_profile(const fw_params *prm);
 /* The message buffer of a parameter set (fw_case_create reports there). */
 char *fw_params_msgbuf(fw_params *prm);
 
@@ -141,6 +145,95 @@ typedef struct {
   int *ipiv;
 } fw_work;
 
+/* ---- general profiles (profile_table.c, profile_general.c,
+ *      stick_general.c, asymptotic_general.c) */
+/* A tabulated profile: Steffen's monotone spline through (x_k, f_k - f_0),
+ * x_0 = 0, continued linearly with the end slope beyond the last point. */
+typedef struct fw_table fw_table;
+/* Validate (x_0 = 0, strictly ascending, finite, f non-decreasing, not all
+ * equal, n >= FW_TABLE_MIN) and build; messages name the offending entry. */
+#define FW_TABLE_MIN 4
+int fw_table_create(size_t n, const double *x, const double *f,
+                    fw_table **out, char *msg);
+int fw_table_copy(const fw_table *t, fw_table **out, char *msg);
+void fw_table_free(fw_table *t);
+/* f and f' at x >= 0 (unscaled). */
+void fw_table_eval(const fw_table *t, double x, double *f, double *fp);
+size_t fw_table_size(const fw_table *t);
+const double *fw_table_x(const fw_table *t);
+/* Last x of the table, and the end of its flat part (the largest knot with
+ * f = f_0; 0 if none). */
+double fw_table_end(const fw_table *t);
+double fw_table_flat(const fw_table *t);
+
+/* A general profile, tabulated or a caller's function, evaluated in scaled
+ * units: F(X) = f(L X)/L^2, F'(X) = f'(L X)/L (even in X). It carries its
+ * quadrature workspace and an evaluation record, so it belongs to one owner
+ * (a parameter set holds the definition, a case its own copy). */
+struct fw_gprofile {
+  fw_table *table;   /* owned, or NULL */
+  fw_profile_fn fn;  /* or the caller's function (with user) */
+  void *user;
+  double f0;         /* fn: f(0), subtracted */
+  double L;          /* length scale of the evaluation */
+  size_t evals;      /* profile evaluations so far (cost, tests) */
+  int fail;          /* first bad evaluation: what, where, the values */
+  int fail_rc;
+  double fail_x, fail_f, fail_fp;
+  void *cq;          /* gsl_integration_cquad_workspace (function profiles) */
+  void *gl;          /* gsl_integration_glfixed_table (tables) */
+};
+
+/* A new profile of a table or a function (L = 1, no evaluation yet), and
+ * the copy a case owns (workspaces its own). */
+int fw_gprofile_table(size_t n, const double *x, const double *f,
+                      fw_gprofile **out, char *msg);
+int fw_gprofile_function(fw_profile_fn fn, void *user, fw_gprofile **out,
+                         char *msg);
+int fw_gprofile_copy(const fw_gprofile *src, fw_gprofile **out, char *msg);
+void fw_gprofile_free(fw_gprofile *gp);
+/* Subtract f(0) (function profiles) and set the scale L; status. */
+int fw_gprofile_prepare(fw_gprofile *gp, double L, char *msg);
+/* F and F' at X (scaled); a failure of the caller's function, a non-finite
+ * value or F' < 0 is recorded (first one) and gives F = F' = 0. */
+void fw_gprofile_eval(fw_gprofile *gp, double X, double *F, double *Fp);
+/* FW_OK, or the recorded failure as a status with its message. */
+int fw_gprofile_status(const fw_gprofile *gp, char *msg);
+/* End of the table (scaled; +inf for a function), end of its flat part
+ * (scaled; 0 for a function). */
+double fw_gprofile_end(const fw_gprofile *gp);
+double fw_gprofile_flat(const fw_gprofile *gp);
+/* int_{lo}^{hi} g: in t when c = 0, in theta with t = c sin(theta) when
+ * c > 0 (g then takes theta). Tables: Gauss-Legendre on the panels between
+ * the knots (and +-tx, the node of a divided difference; tx = NAN: none),
+ * where the spline is one cubic; functions: GSL's cquad. Status; the
+ * quadrature's error goes into msg with what. */
+int fw_gprofile_integrate(fw_gprofile *gp, double (*g)(double, void *),
+                          void *par, double c, double lo, double hi,
+                          double tx, double *result, const char *what,
+                          char *msg);
+/* f of the case's profile at scaled X: the closed form (7.1) with c->d, or
+ * the general profile. */
+double fw_case_profile_f(fw_case *c, double X);
+
+/* stick_general.c: (3.6), (3.7) by quadrature for a general profile */
+/* The load (2/pi) int_0^a t f'(t)/sqrt(a^2 - t^2) dt a contact of
+ * half-width a carries with p(+-a) = 0 ((3.7) for the symmetric f). */
+int fw_general_load(fw_gprofile *gp, double a, double *load, char *msg);
+/* Half-width a with fw_general_load(a) = load (bracketing root finder). */
+int fw_general_halfwidth(fw_gprofile *gp, double load, double *a, char *msg);
+/* pi-bar(x, a) of (3.6): the bounded pressure of half-width a, |x| < a. */
+int fw_general_pressure(fw_gprofile *gp, double x, double a, double *p,
+                        char *msg);
+
+/* asymptotic_general.c: (5.1), (5.7) by quadrature (scaled units) */
+int fw_gasym_solve(fw_gprofile *gp, double P, double Q, double cstar,
+                   double *a_inf, double *W_removed_inf, char *msg);
+int fw_gasym_pressure(fw_gprofile *gp, double x, double P, double Q,
+                      double cstar, double *p, char *msg);
+int fw_gasym_wear_removed(fw_gprofile *gp, double x, double P, double Q,
+                          double cstar, double a_inf, double *w, char *msg);
+
 /* ---- case struct */
 struct fw_case {
   fw_model model;
@@ -154,6 +247,7 @@ struct fw_case {
   /* scaled model constants */
   double P, Kw, kappa, kt, gamma, d;
   double *qstar; /* nodal q*(X_i), 0 beyond c* */
+  fw_gprofile *gp; /* general profile; NULL: the closed forms (7.1) */
   fw_state st;   /* committed state */
   fw_state trial;
   fw_work wk;
@@ -214,6 +308,9 @@ double fw_stress_sigma_xx(int m, const double *t, const double *p,
                           const double *q, double mu, double x);
 
 /* ---- asymptotic.c: (5.1)-(5.7), scaled units */
+/* FW_ERR_DOMAIN when A = P - Q (A / P = Q* / (mu P)) is too small a share of P
+ * for the differences the asymptotic state is made of. */
+int fw_asym_check_ratio(double P, double A, char *msg);
 int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
                   double *W_removed_inf, char *msg);
 double fw_asym_pressure(double x, double P, double Q, double d, double cstar);

@@ -57,6 +57,7 @@ struct fw_params {
   double value[NKEYS];
   int set[NKEYS];
   char msg[FW_MSG_LEN];
+  fw_gprofile *profile; /* general profile (owned); NULL: (7.1) */
 };
 
 static int key_index(fw_param key) {
@@ -91,7 +92,10 @@ int fw_params_create(fw_units units, fw_params **out) {
   return FW_OK;
 }
 
-void fw_params_destroy(fw_params *prm) { free(prm); }
+void fw_params_destroy(fw_params *prm) {
+  if (prm) fw_gprofile_free(prm->profile);
+  free(prm);
+}
 
 const char *fw_params_errmsg(const fw_params *prm) {
   return prm ? prm->msg : "NULL parameter set";
@@ -155,11 +159,29 @@ static int need(const fw_params *prm, fw_param key, const char *why, double *v,
     if (st_) return st_;                                     \
   } while (0)
 
+/* A general profile replaces the keys of (7.1): refuse a set with both. */
+static int no_closed_form_key(const fw_params *prm, fw_param key, char *msg) {
+  int i = key_index(key);
+  if (prm->set[i])
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "%s = %.17g is set, and so is a general profile, which "
+                    "replaces it: give one of them", KEYS[i].name,
+                    prm->value[i]);
+  return FW_OK;
+}
+
+#define NEED_SHAPE(key, why, var)                            \
+  do {                                                       \
+    int st_ = prm->profile ? no_closed_form_key(prm, key, msg) \
+                           : need(prm, key, why, &(var), msg); \
+    if (st_) return st_;                                     \
+  } while (0)
+
 static int from_dimensionless(const fw_params *prm, fw_model *m, char *msg) {
   NEED(FW_P_BAR, "normal load", m->P);
   NEED(FW_Q_BAR, "stick-zone load (mu P - Q*) scaled", m->Q);
   NEED(FW_KW_BAR, "wear coefficient", m->Kw);
-  NEED(FW_D_BAR, "flat half-width; 0 for the Hertz cylinder", m->d);
+  NEED_SHAPE(FW_D_BAR, "flat half-width; 0 for the Hertz cylinder", m->d);
   if (m->gamma > 0) {
     NEED(FW_KAPPA_BAR, "gamma > 0 needs the third-body modulus", m->kappa);
     NEED(FW_KT_BAR, "gamma > 0 needs the third-body tangential stiffness",
@@ -176,8 +198,9 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
   double E = 0, nu = 0, R = 0, d = 0, P = 0, Qs = 0, Kw = 0, kappa = 0, kt = 0;
   NEED(FW_E, "Young's modulus", E);
   NEED(FW_NU, "Poisson's ratio", nu);
-  NEED(FW_R, "edge radius", R);
-  NEED(FW_D, "flat half-width; 0 for the Hertz cylinder", d);
+  R = 1.0; /* a general profile's length unit: 1 m */
+  NEED_SHAPE(FW_R, "edge radius", R);
+  NEED_SHAPE(FW_D, "flat half-width; 0 for the Hertz cylinder", d);
   NEED(FW_P, "normal load per unit length", P);
   NEED(FW_Q_STAR, "tangential load amplitude", Qs);
   NEED(FW_MU, "SI cases need the friction coefficient", m->mu);
@@ -234,3 +257,39 @@ int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg) {
 
 /* fw_case_create reports into the parameter set's message. */
 char *fw_params_msgbuf(fw_params *prm) { return prm->msg; }
+
+/* ------------------------------------------------------------ general profiles */
+
+const fw_gprofile *fw_params_profile(const fw_params *prm) {
+  return prm->profile;
+}
+
+/* Replace the profile by gp (a new one, or NULL) once it was accepted. */
+static int take_profile(fw_params *prm, int st, fw_gprofile *gp) {
+  if (st) return st;
+  fw_gprofile_free(prm->profile);
+  prm->profile = gp;
+  prm->msg[0] = '\0';
+  return FW_OK;
+}
+
+int fw_params_set_profile_table(fw_params *prm, size_t n, const double *x,
+                                const double *f) {
+  if (!prm) return FW_ERR_NULL;
+  fw_gprofile *gp = NULL;
+  int st = fw_gprofile_table(n, x, f, &gp, prm->msg);
+  return take_profile(prm, st, gp);
+}
+
+int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
+                                   void *user) {
+  if (!prm) return FW_ERR_NULL;
+  fw_gprofile *gp = NULL;
+  int st = fw_gprofile_function(fn, user, &gp, prm->msg);
+  return take_profile(prm, st, gp);
+}
+
+int fw_params_clear_profile(fw_params *prm) {
+  if (!prm) return FW_ERR_NULL;
+  return take_profile(prm, FW_OK, NULL);
+}

@@ -1,0 +1,239 @@
+/* A general symmetric profile f(x) = f1 + f2 (section 1): a table
+ * (profile_table.c) or the caller's function, evaluated in the scaled
+ * units of a case, F(X) = f(L X)/L^2, F'(X) = f'(L X)/L, and the one
+ * quadrature the general path uses (stick_general.c, asymptotic_general.c).
+ *
+ * Quadrature, and why it cannot abort the host: GSL's qag/qags/qawc report
+ * a failure through the error handler, which aborts by default, and the
+ * library does not change that process-wide handler. So
+ *   - tables: between two knots the spline is one cubic, so every
+ *     integrand here is smooth on the panels between the knots (mapped to
+ *     the integration variable) and the node of a divided difference; a
+ *     fixed 8-point Gauss-Legendre rule on each panel (gsl_integration_glfixed,
+ *     a plain weighted sum) has no failure mode, and its error is far below
+ *     the interpolation error (tests: test_profile_general);
+ *   - functions: GSL's doubly adaptive cquad, whose only handler calls are
+ *     for invalid arguments (never passed: fixed tolerances, a workspace,
+ *     finite limits); divergence is a return code, checked, and the error
+ *     estimate is checked against the target.
+ * A failure of the caller's function is recorded where it happens (the
+ * integrators then see 0, never NaN) and reported by fw_gprofile_status. */
+#include <math.h>
+#include <stdlib.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include "fw_internal.h"
+
+#define GL_ORDER 8
+#define CQUAD_INTERVALS 200
+#define QUAD_REL 1e-11  /* cquad targets, scaled units (integrals O(1)) */
+#define QUAD_ABS 1e-13
+#define QUAD_ACCEPT 1e-8 /* larger cquad error estimates are refused */
+
+enum { FAIL_NONE, FAIL_RC, FAIL_NONFINITE, FAIL_SLOPE };
+
+void fw_gprofile_free(fw_gprofile *gp) {
+  if (!gp) return;
+  fw_table_free(gp->table);
+  if (gp->cq) gsl_integration_cquad_workspace_free(gp->cq);
+  if (gp->gl) gsl_integration_glfixed_table_free(gp->gl);
+  free(gp);
+}
+
+/* A profile with its workspace: the cquad workspace for a function, the
+ * Gauss-Legendre table for a table. */
+static int with_workspace(fw_gprofile *gp, fw_gprofile **out, char *msg) {
+  gp->L = 1.0;
+  if (gp->table)
+    gp->gl = gsl_integration_glfixed_table_alloc(GL_ORDER);
+  else
+    gp->cq = gsl_integration_cquad_workspace_alloc(CQUAD_INTERVALS);
+  if (!gp->gl && !gp->cq) {
+    fw_gprofile_free(gp);
+    return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile quadrature)");
+  }
+  *out = gp;
+  return FW_OK;
+}
+
+int fw_gprofile_table(size_t n, const double *x, const double *f,
+                      fw_gprofile **out, char *msg) {
+  fw_gprofile *gp = calloc(1, sizeof *gp);
+  if (!gp) return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile)");
+  int st = fw_table_create(n, x, f, &gp->table, msg);
+  if (st) {
+    free(gp);
+    return st;
+  }
+  return with_workspace(gp, out, msg);
+}
+
+int fw_gprofile_function(fw_profile_fn fn, void *user, fw_gprofile **out,
+                         char *msg) {
+  if (!fn) return fw_error(msg, FW_ERR_NULL, "profile function is NULL");
+  fw_gprofile *gp = calloc(1, sizeof *gp);
+  if (!gp) return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile)");
+  gp->fn = fn;
+  gp->user = user;
+  return with_workspace(gp, out, msg);
+}
+
+int fw_gprofile_copy(const fw_gprofile *src, fw_gprofile **out, char *msg) {
+  fw_gprofile *gp = calloc(1, sizeof *gp);
+  if (!gp) return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile)");
+  gp->fn = src->fn;
+  gp->user = src->user;
+  if (src->table) {
+    int st = fw_table_copy(src->table, &gp->table, msg);
+    if (st) {
+      free(gp);
+      return st;
+    }
+  }
+  return with_workspace(gp, out, msg);
+}
+
+/* f, f' of the caller's function at x >= 0, recorded if bad. */
+static void call_fn(fw_gprofile *gp, double x, double *f, double *fp) {
+  int rc = gp->fn(x, gp->user, f, fp);
+  int bad = rc ? FAIL_RC
+               : !isfinite(*f) || !isfinite(*fp) ? FAIL_NONFINITE
+               : *fp < 0 ? FAIL_SLOPE : FAIL_NONE;
+  if (!bad) return;
+  if (!gp->fail) {
+    gp->fail = bad;
+    gp->fail_rc = rc;
+    gp->fail_x = x;
+    gp->fail_f = *f;
+    gp->fail_fp = *fp;
+  }
+  *f = *fp = 0.0;
+}
+
+int fw_gprofile_prepare(fw_gprofile *gp, double L, char *msg) {
+  gp->L = L;
+  gp->f0 = 0.0;
+  if (gp->fn) {
+    double fp;
+    call_fn(gp, 0.0, &gp->f0, &fp);
+  }
+  return fw_gprofile_status(gp, msg);
+}
+
+void fw_gprofile_eval(fw_gprofile *gp, double X, double *F, double *Fp) {
+  double x = fabs(X) * gp->L, f, fp;
+  gp->evals++;
+  if (gp->table)
+    fw_table_eval(gp->table, x, &f, &fp);
+  else
+    call_fn(gp, x, &f, &fp);
+  if (gp->fail) f = fp = 0.0;
+  *F = (gp->fn ? f - gp->f0 : f) / (gp->L * gp->L);
+  *Fp = (X < 0 ? -fp : fp) / gp->L;
+}
+
+int fw_gprofile_status(const fw_gprofile *gp, char *msg) {
+  switch (gp->fail) {
+  case FAIL_RC:
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile function returned %d at x = %.17g", gp->fail_rc,
+                    gp->fail_x);
+  case FAIL_NONFINITE:
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile function at x = %.17g gave f = %g, f' = %g: "
+                    "not finite", gp->fail_x, gp->fail_f, gp->fail_fp);
+  case FAIL_SLOPE:
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile function at x = %.17g gave f' = %.17g < 0: the "
+                    "profile must be non-decreasing for x >= 0", gp->fail_x,
+                    gp->fail_fp);
+  default: return FW_OK;
+  }
+}
+
+double fw_gprofile_end(const fw_gprofile *gp) {
+  return gp->table ? fw_table_end(gp->table) / gp->L : HUGE_VAL;
+}
+
+double fw_gprofile_flat(const fw_gprofile *gp) {
+  return gp->table ? fw_table_flat(gp->table) / gp->L : 0.0;
+}
+
+/* The integration variable of a point t (scaled length). */
+static double var_of(double t, double c) {
+  return c > 0 ? asin(fmax(-1.0, fmin(1.0, t / c))) : t;
+}
+
+/* Gauss-Legendre on [*u0, u1] (if it lies in (lo, hi) and ascends), then
+ * *u0 = u1. A panel shorter than PANEL_MIN of the range (a knot an ulp from
+ * the node of a divided difference) is skipped: its share is of that order,
+ * and its nodes would meet the 0/0 of the divided difference. */
+#define PANEL_MIN 1e-12
+static void panel(fw_gprofile *gp, gsl_function *G, double lo, double hi,
+                  double u1, double *u0, double *sum) {
+  if (!(u1 > *u0 && u1 <= hi && u1 > lo)) return;
+  if (u1 - *u0 > PANEL_MIN * (hi - lo))
+    *sum += gsl_integration_glfixed(G, *u0, u1, gp->gl);
+  *u0 = u1;
+}
+
+/* Panels of a table between lo and hi: the knots +-x_k and tx, in the
+ * integration variable, visited in ascending order. */
+static double gl_panels(fw_gprofile *gp, gsl_function *G, double c,
+                        double lo, double hi, double tx) {
+  const double *xk = fw_table_x(gp->table);
+  size_t n = fw_table_size(gp->table);
+  double cut = isfinite(tx) ? var_of(tx, c) : HUGE_VAL;
+  double sum = 0.0, u0 = lo;
+  /* knots of the even extension ascending: -x_{n-1} .. -x_1, x_0 .. x_{n-1} */
+  for (size_t i = 0; i < 2 * n; i++) {
+    double xs = i < n ? -xk[n - 1 - i] : xk[i - n];
+    double u = var_of(xs / gp->L, c);
+    if (cut < u) panel(gp, G, lo, hi, cut, &u0, &sum);
+    panel(gp, G, lo, hi, u, &u0, &sum);
+  }
+  panel(gp, G, lo, hi, cut, &u0, &sum);
+  if (hi > u0) sum += gsl_integration_glfixed(G, u0, hi, gp->gl);
+  return sum;
+}
+
+int fw_gprofile_integrate(fw_gprofile *gp, double (*g)(double, void *),
+                          void *par, double c, double lo, double hi,
+                          double tx, double *result, const char *what,
+                          char *msg) {
+  gsl_function G = {g, par};
+  if (gp->table) {
+    *result = gl_panels(gp, &G, c, lo, hi, tx);
+  } else {
+    double cut = isfinite(tx) ? var_of(tx, c) : lo, r1 = 0, e1 = 0;
+    double r2 = 0, e2 = 0;
+    int st = GSL_SUCCESS;
+    if (cut > lo && cut < hi)
+      st = gsl_integration_cquad(&G, lo, cut, QUAD_ABS, QUAD_REL, gp->cq,
+                                 &r1, &e1, NULL);
+    else
+      cut = lo;
+    if (st == GSL_SUCCESS)
+      st = gsl_integration_cquad(&G, cut, hi, QUAD_ABS, QUAD_REL, gp->cq,
+                                 &r2, &e2, NULL);
+    *result = r1 + r2;
+    int bad = fw_gprofile_status(gp, msg);
+    if (bad) return bad;
+    if (st != GSL_SUCCESS || !(e1 + e2 <= QUAD_ACCEPT * fmax(1.0, fabs(*result))))
+      return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                      "%s: quadrature of the profile function did not reach "
+                      "%.0e (estimate %.3g, %s)", what, QUAD_ACCEPT, e1 + e2,
+                      gsl_strerror(st));
+  }
+  if (!isfinite(*result))
+    return fw_error(msg, FW_ERR_NO_CONVERGENCE, "%s: quadrature gave %g",
+                    what, *result);
+  return fw_gprofile_status(gp, msg);
+}
+
+double fw_case_profile_f(fw_case *c, double X) {
+  if (!c->gp) return fw_profile_f(X, c->d);
+  double F, Fp;
+  fw_gprofile_eval(c->gp, X, &F, &Fp);
+  return F;
+}

@@ -1,0 +1,111 @@
+/* A tabulated profile f(x), x >= 0 (measured data): the points are checked,
+ * f(0) is subtracted, and f is interpolated by Steffen's monotone cubic
+ * (GSL gsl_interp_steffen): on non-decreasing data it is non-decreasing,
+ * C1, and exact for the constant and the linear parts of the data, so a
+ * flat base stays flat and f' >= 0. Beyond the last point f continues
+ * linearly with the end slope (only root brackets look there; a case needs
+ * the table to reach its mesh, case.c). GSL's interpolation functions are
+ * called only with validated data and x inside the table, where they
+ * cannot fail (their error handler would abort). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_interp.h>
+#include "fw_internal.h"
+
+struct fw_table {
+  size_t n;
+  double *x, *f; /* f - f(0) */
+  double flat;   /* largest knot with f = 0 */
+  gsl_interp *sp;
+};
+
+void fw_table_free(fw_table *t) {
+  if (!t) return;
+  if (t->sp) gsl_interp_free(t->sp);
+  free(t->x);
+  free(t->f);
+  free(t);
+}
+
+static int build(size_t n, const double *x, const double *f, double f0,
+                 fw_table **out, char *msg) {
+  fw_table *t = calloc(1, sizeof *t);
+  if (t) {
+    t->n = n;
+    t->x = malloc(n * sizeof *t->x);
+    t->f = malloc(n * sizeof *t->f);
+  }
+  if (t && t->x && t->f) t->sp = gsl_interp_alloc(gsl_interp_steffen, n);
+  if (!t || !t->sp) {
+    fw_table_free(t);
+    return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile table, %zu "
+                    "points)", n);
+  }
+  for (size_t k = 0; k < n; k++) {
+    t->x[k] = x[k];
+    t->f[k] = f[k] - f0;
+    if (t->f[k] == 0.0) t->flat = x[k];
+  }
+  gsl_interp_init(t->sp, t->x, t->f, n);
+  *out = t;
+  return FW_OK;
+}
+
+int fw_table_create(size_t n, const double *x, const double *f,
+                    fw_table **out, char *msg) {
+  if (!x || !f)
+    return fw_error(msg, FW_ERR_NULL, "profile table: x or f is NULL");
+  if (n < FW_TABLE_MIN)
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile table: %zu points, at least %d are needed", n,
+                    FW_TABLE_MIN);
+  for (size_t k = 0; k < n; k++)
+    if (!isfinite(x[k]) || !isfinite(f[k]))
+      return fw_error(msg, FW_ERR_BAD_PARAM,
+                      "profile table: point %zu (x = %g, f = %g) is not "
+                      "finite", k, x[k], f[k]);
+  if (x[0] != 0.0)
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile table: x[0] = %.17g; the table starts at the "
+                    "centre x = 0 (the profile is symmetric)", x[0]);
+  for (size_t k = 1; k < n; k++) {
+    if (!(x[k] > x[k - 1]))
+      return fw_error(msg, FW_ERR_BAD_PARAM,
+                      "profile table: x[%zu] = %.17g is not above x[%zu] = "
+                      "%.17g (x must ascend strictly)", k, x[k], k - 1,
+                      x[k - 1]);
+    if (!(f[k] >= f[k - 1]))
+      return fw_error(msg, FW_ERR_BAD_PARAM,
+                      "profile table: f[%zu] = %.17g is below f[%zu] = %.17g "
+                      "(f must be non-decreasing for x >= 0)", k, f[k],
+                      k - 1, f[k - 1]);
+  }
+  if (!(f[n - 1] > f[0]))
+    return fw_error(msg, FW_ERR_BAD_PARAM,
+                    "profile table: f is constant (%.17g): a flat punch "
+                    "with sharp edges has no bounded contact", f[0]);
+  return build(n, x, f, f[0], out, msg);
+}
+
+int fw_table_copy(const fw_table *t, fw_table **out, char *msg) {
+  return build(t->n, t->x, t->f, 0.0, out, msg);
+}
+
+void fw_table_eval(const fw_table *t, double x, double *f, double *fp) {
+  double xe = t->x[t->n - 1];
+  if (x >= xe) {
+    double s = gsl_interp_eval_deriv(t->sp, t->x, t->f, xe, NULL);
+    *f = t->f[t->n - 1] + s * (x - xe);
+    *fp = s;
+    return;
+  }
+  if (x < 0) x = 0;
+  *f = gsl_interp_eval(t->sp, t->x, t->f, x, NULL);
+  *fp = gsl_interp_eval_deriv(t->sp, t->x, t->f, x, NULL);
+}
+
+size_t fw_table_size(const fw_table *t) { return t->n; }
+const double *fw_table_x(const fw_table *t) { return t->x; }
+double fw_table_end(const fw_table *t) { return t->x[t->n - 1]; }
+double fw_table_flat(const fw_table *t) { return t->flat; }
