@@ -164,16 +164,45 @@ static double var_of(double t, double c) {
   return c > 0 ? asin(fmax(-1.0, fmin(1.0, t / c))) : t;
 }
 
-/* Gauss-Legendre on [*u0, u1] (if it lies in (lo, hi) and ascends), then
- * *u0 = u1. A panel shorter than PANEL_MIN of the range (a knot an ulp from
- * the node of a divided difference) is skipped: its share is of that order,
- * and its nodes would meet the 0/0 of the divided difference. */
+/* Gauss-Legendre on [u0, u1], graded towards the node cut of a divided
+ * difference when the panel lies on another cubic than x: the integrand
+ * then has a pole at cut (of size the jump of f'' times the distance to the
+ * knot squared), and an 8-point rule on a piece of width w at distance D
+ * from a pole errs by about rho^-16, rho = z + sqrt(z^2 - 1), z = 1 + 2D/w:
+ * pieces of width D/2 (z = 5) keep that below 1e-16. At most GRADE_MAX
+ * pieces (widths over 1.5^80 = 1e14): nearer than that the pole's size,
+ * ~ D^2, is below rounding. */
+#define GRADE_MAX 80
+static double gl_graded(fw_gprofile *gp, gsl_function *G, double u0,
+                        double u1, double cut) {
+  double sum = 0.0;
+  if (cut < u0) {
+    for (int k = 0; k < GRADE_MAX && u1 - u0 > 0.5 * (u0 - cut); k++) {
+      double u = u0 + 0.5 * (u0 - cut);
+      sum += gsl_integration_glfixed(G, u0, u, gp->gl);
+      u0 = u;
+    }
+  } else if (cut > u1) {
+    for (int k = 0; k < GRADE_MAX && u1 - u0 > 0.5 * (cut - u1); k++) {
+      double u = u1 - 0.5 * (cut - u1);
+      sum += gsl_integration_glfixed(G, u, u1, gp->gl);
+      u1 = u;
+    }
+  }
+  return sum + gsl_integration_glfixed(G, u0, u1, gp->gl);
+}
+
+/* The panel [*u0, u1] (if it lies in (lo, hi) and ascends), then *u0 = u1.
+ * A panel shorter than PANEL_MIN of the range (a knot an ulp from the node
+ * of a divided difference) is skipped: its share is of that order, and its
+ * nodes would meet the 0/0 of the divided difference. */
 #define PANEL_MIN 1e-12
 static void panel(fw_gprofile *gp, gsl_function *G, double lo, double hi,
-                  double u1, double *u0, double *sum) {
+                  double cut, double u1, double *u0, double *sum) {
   if (!(u1 > *u0 && u1 <= hi && u1 > lo)) return;
   if (u1 - *u0 > PANEL_MIN * (hi - lo))
-    *sum += gsl_integration_glfixed(G, *u0, u1, gp->gl);
+    *sum += *u0 == cut || u1 == cut ? gsl_integration_glfixed(G, *u0, u1, gp->gl)
+                                    : gl_graded(gp, G, *u0, u1, cut);
   *u0 = u1;
 }
 
@@ -189,11 +218,11 @@ static double gl_panels(fw_gprofile *gp, gsl_function *G, double c,
   for (size_t i = 0; i < 2 * n; i++) {
     double xs = i < n ? -xk[n - 1 - i] : xk[i - n];
     double u = var_of(xs / gp->L, c);
-    if (cut < u) panel(gp, G, lo, hi, cut, &u0, &sum);
-    panel(gp, G, lo, hi, u, &u0, &sum);
+    if (cut < u) panel(gp, G, lo, hi, cut, cut, &u0, &sum);
+    panel(gp, G, lo, hi, cut, u, &u0, &sum);
   }
-  panel(gp, G, lo, hi, cut, &u0, &sum);
-  if (hi > u0) sum += gsl_integration_glfixed(G, u0, hi, gp->gl);
+  panel(gp, G, lo, hi, cut, cut, &u0, &sum);
+  panel(gp, G, lo, hi, cut, hi, &u0, &sum);
   return sum;
 }
 
