@@ -41,13 +41,15 @@ static double H_integrand(double th, void *p) {
   return Fp * G(h->x, t, h->c) * (h->volume ? t - h->c : 1.0);
 }
 
-/* (1/pi) int f'(t) G(x, t) [(t - c) when volume] dtheta. */
+/* (1/pi) int f'(t) G(x, t) [(t - c) when volume] dtheta. Near theta =
+ * +-pi/2 the atan term of G is atan(eps/phi), phi = pi/2 - |theta|,
+ * eps = sqrt(2 (x - c)/c): it varies on the scale eps there. */
 static int H_of(fw_gprofile *gp, double x, double c, int volume, double *H,
                 char *msg) {
   hint h = {gp, c, x, volume};
   int st = fw_gprofile_integrate(gp, H_integrand, &h, c, -0.5 * M_PI,
-                                 0.5 * M_PI, NAN, H, "asymptotic wear (5.7)",
-                                 msg);
+                                 0.5 * M_PI, NAN, sqrt(2 * (x - c) / c), H,
+                                 "asymptotic wear (5.7)", msg);
   *H /= M_PI;
   return st;
 }
@@ -103,7 +105,7 @@ int fw_gasym_solve(fw_gprofile *gp, double P, double Q, double cstar,
   double a = *a_inf, V1, V2;
   vint v = {gp, c};
   if ((st = fw_gprofile_integrate(gp, volume_integrand, &v, 0.0, c, a, NAN,
-                                  &V1, "asymptotic volume", msg)) ||
+                                  0.0, &V1, "asymptotic volume", msg)) ||
       (st = H_of(gp, a, c, 1, &V2, msg)))
     return st;
   *W_removed_inf =

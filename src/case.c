@@ -10,12 +10,13 @@
 
 /* A general profile's share of setup: a(0) by quadrature (the length
  * scale), then the profile in the scaled units; d is the end of its flat
- * part (only the mesh uses it). */
+ * part (only the mesh uses it: a node there, as for (7.1)). */
 static int general_scale(fw_case *c, char *msg) {
   int st = fw_gprofile_prepare(c->gp, 1.0, msg);
   if (!st) st = fw_general_halfwidth(c->gp, c->model.P, &c->a0, msg);
   if (!st) st = fw_gprofile_prepare(c->gp, c->a0, msg);
-  c->model.d = st ? 0.0 : fw_gprofile_flat(c->gp) * c->a0;
+  /* the flat part lies in the stick zone, inside a(0) (scaled: 1) */
+  c->model.d = st ? 0.0 : fw_gprofile_flat(c->gp, 1.0) * c->a0;
   return st;
 }
 
@@ -138,6 +139,9 @@ static int step(fw_case *c, double dN, int scheme) {
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "block dN = %g must be finite and > 0", dN);
   int st = fw_wear_step(c, dN, scheme);
+  /* a caller's profile function that failed is the reason, whatever the
+   * solver made of the zeros it got instead */
+  if (st && c->gp && c->gp->fail) st = fw_gprofile_status(c->gp, c->msg);
   if (!st) c->msg[0] = '\0';
   return st;
 }

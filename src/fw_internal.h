@@ -199,19 +199,21 @@ int fw_gprofile_prepare(fw_gprofile *gp, double L, char *msg);
 void fw_gprofile_eval(fw_gprofile *gp, double X, double *F, double *Fp);
 /* FW_OK, or the recorded failure as a status with its message. */
 int fw_gprofile_status(const fw_gprofile *gp, char *msg);
-/* End of the table (scaled; +inf for a function), end of its flat part
- * (scaled; 0 for a function). */
+/* End of the table (scaled; +inf for a function), and the end of the flat
+ * part f = f(0) (scaled; a function's is searched in [0, upper]). */
 double fw_gprofile_end(const fw_gprofile *gp);
-double fw_gprofile_flat(const fw_gprofile *gp);
+double fw_gprofile_flat(fw_gprofile *gp, double upper);
 /* int_{lo}^{hi} g: in t when c = 0, in theta with t = c sin(theta) when
  * c > 0 (g then takes theta). Tables: Gauss-Legendre on the panels between
- * the knots (and +-tx, the node of a divided difference; tx = NAN: none),
- * where the spline is one cubic; functions: GSL's cquad. Status; the
- * quadrature's error goes into msg with what. */
+ * the knots (and tx, the node of a divided difference; tx = NAN: none),
+ * where the spline is one cubic, graded towards tx and, when edge > 0,
+ * towards both ends down to pieces of about edge (an integrand that varies
+ * on that scale there); functions: GSL's cquad. Status; the quadrature's
+ * error goes into msg with what. */
 int fw_gprofile_integrate(fw_gprofile *gp, double (*g)(double, void *),
                           void *par, double c, double lo, double hi,
-                          double tx, double *result, const char *what,
-                          char *msg);
+                          double tx, double edge, double *result,
+                          const char *what, char *msg);
 /* f of the case's profile at scaled X: the closed form (7.1) with c->d, or
  * the general profile. */
 double fw_case_profile_f(fw_case *c, double X);

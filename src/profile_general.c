@@ -18,6 +18,7 @@
  *     estimate is checked against the target.
  * A failure of the caller's function is recorded where it happens (the
  * integrators then see 0, never NaN) and reported by fw_gprofile_status. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
@@ -155,8 +156,19 @@ double fw_gprofile_end(const fw_gprofile *gp) {
   return gp->table ? fw_table_end(gp->table) / gp->L : HUGE_VAL;
 }
 
-double fw_gprofile_flat(const fw_gprofile *gp) {
-  return gp->table ? fw_table_flat(gp->table) / gp->L : 0.0;
+/* A function's flat part [0, X] (f = f(0) there; f is non-decreasing) by
+ * bisection on f(X) = f(0) up to upper, to rounding. */
+double fw_gprofile_flat(fw_gprofile *gp, double upper) {
+  if (gp->table) return fw_table_flat(gp->table) / gp->L;
+  double lo = 0.0, hi = upper, F, Fp;
+  fw_gprofile_eval(gp, hi, &F, &Fp);
+  if (F == 0.0) return hi;
+  for (int k = 0; k < 64 && hi - lo > 2 * DBL_EPSILON * hi; k++) {
+    double m = 0.5 * (lo + hi);
+    fw_gprofile_eval(gp, m, &F, &Fp);
+    if (F == 0.0) lo = m; else hi = m;
+  }
+  return lo;
 }
 
 /* The integration variable of a point t (scaled length). */
@@ -192,47 +204,68 @@ static double gl_graded(fw_gprofile *gp, gsl_function *G, double u0,
   return sum + gsl_integration_glfixed(G, u0, u1, gp->gl);
 }
 
+/* The poles a panel [u0, u1] is graded towards: the node cut of a divided
+ * difference, and lo - edge, hi + edge when the integrand varies on a scale
+ * edge at the ends (edge = 0: no such scale); the nearest one counts. */
+typedef struct { double lo, hi, cut, edge; } poles;
+
+static double nearest_pole(const poles *q, double u0, double u1) {
+  double best = q->cut, dist = q->cut < u0 ? u0 - q->cut : q->cut - u1;
+  if (q->edge > 0) {
+    if (u0 - (q->lo - q->edge) < dist) {
+      best = q->lo - q->edge;
+      dist = u0 - best;
+    }
+    if ((q->hi + q->edge) - u1 < dist) best = q->hi + q->edge;
+  }
+  return best;
+}
+
 /* The panel [*u0, u1] (if it lies in (lo, hi) and ascends), then *u0 = u1.
  * A panel shorter than PANEL_MIN of the range (a knot an ulp from the node
  * of a divided difference) is skipped: its share is of that order, and its
- * nodes would meet the 0/0 of the divided difference. */
+ * nodes would meet the 0/0 of the divided difference. The two panels at
+ * the cut lie on x's own cubic: no pole there. */
 #define PANEL_MIN 1e-12
-static void panel(fw_gprofile *gp, gsl_function *G, double lo, double hi,
-                  double cut, double u1, double *u0, double *sum) {
-  if (!(u1 > *u0 && u1 <= hi && u1 > lo)) return;
-  if (u1 - *u0 > PANEL_MIN * (hi - lo))
-    *sum += *u0 == cut || u1 == cut ? gsl_integration_glfixed(G, *u0, u1, gp->gl)
-                                    : gl_graded(gp, G, *u0, u1, cut);
+static void panel(fw_gprofile *gp, gsl_function *G, const poles *q, double u1,
+                  double *u0, double *sum) {
+  if (!(u1 > *u0 && u1 <= q->hi && u1 > q->lo)) return;
+  if (u1 - *u0 > PANEL_MIN * (q->hi - q->lo)) {
+    double pole = nearest_pole(q, *u0, u1);
+    *sum += pole == *u0 || pole == u1
+                ? gsl_integration_glfixed(G, *u0, u1, gp->gl)
+                : gl_graded(gp, G, *u0, u1, pole);
+  }
   *u0 = u1;
 }
 
 /* Panels of a table between lo and hi: the knots +-x_k and tx, in the
  * integration variable, visited in ascending order. */
 static double gl_panels(fw_gprofile *gp, gsl_function *G, double c,
-                        double lo, double hi, double tx) {
+                        double lo, double hi, double tx, double edge) {
   const double *xk = fw_table_x(gp->table);
   size_t n = fw_table_size(gp->table);
-  double cut = isfinite(tx) ? var_of(tx, c) : HUGE_VAL;
+  poles q = {lo, hi, isfinite(tx) ? var_of(tx, c) : HUGE_VAL, edge};
   double sum = 0.0, u0 = lo;
   /* knots of the even extension ascending: -x_{n-1} .. -x_1, x_0 .. x_{n-1} */
   for (size_t i = 0; i < 2 * n; i++) {
     double xs = i < n ? -xk[n - 1 - i] : xk[i - n];
     double u = var_of(xs / gp->L, c);
-    if (cut < u) panel(gp, G, lo, hi, cut, cut, &u0, &sum);
-    panel(gp, G, lo, hi, cut, u, &u0, &sum);
+    if (q.cut < u) panel(gp, G, &q, q.cut, &u0, &sum);
+    panel(gp, G, &q, u, &u0, &sum);
   }
-  panel(gp, G, lo, hi, cut, cut, &u0, &sum);
-  panel(gp, G, lo, hi, cut, hi, &u0, &sum);
+  panel(gp, G, &q, q.cut, &u0, &sum);
+  panel(gp, G, &q, hi, &u0, &sum);
   return sum;
 }
 
 int fw_gprofile_integrate(fw_gprofile *gp, double (*g)(double, void *),
                           void *par, double c, double lo, double hi,
-                          double tx, double *result, const char *what,
-                          char *msg) {
+                          double tx, double edge, double *result,
+                          const char *what, char *msg) {
   gsl_function G = {g, par};
   if (gp->table) {
-    *result = gl_panels(gp, &G, c, lo, hi, tx);
+    *result = gl_panels(gp, &G, c, lo, hi, tx, edge);
   } else {
     double cut = isfinite(tx) ? var_of(tx, c) : lo, r1 = 0, e1 = 0;
     double r2 = 0, e2 = 0;

@@ -34,7 +34,7 @@ int fw_general_load(fw_gprofile *gp, double a, double *load, char *msg) {
   gint g = {gp, a, 0, 0};
   double r;
   int st = fw_gprofile_integrate(gp, load_integrand, &g, a, 0.0, 0.5 * M_PI,
-                                 NAN, &r, "half-width load (3.7)", msg);
+                                 NAN, 0.0, &r, "half-width load (3.7)", msg);
   *load = 2.0 / M_PI * r;
   return st;
 }
@@ -97,7 +97,8 @@ int fw_general_pressure(fw_gprofile *gp, double x, double a, double *p,
   gint g = {gp, a, ax, 0};
   fw_gprofile_eval(gp, ax, &F, &g.fpx);
   int st = fw_gprofile_integrate(gp, pressure_integrand, &g, a, -0.5 * M_PI,
-                                 0.5 * M_PI, ax, &r, "pressure (3.6)", msg);
+                                 0.5 * M_PI, ax, 0.0, &r, "pressure (3.6)",
+                                 msg);
   *p = sqrt((a - ax) * (a + ax)) * r / (M_PI * M_PI);
   return st;
 }
