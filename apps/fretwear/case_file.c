@@ -4,6 +4,7 @@
  * the unit system is known and they go into an fw_params.
  */
 #include "case_file.h"
+#include "profile_input.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -65,6 +66,13 @@ struct parser {
   int fail_line;         /* 0 while no problem */
   char *err;
   size_t errlen;
+  const char *path;      /* the case file (tables are relative to it) */
+  /* [profile]: profile = table, its CSV file or inline lists x, f */
+  int profile_table;
+  char table[1024];
+  int table_line, x_line, f_line, last_list_line;
+  number_list px, pf;
+  const char *last_list; /* "x" or "f": an indented line continues it */
 };
 
 /* Record the first problem, "line L: ...". Returns 0 (inih's "error"). */
@@ -101,8 +109,40 @@ static const char *parse_number(const char *text, double *out) {
 /* ------------------------------------------------------------ options */
 
 static int set_profile(parser *ps, const char *value) {
-  if (strcmp(value, "flat_rounded") != 0)
-    return fail(ps, "profile = '%s': only flat_rounded is supported", value);
+  if (strcmp(value, "table") == 0)
+    ps->profile_table = 1;
+  else if (strcmp(value, "flat_rounded") != 0)
+    return fail(ps, "profile = '%s': expected flat_rounded or table", value);
+  return 1;
+}
+
+/* [profile] table = FILE, or x = ..., f = ... (comma-separated, continued
+ * on indented lines, which inih hands over as the same key again). */
+static int handle_profile(parser *ps, const char *name, const char *value) {
+  char why[CLI_ERR_LEN];
+  int *line = strcmp(name, "table") == 0 ? &ps->table_line
+              : strcmp(name, "x") == 0   ? &ps->x_line
+              : strcmp(name, "f") == 0   ? &ps->f_line
+                                         : NULL;
+  if (line == NULL)
+    return fail(ps, "unknown key '%s' in [profile]", name);
+  int continued = ps->last_list != NULL && strcmp(name, ps->last_list) == 0 &&
+                  ps->line == ps->last_list_line + 1;
+  if (*line != 0 && !continued)
+    return fail(ps, "%s given twice (first on line %d)", name, *line);
+  if (*line == 0)
+    *line = ps->line;
+  if (line == &ps->table_line) {
+    if (strlen(value) >= sizeof ps->table)
+      return fail(ps, "table = '%s': path too long", value);
+    strcpy(ps->table, value);
+    return 1;
+  }
+  if (number_list_append(line == &ps->x_line ? &ps->px : &ps->pf, value, why,
+                         sizeof why) != 0)
+    return fail(ps, "%s: %s", name, why);
+  ps->last_list = line == &ps->x_line ? "x" : "f";
+  ps->last_list_line = ps->line;
   return 1;
 }
 
@@ -258,6 +298,8 @@ static int on_entry(void *user, const char *section, const char *name,
   size_t i;
   if (ps->fail_line != 0)
     return 1; /* only the first problem is reported */
+  if (strcmp(section, "profile") == 0)
+    return handle_profile(ps, name, value);
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)
@@ -318,6 +360,50 @@ static int build_params(parser *ps) {
   return 0;
 }
 
+/* The table of [profile] into the parameter set: its points from the CSV
+ * file (relative to the case file's directory) or the inline lists. */
+static int build_profile(parser *ps) {
+  int given = ps->table_line || ps->x_line || ps->f_line;
+  if (!ps->profile_table) {
+    if (given)
+      snprintf(ps->err, ps->errlen,
+               "[profile] needs profile = table in [case]");
+    return given ? -1 : 0;
+  }
+  if (ps->table_line && (ps->x_line || ps->f_line)) {
+    snprintf(ps->err, ps->errlen,
+             "[profile]: give table = FILE or the lists x, f, not both");
+    return -1;
+  }
+  if (ps->table_line) {
+    char full[2048];
+    const char *slash = strrchr(ps->path, '/');
+    if (ps->table[0] == '/' || slash == NULL)
+      snprintf(full, sizeof full, "%s", ps->table);
+    else
+      snprintf(full, sizeof full, "%.*s/%s", (int)(slash - ps->path),
+               ps->path, ps->table);
+    if (profile_csv_read(full, &ps->px, &ps->pf, ps->err, ps->errlen) != 0)
+      return -1;
+  } else if (!ps->x_line || !ps->f_line) {
+    snprintf(ps->err, ps->errlen,
+             "profile = table needs [profile] table = FILE, or x and f");
+    return -1;
+  } else if (ps->px.n != ps->pf.n) {
+    snprintf(ps->err, ps->errlen, "[profile]: x has %zu entries, f has %zu",
+             ps->px.n, ps->pf.n);
+    return -1;
+  }
+  if (fw_params_set_profile_table(ps->cf->prm, ps->px.n, ps->px.v,
+                                  ps->pf.v) != FW_OK) {
+    snprintf(ps->err, ps->errlen, "[profile]%s%s: %s",
+             ps->table_line ? " " : "", ps->table_line ? ps->table : "",
+             fw_params_errmsg(ps->cf->prm));
+    return -1;
+  }
+  return 0;
+}
+
 /* Checks and defaults once the whole file is read. */
 static int finish(parser *ps) {
   case_file *cf = ps->cf;
@@ -327,7 +413,7 @@ static int finish(parser *ps) {
     snprintf(ps->err, ps->errlen, "[solver] report is missing");
     return -1;
   }
-  if (build_params(ps) != 0)
+  if (build_params(ps) != 0 || build_profile(ps) != 0)
     return -1;
   if (fw_params_get(cf->prm, FW_NODES, &v) == FW_ERR_MISSING_PARAM) {
     st = fw_params_set(cf->prm, FW_NODES, DEFAULT_NODES);
@@ -396,9 +482,12 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   ps.err = err;
   ps.errlen = errlen;
   ps.fp = fp;
+  ps.path = path;
   rc = parse_file(&ps);
   if (rc == 0)
     rc = finish(&ps);
+  number_list_free(&ps.px);
+  number_list_free(&ps.pf);
   if (rc != 0)
     case_file_free(cf);
   return rc;

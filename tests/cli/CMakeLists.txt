@@ -19,6 +19,7 @@ cli_run(small_g0 dimensionless ON)
 cli_run(small_g05 dimensionless ON)
 cli_run(small_nomu dimensionless OFF)
 cli_run(small_si si ON)
+cli_run(small_table dimensionless ON)
 # Without OPENBLAS_NUM_THREADS the CLI sets it and starts itself again.
 set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
@@ -60,6 +61,12 @@ cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
 cli_refused(syntax "line 9: expected [section] or key = value")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5")
+# Tabulated profiles ([profile]).
+cli_refused(table_no_section "profile = table needs [profile] table = FILE")
+cli_refused(table_with_d "d_bar = 0.002")
+cli_refused(table_csv "${DIR}/refused/bad_table.csv:4: not a number ('0.5e-6 7')")
+cli_refused(table_order "[profile]: profile table: x[2] = 0.002 is not above")
+cli_refused(profile_section "[profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
 
@@ -82,6 +89,10 @@ cli_expect(json_stdout 0 "run|${DIR}/small_nomu.ini|--json|-"
 cli_expect(table 0 "table|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
   STDOUT "| case | a(0) | c* | a(100) | (1-gamma)W(100) | a(1e3) |\
 || small_g0 | || small_g05 | ")
+# An inline table with d on a knot gives the closed form's numbers.
+cli_expect(table_profile 0 "table|${DIR}/small_g0.ini|${DIR}/small_table.ini"
+  STDOUT "| small_g0 | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |\
+|| small_table | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |")
 # A refused case among others: the others are still tabulated, status 1.
 cli_expect(table_refused 1
   "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"
