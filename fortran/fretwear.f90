@@ -24,6 +24,8 @@ module fretwear
     FW_SCALAR_A_INF, FW_SCALAR_W_INF, FW_SCALAR_W_REMOVED_INF, FW_SCALAR_P_MAX, &
     FW_SCALAR_P_MIN_RAW, FW_SCALAR_A0_DISCRETE, FW_SCALAR_DN_LAST, &
     FW_SCALAR_NEWTON_ITERS
+  ! general profiles: the function type of set_profile_function
+  public :: fw_profile_fn
 
   type :: fw_params_t
     type(c_ptr) :: ptr = c_null_ptr
@@ -32,6 +34,10 @@ module fretwear
     procedure :: set => params_set
     procedure :: errmsg => params_errmsg
     procedure :: destroy => params_destroy
+    ! general profiles
+    procedure :: set_profile_table => params_set_profile_table
+    procedure :: set_profile_function => params_set_profile_function
+    procedure :: clear_profile => params_clear_profile
   end type
 
   type :: fw_case_t
@@ -130,6 +136,47 @@ contains
     class(fw_params_t), intent(inout) :: self
     call fw_params_destroy(self%ptr)
     self%ptr = c_null_ptr
+  end subroutine
+
+  ! ------------------------------------------------------------ general profiles
+
+  !> A tabulated profile (x(1) = 0, x ascending, f non-decreasing, size >= 4),
+  !> in the set's length unit; the arrays are copied.
+  subroutine params_set_profile_table(self, x, f, ierr)
+    class(fw_params_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:), f(:)
+    integer, intent(out), optional :: ierr
+    integer(c_int) :: st
+    if (size(x) /= size(f)) then
+      call report(FW_ERR_BAD_ARGUMENT, 'set_profile_table: x and f differ in size', &
+                  ierr)
+      return
+    end if
+    st = fw_params_set_profile_table(self%ptr, int(size(x), c_size_t), x, f)
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  !> A profile function: fn is a bind(C) function with the interface
+  !> fw_profile_fn; user (default: none) is passed to it as is and must stay
+  !> valid while cases made from this set exist.
+  subroutine params_set_profile_function(self, fn, user, ierr)
+    class(fw_params_t), intent(inout) :: self
+    procedure(fw_profile_fn) :: fn
+    type(c_ptr), intent(in), optional :: user
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: u
+    integer(c_int) :: st
+    u = c_null_ptr
+    if (present(user)) u = user
+    st = fw_params_set_profile_function(self%ptr, c_funloc(fn), u)
+    call report(st, self%errmsg(), ierr)
+  end subroutine
+
+  !> Back to the flat punch with rounded edges (7.1).
+  subroutine params_clear_profile(self, ierr)
+    class(fw_params_t), intent(inout) :: self
+    integer, intent(out), optional :: ierr
+    call report(fw_params_clear_profile(self%ptr), self%errmsg(), ierr)
   end subroutine
 
   ! ------------------------------------------------------------ case

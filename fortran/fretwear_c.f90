@@ -5,7 +5,7 @@
 module fretwear_c
   use, intrinsic :: iso_c_binding
   implicit none
-  private :: c_int, c_double, c_size_t, c_ptr, c_char
+  private :: c_int, c_double, c_size_t, c_ptr, c_char, c_funptr
 
   ! status codes (FW_STATUS_LIST)
   integer(c_int), parameter :: FW_OK = 0, FW_ERR_NULL = 1, FW_ERR_BAD_PARAM = 2, &
@@ -218,6 +218,42 @@ module fretwear_c
       real(c_double), intent(out) :: x(*)
       integer(c_size_t) :: count
       integer(c_int) :: fw_get_nodes
+    end function
+
+    ! ---- general profiles
+    function fw_params_set_profile_table(prm, n, x, f) &
+        bind(C, name="fw_params_set_profile_table")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: prm
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*), f(*)
+      integer(c_int) :: fw_params_set_profile_table
+    end function
+    function fw_params_set_profile_function(prm, fn, user) &
+        bind(C, name="fw_params_set_profile_function")
+      import :: c_int, c_ptr, c_funptr
+      type(c_ptr), value :: prm
+      type(c_funptr), value :: fn
+      type(c_ptr), value :: user
+      integer(c_int) :: fw_params_set_profile_function
+    end function
+    function fw_params_clear_profile(prm) bind(C, name="fw_params_clear_profile")
+      import :: c_int, c_ptr
+      type(c_ptr), value :: prm
+      integer(c_int) :: fw_params_clear_profile
+    end function
+  end interface
+
+  ! The profile function type fw_profile_fn: f(x) and f'(x) at x >= 0;
+  ! return 0, or non-zero for a failure. Write it with bind(C) and pass it
+  ! with c_funloc.
+  abstract interface
+    function fw_profile_fn(x, user, f, fprime) bind(C)
+      import :: c_int, c_ptr, c_double
+      real(c_double), value :: x
+      type(c_ptr), value :: user
+      real(c_double), intent(out) :: f, fprime
+      integer(c_int) :: fw_profile_fn
     end function
   end interface
 end module fretwear_c

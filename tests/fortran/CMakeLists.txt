@@ -10,5 +10,8 @@ add_test(NAME fortran.twin
 add_executable(fortran_errors errors.f90)
 target_link_libraries(fortran_errors PRIVATE fretwear_fortran)
 add_test(NAME fortran.errors COMMAND fortran_errors)
-set_tests_properties(fortran.twin fortran.errors PROPERTIES LABELS fortran
+add_executable(fortran_profile profile.f90)
+target_link_libraries(fortran_profile PRIVATE fretwear_fortran)
+add_test(NAME fortran.profile COMMAND fortran_profile)
+set_tests_properties(fortran.twin fortran.errors fortran.profile PROPERTIES LABELS fortran
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
