@@ -50,6 +50,24 @@ class params {
   }
   fw_params *get_c() const noexcept { return p_; }
 
+  // General profiles (fretwear.h): a table (copied), a C function with its
+  // user pointer (kept by the cases), or back to the closed form (7.1).
+  params &set_profile_table(const std::vector<double> &x,
+                            const std::vector<double> &f) {
+    if (x.size() != f.size())
+      throw error(FW_ERR_BAD_ARGUMENT, "set_profile_table: x and f differ in size");
+    check(fw_params_set_profile_table(p_, x.size(), x.data(), f.data()));
+    return *this;
+  }
+  params &set_profile_function(fw_profile_fn fn, void *user) {
+    check(fw_params_set_profile_function(p_, fn, user));
+    return *this;
+  }
+  params &clear_profile() {
+    check(fw_params_clear_profile(p_));
+    return *this;
+  }
+
  private:
   void check(int st) const {
     if (st != FW_OK) throw error(st, fw_params_errmsg(p_));

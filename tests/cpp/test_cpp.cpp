@@ -77,6 +77,35 @@ int main() {
     EXPECT(std::strstr(e.what(), "Q_bar") != nullptr);
   }
 
+  // a tabulated profile: the same case as through the C API, bit for bit;
+  // a table of unequal lengths is an exception
+  {
+    fretwear::params tp(FW_UNITS_DIMENSIONLESS);
+    tp.set(FW_P_BAR, 0.631e-5).set(FW_Q_BAR, 0.31e-5).set(FW_KW_BAR, 0.0495)
+        .set(FW_GAMMA, 0.0).set(FW_NODES, 60);
+    std::vector<double> tx, tf;
+    for (int k = 0; k < 49; k++) {
+      tx.push_back(0.012 * k / 48);
+      tf.push_back(tx.back() > 0.002 ? 0.5 * (tx.back() - 0.002) * (tx.back() - 0.002) : 0.0);
+    }
+    tp.set_profile_table(tx, tf);
+    fretwear::contact_case tc(tp);
+    fw_case *c2 = nullptr;
+    EXPECT(fw_case_create(tp.get_c(), &c2) == FW_OK);
+    double cs2 = 0;
+    fw_get_stick_half_width(c2, &cs2);
+    EXPECT(tc.scalar(FW_SCALAR_C_STAR) == cs2);
+    fw_case_destroy(c2);
+    try {
+      tf.pop_back();
+      tp.set_profile_table(tx, tf);
+      EXPECT(false);
+    } catch (const fretwear::error &e) {
+      EXPECT(e.status() == FW_ERR_BAD_ARGUMENT);
+    }
+    tp.clear_profile();
+  }
+
   // moving keeps the state; the moved-from handle is empty and safe
   double N = cs.scalar(FW_SCALAR_N);
   fretwear::contact_case moved(std::move(cs));
