@@ -118,6 +118,10 @@ static void compare_cases(fw_case *g, fw_case *c, double rtol, double ptol) {
   assert_int_equal(fw_get_pressure(c, n, x, pc), FW_OK);
   assert_int_equal(fw_get_pressure(g, n, x, pg), FW_OK);
   for (size_t j = 0; j < n; j++) assert_close(pg[j], pc[j], 0, ptol * pc[0]);
+  /* q* (3.6) on the (same) fixed nodes, scaled units: as the scalars */
+  assert_int_equal(g->mesh.M, c->mesh.M);
+  for (int i = 0; i < c->mesh.ic; i++)
+    assert_close(g->qstar[i], c->qstar[i], 0, rtol * c->qstar[0]);
   double cs = scalar(c, FW_SCALAR_C_STAR), ai = scalar(c, FW_SCALAR_A_INF);
   double wmax = 0;
   for (int j = 0; j < 20; j++) {

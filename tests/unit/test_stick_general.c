@@ -9,7 +9,11 @@
  *     t = a sin(theta) the load is
  *       load(a) = (2/pi) A k a^k int_0^{pi/2} sin^k = A k a^k
  *                 Gamma((k+1)/2) / (sqrt(pi) Gamma(k/2 + 1))
- *     (k = 2, A = 1/2: a^2/2, Hertz), and for k = 4 the divided difference
+ *     (k = 2, A = 1/2: a^2/2, Hertz). Dimensional, with f = A x^k,
+ *     P-bar = 2P/(pi R E*), E* = E/(2(1 - nu^2)), x-bar = x/R:
+ *       P = sqrt(pi) E* A a^k Gamma((k+1)/2) / Gamma(k/2),
+ *     which for k = 2, A = 1/(2R) is a^2 = 4PR/(pi E*) (method notes).
+ *     For k = 4 the divided difference
  *     (t^3 - x^3)/(t - x) = t^2 + t x + x^2 integrates to pi (a^2/2 + x^2):
  *       pi-bar(x, a) = (4 A/pi) sqrt(a^2 - x^2) (a^2/2 + x^2);
  *   - the load condition int_{-a}^{a} pi-bar(x, a) dx = load(a) for a
