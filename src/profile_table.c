@@ -1,8 +1,11 @@
 /* A tabulated profile f(x), x >= 0 (measured data): the points are checked,
- * f(0) is subtracted, and f is interpolated by Steffen's monotone cubic
- * (GSL gsl_interp_steffen): on non-decreasing data it is non-decreasing,
- * C1, and exact for the constant and the linear parts of the data, so a
- * flat base stays flat and f' >= 0. Beyond the last point f continues
+ * f(0) is subtracted, and the even extension of the points (-x_k, f_k),
+ * (x_k, f_k) is interpolated by Steffen's monotone cubic (GSL
+ * gsl_interp_steffen): on monotone data it is monotone, C1, and exact for
+ * the constant and the linear parts of the data, so a flat base stays flat
+ * and f' >= 0 for x >= 0; as the spline of the even profile it has
+ * f'(0) = 0 (Steffen's one-sided end slope would not). Beyond the last
+ * point f continues
  * linearly with the end slope (only root brackets look there; a case needs
  * the table to reach its mesh, case.c). GSL's interpolation functions are
  * called only with validated data and x inside the table, where they
@@ -15,8 +18,9 @@
 
 struct fw_table {
   size_t n;
-  double *x, *f; /* f - f(0) */
-  double flat;   /* largest knot with f = 0 */
+  double *x, *f;   /* f - f(0) */
+  double *ex, *ef; /* the even extension, 2n - 1 points */
+  double flat;     /* largest knot with f = 0 */
   gsl_interp *sp;
 };
 
@@ -25,18 +29,24 @@ void fw_table_free(fw_table *t) {
   if (t->sp) gsl_interp_free(t->sp);
   free(t->x);
   free(t->f);
+  free(t->ex);
+  free(t->ef);
   free(t);
 }
 
 static int build(size_t n, const double *x, const double *f, double f0,
                  fw_table **out, char *msg) {
   fw_table *t = calloc(1, sizeof *t);
+  size_t ne = 2 * n - 1;
   if (t) {
     t->n = n;
     t->x = malloc(n * sizeof *t->x);
     t->f = malloc(n * sizeof *t->f);
+    t->ex = malloc(ne * sizeof *t->ex);
+    t->ef = malloc(ne * sizeof *t->ef);
   }
-  if (t && t->x && t->f) t->sp = gsl_interp_alloc(gsl_interp_steffen, n);
+  if (t && t->x && t->f && t->ex && t->ef)
+    t->sp = gsl_interp_alloc(gsl_interp_steffen, ne);
   if (!t || !t->sp) {
     fw_table_free(t);
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile table, %zu "
@@ -47,7 +57,13 @@ static int build(size_t n, const double *x, const double *f, double f0,
     t->f[k] = f[k] - f0;
     if (t->f[k] == 0.0) t->flat = x[k];
   }
-  gsl_interp_init(t->sp, t->x, t->f, n);
+  for (size_t k = 0; k < n; k++) {
+    t->ex[n - 1 - k] = -t->x[k];
+    t->ex[n - 1 + k] = t->x[k];
+    t->ef[n - 1 - k] = t->ef[n - 1 + k] = t->f[k];
+  }
+  t->ex[n - 1] = 0.0; /* not -0 */
+  gsl_interp_init(t->sp, t->ex, t->ef, ne);
   *out = t;
   return FW_OK;
 }
@@ -95,14 +111,14 @@ int fw_table_copy(const fw_table *t, fw_table **out, char *msg) {
 void fw_table_eval(const fw_table *t, double x, double *f, double *fp) {
   double xe = t->x[t->n - 1];
   if (x >= xe) {
-    double s = gsl_interp_eval_deriv(t->sp, t->x, t->f, xe, NULL);
+    double s = gsl_interp_eval_deriv(t->sp, t->ex, t->ef, xe, NULL);
     *f = t->f[t->n - 1] + s * (x - xe);
     *fp = s;
     return;
   }
   if (x < 0) x = 0;
-  *f = gsl_interp_eval(t->sp, t->x, t->f, x, NULL);
-  *fp = gsl_interp_eval_deriv(t->sp, t->x, t->f, x, NULL);
+  *f = gsl_interp_eval(t->sp, t->ex, t->ef, x, NULL);
+  *fp = gsl_interp_eval_deriv(t->sp, t->ex, t->ef, x, NULL);
 }
 
 size_t fw_table_size(const fw_table *t) { return t->n; }

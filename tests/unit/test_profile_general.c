@@ -5,8 +5,9 @@
  *     a knot (Steffen's spline is then the profile itself) and as a function
  *     reproduces the closed-form path's c*, a(0), the discrete a(0) and
  *     p(x, 0), p_inf, w_inf, a_inf and W_inf, and a whole wear evolution;
- *   - measured-style tables (uniform points, d not a knot; the Hertz
- *     cylinder) converge to the closed forms at the observed rate;
+ *   - measured-style tables (uniform points): the Hertz cylinder exact, the
+ *     flat punch with d not a knot and the power law A x^4 converging under
+ *     a second-order envelope;
  *   - the refusals: a profile with d (or R in SI), a table that ends
  *     before the contact's reach, a failing profile function (at create
  *     and during a step, which leaves the case as it was);
@@ -180,45 +181,83 @@ static void test_function_offset(void **state) {
   fw_case_destroy(c);
 }
 
-/* Relative errors of c*, a(0), a_inf, W_inf of a table case. */
-static void table_errors(double d, int n, const double *ref, double *err) {
-  fw_case *g = table_case(FWT_Q_BAR_HI, d, n, 64);
-  const fw_scalar keys[4] = {FW_SCALAR_C_STAR, FW_SCALAR_A0, FW_SCALAR_A_INF,
-                             FW_SCALAR_W_REMOVED_INF};
-  for (int k = 0; k < 4; k++) err[k] = fabs(scalar(g, keys[k]) / ref[k] - 1);
+/* The four scalars of a case: c*, a(0), a_inf, (1-gamma) W_inf. */
+static const fw_scalar KEY4[4] = {FW_SCALAR_C_STAR, FW_SCALAR_A0,
+                                  FW_SCALAR_A_INF, FW_SCALAR_W_REMOVED_INF};
+
+/* The power-law punch f = A x^4 (A: a(0) about 0.005, as the paper's case). */
+#define POW4_A 6731.0
+static int pow4_fn(double x, void *user, double *f, double *fp) {
+  (void)user;
+  *f = POW4_A * x * x * x * x;
+  *fp = 4 * POW4_A * x * x * x;
+  return 0;
+}
+
+/* Relative errors of the four scalars of a table case of n uniform points
+ * on [0, X_END] of (7.1) with d (pow4 = 0) or of A x^4, against ref. */
+static void table_errors(double d, int pow4, int n, const double *ref,
+                         double *err) {
+  fw_params *prm = paper_without_d(FWT_Q_BAR_HI, 64);
+  double *x = malloc(sizeof *x * n), *f = malloc(sizeof *f * n), fp;
+  for (int k = 0; k < n; k++) {
+    x[k] = X_END * k / (n - 1);
+    if (pow4) pow4_fn(x[k], NULL, &f[k], &fp); else f[k] = punch(x[k], d);
+  }
+  assert_int_equal(fw_params_set_profile_table(prm, (size_t)n, x, f), FW_OK);
+  free(x);
+  free(f);
+  fw_case *g = fwt_case_of(prm);
+  assert_non_null(g);
+  for (int k = 0; k < 4; k++) err[k] = fabs(scalar(g, KEY4[k]) / ref[k] - 1);
   fw_case_destroy(g);
 }
 
+static void reference(fw_case *c, double *ref) {
+  for (int k = 0; k < 4; k++) ref[k] = scalar(c, KEY4[k]);
+  fw_case_destroy(c);
+}
+
 /* Measured-style tables: n uniform points, h = X_END/(n - 1).
- * Hertz (d = 0): Steffen's spline reproduces x^2/2 but for the end slope
- * at x = 0, an O(h) error of f' where t ~ h in the integrals: O(h^3),
- * observed 3.00 +- 0.01 between n = 50 and 200 (errors 2.5e-5 .. 6.4e-5 at
- * n = 50): order asserted in [2.8, 3.2].
- * Flat punch, d inside an interval: the kink of f' is smoothed over one
- * interval, whose share depends on where d falls: observed orders 2.8 to
- * 3.0 (50 -> 200) and 5.7 (200 -> 1000): at least 2.5 asserted. */
+ * Hertz (d = 0): Steffen's spline of the even extension reproduces the
+ * parabola, so the closed forms to rounding at every n: 64 eps on c*, a(0),
+ * a_inf, and 1e-12 on W_inf, a difference of O(1) terms leaving 1e-2
+ * (measured: 2 eps and 1.3e-14).
+ * The flat punch with d inside an interval, and A x^4 against the function
+ * path (cquad, 1e-11): Steffen's slopes are second-order accurate where its
+ * limiter is idle, so f' errs by O(h^2), and the weights 1/sqrt(a^2 - t^2)
+ * of (3.7) and (3.6) make the error depend on where a, c* and d fall
+ * between knots: it oscillates in sign under an O(h^2) envelope. Asserted:
+ * the error at n = 200 and 1000 is below the n = 50 error times
+ * (h/h_50)^2, for each scalar (measured orders per pair: flat punch 2.8 to
+ * 6.3, A x^4 1.5 to 3.5; margin at least 2.4). */
 static void test_table_convergence(void **state) {
   (void)state;
-  const double ds[2] = {0.0, FWT_D_BAR};
   const int ns[3] = {50, 200, 1000};
-  for (int i = 0; i < 2; i++) {
-    fw_case *c = closed_case(FWT_Q_BAR_HI, ds[i], 64);
-    double ref[4] = {scalar(c, FW_SCALAR_C_STAR), scalar(c, FW_SCALAR_A0),
-                     scalar(c, FW_SCALAR_A_INF),
-                     scalar(c, FW_SCALAR_W_REMOVED_INF)};
-    fw_case_destroy(c);
-    double e[3][4];
-    int runs = i == 0 ? 2 : 3;
-    for (int r = 0; r < runs; r++) table_errors(ds[i], ns[r], ref, e[r]);
-    for (int r = 0; r + 1 < runs; r++)
+  double ref[4], e[3][4];
+  reference(closed_case(FWT_Q_BAR_HI, 0.0, 64), ref);
+  for (int r = 0; r < 2; r++) {
+    table_errors(0.0, 0, ns[r], ref, e[r]);
+    for (int k = 0; k < 4; k++)
+      assert_true(e[r][k] <= (k < 3 ? 64 * FW_EPS : 1e-12));
+  }
+  for (int pow4 = 0; pow4 < 2; pow4++) {
+    if (!pow4) {
+      reference(closed_case(FWT_Q_BAR_HI, FWT_D_BAR, 64), ref);
+    } else {
+      fw_params *prm = paper_without_d(FWT_Q_BAR_HI, 64);
+      assert_int_equal(fw_params_set_profile_function(prm, pow4_fn, NULL),
+                       FW_OK);
+      reference(fwt_case_of(prm), ref);
+    }
+    for (int r = 0; r < 3; r++) table_errors(FWT_D_BAR, pow4, ns[r], ref, e[r]);
+    for (int r = 1; r < 3; r++)
       for (int k = 0; k < 4; k++) {
-        double order = fwt_order(e[r][k], e[r + 1][k],
-                                 (ns[r + 1] - 1.0) / (ns[r] - 1.0));
-        if (i == 0) {
-          assert_true(order > 2.8 && order < 3.2);
-        } else if (!(order >= 2.5)) {
-          print_error("order %g (n = %d -> %d, scalar %d)\n", order, ns[r],
-                      ns[r + 1], k);
+        double h = (ns[0] - 1.0) / (ns[r] - 1.0);
+        if (!(e[r][k] <= e[0][k] * h * h)) {
+          print_error("%s, n = %d, scalar %d: error %.3g above %.3g\n",
+                      pow4 ? "A x^4" : "flat punch", ns[r], k, e[r][k],
+                      e[0][k] * h * h);
           fail();
         }
       }

@@ -2,7 +2,8 @@
  * refusal names the entry and value), the f(0) offset, and the properties
  * of Steffen's interpolant the method relies on: it passes through the
  * data, is non-decreasing with f' >= 0 on non-decreasing data, keeps a flat
- * base exactly flat, is C1, and continues linearly beyond the table. The
+ * base exactly flat, is C1, is exact for a parabola (the spline of the even
+ * extension), and continues linearly beyond the table. The
  * public setter refuses a bad table and keeps the set as it was. */
 #include <stdlib.h>
 #include <string.h>
@@ -117,11 +118,35 @@ static void test_interpolant(void **state) {
   fw_table_free(t);
 }
 
+/* The spline of the even extension reproduces a parabola exactly, the
+ * first interval included (f'(0) = 0 by symmetry; Steffen's one-sided end
+ * slope would err by O(h) there), up to the last interval, where that end
+ * slope is used: f and f' to a few eps of their size. */
+static void test_parabola_exact(void **state) {
+  (void)state;
+  double x[25], f[25], fv, fp;
+  for (int k = 0; k < 25; k++) {
+    x[k] = 0.125 * k;
+    f[k] = 0.5 * x[k] * x[k];
+  }
+  char msg[FW_MSG_LEN];
+  fw_table *t = NULL;
+  assert_int_equal(fw_table_create(25, x, f, &t, msg), FW_OK);
+  for (int i = 0; i <= 2875; i++) {
+    double xi = 2.875 * i / 2875;
+    fw_table_eval(t, xi, &fv, &fp);
+    assert_close(fv, 0.5 * xi * xi, 0, 16 * FW_EPS);
+    assert_close(fp, xi, 0, 16 * FW_EPS);
+  }
+  fw_table_free(t);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_refusals),
       cmocka_unit_test(test_setter_keeps_set),
       cmocka_unit_test(test_interpolant),
+      cmocka_unit_test(test_parabola_exact),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
