@@ -1,5 +1,6 @@
 /* Two cases run at once in two threads give bit-identical results to the
- * same cases run one after the other: no global mutable state. */
+ * same cases run one after the other: no global mutable state. A third
+ * thread runs a case with a tabulated profile (its own quadrature state). */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 #include <stdio.h>
@@ -8,8 +9,11 @@
 
 #define NX 64
 
+#define NT 3 /* threads */
+
 typedef struct {
   double Q, gamma;
+  int table; /* the flat punch as a profile table instead of d */
   int status;
   double a, W, p[NX], s[NX];
 } job;
@@ -28,7 +32,16 @@ static void *run(void *arg) {
       {FW_SCHEME, FW_SCHEME_BDF2}};
   j->status = FW_OK;
   for (size_t i = 0; i < sizeof set / sizeof set[0] && !j->status; i++)
-    j->status = fw_params_set(prm, set[i].k, set[i].v);
+    if (!j->table || set[i].k != FW_D_BAR)
+      j->status = fw_params_set(prm, set[i].k, set[i].v);
+  if (j->table && !j->status) {
+    double tx[49], tf[49];
+    for (int k = 0; k < 49; k++) {
+      tx[k] = 0.012 * k / 48;
+      tf[k] = tx[k] > 0.002 ? 0.5 * (tx[k] - 0.002) * (tx[k] - 0.002) : 0.0;
+    }
+    j->status = fw_params_set_profile_table(prm, 49, tx, tf);
+  }
   if (!j->status) j->status = fw_case_create(prm, &c);
   for (double N = 0; !j->status && N < 1e5;) {
     double dN = N < 50 ? 1 : 0.02 * N;
@@ -48,16 +61,18 @@ static void *run(void *arg) {
 }
 
 int main(void) {
-  job seq[2] = {{0.31e-5, 0.5, 0, 0, 0, {0}, {0}}, {0.788e-6, 0.0, 0, 0, 0, {0}, {0}}};
-  job par[2];
+  job seq[NT] = {{0.31e-5, 0.5, 0, 0, 0, 0, {0}, {0}},
+                 {0.788e-6, 0.0, 0, 0, 0, 0, {0}, {0}},
+                 {0.31e-5, 0.0, 1, 0, 0, 0, {0}, {0}}};
+  job par[NT];
   memcpy(par, seq, sizeof par);
-  for (int k = 0; k < 2; k++) run(&seq[k]);
-  pthread_t t[2];
-  for (int k = 0; k < 2; k++)
+  for (int k = 0; k < NT; k++) run(&seq[k]);
+  pthread_t t[NT];
+  for (int k = 0; k < NT; k++)
     if (pthread_create(&t[k], NULL, run, &par[k])) return 2;
-  for (int k = 0; k < 2; k++) pthread_join(t[k], NULL);
+  for (int k = 0; k < NT; k++) pthread_join(t[k], NULL);
   int bad = 0;
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < NT; k++) {
     if (seq[k].status || par[k].status) {
       printf("case %d: status %d / %d\n", k, seq[k].status, par[k].status);
       bad = 1;
@@ -67,6 +82,6 @@ int main(void) {
       bad = 1;
     }
   }
-  puts(bad ? "FAILED" : "two threads: bit-identical to sequential runs");
+  puts(bad ? "FAILED" : "three threads: bit-identical to sequential runs");
   return bad;
 }
