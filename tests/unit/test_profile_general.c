@@ -241,6 +241,11 @@ static void test_table_convergence(void **state) {
     for (int k = 0; k < 4; k++)
       assert_true(e[r][k] <= (k < 3 ? 64 * FW_EPS : 1e-12));
   }
+  punch_def hertz = {0.0, 0.0}; /* and as a function: cquad's 1e-10 */
+  fw_case *g = function_case(FWT_Q_BAR_HI, &hertz, 64);
+  for (int k = 0; k < 4; k++)
+    assert_close(scalar(g, KEY4[k]), ref[k], 1e-10, 0);
+  fw_case_destroy(g);
   for (int pow4 = 0; pow4 < 2; pow4++) {
     if (!pow4) {
       reference(closed_case(FWT_Q_BAR_HI, FWT_D_BAR, 64), ref);
