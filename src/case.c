@@ -20,15 +20,14 @@ static int general_scale(fw_case *c, char *msg) {
   return st;
 }
 
-/* q* (3.6) or the initial guess of p: pi-bar(x, a) by the closed form or by
- * quadrature. */
-static int bounded_pressure(fw_case *c, double x, double a, double *p,
-                            char *msg) {
+/* The first guess of p(x, 0): pi-bar(x, a(0) = 1) by the closed form (C1)
+ * or by quadrature (3.6). */
+static int guess_pressure(fw_case *c, double x, double *p, char *msg) {
   if (!c->gp) {
-    *p = fw_punch_pressure(x, a, c->d);
+    *p = fw_punch_pressure(x, 1.0, c->d);
     return FW_OK;
   }
-  return fw_general_pressure(c->gp, x, a, p, msg);
+  return fw_general_pressure(c->gp, x, 1.0, p, msg);
 }
 
 static int setup(fw_case *c, char *msg) {
@@ -77,18 +76,22 @@ static int setup(fw_case *c, char *msg) {
   if (!c->qstar || fw_state_alloc(&c->st, M) || fw_state_alloc(&c->trial, M) ||
       fw_work_alloc(&c->wk, &c->mesh))
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (%d nodes)", M + 1);
-  for (int i = 0; i < ic; i++)
-    if ((st = bounded_pressure(c, X[i], c->cstar, &c->qstar[i], msg)))
+  for (int i = 0; i < ic; i++) {
+    if (!c->gp)
+      c->qstar[i] = fw_stick_qstar(X[i], c->cstar, c->d);
+    else if ((st = fw_general_pressure(c->gp, X[i], c->cstar, &c->qstar[i],
+                                       msg)))
       return st;
-  /* N = 0: the wear-free contact from the closed form as first guess */
+  }
+  /* N = 0: the wear-free contact from pi-bar(x, a(0)) as first guess */
   c->edge = FW_EDGE_FRACTION * c->mesh.h_travel;
   fw_state *tr = &c->trial;
   tr->a = 1.0;
   tr->m = 0;
   while (X[tr->m] < 1.0 - c->edge) tr->m++;
   for (int i = 0; i < tr->m; i++)
-    if ((st = bounded_pressure(c, X[i], 1.0, &tr->p[i], msg))) return st;
-  if ((st = bounded_pressure(c, 1.0 - c->edge, 1.0, &tr->pb, msg))) return st;
+    if ((st = guess_pressure(c, X[i], &tr->p[i], msg))) return st;
+  if ((st = guess_pressure(c, 1.0 - c->edge, &tr->pb, msg))) return st;
   memset(c->wk.bhist, 0, ((size_t)M + 1) * sizeof *c->wk.bhist); /* w = 0 */
   if ((st = fw_contact_solve(c, &c->st, tr, 0.0, 0.0, msg))) return st;
   fw_state tmp = c->st;
