@@ -81,6 +81,7 @@ program profile
     print '(a, i0, 2a)', 'ierr = ', ierr, ': ', msg
     error stop 1
   end if
+  deallocate(msg) ! a main program's allocatables are never freed otherwise
   call prm%set_profile_table(x(1:3), f(1:3), ierr)
   if (ierr /= FW_ERR_BAD_PARAM) error stop 1
   call prm%clear_profile()
