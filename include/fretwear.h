@@ -261,8 +261,10 @@ typedef int (*fw_profile_fn)(double x, void *user, double *f, double *fprime);
  * leaves the set unchanged; the message names the entry. */
 FW_API int fw_params_set_profile_table(fw_params *prm, size_t n,
                                        const double *x, const double *f);
-/* A function profile; user is passed to fn as is and must stay valid as
- * long as any case made from the set exists (cases keep fn and user). */
+/* A function profile (fn NULL: FW_ERR_NULL); user is passed to fn as is
+ * and must stay valid as long as any case made from the set exists (cases
+ * keep fn and user). The end of its flat part f = f(0), if any, is found by
+ * bisection (a mesh node goes there, as at d for (7.1)). */
 FW_API int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
                                           void *user);
 /* Back to the closed form (7.1) (then d, and in SI R, are needed again). */
