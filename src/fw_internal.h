@@ -181,7 +181,7 @@ struct fw_gprofile {
   int fail_rc;
   double fail_x, fail_f, fail_fp;
   void *cq;          /* gsl_integration_cquad_workspace (function profiles) */
-  void *gl;          /* gsl_integration_glfixed_table (tables) */
+  void *gl[9];       /* gsl_integration_glfixed_table of order 2..8 (tables) */
 };
 
 /* A new profile of a table or a function (L = 1, no evaluation yet), and

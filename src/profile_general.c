@@ -9,9 +9,10 @@
  *   - tables: between two knots the spline is one cubic, so every
  *     integrand here is smooth on the panels between the knots (mapped to
  *     the integration variable) and the node of a divided difference; a
- *     fixed 8-point Gauss-Legendre rule on each panel (gsl_integration_glfixed,
- *     a plain weighted sum) has no failure mode, and its error is far below
- *     the interpolation error (tests: test_profile_general);
+ *     fixed Gauss-Legendre rule of 2 to 8 points on each panel (by its
+ *     width and distance to the nearest pole: glq; gsl_integration_glfixed,
+ *     a plain weighted sum) has no failure mode, and its error is at
+ *     rounding level (tests: test_stick_general, test_asymptotic_general);
  *   - functions: GSL's doubly adaptive cquad, whose only handler calls are
  *     for invalid arguments (never passed: fixed tolerances, a workspace,
  *     finite limits); divergence is a return code, checked, and the error
@@ -25,7 +26,7 @@
 #include <gsl/gsl_integration.h>
 #include "fw_internal.h"
 
-#define GL_ORDER 8
+#define GL_ORDER 8 /* highest order; 2 is exact for cubics */
 #define CQUAD_INTERVALS 200
 #define QUAD_REL 1e-11  /* cquad targets, scaled units (integrals O(1)) */
 #define QUAD_ABS 1e-13
@@ -37,7 +38,8 @@ void fw_gprofile_free(fw_gprofile *gp) {
   if (!gp) return;
   fw_table_free(gp->table);
   if (gp->cq) gsl_integration_cquad_workspace_free(gp->cq);
-  if (gp->gl) gsl_integration_glfixed_table_free(gp->gl);
+  for (int q = 2; q <= GL_ORDER; q++)
+    if (gp->gl[q]) gsl_integration_glfixed_table_free(gp->gl[q]);
   free(gp);
 }
 
@@ -45,11 +47,13 @@ void fw_gprofile_free(fw_gprofile *gp) {
  * Gauss-Legendre table for a table. */
 static int with_workspace(fw_gprofile *gp, fw_gprofile **out, char *msg) {
   gp->L = 1.0;
+  int ok = 1;
   if (gp->table)
-    gp->gl = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    for (int q = 2; q <= GL_ORDER; q++)
+      ok = ok && (gp->gl[q] = gsl_integration_glfixed_table_alloc(q));
   else
-    gp->cq = gsl_integration_cquad_workspace_alloc(CQUAD_INTERVALS);
-  if (!gp->gl && !gp->cq) {
+    ok = (gp->cq = gsl_integration_cquad_workspace_alloc(CQUAD_INTERVALS)) != NULL;
+  if (!ok) {
     fw_gprofile_free(gp);
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile quadrature)");
   }
@@ -176,6 +180,20 @@ static double var_of(double t, double c) {
   return c > 0 ? asin(fmax(-1.0, fmin(1.0, t / c))) : t;
 }
 
+/* Gauss-Legendre on [u0, u1] at distance D from the nearest pole (or
+ * from nothing: D = HUGE_VAL), with the lowest order q <= GL_ORDER whose
+ * error bound rho^(-2q) is below 1e-16, rho = z + sqrt(z^2 - 1),
+ * z = 1 + 2 min(D, 1)/w: the integrands vary on a scale 1 in the scaled
+ * units away from poles, so a dense table's short panels need only 2 to 4
+ * points. */
+static double glq(fw_gprofile *gp, gsl_function *G, double u0, double u1,
+                  double D) {
+  double w = u1 - u0, z = 1 + 2 * fmin(D, 1.0) / w;
+  double q = ceil(16 * M_LN10 / (2 * log(z + sqrt((z - 1) * (z + 1)))));
+  int order = q < 2 ? 2 : q > GL_ORDER ? GL_ORDER : (int)q;
+  return gsl_integration_glfixed(G, u0, u1, gp->gl[order]);
+}
+
 /* Gauss-Legendre on [u0, u1], graded towards the node cut of a divided
  * difference when the panel lies on another cubic than x: the integrand
  * then has a pole at cut (of size the jump of f'' times the distance to the
@@ -191,17 +209,17 @@ static double gl_graded(fw_gprofile *gp, gsl_function *G, double u0,
   if (cut < u0) {
     for (int k = 0; k < GRADE_MAX && u1 - u0 > 0.5 * (u0 - cut); k++) {
       double u = u0 + 0.5 * (u0 - cut);
-      sum += gsl_integration_glfixed(G, u0, u, gp->gl);
+      sum += glq(gp, G, u0, u, u0 - cut);
       u0 = u;
     }
-  } else if (cut > u1) {
-    for (int k = 0; k < GRADE_MAX && u1 - u0 > 0.5 * (cut - u1); k++) {
-      double u = u1 - 0.5 * (cut - u1);
-      sum += gsl_integration_glfixed(G, u, u1, gp->gl);
-      u1 = u;
-    }
+    return sum + glq(gp, G, u0, u1, u0 - cut);
   }
-  return sum + gsl_integration_glfixed(G, u0, u1, gp->gl);
+  for (int k = 0; k < GRADE_MAX && u1 - u0 > 0.5 * (cut - u1); k++) {
+    double u = u1 - 0.5 * (cut - u1);
+    sum += glq(gp, G, u, u1, cut - u1);
+    u1 = u;
+  }
+  return sum + glq(gp, G, u0, u1, cut - u1);
 }
 
 /* The poles a panel [u0, u1] is graded towards: the node cut of a divided
@@ -232,9 +250,8 @@ static void panel(fw_gprofile *gp, gsl_function *G, const poles *q, double u1,
   if (!(u1 > *u0 && u1 <= q->hi && u1 > q->lo)) return;
   if (u1 - *u0 > PANEL_MIN * (q->hi - q->lo)) {
     double pole = nearest_pole(q, *u0, u1);
-    *sum += pole == *u0 || pole == u1
-                ? gsl_integration_glfixed(G, *u0, u1, gp->gl)
-                : gl_graded(gp, G, *u0, u1, pole);
+    *sum += pole == *u0 || pole == u1 ? glq(gp, G, *u0, u1, HUGE_VAL)
+                                      : gl_graded(gp, G, *u0, u1, pole);
   }
   *u0 = u1;
 }

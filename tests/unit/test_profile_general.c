@@ -148,7 +148,7 @@ static void compare_cases(fw_case *g, fw_case *c, double rtol, double ptol) {
  * target: 1e-10 (measured 3.1e-11, a(0)). The discrete contact solves,
  * started from guesses that differ at that level, both stop within Newton's
  * floor FW_NEWTON_FLOOR of the scaled p ~ 1 (contact.c): a(0) and p(x, 0)
- * to FW_NEWTON_FLOOR of the peak (measured within 1.5e-12). */
+ * to FW_NEWTON_FLOOR of the peak (measured within 2e-12). */
 static void test_exact_table_and_function(void **state) {
   (void)state;
   const double Qs[2] = {FWT_Q_BAR_HI, FWT_Q_BAR_LO};
