@@ -21,7 +21,7 @@ int fw_estimate_mesh_error(fw_case *c) {
                       "than %d; estimate at nodes <= %d",
                       2 * m.nodes, NODES_MAX, NODES_MAX / 2);
     m.nodes *= 2;
-    int st = fw_case_from_model(&m, &c->fine, c->msg);
+    int st = fw_case_from_model(&m, c->gp, &c->fine, c->msg);
     if (st) return st;
   }
   int st = fw_advance(c->fine, c->st.N);
