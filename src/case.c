@@ -6,7 +6,11 @@
 #include <string.h>
 #include "fw_internal.h"
 
-#define XMAX_MARGIN 1.05 /* mesh end over a_inf */
+#define XMAX_MARGIN 1.05 /* mesh end over a_inf ... */
+
+/* Q* = 0 (Q-bar = P-bar exactly): no slip, so no wear ever; the state stays
+ * the initial contact, c* = a_inf = a(0), W = 0 (exact, no solve). */
+static int no_slip(const fw_case *c) { return c->model.Q == c->model.P; }
 
 static int setup(fw_case *c, char *msg) {
   const fw_model *m = &c->model;
@@ -20,21 +24,23 @@ static int setup(fw_case *c, char *msg) {
   c->kt = m->kt * L;
   c->gamma = m->gamma;
   double Q = m->Q / L2;
-  if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg))) return st;
-  if ((st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
-                          &c->W_inf_removed, msg)))
+  if (no_slip(c)) {
+    c->cstar = c->a_inf = 1.0;
+    c->W_inf_removed = 0.0;
+  } else if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg)) ||
+             (st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
+                                 &c->W_inf_removed, msg))) {
     return st;
-  c->xmax = XMAX_MARGIN * c->a_inf;
+  }
+  /* ... or, for a thin slip zone (Q* -> 0), a_inf plus the widening
+   * a_inf - a(0), so that the travel segment is as fine as the slip zone;
+   * without slip (a_inf = a(0)) room for the discrete a(0) */
+  c->xmax = c->a_inf > 1.0 ? fmin(XMAX_MARGIN * c->a_inf, 2.0 * c->a_inf - 1.0)
+                           : XMAX_MARGIN;
   if ((st = fw_mesh_build(&c->mesh, m->nodes, c->d, c->cstar, c->xmax, msg)))
     return st;
   const double *X = c->mesh.X;
-  int M = c->mesh.M, ic = c->mesh.ic, inside = 0;
-  for (int i = ic + 1; i <= M && X[i] < 1.0; i++) inside++;
-  if (inside < 2)
-    return fw_error(msg, FW_ERR_MESH,
-                    "the slip zone a(0) - c* = %.3g a(0) holds %d mesh nodes "
-                    "at nodes = %d; at least 2 are needed: raise nodes",
-                    1.0 - c->cstar, inside, m->nodes);
+  int M = c->mesh.M, ic = c->mesh.ic;
   c->qstar = calloc((size_t)M + 1, sizeof *c->qstar);
   if (!c->qstar || fw_state_alloc(&c->st, M) || fw_state_alloc(&c->trial, M) ||
       fw_work_alloc(&c->wk, &c->mesh))
@@ -54,6 +60,7 @@ static int setup(fw_case *c, char *msg) {
   c->st = *tr;
   *tr = tmp;
   c->a0_discrete = c->st.a;
+  if (no_slip(c)) c->st.s_edge = 0.0; /* (6.4) at a: q = 0, no slip */
   return FW_OK;
 }
 
@@ -94,7 +101,13 @@ static int step(fw_case *c, double dN, int scheme) {
   if (!(dN > 0) || !isfinite(dN))
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "block dN = %g must be finite and > 0", dN);
-  int st = fw_wear_step(c, dN, scheme);
+  int st = FW_OK;
+  if (no_slip(c)) { /* nothing wears: only the cycles advance */
+    c->st.N += dN;
+    c->st.dN_last = dN;
+  } else {
+    st = fw_wear_step(c, dN, scheme);
+  }
   if (!st) c->msg[0] = '\0';
   return st;
 }
@@ -148,7 +161,8 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
   double *t = c->wk.t, *v = c->wk.row, *p = c->wk.pc, *q = c->wk.qc;
   fw_contact_nodes(c, s, t);
   fw_contact_values(s, s->p, s->pb, 0.0, p);
-  for (int j = 0; j < nn; j++) q[j] = p[j] - (j < m ? c->qstar[j] : 0.0);
+  for (int j = 0; j < nn; j++) /* no slip: q = 0 at Q = Q* = 0 */
+    q[j] = no_slip(c) ? 0.0 : p[j] - (j < m ? c->qstar[j] : 0.0);
   switch (field) { /* nodal values of the field on t */
   case FW_FIELD_PRESSURE: memcpy(v, p, (size_t)nn * sizeof *v); break;
   case FW_FIELD_SHEAR: memcpy(v, q, (size_t)nn * sizeof *v); break;
@@ -217,7 +231,7 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
     /* which side of c* a point is on is decided in the caller's units; the
      * scaled point is kept on that side (scaling may move it by an ulp) */
     double ax = fabs(x[i]), X = x[i] * xs, r;
-    int singular = ax == cs;
+    int singular = ax == cs && !no_slip(c);
     if (ax < cs && fabs(X) >= c->cstar)
       X = copysign(nextafter(c->cstar, 0.0), x[i]);
     if (ax > cs && fabs(X) <= c->cstar)

@@ -302,10 +302,14 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
   return 0;
 }
 
+double fw_newton_floor(const fw_mesh *mesh) {
+  return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
+}
+
 int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
                      double dN, char *msg) {
   fw_work *wk = &c->wk;
-  double prev_step = HUGE_VAL;
+  double prev_step = HUGE_VAL, floor = fw_newton_floor(&c->mesh);
   int fresh = 1;
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
@@ -334,11 +338,12 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the
      * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
-     * slip-zone pressure vanishes and the edge is weakly determined). */
+     * slip-zone pressure vanishes and the edge is weakly determined, at
+     * n = 200 in the paper's case; more on finer meshes, fw_internal.h). */
     double rho = step / prev_step;
     int done = step <= NEWTON_TOL ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= NEWTON_TOL) ||
-               (step <= FW_NEWTON_FLOOR && rho > 0.25);
+               (step <= floor && rho > 0.25);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
      * the node set changed */

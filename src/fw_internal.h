@@ -75,7 +75,19 @@ typedef struct {
   int ic;     /* index of c* */
   int id;     /* index of d (0 when d = 0) */
   double h_travel; /* spacing of the uniform segment the edge travels in */
+  double h_min;    /* the smallest element */
 } fw_mesh;
+/* Elements the mesh always gives the slip zone [c*, a(0)] and the edge's
+ * travel [a(0), xmax] each: the larger of FW_MESH_MIN_WEAR and n /
+ * FW_MESH_WEAR_SHARE; nodes below the sum of the minimums: FW_ERR_MESH. */
+#define FW_MESH_MIN_WEAR 6
+#define FW_MESH_WEAR_SHARE 8
+/* Stick-side elements next to c* and d at most 1/FW_MESH_RESOLVE_SLIP of
+ * the slip zone and 1/FW_MESH_RESOLVE_EDGE of the rounded edge a(0) - d
+ * (mesh.c); FW_MESH_MAX_NODES is the largest accepted nodes. */
+#define FW_MESH_RESOLVE_SLIP 1.5
+#define FW_MESH_RESOLVE_EDGE 2
+#define FW_MESH_MAX_NODES 4000
 int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
                   char *msg);
 void fw_mesh_free(fw_mesh *mesh);
@@ -169,8 +181,14 @@ void fw_work_free(fw_work *wk);
 
 /* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
 /* Newton stops when its updates (p, a in the scaled units) stagnate below
- * this; the tests derive their tolerances from it. */
+ * fw_newton_floor: FW_NEWTON_FLOOR on meshes whose smallest element is at
+ * least FW_NEWTON_H_REF (the paper's cases up to n = 200), growing as
+ * 1/h_min below it (the rounding of the kernel rows' divided differences:
+ * measured 1e-9 at h_min = 1.5e-6, 3e-8 to 1.6e-7 at 3.4e-7, at N = 0);
+ * the tests derive their tolerances from it. */
 #define FW_NEWTON_FLOOR 1e-8
+#define FW_NEWTON_H_REF 1.5e-4
+double fw_newton_floor(const fw_mesh *mesh);
 /* Solve the cycle equations for the trial state given the committed state
  * cs, the wear history wk.bhist and the step coefficient h of the time
  * scheme (w = B + h |s| p; h = 0: the wear-free initial contact). dN only

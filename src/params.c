@@ -46,7 +46,7 @@ static const key_info KEYS[] = {
     {FW_KW, "Kw", SYS_SI, 0, HUGE_VAL, 0},
     {FW_KAPPA, "kappa", SYS_SI, POS, HUGE_VAL, 0},
     {FW_KT, "kt", SYS_SI, POS, HUGE_VAL, 0},
-    {FW_NODES, "nodes", SYS_BOTH, 16, 4000, 1},
+    {FW_NODES, "nodes", SYS_BOTH, 16, FW_MESH_MAX_NODES, 1},
     {FW_SCHEME, "scheme", SYS_BOTH, FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, 1},
 };
 #define NKEYS ((int)(sizeof KEYS / sizeof KEYS[0]))
@@ -192,7 +192,8 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
                     Qs, m->mu * P);
   double Es = E / (2.0 * (1.0 - nu * nu));
   m->P = 2.0 * P / (M_PI * R * Es);
-  m->Q = 2.0 * (m->mu * P - Qs) / (M_PI * m->mu * R * Es);
+  /* Q* = 0 gives Q-bar = P-bar exactly: the no-slip case (case.c) */
+  m->Q = Qs == 0 ? m->P : 2.0 * (m->mu * P - Qs) / (M_PI * m->mu * R * Es);
   m->Kw = M_PI * m->mu * Es * Kw / 2.0;
   m->d = d / R;
   m->kappa = m->gamma > 0 ? M_PI * Es / (2.0 * kappa) : 0;

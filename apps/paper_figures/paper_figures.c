@@ -497,7 +497,7 @@ static void free_run(case_run *r) {
  * same a_inf and c*) and sigma_inf are compared: [-1.5 a_inf, 1.5 a_inf]
  * without the 5 % of a_inf - c* around +-c*, where sigma_inf is unbounded. */
 static double *comparison_grid(const case_def *d, size_t *n) {
-  fw_case *c = make_case(d, 16);
+  fw_case *c = make_case(d, 40); /* closed forms only */
   double cs = scalar(c, FW_SCALAR_C_STAR), ai = scalar(c, FW_SCALAR_A_INF);
   fw_case_destroy(c);
   double *x = xmalloc(NGRID_S * sizeof *x);

@@ -2,7 +2,8 @@
  * the case (lengths over a(0), so a(0) = 1): strictly increasing nodes from
  * 0 to xmax, d, c* and a(0) = 1 exactly nodes (X[id] = d, X[ic] = c*), a
  * uniform travel segment [1, xmax] of spacing h_travel, grading towards c*
- * and a(0), and the refusal of too few elements.
+ * and a(0), the minimum elements of a thin slip zone, and the refusal of
+ * meshes that cannot resolve the case, with the nodes that can.
  *
  * The geometry is taken from the paper's two cases (d = 0.002, P-bar =
  * 0.631e-5, Q-bar = 0.31e-5 or 0.788e-6) through the closed forms, scaled
@@ -102,30 +103,68 @@ static void test_mesh_hertz_and_unit_cases(void **state) {
   check_mesh(o, 25);
 }
 
-/* Too few elements: FW_ERR_MESH with a message naming the node count, and
- * nothing allocated. */
+/* Too few elements for the minimums (2 + 2 + 6 + 6 = 16): FW_ERR_MESH with a
+ * message naming the node count and the count that would do, and nothing
+ * allocated; that count is accepted, one fewer is not. */
+static int refused_needs(int n, geom g) {
+  char msg[FW_MSG_LEN] = "";
+  fw_mesh mesh = {0};
+  assert_int_equal(fw_mesh_build(&mesh, n, g.d, g.c, g.xmax, msg), FW_ERR_MESH);
+  assert_null(mesh.X);
+  char num[32];
+  snprintf(num, sizeof num, "nodes = %d ", n);
+  assert_non_null(strstr(msg, num));
+  const char *r = strstr(msg, "raise nodes to ");
+  assert_non_null(r);
+  int need = atoi(r + strlen("raise nodes to "));
+  assert_true(need > n);
+  assert_int_equal(fw_mesh_build(&mesh, need, g.d, g.c, g.xmax, msg), FW_OK);
+  fw_mesh_free(&mesh);
+  assert_int_equal(fw_mesh_build(&mesh, need - 1, g.d, g.c, g.xmax, msg),
+                   FW_ERR_MESH);
+  return need;
+}
+
 static void test_mesh_refuses_too_few_nodes(void **state) {
   (void)state;
   geom g = paper_geom(0.31e-5, 0.002);
   const int ns[3] = {8, 3, 1};
+  for (int k = 0; k < 3; k++) assert_int_equal(refused_needs(ns[k], g), 16);
+}
+
+/* A thin slip zone (Q* / (mu P) = 1e-3: a(0) - c* = 3.4e-4 a(0)) and its
+ * travel segment still get max(FW_MESH_MIN_WEAR, n / FW_MESH_WEAR_SHARE)
+ * elements each, where their lengths would give them less than one (they
+ * used to be refused). A mesh too coarse on the stick side of c* is refused
+ * with the nodes that resolve it (the element before c* at most
+ * 1/FW_MESH_RESOLVE_SLIP of the slip zone), which are accepted. The nearly flat punch d = 1 (a(0) - d =
+ * 4.8e-4 a(0)) needs more than FW_MESH_MAX_NODES: refused saying so. */
+static void test_mesh_thin_slip_zone(void **state) {
+  (void)state;
+  const double P = 0.631e-5;
+  geom g = paper_geom(P * (1 - 1e-3), 0.002);
+  assert_true(1 - g.c < 4e-4);
+  int need = refused_needs(100, g);
+  const int ns[3] = {need, 400, 2000};
   for (int k = 0; k < 3; k++) {
     char msg[FW_MSG_LEN] = "";
     fw_mesh mesh = {0};
-    assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg),
-                     FW_ERR_MESH);
-    assert_null(mesh.X);
-    assert_non_null(strstr(msg, "nodes"));
-    char num[32];
-    snprintf(num, sizeof num, "%d", ns[k]);
-    assert_non_null(strstr(msg, num));
+    assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg), FW_OK);
+    int i1 = 0, want = ns[k] / FW_MESH_WEAR_SHARE;
+    while (mesh.X[i1] < 1.0) i1++;
+    if (want < FW_MESH_MIN_WEAR) want = FW_MESH_MIN_WEAR;
+    assert_true(i1 - mesh.ic >= want && mesh.M - i1 >= want);
+    assert_true(mesh.X[mesh.ic] - mesh.X[mesh.ic - 1] <=
+                (1 - g.c) / FW_MESH_RESOLVE_SLIP);
+    fw_mesh_free(&mesh);
   }
-  /* a travel segment too short for the weight it gets at this n */
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
-  assert_int_equal(fw_mesh_build(&mesh, 200, g.d, g.c, 1.0005, msg),
+  geom f = paper_geom(0.31e-5, 1.0);
+  assert_int_equal(fw_mesh_build(&mesh, 4000, f.d, f.c, f.xmax, msg),
                    FW_ERR_MESH);
   assert_null(mesh.X);
-  assert_non_null(strstr(msg, "nodes"));
+  assert_non_null(strstr(msg, "no mesh up to nodes = 4000"));
 }
 
 int main(void) {
@@ -133,6 +172,7 @@ int main(void) {
       cmocka_unit_test(test_mesh_paper_cases),
       cmocka_unit_test(test_mesh_hertz_and_unit_cases),
       cmocka_unit_test(test_mesh_refuses_too_few_nodes),
+      cmocka_unit_test(test_mesh_thin_slip_zone),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
