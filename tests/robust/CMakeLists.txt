@@ -5,3 +5,11 @@ target_link_libraries(test_extreme_inputs PRIVATE fretwear m)
 add_test(NAME extreme.inputs COMMAND test_extreme_inputs)
 set_tests_properties(extreme.inputs PROPERTIES LABELS extreme TIMEOUT 120
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+
+# The extreme-case matrix: one row per case with what must happen.
+add_executable(test_extreme_matrix test_extreme_matrix.c)
+target_include_directories(test_extreme_matrix PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_link_libraries(test_extreme_matrix PRIVATE fretwear m)
+add_test(NAME extreme.matrix COMMAND test_extreme_matrix)
+set_tests_properties(extreme.matrix PROPERTIES LABELS extreme TIMEOUT 300
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
