@@ -302,6 +302,13 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
   return 0;
 }
 
+/* What to change after a failed step (dN > 0), or after the initial
+ * contact (dN = 0). */
+static const char *retry(double dN) {
+  return dN > 0 ? ": retry with a smaller dN"
+                : ": the initial contact; try more nodes";
+}
+
 double fw_newton_floor(const fw_mesh *mesh) {
   return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
 }
@@ -319,7 +326,7 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     if (st < 0)
       return fw_error(msg, FW_ERR_STEP_REJECTED,
                       "block dN = %.6g too large for the third-body term "
-                      "(1 - dN K_w gamma k_t p^2 <= 0)", dN);
+                      "(1 - dN K_w gamma k_t p^2 <= 0): use a smaller dN", dN);
     if (st) return st;
     double step = 0;
     for (int j = 0; j < n; j++) {
@@ -331,9 +338,9 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     if (!isfinite(step) || update_active(c, tr))
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                       "Newton left the mesh at iteration %d (a = %.6g of "
-                      "mesh end %.6g, dN = %.6g)",
+                      "mesh end %.6g, dN = %.6g)%s",
                       it, tr->a * c->a0 * c->model.Lx,
-                      c->xmax * c->a0 * c->model.Lx, dN);
+                      c->xmax * c->a0 * c->model.Lx, dN, retry(dN));
     /* Converged when the error left after this step, estimated from the
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the
@@ -353,12 +360,12 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
       /* w, s at the final (p, a) */
       if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
-                        "block dN = %.6g too large for the third-body term",
-                        dN);
+                        "block dN = %.6g too large for the third-body term: "
+                        "use a smaller dN", dN);
       return FW_OK;
     }
   }
   return fw_error(msg, FW_ERR_NO_CONVERGENCE,
-                  "Newton did not converge in %d iterations (dN = %.6g)",
-                  NEWTON_MAXIT, dN);
+                  "Newton did not converge in %d iterations (dN = %.6g)%s",
+                  NEWTON_MAXIT, dN, retry(dN));
 }

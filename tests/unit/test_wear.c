@@ -19,6 +19,7 @@
 #include "fw_internal.h"
 #include "fw_test_util.h"
 #include "fw_test_cases.h"
+#include "fw_test_snapshot.h"
 
 #define CAP 8192
 
@@ -30,46 +31,6 @@ static fw_case *make(double Q, double gamma, int n, int scheme, double Kw) {
   fw_case *c = fwt_case_of(p);
   assert_non_null(c);
   return c;
-}
-
-/* ------------------------------------------------------------ snapshots */
-
-#define NX 301
-#define NSCALAR 14
-static const fw_field FIELDS[5] = {FW_FIELD_PRESSURE, FW_FIELD_SHEAR,
-                                   FW_FIELD_SLIP, FW_FIELD_WEAR,
-                                   FW_FIELD_SIGMA_XX};
-typedef struct {
-  double scalar[NSCALAR];
-  size_t nnodes;
-  double nodes[CAP];
-  double field[5][NX];
-} snapshot;
-
-/* Everything the getters report: all scalars, the nodes, and the five
- * fields at NX points of [-1.1 a_inf, 1.1 a_inf]. */
-static void snap(fw_case *c, snapshot *s) {
-  memset(s, 0, sizeof *s);
-  for (int k = 0; k < NSCALAR; k++)
-    assert_int_equal(fw_get_scalar(c, (fw_scalar)k, &s->scalar[k]), FW_OK);
-  assert_int_equal(fw_get_nodes(c, CAP, s->nodes, &s->nnodes), FW_OK);
-  assert_true(s->nnodes <= CAP);
-  double ainf = s->scalar[FW_SCALAR_A_INF], x[NX];
-  for (int i = 0; i < NX; i++) x[i] = 1.1 * ainf * (2.0 * i / (NX - 1.0) - 1.0);
-  for (int f = 0; f < 5; f++)
-    assert_int_equal(fw_get_field(c, FIELDS[f], NX, x, s->field[f]), FW_OK);
-}
-
-static void same_bits(const snapshot *a, const snapshot *b) {
-  for (int k = 0; k < NSCALAR; k++) {
-    if (memcmp(&a->scalar[k], &b->scalar[k], sizeof(double)))
-      print_error("scalar %d: %.17g != %.17g\n", k, a->scalar[k], b->scalar[k]);
-    assert_memory_equal(&a->scalar[k], &b->scalar[k], sizeof(double));
-  }
-  assert_int_equal(a->nnodes, b->nnodes);
-  assert_memory_equal(a->nodes, b->nodes, a->nnodes * sizeof(double));
-  for (int f = 0; f < 5; f++)
-    assert_memory_equal(a->field[f], b->field[f], sizeof a->field[f]);
 }
 
 /* ------------------------------------------------------------ K_w N */
