@@ -98,9 +98,10 @@ const char *fw_case_errmsg(const fw_case *c) {
 
 static int step(fw_case *c, double dN, int scheme) {
   if (!c) return FW_ERR_NULL;
-  if (!(dN > 0) || !isfinite(dN))
+  if (!(dN > 0) || !isfinite(c->st.N + dN))
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
-                    "block dN = %g must be finite and > 0", dN);
+                    "block dN = %g must be > 0 and N + dN = %g finite", dN,
+                    c->st.N + dN);
   int st = FW_OK;
   if (no_slip(c)) { /* nothing wears: only the cycles advance */
     c->st.N += dN;
@@ -269,9 +270,9 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
 }
 
 /* W(N) = int_{c*}^{a} w dx of the linear interpolant on the fixed mesh. */
-static double wear_volume(const fw_case *c) {
-  const double *X = c->mesh.X, *w = c->st.w;
-  double a = c->st.a, W = 0;
+double fw_wear_volume(const fw_case *c, const fw_state *st) {
+  const double *X = c->mesh.X, *w = st->w;
+  double a = st->a, W = 0;
   for (int k = c->mesh.ic; k < c->mesh.M && X[k] < a; k++) {
     double x1 = fmin(X[k + 1], a);
     double w1 = w[k] + (w[k + 1] - w[k]) * (x1 - X[k]) / (X[k + 1] - X[k]);
@@ -291,9 +292,9 @@ int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
   case FW_SCALAR_N: *value = s->N; break;
   case FW_SCALAR_A: *value = s->a * Lx; break;
   case FW_SCALAR_C_STAR: *value = c->cstar * Lx; break;
-  case FW_SCALAR_W: *value = wear_volume(c) * LW; break;
+  case FW_SCALAR_W: *value = fw_wear_volume(c, s) * LW; break;
   case FW_SCALAR_W_REMOVED:
-    *value = (1.0 - c->gamma) * wear_volume(c) * LW;
+    *value = (1.0 - c->gamma) * fw_wear_volume(c, s) * LW;
     break;
   case FW_SCALAR_A0: *value = Lx; break;
   case FW_SCALAR_A_INF: *value = c->a_inf * Lx; break;

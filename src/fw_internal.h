@@ -227,6 +227,9 @@ int fw_wear_step(fw_case *c, double dN, int scheme);
  * committed state's own b (valid after fw_wear_step set up the step). */
 double fw_wear_history_at(const fw_case *c, double x);
 
+/* W = int_{c*}^{a} w dx of a state, scaled (case.c). */
+double fw_wear_volume(const fw_case *c, const fw_state *st);
+
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,
                           const double *q, double mu, double x);

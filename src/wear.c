@@ -108,6 +108,13 @@ double fw_wear_history_at(const fw_case *c, double x) {
  * solution (1e-12) and far below any physical change of a step. */
 #define REJECT_TOL 1e-4   /* wear decrease, of the maximum wear */
 #define REJECT_P_TOL 1e-4 /* negative slip-zone pressure, of the peak */
+/* Removed wear beyond the asymptotic profile (1 - gamma) w_inf(x) (5.7),
+ * of its peak: the exact w(x, N) rises to w_inf(x) from below, the discrete
+ * one too (see the tests); a block far too long for the wear beyond the
+ * moving node b (passive nodes, not collocated) once committed W = 1e78
+ * near steady state (dN = 1e100), or W within 1 % of W_inf but a state from
+ * which no step converged (dN = 2e11). */
+#define REJECT_W_TOL 5e-2
 
 static int check(fw_case *c, const fw_state *tr, double dN) {
   const fw_state *cs = &c->st;
@@ -117,6 +124,20 @@ static int check(fw_case *c, const fw_state *tr, double dN) {
   for (int i = 0; i <= M; i++) {
     wmax = fmax(wmax, tr->w[i]);
     pmax = fmax(pmax, tr->p[i]);
+  }
+  double Q = c->model.Q / (c->a0 * c->a0), winf_max = 0;
+  for (int i = c->mesh.ic + 1; i <= M; i++)
+    winf_max = fmax(winf_max, fw_asym_wear_removed(X[i], c->P, Q, c->d,
+                                                   c->cstar, c->a_inf));
+  for (int i = c->mesh.ic + 1; i <= M; i++) {
+    double over = (1.0 - c->gamma) * tr->w[i] -
+                  fw_asym_wear_removed(X[i], c->P, Q, c->d, c->cstar, c->a_inf);
+    if (!(over <= REJECT_W_TOL * winf_max))
+      return fw_error(c->msg, FW_ERR_STEP_REJECTED,
+                      "block dN = %.6g rejected: the wear at x = %.6g would "
+                      "exceed its asymptotic value by %.3g of the peak; use "
+                      "a smaller dN",
+                      dN, X[i] * L, over / winf_max);
   }
   for (int i = c->mesh.ic + 1; i <= M && X[i] < tr->a; i++) {
     if (tr->w[i] < cs->w[i] - REJECT_TOL * wmax)

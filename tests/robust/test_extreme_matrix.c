@@ -25,6 +25,7 @@
 #define PI 3.14159265358979323846
 #define P_BAR FWT_P_BAR
 #define MAX_KV 6
+#define FWT_NODES_CAP 8192
 
 typedef enum { SET_REFUSED, CREATE_REFUSED, RUNS } expect_t;
 typedef enum {
@@ -78,6 +79,14 @@ static const row ROWS[] = {
      CK_FINER, 1e5, 0.05, 0, 1e-2, 2e-2},
     {"Q*/(mu P) = 0.999999", 0, {KV(FW_Q_BAR, 1e-6 * P_BAR)}, RUNS, 0, 0,
      CK_FINER, 1e5, 0.05, 0, 1e-2, 2e-2},
+    /* Hertz with c* -> 0: a_inf = 2.95 a(0), beyond the log capacity of
+     * the kernel ln|x^2 - t^2| (the difference form of (6.2) has none).
+     * Finer run at N = 1e5, n = 200 vs 400: measured 2.3e-2 (a), 5.7e-2
+     * (W), halving with n (5.4e-2, 2.3e-2, 6.0e-3 and 0.135, 5.7e-2,
+     * 1.5e-2 at n = 100/200, 200/400, 400/800); asserted 5e-2, 0.1 */
+    {"Hertz, Q*/(mu P) = 0.999999", 0,
+     {KV(FW_Q_BAR, 1e-6 * P_BAR), KV(FW_D_BAR, 0.0), KV(FW_NODES, 200)}, RUNS,
+     0, 0, CK_FINER, 1e5, 0.05, 0, 5e-2, 0.1},
     /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3) */
     {"Q*/(mu P) = 1e-3, n = 100", 0,
      {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 100)}, CREATE_REFUSED,
@@ -349,15 +358,18 @@ static int closed_ok(fw_case *c, const row *r) {
     ok &= within("c*/a(0) vs sqrt(1 - Q*/(mu P))", cs / a0,
                  sqrt(Qb / Pb), 1, 8 * EPS);
   }
-  /* the discrete a(0) within its first-order error (measured over the
-   * matrix: 0.027 / n in the paper's case at n = 16..2000, 0.049 / n for
-   * Q* -> mu P; asserted 0.06 / n), and within 2 % of the slip zone's width
-   * (the paper's case: 1.4e-3 at n = 100, 1.1e-2 at n = 16; the thin zone
-   * of Q* / (mu P) = 1e-3: 3.0e-3 at n = 200) */
-  double n = 100;
-  for (int i = 0; i < MAX_KV; i++)
-    if (r->over[i].used && r->over[i].key == FW_NODES) n = r->over[i].value;
-  ok &= within("discrete a(0) vs closed form", a0d, a0, a0, 0.06 / n);
+  /* the discrete a(0) within its first-order error, set by the edge
+   * element [b, a] (README; its length is that of the last two nodes):
+   * measured over the matrix at most 0.156 of it; asserted 0.3. And within
+   * 2 % of the slip zone's width (the paper's case: 1.4e-3 at n = 100,
+   * 1.1e-2 at n = 16; the thin zone of Q* / (mu P) = 1e-3: 3.0e-3 at
+   * n = 200) */
+  static double x[FWT_NODES_CAP];
+  size_t nn = 0;
+  fw_get_nodes(c, FWT_NODES_CAP, x, &nn);
+  double edge = (x[nn - 1] - x[nn - 2]) / L;
+  ok &= nn <= FWT_NODES_CAP &&
+        within("discrete a(0) vs closed form / edge", a0d, a0, edge, 0.3);
   if (Qb < Pb) ok &= within("... of the slip width", a0d, a0, a0 - cs, 2e-2);
   return ok;
 }

@@ -48,6 +48,16 @@ static const row ROWS[] = {
     {"BDF2, dN = 1e12 at N = 1e5", FWT_Q_BAR_HI, 0, FWT_KT_BAR, FWT_KW_BAR,
      60, FW_SCHEME_BDF2, 1e5, 0, 1e12, FW_ERR_STEP_REJECTED,
      "slip-zone pressure"},
+    /* near steady state a huge block used to be accepted with the wear
+     * next to c* blown up (W = 1e78 at dN = 1e100; 1.08 W_inf at dN =
+     * 1e12, after which no step converged): now rejected, the wear may not
+     * pass its asymptotic profile (5.7) */
+    {"trapezoid, dN = 1e30 at N = 2e5", FWT_Q_BAR_HI, 0, FWT_KT_BAR,
+     FWT_KW_BAR, 60, FW_SCHEME_TRAPEZOID, 2e5, 0, 1e30, FW_ERR_STEP_REJECTED,
+     "exceed its asymptotic value"},
+    {"BDF2, dN = 1e12 at N = 2e5", FWT_Q_BAR_HI, 0, FWT_KT_BAR, FWT_KW_BAR,
+     60, FW_SCHEME_BDF2, 2e5, 0, 1e12, FW_ERR_STEP_REJECTED,
+     "exceed its asymptotic value"},
     /* the third-body term: 1 - dN K_w gamma k_t p^2 <= 0 */
     {"gamma 0.9, k_t 1e3, dN = 1e9", FWT_Q_BAR_HI, 0.9, 1e3, FWT_KW_BAR, 60,
      FW_SCHEME_BDF2, 100, 0, 1e9, FW_ERR_STEP_REJECTED, "third-body"},
@@ -70,6 +80,18 @@ static fw_case *make(const row *r) {
     assert_int_equal(fwt_run_blocks(c, r->N0, 0.02, 12, NULL, NULL, NULL),
                      FW_OK);
   return c;
+}
+
+/* The case steps on: a block from dN = 1 down, halved as the API advises
+ * (a huge accepted block can leave a state from which dN = 1 does not
+ * converge but a smaller block does: measured, trapezoid dN = 1.4e10 at
+ * N = 2e5, then dN = 0.01). */
+static void steps_on(fw_case *c) {
+  int st = FW_OK, tries = 0;
+  for (double dN = 1; (st = fw_step_block(c, dN)) != FW_OK && tries < 30;
+       dN *= 0.5, tries++)
+    assert_true(st == FW_ERR_STEP_REJECTED || st == FW_ERR_NO_CONVERGENCE);
+  assert_int_equal(st, FW_OK);
 }
 
 static void test_failed_step_changes_nothing(void **state) {
@@ -96,7 +118,7 @@ static void test_failed_step_changes_nothing(void **state) {
         snap(c, &after);
         same_bits(&before, &after);
       }
-    } while (st != FW_OK && ++tries < 60);
+    } while (st != FW_OK && ++tries < 200);
     assert_int_equal(st, FW_OK);
     assert_string_equal(fw_case_errmsg(c), "");
     print_message("%-34s accepted dN = %g after %d halvings\n", "", dN,
@@ -112,6 +134,7 @@ static void test_failed_step_changes_nothing(void **state) {
     assert_int_equal(fw_get_scalar(c, FW_SCALAR_P_MAX, &pmax), FW_OK);
     assert_true(pmin >= -1e-4 * pmax);
     assert_true(after.scalar[FW_SCALAR_W] >= before.scalar[FW_SCALAR_W]);
+    steps_on(c);
     fw_case_destroy(c);
     fw_case_destroy(twin);
   }
@@ -121,15 +144,17 @@ static void test_failed_step_changes_nothing(void **state) {
  * middle and near steady state: each is either refused and changes
  * nothing, or accepted with no slip-zone pressure below -1e-4 of the peak
  * and no wear decrease at any node beyond 1e-4 of the largest wear (the
- * acceptance rule of fretwear.h; W itself must not decrease). */
+ * acceptance rule of fretwear.h; W itself must not decrease), and the
+ * removed volume no more than 1 % beyond its asymptotic value; the case
+ * then still steps. */
 static void test_huge_blocks_never_commit_ringing(void **state) {
   (void)state;
   static snapshot before, after;
-  const double N0s[3] = {1e3, 1e4, 2e5}, dNs[4] = {1e4, 1e6, 1e9, 1e12};
+  const double N0s[3] = {1e3, 1e4, 2e5}, dNs[5] = {1e4, 1e6, 1e9, 1e12, 1e300};
   int refused = 0, accepted = 0;
   for (int scheme = 0; scheme < 2; scheme++)
     for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 4; j++) {
+      for (int j = 0; j < 5; j++) {
         const row r = {"", FWT_Q_BAR_HI, 0, FWT_KT_BAR, FWT_KW_BAR, 60,
                        scheme, N0s[i], 0, dNs[j], 0, ""};
         fw_case *c = make(&r);
@@ -149,6 +174,9 @@ static void test_huge_blocks_never_commit_ringing(void **state) {
           for (int k = 0; k < NX; k++) wmax = fmax(wmax, after.field[3][k]);
           for (int k = 0; k < NX; k++)
             assert_true(after.field[3][k] >= before.field[3][k] - 1e-4 * wmax);
+          assert_true(after.scalar[FW_SCALAR_W_REMOVED] <=
+                      1.01 * after.scalar[FW_SCALAR_W_REMOVED_INF]);
+          steps_on(c);
           accepted++;
         }
         fw_case_destroy(c);
