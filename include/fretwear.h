@@ -90,7 +90,8 @@ typedef enum {
 typedef enum {
   /* dimensionless (6.1) */
   FW_P_BAR = 0,     /* 2P/(pi R E*) > 0 */
-  FW_Q_BAR = 1,     /* 2(mu P - Q*)/(pi mu R E*), 0 < Q-bar <= P-bar */
+  FW_Q_BAR = 1,     /* 2(mu P - Q*)/(pi mu R E*), 0 < Q-bar <= P-bar;
+                       Q-bar = P-bar is Q* = 0 (no slip, no wear: exact) */
   FW_KW_BAR = 2,    /* pi mu E* K_w / 2 >= 0 */
   FW_D_BAR = 3,     /* d/R >= 0: half-width of the flat part */
   FW_KAPPA_BAR = 4, /* pi E* / (2 kappa) >= 0; needed only if gamma > 0 */
@@ -104,7 +105,8 @@ typedef enum {
   FW_R = 34,      /* radius of the rounded edges, m */
   FW_D = 35,      /* half-width of the flat part, m */
   FW_P = 36,      /* normal load per unit length, N/m */
-  FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m */
+  FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m;
+                     0 <= Q* < mu P (0: no slip, no wear, exact) */
   FW_KW = 38,     /* Archard wear coefficient, 1/Pa */
   FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
   FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
@@ -151,7 +153,22 @@ typedef struct fw_case fw_case;
 /* Build a case from a complete parameter set: the stick zone c*, q*(x), the
  * asymptotic state, the mesh, and the initial contact (N = 0) from the
  * discrete contact solver. On failure *out = NULL and the reason is in
- * fw_params_errmsg(prm). The case keeps no reference to prm. */
+ * fw_params_errmsg(prm). The case keeps no reference to prm. Refusals:
+ *   FW_ERR_NULL           prm or out is NULL;
+ *   FW_ERR_MISSING_PARAM  a constant the case needs was not set (named);
+ *   FW_ERR_BAD_PARAM      Q-bar > P-bar (Q* < 0), Q* >= mu P (gross slip),
+ *                         or SI values whose dimensionless ones leave their
+ *                         bounds (named, with the value);
+ *   FW_ERR_DOMAIN         0 < Q* / (mu P) < 1e-4: the asymptotic closed forms
+ *                         lose their accuracy (Q* = 0 itself is exact);
+ *   FW_ERR_MESH           nodes cannot resolve the case: the element before
+ *                         c* wider than 2/3 of the slip zone a(0) - c*, or
+ *                         the flat part's wider than half of a(0) - d; the
+ *                         message names both widths and the nodes that
+ *                         would do (or that none up to 4000 does);
+ *   FW_ERR_NO_CONVERGENCE a root bracket or the initial contact's Newton
+ *                         failed (extreme P-bar, Q-bar near their bounds);
+ *   FW_ERR_NOMEM. */
 FW_API int fw_case_create(fw_params *prm, fw_case **out);
 /* Free; NULL is allowed. */
 FW_API void fw_case_destroy(fw_case *c);
@@ -163,17 +180,27 @@ FW_API const char *fw_case_errmsg(const fw_case *c);
 FW_API int fw_step_cycle(fw_case *c);
 /* A block of dN cycles (dN > 0, not necessarily integer) with the case's
  * FW_SCHEME: by default the same trapezoid rule with dN in place of 1. If
- * Newton fails, or (dN > 1) the step would decrease the wear or drive a
- * slip-zone pressure below -1e-4 of the peak (the signs of a scheme that
- * rings), the case is left exactly as it was and FW_ERR_STEP_REJECTED or
- * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN. */
+ * Newton fails, or (dN > 1) the step would decrease the wear by more than
+ * 1e-4 of its peak, drive a slip-zone pressure below -1e-4 of the peak (the
+ * signs of a scheme that rings) or lift the removed wear above its
+ * asymptotic profile (5.7) by 5 % of its peak (a block far too long), the
+ * case is left exactly as it was and FW_ERR_STEP_REJECTED or
+ * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN.
+ * FW_ERR_BAD_ARGUMENT: dN not > 0, or N + dN not finite. FW_ERR_SINGULAR
+ * (dgesv INFO > 0) is mapped but not reachable from valid input: the
+ * Jacobian is that of the difference kernel ln|a^2 - t^2| - ln|x^2 - t^2|
+ * on distinct nodes (no logarithmic-capacity degeneracy), and the node set
+ * keeps its elements from degenerating. */
 FW_API int fw_step_block(fw_case *c, double dN);
 
 /* ---------------------------------------------------------------- results */
 
 /* Fields at caller-given points x[0..n-1] (the contact is symmetric; x < 0
  * is allowed). out[0..n-1] receives the values, in the case's units; on an
- * error the status says why and out is not to be used. */
+ * error the status says why and out is not to be used: FW_ERR_NULL (x or out
+ * NULL with n > 0), FW_ERR_BAD_ARGUMENT (a non-finite x, an unknown field),
+ * FW_ERR_MISSING_PARAM (sigma_xx without mu), FW_ERR_DOMAIN (x too far out
+ * to scale to the internal units, about 1e308 a(0)). */
 typedef enum {
   FW_FIELD_PRESSURE = 0, /* p(x,N) >= 0; 0 outside |x| <= a(N) */
   FW_FIELD_SHEAR = 1,    /* q(x,N) at Q = Q* (3.3); dimensionless q-bar

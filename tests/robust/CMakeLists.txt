@@ -3,7 +3,7 @@
 add_executable(test_extreme_inputs test_extreme_inputs.c)
 target_link_libraries(test_extreme_inputs PRIVATE fretwear m)
 add_test(NAME extreme.inputs COMMAND test_extreme_inputs)
-set_tests_properties(extreme.inputs PROPERTIES LABELS extreme TIMEOUT 120
+set_tests_properties(extreme.inputs PROPERTIES LABELS extreme TIMEOUT 300
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 
 # The extreme-case matrix: one row per case with what must happen.

@@ -112,9 +112,9 @@ static const row ROWS[] = {
      CK_NO_SLIP, 1e9, 0.5, 0, 0, 0},
     {"Q* = 0 (SI)", 1, {KV(FW_Q_STAR, 0.0)}, RUNS, 0, 0, CK_NO_SLIP, 1e9, 0.5,
      0, 0, 0},
-    /* ---- geometry. Hertz to N = 1e6 at n = 100: measured a/a_inf - 1
-     * -1.6e-4, W -5.8e-3 (second order in n; README: -6.0e-3 for d = 0.002);
-     * asserted 5e-4, 1.2e-2 */
+    /* ---- geometry. Hertz to N = 1e6 at n = 100: measured |a/a_inf - 1|
+     * 2.4e-4, |Wr/Wr_inf - 1| 4.8e-3 (second order in n; README: 6.0e-3
+     * for d = 0.002); asserted 5e-4, 1.2e-2 */
     {"Hertz d = 0", 0, {KV(FW_D_BAR, 0.0)}, RUNS, 0, 0, CK_ASYMPTOTE, 1e6,
      0.02, 0, 5e-4, 1.2e-2},
     /* nearly flat punch: d = 4 a(0) of the paper's case, a(0) - d = 0.06
