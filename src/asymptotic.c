@@ -45,7 +45,8 @@ int fw_asym_solve(double P, double Q, double d, double cstar, double *a_inf,
   if (!(s.A >= ASYM_MIN_RATIO * P))
     return fw_error(msg, FW_ERR_DOMAIN,
                     "Q*/(mu P) = %.3g is below %.0e: the asymptotic closed "
-                    "forms lose their accuracy there",
+                    "forms lose their accuracy there (Q* = 0, no slip, is "
+                    "exact: Q_bar = P_bar or Q_star = 0)",
                     s.A / P, ASYM_MIN_RATIO);
   double lo = cstar * (1 + 1e-9), hi = 2 * cstar;
   for (int k = 0; k < 60 && Phi_gap(hi, &s) < 0; k++) hi *= 2;
