@@ -185,10 +185,10 @@ static double slip0_error(double Q, double d, int n) {
   return e / smax;
 }
 
-static void check_second_order(const char *what, const double *e,
-                               const double *meas) {
+static void check_second_order(const char *what, const int *ns,
+                               const double *e, const double *meas) {
   print_message("%s:", what);
-  for (int k = 0; k < NMESH; k++) print_message(" n=%d %.3e", MESHES[k], e[k]);
+  for (int k = 0; k < NMESH; k++) print_message(" n=%d %.3e", ns[k], e[k]);
   print_message("  orders");
   for (int k = 0; k + 1 < NMESH; k++)
     print_message(" %.2f", fwt_order(e[k], e[k + 1], 2.0));
@@ -226,9 +226,9 @@ static void test_hertz_initial_slip(void **state) {
   const double meas_lo[NMESH] = {4.92e-3, 1.12e-3, 2.68e-4, 6.63e-5};
   double e[NMESH];
   for (int k = 0; k < NMESH; k++) e[k] = slip0_error(FWT_Q_BAR_HI, 0.0, MESHES[k]);
-  check_second_order("Hertz s(x,0), Q_bar = 0.31e-5", e, meas_hi);
+  check_second_order("Hertz s(x,0), Q_bar = 0.31e-5", MESHES, e, meas_hi);
   for (int k = 0; k < NMESH; k++) e[k] = slip0_error(FWT_Q_BAR_LO, 0.0, MESHES[k]);
-  check_second_order("Hertz s(x,0), Q_bar = 0.788e-6", e, meas_lo);
+  check_second_order("Hertz s(x,0), Q_bar = 0.788e-6", MESHES, e, meas_lo);
 }
 
 /* The punch's initial slip (d = 0.002) against its closed form, also second
@@ -241,10 +241,33 @@ static void test_punch_initial_slip(void **state) {
   double e[NMESH];
   for (int k = 0; k < NMESH; k++)
     e[k] = slip0_error(FWT_Q_BAR_HI, FWT_D_BAR, MESHES[k]);
-  check_second_order("punch s(x,0), Q_bar = 0.31e-5", e, meas_hi);
+  check_second_order("punch s(x,0), Q_bar = 0.31e-5", MESHES, e, meas_hi);
   for (int k = 0; k < NMESH; k++)
     e[k] = slip0_error(FWT_Q_BAR_LO, FWT_D_BAR, MESHES[k]);
-  check_second_order("punch s(x,0), Q_bar = 0.788e-6", e, meas_lo);
+  check_second_order("punch s(x,0), Q_bar = 0.788e-6", MESHES, e, meas_lo);
+}
+
+/* A thin slip zone, Q* / (mu P) = 1e-3 (a(0) - c* = 5e-4 a(0) for Hertz,
+ * 3.4e-4 for the punch): the initial slip against its closed form, second
+ * order in the mesh like the paper's cases (the slip zone gets n / 8
+ * elements, mesh.c). Measured at n = 200, 400, 800, 1600: Hertz 2.48e-2,
+ * 6.52e-3, 1.67e-3, 4.23e-4 (orders 1.93, 1.96, 1.98); punch 4.63e-2,
+ * 1.25e-2, 3.26e-3, 8.32e-4 (1.89, 1.94, 1.97). Same assertions as above.
+ * (Before the slip zone got its minimum of elements these cases were
+ * refused at every n.) */
+static void test_thin_slip_zone_initial_slip(void **state) {
+  (void)state;
+  const int ns[NMESH] = {200, 400, 800, 1600};
+  const double ds[2] = {0.0, FWT_D_BAR};
+  const double meas[2][NMESH] = {{2.48e-2, 6.52e-3, 1.67e-3, 4.23e-4},
+                                 {4.63e-2, 1.25e-2, 3.26e-3, 8.32e-4}};
+  for (int id = 0; id < 2; id++) {
+    double e[NMESH];
+    for (int k = 0; k < NMESH; k++)
+      e[k] = slip0_error((1 - 1e-3) * FWT_P_BAR, ds[id], ns[k]);
+    check_second_order(id ? "thin slip zone, punch s(x,0)"
+                          : "thin slip zone, Hertz s(x,0)", ns, e, meas[id]);
+  }
 }
 
 /* ------------------------------------------------------------ shear */
@@ -303,6 +326,7 @@ int main(void) {
       cmocka_unit_test(test_slip_references_agree),
       cmocka_unit_test(test_hertz_initial_slip),
       cmocka_unit_test(test_punch_initial_slip),
+      cmocka_unit_test(test_thin_slip_zone_initial_slip),
       cmocka_unit_test(test_shear_integrates_to_q_star),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
