@@ -60,7 +60,10 @@ static int setup(fw_case *c, char *msg) {
   c->st = *tr;
   *tr = tmp;
   c->a0_discrete = c->st.a;
-  if (no_slip(c)) c->st.s_edge = 0.0; /* (6.4) at a: q = 0, no slip */
+  if (no_slip(c)) { /* q = 0: (6.4) gives no slip anywhere, rounding aside */
+    memset(c->st.s, 0, ((size_t)M + 1) * sizeof *c->st.s);
+    c->st.sb = c->st.s_edge = 0.0;
+  }
   return FW_OK;
 }
 

@@ -374,19 +374,26 @@ static int closed_ok(fw_case *c, const row *r) {
   return ok;
 }
 
-/* Q* = 0: the state after N = 1e9 is the initial contact bit for bit. */
+/* Q* = 0: the state after N = 1e9 is the initial contact bit for bit, with
+ * no shear, slip or wear at any node or between them. */
+#define NNS 4096
 static int no_slip_ok(fw_case *c) {
   double a = scalar(c, FW_SCALAR_A), a0d = scalar(c, FW_SCALAR_A0_DISCRETE);
-  double x[NPTS], p[NPTS], q[NPTS], s[NPTS], w[NPTS];
-  for (int i = 0; i < NPTS; i++) x[i] = a * (-1.5 + 3.0 * i / (NPTS - 1));
+  static double x[NNS], p[NNS], q[NNS], s[NNS], w[NNS];
+  size_t nn = 0;
+  fw_get_nodes(c, NNS / 2, x, &nn);
+  if (2 * nn > NNS) return 0;
+  for (size_t i = 0; i < nn; i++) /* the midpoints and a bit beyond a */
+    x[nn + i] = i + 1 < nn ? 0.5 * (x[i] + x[i + 1]) : 1.5 * a;
+  const size_t NPT = 2 * nn;
   int ok = a == a0d && scalar(c, FW_SCALAR_W) == 0 &&
            scalar(c, FW_SCALAR_C_STAR) == scalar(c, FW_SCALAR_A0) &&
            scalar(c, FW_SCALAR_A_INF) == scalar(c, FW_SCALAR_A0) &&
            scalar(c, FW_SCALAR_W_INF) == 0 &&
            scalar(c, FW_SCALAR_N) == 1e9;
-  ok &= !fw_get_pressure(c, NPTS, x, p) && !fw_get_shear(c, NPTS, x, q) &&
-        !fw_get_slip(c, NPTS, x, s) && !fw_get_wear(c, NPTS, x, w);
-  for (int i = 0; i < NPTS; i++) ok &= q[i] == 0 && s[i] == 0 && w[i] == 0;
+  ok &= !fw_get_pressure(c, NPT, x, p) && !fw_get_shear(c, NPT, x, q) &&
+        !fw_get_slip(c, NPT, x, s) && !fw_get_wear(c, NPT, x, w);
+  for (size_t i = 0; i < NPT; i++) ok &= q[i] == 0 && s[i] == 0 && w[i] == 0;
   printf("    a(1e9) == discrete a(0), W == 0, q = s = w = 0: %s\n",
          ok ? "yes" : "NO");
   return ok;
