@@ -126,13 +126,18 @@ typedef enum {
 typedef struct fw_params fw_params;
 
 /* Create an empty parameter set for one unit system. *out receives a new
- * object owned by the caller (free with fw_params_destroy). */
+ * object owned by the caller (free with fw_params_destroy). FW_ERR_NULL (out
+ * NULL), FW_ERR_BAD_ARGUMENT (an unknown unit system; *out = NULL),
+ * FW_ERR_NOMEM. */
 FW_API int fw_params_create(fw_units units, fw_params **out);
 /* Free; NULL is allowed. */
 FW_API void fw_params_destroy(fw_params *prm);
 /* Set one value (units as documented at the key). Values are checked against
  * fw_param_bounds at once; relations between values (Q* < mu P, ...) are
- * checked by fw_case_create. A refused value leaves the set unchanged. */
+ * checked by fw_case_create. A refused value leaves the set unchanged:
+ * FW_ERR_BAD_PARAM (outside the bounds, not finite, a fraction for an
+ * integer key), FW_ERR_UNKNOWN_KEY (no such key, or the other system's),
+ * FW_ERR_NULL (prm NULL); the message names the key and the value. */
 FW_API int fw_params_set(fw_params *prm, fw_param key, double value);
 /* Read a value back; FW_ERR_MISSING_PARAM if it was never set. */
 FW_API int fw_params_get(const fw_params *prm, fw_param key, double *value);
@@ -176,7 +181,9 @@ FW_API void fw_case_destroy(fw_case *c);
 FW_API const char *fw_case_errmsg(const fw_case *c);
 
 /* One load cycle with the paper's scheme: the trapezoid rule (6.3) in N with
- * dN = 1, the contact (6.2) and slip (6.4) solved by Newton. */
+ * dN = 1, the contact (6.2) and slip (6.4) solved by Newton. Fails as
+ * fw_step_block does (a case too stiff for one cycle, K_w-bar ~ 1e6: use
+ * fw_step_block with dN < 1). */
 FW_API int fw_step_cycle(fw_case *c);
 /* A block of dN cycles (dN > 0, not necessarily integer) with the case's
  * FW_SCHEME: by default the same trapezoid rule with dN in place of 1. If
@@ -246,6 +253,7 @@ typedef enum {
   FW_SCALAR_NEWTON_ITERS = 13  /* Newton iterations of the last step */
 } fw_scalar;
 
+/* FW_ERR_NULL (c or value NULL), FW_ERR_BAD_ARGUMENT (an unknown key). */
 FW_API int fw_get_scalar(fw_case *c, fw_scalar key, double *value);
 /* Named shortcuts for fw_get_scalar. */
 FW_API int fw_get_cycles(fw_case *c, double *N);
@@ -256,7 +264,8 @@ FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
 
 /* Mesh nodes in [0, a(N)] of the current state: *count receives the number
  * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,
- * starting at 0 and ending at a(N)). Useful for plotting profiles. */
+ * starting at 0 and ending at a(N)), nothing beyond x[cap - 1]. Useful for
+ * plotting profiles. FW_ERR_NULL (c or count NULL). */
 FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
 
 #ifdef __cplusplus
