@@ -90,7 +90,8 @@ typedef enum {
 typedef enum {
   /* dimensionless (6.1) */
   FW_P_BAR = 0,     /* 2P/(pi R E*) > 0 */
-  FW_Q_BAR = 1,     /* 2(mu P - Q*)/(pi mu R E*), 0 < Q-bar <= P-bar */
+  FW_Q_BAR = 1,     /* 2(mu P - Q*)/(pi mu R E*), 0 < Q-bar <= P-bar;
+                       Q-bar = P-bar is Q* = 0 (no slip, no wear: exact) */
   FW_KW_BAR = 2,    /* pi mu E* K_w / 2 >= 0 */
   FW_D_BAR = 3,     /* d/R >= 0: half-width of the flat part */
   FW_KAPPA_BAR = 4, /* pi E* / (2 kappa) >= 0; needed only if gamma > 0 */
@@ -104,7 +105,8 @@ typedef enum {
   FW_R = 34,      /* radius of the rounded edges, m */
   FW_D = 35,      /* half-width of the flat part, m */
   FW_P = 36,      /* normal load per unit length, N/m */
-  FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m */
+  FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m;
+                     0 <= Q* < mu P (0: no slip, no wear, exact) */
   FW_KW = 38,     /* Archard wear coefficient, 1/Pa */
   FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
   FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
@@ -131,13 +133,18 @@ typedef enum {
 typedef struct fw_params fw_params;
 
 /* Create an empty parameter set for one unit system. *out receives a new
- * object owned by the caller (free with fw_params_destroy). */
+ * object owned by the caller (free with fw_params_destroy). FW_ERR_NULL (out
+ * NULL), FW_ERR_BAD_ARGUMENT (an unknown unit system; *out = NULL),
+ * FW_ERR_NOMEM. */
 FW_API int fw_params_create(fw_units units, fw_params **out);
 /* Free; NULL is allowed. */
 FW_API void fw_params_destroy(fw_params *prm);
 /* Set one value (units as documented at the key). Values are checked against
  * fw_param_bounds at once; relations between values (Q* < mu P, ...) are
- * checked by fw_case_create. A refused value leaves the set unchanged. */
+ * checked by fw_case_create. A refused value leaves the set unchanged:
+ * FW_ERR_BAD_PARAM (outside the bounds, not finite, a fraction for an
+ * integer key), FW_ERR_UNKNOWN_KEY (no such key, or the other system's),
+ * FW_ERR_NULL (prm NULL); the message names the key and the value. */
 FW_API int fw_params_set(fw_params *prm, fw_param key, double value);
 /* Read a value back; FW_ERR_MISSING_PARAM if it was never set. */
 FW_API int fw_params_get(const fw_params *prm, fw_param key, double *value);
@@ -158,7 +165,22 @@ typedef struct fw_case fw_case;
 /* Build a case from a complete parameter set: the stick zone c*, q*(x), the
  * asymptotic state, the mesh, and the initial contact (N = 0) from the
  * discrete contact solver. On failure *out = NULL and the reason is in
- * fw_params_errmsg(prm). The case keeps no reference to prm. */
+ * fw_params_errmsg(prm). The case keeps no reference to prm. Refusals:
+ *   FW_ERR_NULL           prm or out is NULL;
+ *   FW_ERR_MISSING_PARAM  a constant the case needs was not set (named);
+ *   FW_ERR_BAD_PARAM      Q-bar > P-bar (Q* < 0), Q* >= mu P (gross slip),
+ *                         or SI values whose dimensionless ones leave their
+ *                         bounds (named, with the value);
+ *   FW_ERR_DOMAIN         0 < Q* / (mu P) < 1e-4: the asymptotic closed forms
+ *                         lose their accuracy (Q* = 0 itself is exact);
+ *   FW_ERR_MESH           nodes cannot resolve the case: the element before
+ *                         c* wider than 2/3 of the slip zone a(0) - c*, or
+ *                         the flat part's wider than half of a(0) - d; the
+ *                         message names both widths and the nodes that
+ *                         would do (or that none up to 4000 does);
+ *   FW_ERR_NO_CONVERGENCE a root bracket or the initial contact's Newton
+ *                         failed (extreme P-bar, Q-bar near their bounds);
+ *   FW_ERR_NOMEM. */
 FW_API int fw_case_create(fw_params *prm, fw_case **out);
 /* Free; NULL is allowed. */
 FW_API void fw_case_destroy(fw_case *c);
@@ -166,14 +188,23 @@ FW_API void fw_case_destroy(fw_case *c);
 FW_API const char *fw_case_errmsg(const fw_case *c);
 
 /* One load cycle with the paper's scheme: the trapezoid rule (6.3) in N with
- * dN = 1, the contact (6.2) and slip (6.4) solved by Newton. */
+ * dN = 1, the contact (6.2) and slip (6.4) solved by Newton. Fails as
+ * fw_step_block does (a case too stiff for one cycle, K_w-bar ~ 1e6: use
+ * fw_step_block with dN < 1). */
 FW_API int fw_step_cycle(fw_case *c);
 /* A block of dN cycles (dN > 0, not necessarily integer) with the case's
  * FW_SCHEME: by default the same trapezoid rule with dN in place of 1. If
- * Newton fails, or (dN > 1) the step would decrease the wear or drive a
- * slip-zone pressure below -1e-4 of the peak (the signs of a scheme that
- * rings), the case is left exactly as it was and FW_ERR_STEP_REJECTED or
- * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN. */
+ * Newton fails, or (dN > 1) the step would decrease the wear by more than
+ * 1e-4 of its peak, drive a slip-zone pressure below -1e-4 of the peak (the
+ * signs of a scheme that rings) or lift the removed wear above its
+ * asymptotic profile (5.7) by 5 % of its peak (a block far too long), the
+ * case is left exactly as it was and FW_ERR_STEP_REJECTED or
+ * FW_ERR_NO_CONVERGENCE is returned: retry with a smaller dN.
+ * FW_ERR_BAD_ARGUMENT: dN not > 0, or N + dN not finite. FW_ERR_SINGULAR
+ * (dgesv INFO > 0) is mapped but not reachable from valid input: the
+ * Jacobian is that of the difference kernel ln|a^2 - t^2| - ln|x^2 - t^2|
+ * on distinct nodes (no logarithmic-capacity degeneracy), and the node set
+ * keeps its elements from degenerating. */
 FW_API int fw_step_block(fw_case *c, double dN);
 
 /* Advance to N_target cycles (> the current N) with blocks chosen by local
@@ -203,7 +234,10 @@ FW_API int fw_advance_to_steady_state(fw_case *c, double N_max);
 
 /* Fields at caller-given points x[0..n-1] (the contact is symmetric; x < 0
  * is allowed). out[0..n-1] receives the values, in the case's units; on an
- * error the status says why and out is not to be used. */
+ * error the status says why and out is not to be used: FW_ERR_NULL (x or out
+ * NULL with n > 0), FW_ERR_BAD_ARGUMENT (a non-finite x, an unknown field),
+ * FW_ERR_MISSING_PARAM (sigma_xx without mu), FW_ERR_DOMAIN (x too far out
+ * to scale to the internal units, about 1e308 a(0)). */
 typedef enum {
   FW_FIELD_PRESSURE = 0, /* p(x,N) >= 0; 0 outside |x| <= a(N) */
   FW_FIELD_SHEAR = 1,    /* q(x,N) at Q = Q* (3.3); dimensionless q-bar
@@ -258,6 +292,7 @@ typedef enum {
                                    dgesv each; the others reuse its LU) */
 } fw_scalar;
 
+/* FW_ERR_NULL (c or value NULL), FW_ERR_BAD_ARGUMENT (an unknown key). */
 FW_API int fw_get_scalar(fw_case *c, fw_scalar key, double *value);
 /* Named shortcuts for fw_get_scalar. */
 FW_API int fw_get_cycles(fw_case *c, double *N);
@@ -309,7 +344,8 @@ FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
 
 /* Mesh nodes in [0, a(N)] of the current state: *count receives the number
  * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,
- * starting at 0 and ending at a(N)). Useful for plotting profiles. */
+ * starting at 0 and ending at a(N)), nothing beyond x[cap - 1]. Useful for
+ * plotting profiles. FW_ERR_NULL (c or count NULL). */
 FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
 
 /* ---------------------------------------------------------------- general profiles */

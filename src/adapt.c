@@ -96,6 +96,16 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     c->msg[0] = '\0';
     return FW_OK;
   }
+  if (fw_case_no_slip(c)) { /* nothing wears: the state is final (exact) */
+    if (N_target > c->st.N) {
+      c->st.dN_last = N_target - c->st.N;
+      c->st.N = N_target;
+    }
+    c->steady_found = 1;
+    c->N_steady = 0;
+    c->msg[0] = '\0';
+    return FW_OK;
+  }
   double h = c->h_next > 0 ? c->h_next : first_block(c);
   double newton_tol = fmax(FW_NEWTON_TOL, NEWTON_SHARE * c->model.rtol);
   int fails = 0;

@@ -26,7 +26,8 @@ int fw_asym_check_ratio(double P, double A, char *msg) {
   if (!(A >= ASYM_MIN_RATIO * P))
     return fw_error(msg, FW_ERR_DOMAIN,
                     "Q*/(mu P) = %.3g is below %.0e: the asymptotic state "
-                    "loses its accuracy there",
+                    "loses its accuracy there (Q* = 0, no slip, is exact: "
+                    "Q_bar = P_bar or Q_star = 0)",
                     A / P, ASYM_MIN_RATIO);
   return FW_OK;
 }

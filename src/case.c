@@ -6,7 +6,11 @@
 #include <string.h>
 #include "fw_internal.h"
 
-#define XMAX_MARGIN 1.05 /* mesh end over a_inf */
+#define XMAX_MARGIN 1.05 /* mesh end over a_inf ... */
+
+/* Q* = 0 (Q-bar = P-bar exactly): no slip, so no wear ever; the state stays
+ * the initial contact, c* = a_inf = a(0), W = 0 (exact, no solve). */
+int fw_case_no_slip(const fw_case *c) { return c->model.Q == c->model.P; }
 
 /* A general profile's share of setup: a(0) by quadrature (the length
  * scale), then the profile in the scaled units; d is the end of its flat
@@ -43,44 +47,53 @@ static int setup(fw_case *c, char *msg) {
   c->kt = m->kt * L;
   c->gamma = m->gamma;
   double Q = m->Q / L2;
-  if (c->gp) {
+  if (fw_case_no_slip(c)) {
+    c->cstar = c->a_inf = 1.0;
+    c->W_inf_removed = 0.0;
+  } else if (c->gp) {
     if ((st = fw_general_halfwidth(c->gp, Q, &c->cstar, msg)) ||
         (st = fw_gasym_solve(c->gp, c->P, Q, c->cstar, &c->a_inf,
                              &c->W_inf_removed, msg)))
       return st;
     if (!(c->d < c->cstar)) c->d = 0.0; /* the mesh needs d < c* */
-  } else {
-    if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg))) return st;
-    if ((st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
-                            &c->W_inf_removed, msg)))
-      return st;
+  } else if ((st = fw_stick_solve(Q, c->d, &c->cstar, msg)) ||
+             (st = fw_asym_solve(c->P, Q, c->d, c->cstar, &c->a_inf,
+                                 &c->W_inf_removed, msg))) {
+    return st;
   }
-  c->xmax = XMAX_MARGIN * c->a_inf;
+  /* ... or, for a thin slip zone (Q* -> 0), a_inf plus the widening
+   * a_inf - a(0), so that the travel segment is as fine as the slip zone;
+   * without slip (a_inf = a(0)) room for the discrete a(0) */
+  c->xmax = c->a_inf > 1.0 ? fmin(XMAX_MARGIN * c->a_inf, 2.0 * c->a_inf - 1.0)
+                           : XMAX_MARGIN;
   if (c->gp && fw_gprofile_end(c->gp) < c->xmax)
     return fw_error(msg, FW_ERR_BAD_PARAM,
                     "the profile table ends at x = %.6g, the case needs it "
-                    "to x = %.6g (1.05 a_inf; a_inf = %.6g)",
+                    "to x = %.6g (%.6g a_inf; a_inf = %.6g)",
                     fw_gprofile_end(c->gp) * L * m->Lx, c->xmax * L * m->Lx,
-                    c->a_inf * L * m->Lx);
+                    c->xmax / c->a_inf, c->a_inf * L * m->Lx);
   if ((st = fw_mesh_build(&c->mesh, m->nodes, c->d, c->cstar, c->xmax, msg)))
     return st;
   const double *X = c->mesh.X;
-  int M = c->mesh.M, ic = c->mesh.ic, inside = 0;
-  for (int i = ic + 1; i <= M && X[i] < 1.0; i++) inside++;
-  if (inside < 2)
-    return fw_error(msg, FW_ERR_MESH,
-                    "the slip zone a(0) - c* = %.3g a(0) holds %d mesh nodes "
-                    "at nodes = %d; at least 2 are needed: raise nodes",
-                    1.0 - c->cstar, inside, m->nodes);
+  int M = c->mesh.M, ic = c->mesh.ic;
   c->qstar = calloc((size_t)M + 1, sizeof *c->qstar);
-  if (!c->qstar || fw_state_alloc(&c->st, M) || fw_state_alloc(&c->trial, M) ||
-      fw_work_alloc(&c->wk, &c->mesh))
+  c->winf = calloc((size_t)M + 1, sizeof *c->winf);
+  if (!c->qstar || !c->winf || fw_state_alloc(&c->st, M) ||
+      fw_state_alloc(&c->trial, M) || fw_work_alloc(&c->wk, &c->mesh))
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (%d nodes)", M + 1);
   for (int i = 0; i < ic; i++) {
     if (!c->gp)
       c->qstar[i] = fw_stick_qstar(X[i], c->cstar, c->d);
     else if ((st = fw_general_pressure(c->gp, X[i], c->cstar, &c->qstar[i],
                                        msg)))
+      return st;
+  }
+  for (int i = ic + 1; i <= M && !fw_case_no_slip(c); i++) { /* (5.7) at the nodes */
+    if (!c->gp)
+      c->winf[i] = fw_asym_wear_removed(X[i], c->P, Q, c->d, c->cstar,
+                                        c->a_inf);
+    else if ((st = fw_gasym_wear_removed(c->gp, X[i], c->P, Q, c->cstar,
+                                         c->a_inf, &c->winf[i], msg)))
       return st;
   }
   /* N = 0: the wear-free contact from pi-bar(x, a(0)) as first guess */
@@ -98,6 +111,10 @@ static int setup(fw_case *c, char *msg) {
   c->st = *tr;
   *tr = tmp;
   c->a0_discrete = c->st.a;
+  if (fw_case_no_slip(c)) { /* q = 0: (6.4) gives no slip anywhere, rounding aside */
+    memset(c->st.s, 0, ((size_t)M + 1) * sizeof *c->st.s);
+    c->st.sb = c->st.s_edge = 0.0;
+  }
   return FW_OK;
 }
 
@@ -108,6 +125,7 @@ void fw_case_destroy(fw_case *c) {
   fw_state_free(&c->trial);
   fw_work_free(&c->wk);
   free(c->qstar);
+  free(c->winf);
   fw_case_destroy(c->fine);
   fw_gprofile_free(c->gp);
   free(c);
@@ -149,10 +167,17 @@ static int step(fw_case *c, double dN, int scheme) {
   if (c->at_infinity)
     return fw_error(c->msg, FW_ERR_DOMAIN,
                     "the case is at N = infinity (the closed-form asymptote)");
-  if (!(dN > 0) || !isfinite(dN))
+  if (!(dN > 0) || !isfinite(c->st.N + dN))
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
-                    "block dN = %g must be finite and > 0", dN);
-  int st = fw_wear_step(c, dN, scheme);
+                    "block dN = %g must be > 0 and N + dN = %g finite", dN,
+                    c->st.N + dN);
+  int st = FW_OK;
+  if (fw_case_no_slip(c)) { /* nothing wears: only the cycles advance */
+    c->st.N += dN;
+    c->st.dN_last = dN;
+  } else {
+    st = fw_wear_step(c, dN, scheme);
+  }
   /* a caller's profile function that failed is the reason, whatever the
    * solver made of the zeros it got instead */
   if (st && c->gp && c->gp->fail) st = fw_gprofile_status(c->gp, c->msg);
@@ -210,7 +235,8 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
   double *t = c->wk.t, *v = c->wk.row, *p = c->wk.pc, *q = c->wk.qc;
   fw_contact_nodes(c, s, t);
   fw_contact_values(s, s->p, s->pb, 0.0, p);
-  for (int j = 0; j < nn; j++) q[j] = p[j] - (j < m ? c->qstar[j] : 0.0);
+  for (int j = 0; j < nn; j++) /* no slip: q = 0 at Q = Q* = 0 */
+    q[j] = fw_case_no_slip(c) ? 0.0 : p[j] - (j < m ? c->qstar[j] : 0.0);
   switch (field) { /* nodal values of the field on t */
   case FW_FIELD_PRESSURE: memcpy(v, p, (size_t)nn * sizeof *v); break;
   case FW_FIELD_SHEAR: memcpy(v, q, (size_t)nn * sizeof *v); break;
@@ -279,7 +305,7 @@ int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
     /* which side of c* a point is on is decided in the caller's units; the
      * scaled point is kept on that side (scaling may move it by an ulp) */
     double ax = fabs(x[i]), X = x[i] * xs, r;
-    int singular = ax == cs;
+    int singular = ax == cs && !fw_case_no_slip(c);
     if (ax < cs && fabs(X) >= c->cstar)
       X = copysign(nextafter(c->cstar, 0.0), x[i]);
     if (ax > cs && fabs(X) <= c->cstar)

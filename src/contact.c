@@ -305,10 +305,21 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
   return 0;
 }
 
+/* What to change after a failed step (dN > 0), or after the initial
+ * contact (dN = 0). */
+static const char *retry(double dN) {
+  return dN > 0 ? ": retry with a smaller dN"
+                : ": the initial contact; try more nodes";
+}
+
+double fw_newton_floor(const fw_mesh *mesh) {
+  return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
+}
+
 int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
                      double dN, double tol, char *msg) {
   fw_work *wk = &c->wk;
-  double prev_step = HUGE_VAL;
+  double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
   int fresh = 1;
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
@@ -324,7 +335,7 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     if (st < 0)
       return fw_error(msg, FW_ERR_STEP_REJECTED,
                       "block dN = %.6g too large for the third-body term "
-                      "(1 - dN K_w gamma k_t p^2 <= 0)", dN);
+                      "(1 - dN K_w gamma k_t p^2 <= 0): use a smaller dN", dN);
     if (st) return st;
     double step = 0;
     for (int j = 0; j < n; j++) {
@@ -336,14 +347,15 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     if (!isfinite(step) || update_active(c, tr))
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                       "Newton left the mesh at iteration %d (a = %.6g of "
-                      "mesh end %.6g, dN = %.6g)",
+                      "mesh end %.6g, dN = %.6g)%s",
                       it, tr->a * c->a0 * c->model.Lx,
-                      c->xmax * c->a0 * c->model.Lx, dN);
+                      c->xmax * c->a0 * c->model.Lx, dN, retry(dN));
     /* Converged when the error left after this step, estimated from the
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the
      * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
-     * slip-zone pressure vanishes and the edge is weakly determined), or
+     * slip-zone pressure vanishes and the edge is weakly determined, at
+     * n = 200 in the paper's case; more on finer meshes, fw_internal.h), or
      * when they alternate between two iterates (rho ~ 1) no farther apart
      * than KINK_FLOOR: the residual has kinks in a of that size (the wear
      * history at the new b is interpolated across the last b, a node of it,
@@ -351,8 +363,9 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
     double rho = step / prev_step;
     int done = step <= tol ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= tol) ||
-               (step <= FW_NEWTON_FLOOR && rho > 0.25) ||
-               (it > 4 && step <= KINK_FLOOR && fabs(rho - 1) < 0.1);
+               (step <= stagnant && rho > 0.25) ||
+               (it > 4 && step <= fmax(KINK_FLOOR, stagnant) &&
+                fabs(rho - 1) < 0.1);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
      * the node set changed */
@@ -362,13 +375,13 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
       /* w, s at the final (p, a) */
       if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
-                        "block dN = %.6g too large for the third-body term",
-                        dN);
+                        "block dN = %.6g too large for the third-body term: "
+                        "use a smaller dN", dN);
       /* a caller's profile function that failed anywhere in the solve */
       return c->gp ? fw_gprofile_status(c->gp, msg) : FW_OK;
     }
   }
   return fw_error(msg, FW_ERR_NO_CONVERGENCE,
-                  "Newton did not converge in %d iterations (dN = %.6g)",
-                  NEWTON_MAXIT, dN);
+                  "Newton did not converge in %d iterations (dN = %.6g)%s",
+                  NEWTON_MAXIT, dN, retry(dN));
 }
