@@ -18,7 +18,10 @@
  * contact problem given the wear), and, as a DAE integrator may (IDA's
  * suppressalg), only the wear enters the error test: the L1 norm of its
  * local error against rtol W + atol (a - c*). L1, because the wear front
- * at the edge changes steeply with N at a few nodes without weighing on W.
+ * at the edge changes steeply with N at a few nodes without weighing on W;
+ * the nodes at the moving edge, whose wear jumps with the mesh's discrete
+ * events, are tested only against EDGE_SLACK times the tolerance (and
+ * estimated in full).
  *
  * The local errors of the algebraic unknowns, for the estimates only: p's
  * and a's from W's through the step's own sensitivity, the share
@@ -37,6 +40,11 @@
 #include <math.h>
 #include <string.h>
 #include "fw_internal.h"
+
+/* The nodes left out of the error test still count once their error
+ * passes this many tolerances: the edge's jumps do not hold the blocks
+ * back, but do not grow unchecked either. */
+#define EDGE_SLACK 3.0
 
 static double corrector_constant(const fw_state *cs, double h, int scheme) {
   if (scheme == FW_SCHEME_BDF2 && cs->dN_last > 0) {
@@ -90,23 +98,28 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
   const fw_model *md = &c->model;
   int M = c->mesh.M;
   double C = corrector_constant(cs, h, scheme), *le = c->wk.lerr;
-  double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0;
+  double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0, ew_all = 0;
   if (cs->nhist >= 1) f = fabs(C / ((1 + h1 / h) / 6.0 - C));
-  /* a fixed node that joins or leaves the unknowns changes how its wear
-   * is computed (stepped after the solve, or collocated): the jump is no
-   * part of the evolution in N, so it and the node before it are left out
-   * of the estimates of this step and of the next (whose predictor still
-   * spans the jump) */
+  /* The error test leaves out the fixed nodes whose wear is not solved
+   * for but stepped after the solve from the interpolated pressure (passive:
+   * beyond the last unknown, in the edge element), and a node that joins or
+   * leaves the unknowns (its wear changes how it is computed, a jump of the
+   * mesh, not of N), with the node before it, for that step and the next
+   * (whose predictor still spans the jump), up to EDGE_SLACK tolerances.
+   * The estimates keep them all. */
   int lo = M + 1, hi = -1;
   joined(cs->m, tr->m, &lo, &hi);
   if (cs->nhist >= 1) joined(cs->m_prev, cs->m, &lo, &hi);
+  int passive = tr->m < cs->m ? tr->m : cs->m;
   for (int i = 0; i <= M; i++) {
     double r = 2.0 * c->Kw * fabs(cs->s[i]) * cs->p[i], wp = cs->w[i] + r * h;
     if (cs->nhist >= 1)
       wp += (cs->w_prev[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
-    le[i] = i >= lo && i <= hi ? 0.0 : f * (tr->w[i] - wp);
+    le[i] = f * (tr->w[i] - wp);
     ew = fmax(ew, fabs(le[i]));
-    ew1 += fabs(le[i]) * node_width(c, i);
+    double e1 = fabs(le[i]) * node_width(c, i);
+    ew_all += e1;
+    if ((i < lo || i > hi) && i < passive) ew1 += e1;
   }
   tr->err_w = ew;
   tr->err_W = fabs(fw_wear_volume(c, le, tr->a));
@@ -120,7 +133,8 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
     tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
                                        cs->a_prev2));
   double L = c->a0, atol = md->atol / (L * L * md->Lw);
-  return ratio(ew1, md->rtol * tr->W + atol * (tr->a - c->cstar));
+  double tol = md->rtol * tr->W + atol * (tr->a - c->cstar);
+  return fmax(ratio(ew1, tol), ratio(ew_all, EDGE_SLACK * tol));
 }
 
 /* Decay of the carried error over a step of h after one of h1. */

@@ -16,7 +16,7 @@ set_tests_properties(extreme.matrix PROPERTIES LABELS extreme TIMEOUT 300
 
 # CMocka programs of the robustness suite (public API and the shared test
 # headers of tests/unit).
-foreach(name failed_step bad_input)
+foreach(name failed_step bad_input extreme_advance)
   add_executable(test_${name} test_${name}.c)
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
   target_link_libraries(test_${name} PRIVATE fretwear PkgConfig::CMOCKA m)

@@ -54,13 +54,13 @@ static void reference(double *a, double *W) {
 
 /* Adaptive runs meet their tolerance against the paper's scheme: the
  * relative errors of a(N) and W(N) stay below 3 rtol (measured: at most
- * 0.6 rtol; 1.2 rtol at n = 200 to N = 1e5, bench/). The carried estimate
- * bounds the error of W within a factor 2 and is at most 10 rtol of W
- * (the error itself can pass through 0: measured estimate / error 0.9 to
- * 360, estimate 0.4 to 0.8 rtol); a's error, which the controller does not
- * test (a is algebraic), is bounded within 2x from N = 1000 on at rtol
- * 1e-4; at 1e-3 the blocks span several of the edge's discrete events,
- * which the estimate leaves out, and it is low by up to 9x (measured). */
+ * 1.0 rtol here; 2.9 rtol at n = 200 to N = 1e5, bench/). The carried
+ * estimate bounds the error of W within a factor 2 and is at most 10 rtol
+ * of W (measured: estimate / error 0.9 to 6.8, estimate up to 4.9 rtol);
+ * a's error, which the controller does not test (a is algebraic), is
+ * bounded within 2x from N = 1000 on at rtol 1e-4; at 1e-3 the blocks span
+ * several of the edge's discrete events, which its estimate misses: low by
+ * up to 9x (measured 8.5x at N = 3000). */
 static void test_meets_tolerance(void **state) {
   (void)state;
   double a_ref[N_REPORT], W_ref[N_REPORT];

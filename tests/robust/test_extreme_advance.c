@@ -1,0 +1,112 @@
+/* fw_advance on the extreme cases (label extreme): one row per case, run
+ * with blocks under error control far past the running-in, checked against
+ * the closed-form asymptote (a_inf, W_inf) to the mesh error measured at
+ * n = 100 plus the tolerance, with every error estimate finite and >= 0
+ * and the steps counted. GSL's aborting default error handler stays in
+ * place. Measured on this machine (a / a_inf - 1, W / W_inf - 1): the
+ * paper's case -1.9e-4, -6.0e-3 at n = 100, the same for every case that
+ * only rescales N (gamma, K_w) or changes the third body; Q* / (mu P) =
+ * 0.99: -8.6e-4, -7.3e-3; Hertz: -2.4e-4, -4.8e-3. Bounds: 1.5x those. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include "fw_test_cases.h"
+
+#define NODES 100
+#define MAX_KV 4
+
+typedef struct { int used; fw_param key; double value; } kv;
+#define KV(k, v) {1, k, v}
+
+typedef struct {
+  const char *what;
+  kv over[MAX_KV]; /* on top of the paper's case (gamma 0, BDF2, n = 100) */
+  double N;        /* fw_advance to N */
+  double tol_a, tol_W; /* |a/a_inf - 1|, |W/W_inf - 1| */
+} row;
+
+static const row ROWS[] = {
+    {"paper, N = 1e9", {{0}}, 1e9, 2.9e-4, 9e-3},
+    {"gamma 0.9", {KV(FW_GAMMA, 0.9)}, 1e8, 2.9e-4, 9e-3},
+    {"gamma 0.99", {KV(FW_GAMMA, 0.99)}, 1e9, 2.9e-4, 9e-3},
+    {"kappa, k_t 1e3", {KV(FW_GAMMA, 0.5), KV(FW_KAPPA_BAR, 1e3),
+                        KV(FW_KT_BAR, 1e3)}, 1e8, 2.9e-4, 9e-3},
+    {"kappa, k_t 1e-3", {KV(FW_GAMMA, 0.5), KV(FW_KAPPA_BAR, 1e-3),
+                         KV(FW_KT_BAR, 1e-3)}, 1e8, 2.9e-4, 9e-3},
+    {"K_w x 1e3", {KV(FW_KW_BAR, 1e3 * FWT_KW_BAR)}, 1e6, 2.9e-4, 9e-3},
+    {"K_w x 1e-3", {KV(FW_KW_BAR, 1e-3 * FWT_KW_BAR)}, 1e11, 2.9e-4, 9e-3},
+    {"Q*/(mu P) = 0.99", {KV(FW_Q_BAR, 0.01 * FWT_P_BAR)}, 1e8, 1.3e-3, 1.1e-2},
+    {"Hertz", {KV(FW_D_BAR, 0)}, 1e8, 3.6e-4, 7.2e-3},
+    {"trapezoid", {KV(FW_SCHEME, FW_SCHEME_TRAPEZOID)}, 1e8, 2.9e-4, 9e-3},
+    {"rtol 1e-2", {KV(FW_RTOL, 1e-2)}, 1e9, 2.9e-4, 9e-3},
+};
+#define NROWS (sizeof ROWS / sizeof ROWS[0])
+
+static double scalar(fw_case *c, fw_scalar key) {
+  double v = NAN;
+  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
+  return v;
+}
+
+static fw_case *make(const kv *over) {
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, NODES, FW_SCHEME_BDF2);
+  assert_non_null(p);
+  for (int k = 0; k < MAX_KV && over[k].used; k++)
+    assert_int_equal(fw_params_set(p, over[k].key, over[k].value), FW_OK);
+  fw_case *c = fwt_case_of(p);
+  assert_non_null(c);
+  return c;
+}
+
+static void test_rows(void **state) {
+  (void)state;
+  const fw_scalar est[4] = {FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED,
+                            FW_SCALAR_P_MAX};
+  for (size_t r = 0; r < NROWS; r++) {
+    const row *w = &ROWS[r];
+    fw_case *c = make(w->over);
+    int st = fw_advance(c, w->N);
+    if (st) fprintf(stderr, "%s: %s\n", w->what, fw_case_errmsg(c));
+    assert_int_equal(st, FW_OK);
+    assert_true(scalar(c, FW_SCALAR_N) == w->N);
+    double ea = scalar(c, FW_SCALAR_A) / scalar(c, FW_SCALAR_A_INF) - 1;
+    double eW = scalar(c, FW_SCALAR_W) / scalar(c, FW_SCALAR_W_INF) - 1;
+    printf("%-18s a/a_inf - 1 = %9.2e, W/W_inf - 1 = %9.2e, %4g blocks "
+           "(%g rejected)\n", w->what, ea, eW, scalar(c, FW_SCALAR_STEPS),
+           scalar(c, FW_SCALAR_REJECTED));
+    assert_true(fabs(ea) <= w->tol_a && fabs(eW) <= w->tol_W);
+    for (int k = 0; k < 4; k++) {
+      double e = NAN;
+      assert_int_equal(fw_get_scalar_error(c, est[k], FW_ERROR_TIME, &e),
+                       FW_OK);
+      assert_true(isfinite(e) && e >= 0);
+    }
+    fw_case_destroy(c);
+  }
+}
+
+/* Q* = 0 (no slip): exact, whatever N; the steady state is the start. */
+static void test_no_slip(void **state) {
+  (void)state;
+  const kv over[MAX_KV] = {KV(FW_Q_BAR, FWT_P_BAR)};
+  fw_case *c = make(over);
+  double a0 = scalar(c, FW_SCALAR_A0_DISCRETE);
+  assert_int_equal(fw_advance(c, 1e12), FW_OK);
+  assert_true(scalar(c, FW_SCALAR_N) == 1e12);
+  assert_true(scalar(c, FW_SCALAR_A) == a0 && scalar(c, FW_SCALAR_W) == 0);
+  assert_int_equal(fw_advance_to_steady_state(c, 1e13), FW_OK);
+  assert_true(scalar(c, FW_SCALAR_N_STEADY) == 0);
+  fw_case_destroy(c);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_rows),
+      cmocka_unit_test(test_no_slip),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
