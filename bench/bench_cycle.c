@@ -1,37 +1,10 @@
-#define _POSIX_C_SOURCE 199309L /* clock_gettime */
 /* Cost of one fw_step_cycle against one LAPACK dgesv of the same size, timed
  * side by side in one run (the machine is noisy: the ratio is what counts).
  * Usage: bench_cycle [nodes] [cycles]. Run with OPENBLAS_NUM_THREADS=1. */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
+#include "dgesv_clock.h"
 #include "fretwear.h"
-
-void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
-            int *ipiv, double *b, const int *ldb, int *info);
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-/* Median-free but interleaved: alternate blocks of solves and cycles so both
- * see the same machine load. */
-static double time_dgesv(int n, int reps) {
-  double *A = malloc(sizeof *A * n * n), *b = malloc(sizeof *b * n);
-  int *ipiv = malloc(sizeof *ipiv * n), one = 1, info;
-  double t = 0;
-  for (int r = 0; r < reps; r++) {
-    for (int i = 0; i < n * n; i++) A[i] = (double)rand() / RAND_MAX;
-    for (int i = 0; i < n; i++) { A[i + i * n] += n; b[i] = 1; }
-    double t0 = now();
-    dgesv_(&n, &one, A, &n, ipiv, b, &n, &info);
-    t += now() - t0;
-  }
-  free(A); free(b); free(ipiv);
-  return t / reps;
-}
 
 int main(int argc, char **argv) {
   int nodes = argc > 1 ? atoi(argv[1]) : 200;
@@ -55,14 +28,14 @@ int main(int argc, char **argv) {
   double t_solve = 0, t_cycle = 0;
   int rounds = 10;
   for (int r = 0; r < rounds; r++) {
-    t_solve += time_dgesv(n, 20);
-    double t0 = now();
+    t_solve += bench_dgesv_seconds(n, 20, 0); /* interleaved with the cycles */
+    double t0 = bench_now();
     for (int k = 0; k < cycles / rounds; k++)
       if (fw_step_cycle(c)) {
         fprintf(stderr, "bench_cycle: %s\n", fw_case_errmsg(c));
         return 1;
       }
-    t_cycle += (now() - t0) / (cycles / rounds);
+    t_cycle += (bench_now() - t0) / (cycles / rounds);
   }
   t_solve /= rounds;
   t_cycle /= rounds;
