@@ -31,6 +31,7 @@
 #define SAFETY 0.9
 #define FAIL_SHRINK 0.25
 #define MAX_FAILS 30
+#define DN_FLOOR 1e-12 /* blocks below this share of N: give up */
 #define LOG_RATIO 1.2589254117941673 /* 10^0.1 */
 /* Newton's tolerance over rtol: the iteration error (p, a ~ 1 in the scaled
  * units) a thousandth of what the block may commit */
@@ -128,11 +129,11 @@ static int advance(fw_case *c, double N_target, int to_steady) {
         st != FW_ERR_SINGULAR)
       return st;
     c->rejected++;
-    if (++fails > MAX_FAILS)
+    if (++fails > MAX_FAILS || dN < DN_FLOOR * c->st.N)
       return fw_error(c->msg, FW_ERR_NO_CONVERGENCE,
                       "fw_advance: %d blocks in a row rejected at N = %.6g "
                       "(last dN = %.3g%s); the case is at N = %.6g",
-                      fails - 1, c->st.N, dN,
+                      fails, c->st.N, dN,
                       st ? ", did not converge" : ", error too large",
                       c->st.N);
     h = st ? FAIL_SHRINK * dN
