@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdio.h>
 #include "fw_test_cases.h"
+#include "fw_test_util.h"
 
 #define NODES 100
 #define MAX_KV 4
@@ -46,12 +47,6 @@ static const row ROWS[] = {
 };
 #define NROWS (sizeof ROWS / sizeof ROWS[0])
 
-static double scalar(fw_case *c, fw_scalar key) {
-  double v = NAN;
-  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
-  return v;
-}
-
 static fw_case *make(const kv *over) {
   fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, NODES, FW_SCHEME_BDF2);
   assert_non_null(p);
@@ -72,12 +67,12 @@ static void test_rows(void **state) {
     int st = fw_advance(c, w->N);
     if (st) fprintf(stderr, "%s: %s\n", w->what, fw_case_errmsg(c));
     assert_int_equal(st, FW_OK);
-    assert_true(scalar(c, FW_SCALAR_N) == w->N);
-    double ea = scalar(c, FW_SCALAR_A) / scalar(c, FW_SCALAR_A_INF) - 1;
-    double eW = scalar(c, FW_SCALAR_W) / scalar(c, FW_SCALAR_W_INF) - 1;
+    assert_true(fwt_scalar(c, FW_SCALAR_N) == w->N);
+    double ea = fwt_scalar(c, FW_SCALAR_A) / fwt_scalar(c, FW_SCALAR_A_INF) - 1;
+    double eW = fwt_scalar(c, FW_SCALAR_W) / fwt_scalar(c, FW_SCALAR_W_INF) - 1;
     printf("%-18s a/a_inf - 1 = %9.2e, W/W_inf - 1 = %9.2e, %4g blocks "
-           "(%g rejected)\n", w->what, ea, eW, scalar(c, FW_SCALAR_STEPS),
-           scalar(c, FW_SCALAR_REJECTED));
+           "(%g rejected)\n", w->what, ea, eW, fwt_scalar(c, FW_SCALAR_STEPS),
+           fwt_scalar(c, FW_SCALAR_REJECTED));
     assert_true(fabs(ea) <= w->tol_a && fabs(eW) <= w->tol_W);
     for (int k = 0; k < 4; k++) {
       double e = NAN;
@@ -94,12 +89,12 @@ static void test_no_slip(void **state) {
   (void)state;
   const kv over[MAX_KV] = {KV(FW_Q_BAR, FWT_P_BAR)};
   fw_case *c = make(over);
-  double a0 = scalar(c, FW_SCALAR_A0_DISCRETE);
+  double a0 = fwt_scalar(c, FW_SCALAR_A0_DISCRETE);
   assert_int_equal(fw_advance(c, 1e12), FW_OK);
-  assert_true(scalar(c, FW_SCALAR_N) == 1e12);
-  assert_true(scalar(c, FW_SCALAR_A) == a0 && scalar(c, FW_SCALAR_W) == 0);
+  assert_true(fwt_scalar(c, FW_SCALAR_N) == 1e12);
+  assert_true(fwt_scalar(c, FW_SCALAR_A) == a0 && fwt_scalar(c, FW_SCALAR_W) == 0);
   assert_int_equal(fw_advance_to_steady_state(c, 1e13), FW_OK);
-  assert_true(scalar(c, FW_SCALAR_N_STEADY) == 0);
+  assert_true(fwt_scalar(c, FW_SCALAR_N_STEADY) == 0);
   fw_case_destroy(c);
 }
 

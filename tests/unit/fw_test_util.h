@@ -10,6 +10,7 @@
 #include <setjmp.h>
 #include <stdio.h>
 #include <cmocka.h>
+#include "fretwear.h"
 
 /* |got - want| <= rtol |want| + atol; on failure print both and the ratio. */
 #define assert_close(got, want, rtol, atol) \
@@ -25,6 +26,13 @@ static inline void fw_assert_close_impl(double got, double want, double rtol,
                 got, want, err, tol);
     _fail(file, line);
   }
+}
+
+/* A scalar of a case that must be there (the test fails otherwise). */
+static inline double fwt_scalar(fw_case *c, fw_scalar key) {
+  double v = NAN;
+  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
+  return v;
 }
 
 /* Machine epsilon multiples used across the tests. */

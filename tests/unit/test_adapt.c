@@ -28,12 +28,6 @@ static fw_case *make(double Kw_factor, double rtol) {
   return c;
 }
 
-static double scalar(fw_case *c, fw_scalar key) {
-  double v = NAN;
-  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
-  return v;
-}
-
 static double time_error(fw_case *c, fw_scalar key) {
   double e = NAN;
   assert_int_equal(fw_get_scalar_error(c, key, FW_ERROR_TIME, &e), FW_OK);
@@ -46,8 +40,8 @@ static void reference(double *a, double *W) {
   fw_case *c = make(1, 0);
   for (int k = 0, N = 0; k < N_REPORT; k++) {
     for (; N < REPORT[k]; N++) assert_int_equal(fw_step_cycle(c), FW_OK);
-    a[k] = scalar(c, FW_SCALAR_A);
-    W[k] = scalar(c, FW_SCALAR_W);
+    a[k] = fwt_scalar(c, FW_SCALAR_A);
+    W[k] = fwt_scalar(c, FW_SCALAR_W);
   }
   fw_case_destroy(c);
 }
@@ -70,14 +64,14 @@ static void test_meets_tolerance(void **state) {
     fw_case *c = make(1, rtols[r]);
     for (int k = 0; k < N_REPORT; k++) {
       assert_int_equal(fw_advance(c, REPORT[k]), FW_OK);
-      assert_true(scalar(c, FW_SCALAR_N) == REPORT[k]); /* ends on N */
-      double ea = fabs(scalar(c, FW_SCALAR_A) / a_ref[k] - 1);
-      double eW = fabs(scalar(c, FW_SCALAR_W) / W_ref[k] - 1);
+      assert_true(fwt_scalar(c, FW_SCALAR_N) == REPORT[k]); /* ends on N */
+      double ea = fabs(fwt_scalar(c, FW_SCALAR_A) / a_ref[k] - 1);
+      double eW = fabs(fwt_scalar(c, FW_SCALAR_W) / W_ref[k] - 1);
       double sa = time_error(c, FW_SCALAR_A) / a_ref[k];
       double sW = time_error(c, FW_SCALAR_W) / W_ref[k];
       printf("rtol %g N %g: a err %.2e est %.2e, W err %.2e est %.2e, "
              "steps %g rejected %g\n", rtols[r], REPORT[k], ea, sa, eW, sW,
-             scalar(c, FW_SCALAR_STEPS), scalar(c, FW_SCALAR_REJECTED));
+             fwt_scalar(c, FW_SCALAR_STEPS), fwt_scalar(c, FW_SCALAR_REJECTED));
       assert_true(ea <= 3 * rtols[r]);
       assert_true(eW <= 3 * rtols[r]);
       assert_true(eW <= 2 * sW && sW <= 10 * rtols[r]);
@@ -98,10 +92,10 @@ static void test_Kw_N_invariance(void **state) {
   for (int f = 0; f < 2; f++) {
     fw_case *c = make(factor[f], rtol);
     assert_int_equal(fw_advance(c, N / factor[f]), FW_OK);
-    double da = scalar(c, FW_SCALAR_A) / scalar(base, FW_SCALAR_A) - 1;
-    double dW = scalar(c, FW_SCALAR_W) / scalar(base, FW_SCALAR_W) - 1;
+    double da = fwt_scalar(c, FW_SCALAR_A) / fwt_scalar(base, FW_SCALAR_A) - 1;
+    double dW = fwt_scalar(c, FW_SCALAR_W) / fwt_scalar(base, FW_SCALAR_W) - 1;
     printf("K_w x %g: a %.2e, W %.2e, steps %g (base %g)\n", factor[f], da, dW,
-           scalar(c, FW_SCALAR_STEPS), scalar(base, FW_SCALAR_STEPS));
+           fwt_scalar(c, FW_SCALAR_STEPS), fwt_scalar(base, FW_SCALAR_STEPS));
     assert_true(fabs(da) <= 3 * rtol && fabs(dW) <= 3 * rtol);
     fw_case_destroy(c);
   }
@@ -119,12 +113,12 @@ static void test_steady_state(void **state) {
   double v;
   assert_int_equal(fw_get_scalar(c, FW_SCALAR_N_STEADY, &v), FW_ERR_DOMAIN);
   assert_int_equal(fw_advance_to_steady_state(c, 1e9), FW_OK);
-  double Ns = scalar(c, FW_SCALAR_N_STEADY), N = scalar(c, FW_SCALAR_N);
-  double ea = scalar(c, FW_SCALAR_A) / scalar(c, FW_SCALAR_A_INF) - 1;
-  double eW = scalar(c, FW_SCALAR_W) / scalar(c, FW_SCALAR_W_INF) - 1;
+  double Ns = fwt_scalar(c, FW_SCALAR_N_STEADY), N = fwt_scalar(c, FW_SCALAR_N);
+  double ea = fwt_scalar(c, FW_SCALAR_A) / fwt_scalar(c, FW_SCALAR_A_INF) - 1;
+  double eW = fwt_scalar(c, FW_SCALAR_W) / fwt_scalar(c, FW_SCALAR_W_INF) - 1;
   printf("steady from N = %.3g (detected at %.3g): a/a_inf - 1 = %.2e, "
          "W/W_inf - 1 = %.2e, steps %g\n", Ns, N, ea, eW,
-         scalar(c, FW_SCALAR_STEPS));
+         fwt_scalar(c, FW_SCALAR_STEPS));
   assert_true(N >= 10 * Ns && N < 1e9);
   assert_true(fabs(ea) <= 5.1e-4 + rtol);
   /* the closed form's running-in time to 1 % is 9.5e4 cycles (paper
@@ -133,7 +127,7 @@ static void test_steady_state(void **state) {
   /* N_max reached first: no convergence, the case at N_max */
   fw_case *d = make(1, rtol);
   assert_int_equal(fw_advance_to_steady_state(d, 1e3), FW_ERR_NO_CONVERGENCE);
-  assert_true(scalar(d, FW_SCALAR_N) == 1e3);
+  assert_true(fwt_scalar(d, FW_SCALAR_N) == 1e3);
   assert_non_null(strstr(fw_case_errmsg(d), "N_max"));
   fw_case_destroy(d);
   fw_case_destroy(c);
@@ -146,10 +140,10 @@ static void test_infinity(void **state) {
   fw_case *c = make(1, 0);
   assert_int_equal(fw_advance(c, 500), FW_OK);
   assert_int_equal(fw_advance(c, HUGE_VAL), FW_OK);
-  assert_true(scalar(c, FW_SCALAR_N) == HUGE_VAL);
-  assert_true(scalar(c, FW_SCALAR_A) == scalar(c, FW_SCALAR_A_INF));
-  assert_true(scalar(c, FW_SCALAR_W) == scalar(c, FW_SCALAR_W_INF));
-  double cs = scalar(c, FW_SCALAR_C_STAR);
+  assert_true(fwt_scalar(c, FW_SCALAR_N) == HUGE_VAL);
+  assert_true(fwt_scalar(c, FW_SCALAR_A) == fwt_scalar(c, FW_SCALAR_A_INF));
+  assert_true(fwt_scalar(c, FW_SCALAR_W) == fwt_scalar(c, FW_SCALAR_W_INF));
+  double cs = fwt_scalar(c, FW_SCALAR_C_STAR);
   double x[3] = {0, 0.5 * cs, 1.5 * cs}, p[3], pinf[3], e[3];
   for (int f = FW_FIELD_PRESSURE; f <= FW_FIELD_WEAR; f++) {
     assert_int_equal(fw_get_field(c, (fw_field)f, 3, x, p), FW_OK);
@@ -180,13 +174,13 @@ static void test_bad_arguments(void **state) {
   for (int i = 0; i < 3; i++) {
     assert_int_equal(fw_advance(c, bad[i]), FW_ERR_BAD_ARGUMENT);
     assert_non_null(strstr(fw_case_errmsg(c), "N_target"));
-    assert_true(scalar(c, FW_SCALAR_N) == 100);
+    assert_true(fwt_scalar(c, FW_SCALAR_N) == 100);
   }
   assert_int_equal(fw_advance_to_steady_state(c, HUGE_VAL),
                    FW_ERR_BAD_ARGUMENT);
   assert_int_equal(fw_advance(c, 100), FW_OK); /* N_target = N: nothing */
   assert_int_equal(fw_advance(c, 200), FW_OK);
-  assert_true(scalar(c, FW_SCALAR_N) == 200);
+  assert_true(fwt_scalar(c, FW_SCALAR_N) == 200);
   fw_case_destroy(c);
 }
 
@@ -196,22 +190,22 @@ static void test_bad_arguments(void **state) {
 static void test_work_counters(void **state) {
   (void)state;
   fw_case *c = make(1, 1e-3);
-  double it0 = scalar(c, FW_SCALAR_ITERATIONS);
-  assert_true(it0 >= 1 && scalar(c, FW_SCALAR_FACTORIZATIONS) >= 1);
+  double it0 = fwt_scalar(c, FW_SCALAR_ITERATIONS);
+  assert_true(it0 >= 1 && fwt_scalar(c, FW_SCALAR_FACTORIZATIONS) >= 1);
   assert_int_equal(fw_advance(c, 1e3), FW_OK);
-  double it = scalar(c, FW_SCALAR_ITERATIONS), fa = scalar(c, FW_SCALAR_FACTORIZATIONS);
-  assert_true(it - it0 >= scalar(c, FW_SCALAR_STEPS));
+  double it = fwt_scalar(c, FW_SCALAR_ITERATIONS), fa = fwt_scalar(c, FW_SCALAR_FACTORIZATIONS);
+  assert_true(it - it0 >= fwt_scalar(c, FW_SCALAR_STEPS));
   assert_true(fa <= it);
   /* a trapezoid block far too long fails (it rings or Newton gives up):
    * the state unchanged, the work counted */
   fw_params *p = fwt_paper_params(FWT_Q_BAR_LO, 0, NODES, FW_SCHEME_TRAPEZOID);
   fw_case *t = fwt_case_of(p);
   assert_non_null(t);
-  double before = scalar(t, FW_SCALAR_ITERATIONS);
+  double before = fwt_scalar(t, FW_SCALAR_ITERATIONS);
   int st = fw_step_block(t, 1e6);
   assert_true(st == FW_ERR_STEP_REJECTED || st == FW_ERR_NO_CONVERGENCE);
-  assert_true(scalar(t, FW_SCALAR_ITERATIONS) > before);
-  assert_true(scalar(t, FW_SCALAR_N) == 0 && scalar(t, FW_SCALAR_STEPS) == 0);
+  assert_true(fwt_scalar(t, FW_SCALAR_ITERATIONS) > before);
+  assert_true(fwt_scalar(t, FW_SCALAR_N) == 0 && fwt_scalar(t, FW_SCALAR_STEPS) == 0);
   fw_case_destroy(t);
   fw_case_destroy(c);
 }

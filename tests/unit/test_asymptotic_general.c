@@ -21,6 +21,7 @@
 #include "fw_internal.h"
 #include "fw_test_util.h"
 #include "fw_test_quad.h"
+#include "fw_test_profiles.h"
 
 #define FN_TOL 1e-10
 #define TABLE_TOL (256 * FW_EPS)
@@ -49,20 +50,6 @@ static fw_gprofile *function_profile(shape *s) {
   return gp;
 }
 
-static fw_gprofile *punch_table(double d, double xe, int n) {
-  double *x = malloc(sizeof *x * (n + 1)), *f = malloc(sizeof *f * (n + 1));
-  for (int k = 0; k <= n; k++) {
-    x[k] = xe * k / n;
-    f[k] = x[k] > d ? 0.5 * (x[k] - d) * (x[k] - d) : 0.0;
-  }
-  fw_gprofile *gp = NULL;
-  char msg[FW_MSG_LEN];
-  assert_int_equal(fw_gprofile_table((size_t)n + 1, x, f, &gp, msg), FW_OK);
-  assert_int_equal(fw_gprofile_prepare(gp, 1.0, msg), FW_OK);
-  free(x);
-  free(f);
-  return gp;
-}
 
 /* The general path against asymptotic.c for (7.1) with d, at P, Q. */
 static void check_against_closed(fw_gprofile *gp, double d, double P,
@@ -100,7 +87,7 @@ static void test_punch_and_hertz_functions(void **state) {
 
 static void test_punch_table(void **state) {
   (void)state;
-  fw_gprofile *gp = punch_table(0.4, 4.0, 160);
+  fw_gprofile *gp = fwt_punch_table(0.4, 4.0, 160);
   check_against_closed(gp, 0.4, 1.0, 0.3, TABLE_TOL, TABLE_W_TOL);
   fw_gprofile_free(gp);
 }

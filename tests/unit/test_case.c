@@ -43,12 +43,6 @@ static fw_case *make(double Q, double gamma, double d, int n, int mu) {
   return c;
 }
 
-static double scalar(fw_case *c, fw_scalar k) {
-  double v = NAN;
-  assert_int_equal(fw_get_scalar(c, k, &v), FW_OK);
-  return v;
-}
-
 /* ------------------------------------------------------------ quadrature */
 
 typedef struct {
@@ -102,7 +96,7 @@ static void test_asymptotic_closed_forms_conserve(void **state) {
       for (int g = 0; g < 2; g++) {
         double gamma = 0.5 * g, err;
         fw_case *c = make(Qs[iq], gamma, ds[id], 40, 1);
-        double cs = scalar(c, FW_SCALAR_C_STAR), ainf = scalar(c, FW_SCALAR_A_INF);
+        double cs = fwt_scalar(c, FW_SCALAR_C_STAR), ainf = fwt_scalar(c, FW_SCALAR_A_INF);
         qpar q = {c, FW_FIELD_PRESSURE, cs};
         double Ip = integrate(theta_integrand, &q, 0, M_PI / 2, &err);
         assert_close(Ip, 0.5 * FWT_P_BAR, 1e-10, 0);
@@ -111,8 +105,8 @@ static void test_asymptotic_closed_forms_conserve(void **state) {
         assert_close(Iq, 0.5 * (FWT_P_BAR - Qs[iq]), 1e-10, 0);
         q.f = FW_FIELD_WEAR;
         double Iw = integrate(field_at, &q, cs, ainf, &err);
-        assert_close((1 - gamma) * Iw, scalar(c, FW_SCALAR_W_REMOVED_INF), 1e-10, 0);
-        assert_close(Iw, scalar(c, FW_SCALAR_W_INF), 1e-10, 0);
+        assert_close((1 - gamma) * Iw, fwt_scalar(c, FW_SCALAR_W_REMOVED_INF), 1e-10, 0);
+        assert_close(Iw, fwt_scalar(c, FW_SCALAR_W_INF), 1e-10, 0);
         /* vanishing where they should, positive wear in between */
         double x[4] = {cs * (1 + 1e-12), 0.5 * (cs + ainf), ainf, 2 * ainf}, v[4];
         assert_int_equal(fw_get_asymptotic_field(c, FW_FIELD_PRESSURE, 4, x, v), FW_OK);
@@ -139,7 +133,7 @@ static void test_asymptotic_closed_forms_conserve(void **state) {
 static void test_asymptotic_pressure_hertz(void **state) {
   (void)state;
   fw_case *c = make(FWT_Q_BAR_HI, 0, 0.0, 40, 0);
-  double cs = scalar(c, FW_SCALAR_C_STAR);
+  double cs = fwt_scalar(c, FW_SCALAR_C_STAR);
   for (int i = 0; i < 100; i++) {
     double x = 0.99 * cs * i / 100.0, v, r = sqrt((cs - x) * (cs + x));
     assert_int_equal(fw_get_asymptotic_field(c, FW_FIELD_PRESSURE, 1, &x, &v), FW_OK);
@@ -166,14 +160,14 @@ static void test_asymptotic_independent_of_gamma(void **state) {
     c[g] = fwt_case_of(p);
     assert_non_null(c[g]);
   }
-  double ainf = scalar(c[0], FW_SCALAR_A_INF), cs = scalar(c[0], FW_SCALAR_C_STAR);
+  double ainf = fwt_scalar(c[0], FW_SCALAR_A_INF), cs = fwt_scalar(c[0], FW_SCALAR_C_STAR);
   double x[200];
   for (int i = 0; i < 200; i++) x[i] = -1.2 * ainf + 2.4 * ainf * (i + 0.37) / 200;
   for (int i = 0; i < 200; i++) assert_true(fabs(fabs(x[i]) - cs) > 1e-6 * cs);
   for (int g = 1; g < 3; g++) {
-    assert_close(scalar(c[g], FW_SCALAR_A_INF), ainf, 4 * FW_EPS, 0);
-    assert_close(scalar(c[g], FW_SCALAR_W_REMOVED_INF),
-                 scalar(c[0], FW_SCALAR_W_REMOVED_INF), 4 * FW_EPS, 0);
+    assert_close(fwt_scalar(c[g], FW_SCALAR_A_INF), ainf, 4 * FW_EPS, 0);
+    assert_close(fwt_scalar(c[g], FW_SCALAR_W_REMOVED_INF),
+                 fwt_scalar(c[0], FW_SCALAR_W_REMOVED_INF), 4 * FW_EPS, 0);
     const fw_field f[4] = {FW_FIELD_PRESSURE, FW_FIELD_SHEAR,
                            FW_FIELD_SIGMA_XX, FW_FIELD_WEAR};
     for (int k = 0; k < 4; k++) {
@@ -213,7 +207,7 @@ static void test_asymptotic_domain_at_c_star(void **state) {
       if (st == FW_ERR_MESH) continue; /* slip zone thinner than the mesh */
       assert_int_equal(st, FW_OK);
       tried++;
-      double cs = scalar(c, FW_SCALAR_C_STAR), x[2] = {cs, -cs};
+      double cs = fwt_scalar(c, FW_SCALAR_C_STAR), x[2] = {cs, -cs};
       int ok = 1;
       for (int j = 0; j < 2; j++)
         for (int f = 0; f < 2; f++) {
@@ -260,9 +254,9 @@ static int evo_hook(fw_case *c, void *ctx) {
   evo *e = ctx;
   static double xn[CAP], pn[CAP], ps[NPROF];
   e->steps++;
-  double a = scalar(c, FW_SCALAR_A), N = scalar(c, FW_SCALAR_N);
+  double a = fwt_scalar(c, FW_SCALAR_A), N = fwt_scalar(c, FW_SCALAR_N);
   if (e->N1 < 0 && fabs(a - e->ainf) <= 0.01 * fabs(e->ainf - e->a0d)) e->N1 = N;
-  double pmin = scalar(c, FW_SCALAR_P_MIN_RAW), pmax = scalar(c, FW_SCALAR_P_MAX);
+  double pmin = fwt_scalar(c, FW_SCALAR_P_MIN_RAW), pmax = fwt_scalar(c, FW_SCALAR_P_MAX);
   e->pmin_rel_min = fmin(e->pmin_rel_min, pmin / pmax);
   if (pmin < 0) e->clipped_steps++;
   size_t nn;
@@ -464,7 +458,7 @@ static void test_bdf2_blocks_reach_steady_state(void **state) {
       fw_case *c = make(Qs[iq], 0, FWT_D_BAR, ns[i], 0);
       int rej = 0;
       int st = fwt_run_blocks(c, 1e6, 0.02, 30, &rej, NULL, NULL);
-      double a = scalar(c, FW_SCALAR_A), ainf = scalar(c, FW_SCALAR_A_INF);
+      double a = fwt_scalar(c, FW_SCALAR_A), ainf = fwt_scalar(c, FW_SCALAR_A_INF);
       print_message("n = %d, Q_bar = %.3g: status %d, %d refused, a/a_inf - 1 "
                     "= %.3g\n", ns[i], Qs[iq], st, rej, a / ainf - 1);
       assert_int_equal(st, FW_OK);
@@ -512,7 +506,7 @@ static void test_sigma_far_field(void **state) {
   assert_int_equal(fw_get_shear(c, n, t, q), FW_OK);
   double Q = 0;
   for (size_t i = 0; i + 1 < n; i++) Q += (q[i] + q[i + 1]) * (t[i + 1] - t[i]);
-  double a = scalar(c, FW_SCALAR_A), want = -(2 * MU / M_PI) * Q;
+  double a = fwt_scalar(c, FW_SCALAR_A), want = -(2 * MU / M_PI) * Q;
   for (double f = 1e3; f <= 1e30; f *= 1e3) {
     double x = -f * a, sg = 0;
     assert_int_equal(fw_get_sigma_xx(c, 1, &x, &sg), FW_OK);
@@ -536,7 +530,7 @@ static void test_sigma_defined_everywhere(void **state) {
   static double x[CAP], v[CAP];
   for (int pass = 0; pass < 2; pass++) {
     if (pass) assert_int_equal(fwt_run_blocks(c, 2e4, 0.02, 8, NULL, NULL, NULL), FW_OK);
-    double a = scalar(c, FW_SCALAR_A);
+    double a = fwt_scalar(c, FW_SCALAR_A);
     size_t nn;
     assert_int_equal(fw_get_nodes(c, CAP / 2, x, &nn), FW_OK);
     for (size_t j = 0; j < nn; j++) x[nn + j] = -x[j];
@@ -598,7 +592,7 @@ static void test_getter_arguments(void **state) {
   (void)state;
   fw_case *c = make(FWT_Q_BAR_HI, 0, FWT_D_BAR, 40, 1);
   assert_int_equal(fw_step_block(c, 10), FW_OK);
-  double a = scalar(c, FW_SCALAR_A), W = scalar(c, FW_SCALAR_W);
+  double a = fwt_scalar(c, FW_SCALAR_A), W = fwt_scalar(c, FW_SCALAR_W);
   double x[3] = {0, 1e-3, 2e-3}, v[3];
   for (int f = 0; f < 5; f++) {
     assert_int_equal(fw_get_field(c, (fw_field)f, 3, NULL, v), FW_ERR_NULL);
@@ -632,7 +626,7 @@ static void test_getter_arguments(void **state) {
   double xs[2] = {-1, -1};
   assert_int_equal(fw_get_nodes(c, 2, xs, &n), FW_OK); /* capped */
   assert_true(xs[0] == 0 && xs[1] > 0);
-  assert_true(scalar(c, FW_SCALAR_A) == a && scalar(c, FW_SCALAR_W) == W);
+  assert_true(fwt_scalar(c, FW_SCALAR_A) == a && fwt_scalar(c, FW_SCALAR_W) == W);
   assert_int_equal(fw_step_block(c, 10), FW_OK); /* still usable */
   fw_case_destroy(c);
 }

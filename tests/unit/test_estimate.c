@@ -21,12 +21,6 @@ static fw_case *make(int nodes) {
   return c;
 }
 
-static double scalar(fw_case *c, fw_scalar key) {
-  double v = NAN;
-  assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
-  return v;
-}
-
 static double mesh_error(fw_case *c, fw_scalar key) {
   double e = NAN;
   assert_int_equal(fw_get_scalar_error(c, key, FW_ERROR_MESH, &e), FW_OK);
@@ -44,7 +38,7 @@ static void test_mesh_error_bounds(void **state) {
   const int n = 60;
   fw_case *c = make(n), *ref = make(4 * n);
   assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
-  double a0 = scalar(c, FW_SCALAR_A0), err = fabs(scalar(c, FW_SCALAR_A) - a0);
+  double a0 = fwt_scalar(c, FW_SCALAR_A0), err = fabs(fwt_scalar(c, FW_SCALAR_A) - a0);
   double est = mesh_error(c, FW_SCALAR_A), e0 = mesh_error(c, FW_SCALAR_A0_DISCRETE);
   printf("N = 0: a error %.3e, estimate %.3e (%.2f)\n", err, est, est / err);
   assert_true(fabs(e0 - err) <= 1e-12 * a0); /* the same, by rounding */
@@ -56,7 +50,7 @@ static void test_mesh_error_bounds(void **state) {
     assert_int_equal(fw_advance(ref, Ns[k]), FW_OK);
     assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
     for (int q = 0; q < 2; q++) {
-      double e = fabs(scalar(c, keys[q]) - scalar(ref, keys[q]));
+      double e = fabs(fwt_scalar(c, keys[q]) - fwt_scalar(ref, keys[q]));
       double s = mesh_error(c, keys[q]);
       printf("N = %g, %s: error %.3e, estimate %.3e (%.2f)\n", Ns[k],
              q ? "W" : "a", e, s, s / e);

@@ -81,12 +81,6 @@ static fw_case *closed_case(double Q, double d, int nodes) {
   return c;
 }
 
-static double scalar(fw_case *c, fw_scalar k) {
-  double v = NAN;
-  assert_int_equal(fw_get_scalar(c, k, &v), FW_OK);
-  return v;
-}
-
 static void test_closed_form_never_general(void **state) {
   (void)state;
   fw_case *c = closed_case(FWT_Q_BAR_HI, FWT_D_BAR, 64);
@@ -108,9 +102,9 @@ static void compare_cases(fw_case *g, fw_case *c, double rtol, double ptol) {
   const fw_scalar keys[5] = {FW_SCALAR_C_STAR, FW_SCALAR_A0, FW_SCALAR_A_INF,
                              FW_SCALAR_W_INF, FW_SCALAR_W_REMOVED_INF};
   for (int k = 0; k < 5; k++)
-    assert_close(scalar(g, keys[k]), scalar(c, keys[k]), rtol, 0);
-  assert_close(scalar(g, FW_SCALAR_A0_DISCRETE),
-               scalar(c, FW_SCALAR_A0_DISCRETE), ptol, 0);
+    assert_close(fwt_scalar(g, keys[k]), fwt_scalar(c, keys[k]), rtol, 0);
+  assert_close(fwt_scalar(g, FW_SCALAR_A0_DISCRETE),
+               fwt_scalar(c, FW_SCALAR_A0_DISCRETE), ptol, 0);
   double x[400], pg[400], pc[400];
   size_t n = 0, ng = 0;
   assert_int_equal(fw_get_nodes(c, 400, x, &n), FW_OK);
@@ -123,7 +117,7 @@ static void compare_cases(fw_case *g, fw_case *c, double rtol, double ptol) {
   assert_int_equal(g->mesh.M, c->mesh.M);
   for (int i = 0; i < c->mesh.ic; i++)
     assert_close(g->qstar[i], c->qstar[i], 0, rtol * c->qstar[0]);
-  double cs = scalar(c, FW_SCALAR_C_STAR), ai = scalar(c, FW_SCALAR_A_INF);
+  double cs = fwt_scalar(c, FW_SCALAR_C_STAR), ai = fwt_scalar(c, FW_SCALAR_A_INF);
   double wmax = 0;
   for (int j = 0; j < 20; j++) {
     x[j] = cs * j / 20.0;           /* p_inf inside c* */
@@ -176,7 +170,7 @@ static void test_function_offset(void **state) {
   const fw_scalar keys[4] = {FW_SCALAR_C_STAR, FW_SCALAR_A0, FW_SCALAR_A_INF,
                              FW_SCALAR_W_REMOVED_INF};
   for (int k = 0; k < 4; k++)
-    assert_close(scalar(g, keys[k]), scalar(c, keys[k]), 1e-10, 0);
+    assert_close(fwt_scalar(g, keys[k]), fwt_scalar(c, keys[k]), 1e-10, 0);
   fw_case_destroy(g);
   fw_case_destroy(c);
 }
@@ -209,12 +203,12 @@ static void table_errors(double d, int pow4, int n, const double *ref,
   free(f);
   fw_case *g = fwt_case_of(prm);
   assert_non_null(g);
-  for (int k = 0; k < 4; k++) err[k] = fabs(scalar(g, KEY4[k]) / ref[k] - 1);
+  for (int k = 0; k < 4; k++) err[k] = fabs(fwt_scalar(g, KEY4[k]) / ref[k] - 1);
   fw_case_destroy(g);
 }
 
 static void reference(fw_case *c, double *ref) {
-  for (int k = 0; k < 4; k++) ref[k] = scalar(c, KEY4[k]);
+  for (int k = 0; k < 4; k++) ref[k] = fwt_scalar(c, KEY4[k]);
   fw_case_destroy(c);
 }
 
@@ -244,7 +238,7 @@ static void test_table_convergence(void **state) {
   punch_def hertz = {0.0, 0.0}; /* and as a function: cquad's 1e-10 */
   fw_case *g = function_case(FWT_Q_BAR_HI, &hertz, 64);
   for (int k = 0; k < 4; k++)
-    assert_close(scalar(g, KEY4[k]), ref[k], 1e-10, 0);
+    assert_close(fwt_scalar(g, KEY4[k]), ref[k], 1e-10, 0);
   fw_case_destroy(g);
   for (int pow4 = 0; pow4 < 2; pow4++) {
     if (!pow4) {
@@ -280,10 +274,10 @@ static void test_evolution_on_table(void **state) {
   fw_case *g = table_case(FWT_Q_BAR_HI, FWT_D_BAR, 49, 64);
   assert_int_equal(fwt_run_blocks(c, 1e5, 0.02, 20, NULL, NULL, NULL), FW_OK);
   assert_int_equal(fwt_run_blocks(g, 1e5, 0.02, 20, NULL, NULL, NULL), FW_OK);
-  assert_close(scalar(g, FW_SCALAR_N), scalar(c, FW_SCALAR_N), 0, 0);
-  assert_close(scalar(g, FW_SCALAR_A), scalar(c, FW_SCALAR_A),
+  assert_close(fwt_scalar(g, FW_SCALAR_N), fwt_scalar(c, FW_SCALAR_N), 0, 0);
+  assert_close(fwt_scalar(g, FW_SCALAR_A), fwt_scalar(c, FW_SCALAR_A),
                FW_NEWTON_FLOOR, 0);
-  assert_close(scalar(g, FW_SCALAR_W), scalar(c, FW_SCALAR_W),
+  assert_close(fwt_scalar(g, FW_SCALAR_W), fwt_scalar(c, FW_SCALAR_W),
                FW_NEWTON_FLOOR, 0);
   double x[3] = {0.0, 0.003, 0.0045}, pg[3], pc[3];
   assert_int_equal(fw_get_pressure(c, 3, x, pc), FW_OK);
@@ -343,10 +337,10 @@ static void test_refusals(void **state) {
   k.fail_after = 1L << 60;
   assert_int_equal(fw_case_create(prm, &c), FW_OK);
   k.fail_after = k.calls; /* from now on */
-  double a0 = scalar(c, FW_SCALAR_A), N0 = scalar(c, FW_SCALAR_N);
+  double a0 = fwt_scalar(c, FW_SCALAR_A), N0 = fwt_scalar(c, FW_SCALAR_N);
   assert_int_equal(fw_step_cycle(c), FW_ERR_BAD_PARAM);
   assert_non_null(strstr(fw_case_errmsg(c), "returned 5"));
-  assert_true(scalar(c, FW_SCALAR_A) == a0 && scalar(c, FW_SCALAR_N) == N0);
+  assert_true(fwt_scalar(c, FW_SCALAR_A) == a0 && fwt_scalar(c, FW_SCALAR_N) == N0);
   fw_case_destroy(c);
   fw_params_destroy(prm);
 
@@ -400,7 +394,7 @@ static void test_si_table(void **state) {
   const fw_scalar keys[4] = {FW_SCALAR_C_STAR, FW_SCALAR_A0, FW_SCALAR_A_INF,
                              FW_SCALAR_W_REMOVED_INF};
   for (int k = 0; k < 4; k++)
-    assert_close(scalar(g, keys[k]), scalar(c, keys[k]), 1e-11, 0);
+    assert_close(fwt_scalar(g, keys[k]), fwt_scalar(c, keys[k]), 1e-11, 0);
   fw_case_destroy(g);
   fw_case_destroy(c);
 }

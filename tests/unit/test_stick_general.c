@@ -31,6 +31,7 @@
 #include "fw_internal.h"
 #include "fw_test_util.h"
 #include "fw_test_quad.h"
+#include "fw_test_profiles.h"
 
 #define FN_TOL 1e-10
 #define TABLE_TOL (128 * FW_EPS)
@@ -62,22 +63,6 @@ static fw_gprofile *function_profile(shape *s) {
   return gp;
 }
 
-/* The flat punch as a table of n + 1 uniform points on [0, xe] with d on a
- * knot (xe / d a whole multiple of the spacing's ratio). */
-static fw_gprofile *punch_table(double d, double xe, int n) {
-  double *x = malloc(sizeof *x * (n + 1)), *f = malloc(sizeof *f * (n + 1));
-  for (int k = 0; k <= n; k++) {
-    x[k] = xe * k / n;
-    f[k] = x[k] > d ? 0.5 * (x[k] - d) * (x[k] - d) : 0.0;
-  }
-  fw_gprofile *gp = NULL;
-  char msg[FW_MSG_LEN];
-  assert_int_equal(fw_gprofile_table((size_t)n + 1, x, f, &gp, msg), FW_OK);
-  assert_int_equal(fw_gprofile_prepare(gp, 1.0, msg), FW_OK);
-  free(x);
-  free(f);
-  return gp;
-}
 
 /* load, half-width and pressure of gp against the closed forms of (7.1). */
 static void check_punch(fw_gprofile *gp, double d, double tol) {
@@ -115,7 +100,7 @@ static void test_punch_and_hertz_functions(void **state) {
 
 static void test_punch_table(void **state) {
   (void)state;
-  fw_gprofile *gp = punch_table(0.4, 4.0, 160); /* spacing 0.025, d a knot */
+  fw_gprofile *gp = fwt_punch_table(0.4, 4.0, 160); /* spacing 0.025, d a knot */
   check_punch(gp, 0.4, TABLE_TOL);
   fw_gprofile_free(gp);
 }
