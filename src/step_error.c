@@ -27,9 +27,11 @@
  * and a's from W's through the step's own sensitivity, the share
  * le_W / |delta W| (at most 1) of their change over the step; a's also by
  * Milne's device with the quadratic through the last three states
- * (Cp h^3 = h (h + h1)(h + h1 + h2) / 6), when the active node set stayed
- * the same over them (a node joining is an event of the mesh, no part of
- * the evolution in N), and the larger of the two taken.
+ * (Cp h^3 = h (h + h1)(h + h1 + h2) / 6), and the larger of the two taken.
+ * a's Milne estimate also sees the small jumps of a when a node joins the
+ * unknowns (no time error): at tight tolerances it overestimates (measured
+ * up to 100x at rtol 1e-5), but it does not miss the error of a that the
+ * edge's wear makes, which W's share does at loose ones.
  *
  * Carried estimate: errors made early in the running-in fade as the state
  * approaches the asymptote, at the rate the solution itself settles. Over a
@@ -128,8 +130,7 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
   double share = fmin(1.0, ratio(tr->err_W, fabs(tr->W - cs->W)));
   tr->err_a = share * fabs(tr->a - cs->a);
   tr->err_p = share * pressure_change(cs, tr);
-  int event = tr->m != cs->m || cs->m_prev != cs->m || cs->m_prev2 != cs->m;
-  if (cs->nhist >= 2 && !event)
+  if (cs->nhist >= 2)
     tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
                                        cs->a_prev2));
   double L = c->a0, atol = md->atol / (L * L * md->Lw);

@@ -52,9 +52,8 @@ static void reference(double *a, double *W) {
  * estimate bounds the error of W within a factor 2 and is at most 10 rtol
  * of W (measured: estimate / error 0.9 to 6.8, estimate up to 4.9 rtol);
  * a's error, which the controller does not test (a is algebraic), is
- * bounded within 2x from N = 1000 on at rtol 1e-4; at 1e-3 the blocks span
- * several of the edge's discrete events, which its estimate misses: low by
- * up to 9x (measured 8.5x at N = 3000). */
+ * bounded within 2x from N = 1000 on (measured: estimate / error 1.9 to
+ * 18; the estimate sees the edge's discrete jumps too). */
 static void test_meets_tolerance(void **state) {
   (void)state;
   double a_ref[N_REPORT], W_ref[N_REPORT];
@@ -75,7 +74,7 @@ static void test_meets_tolerance(void **state) {
       assert_true(ea <= 3 * rtols[r]);
       assert_true(eW <= 3 * rtols[r]);
       assert_true(eW <= 2 * sW && sW <= 10 * rtols[r]);
-      if (REPORT[k] >= 1000 && rtols[r] <= 1e-4) assert_true(ea <= 2 * sa);
+      if (REPORT[k] >= 1000) assert_true(ea <= 2 * sa);
     }
     fw_case_destroy(c);
   }
