@@ -218,9 +218,12 @@ FW_API int fw_step_block(fw_case *c, double dN);
  * longer than the fastest wear time). The last block ends exactly at
  * N_target. N_target = +infinity jumps to the closed-form asymptotic state
  * (5.1)-(5.7): afterwards the getters return p_inf, w_inf, a_inf, W_inf (N is
- * reported as +HUGE_VAL) and stepping is refused (FW_ERR_DOMAIN). On a
- * failure (FW_ERR_NO_CONVERGENCE after 30 rejections in a row) the case holds
- * the last accepted state, consistent, at the N fw_get_cycles reports. */
+ * reported as +HUGE_VAL) and stepping is refused (FW_ERR_DOMAIN). A case
+ * where nothing wears (Q* = 0, or K_w = 0) goes to N_target at once, exactly.
+ * On a failure (FW_ERR_NO_CONVERGENCE after 30 rejections in a row, blocks
+ * below 1e-12 N, or 20000 blocks in one call: the trapezoid rule rings near
+ * the steady state) the case holds the last accepted state, consistent, at
+ * the N fw_get_cycles reports. */
 FW_API int fw_advance(fw_case *c, double N_target);
 /* Advance as fw_advance until the running-in has ended: a(N) and W(N) have
  * changed by less than FW_RTOL of themselves over the last decade of N.
@@ -330,9 +333,11 @@ typedef enum {
  * about 4x that of the case. */
 FW_API int fw_estimate_mesh_error(fw_case *c);
 /* Error estimate of a scalar: FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED,
- * FW_SCALAR_P_MAX; the closed forms (c*, a(0), a_inf, W_inf, ...) and N
- * report 0, FW_SCALAR_A0_DISCRETE its exact error |a0_discrete - a(0)|.
- * Other keys: FW_ERR_BAD_ARGUMENT. */
+ * FW_SCALAR_P_MAX (FW_ERR_DOMAIN at N = infinity, as its value); the closed
+ * forms (c*, a(0), a_inf, W_inf, ...) and N report 0, FW_SCALAR_A0_DISCRETE
+ * its exact error |a0_discrete - a(0)| as its mesh (and total) error, at any
+ * N. Other keys: FW_ERR_BAD_ARGUMENT. The mesh part includes the difference
+ * of the two runs' time errors: it means most where those are smaller. */
 FW_API int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
                                double *err);
 /* Error estimate of a field at x[0..n-1]: FW_FIELD_PRESSURE, FW_FIELD_SHEAR

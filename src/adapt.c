@@ -32,6 +32,7 @@
 #define FAIL_SHRINK 0.25
 #define MAX_FAILS 30
 #define DN_FLOOR 1e-12 /* blocks below this share of N: give up */
+#define MAX_BLOCKS 20000 /* per call (BDF2 reaches DBL_MAX in about 1200) */
 #define LOG_RATIO 1.2589254117941673 /* 10^0.1 */
 /* Newton's tolerance over rtol: the iteration error (p, a ~ 1 in the scaled
  * units) a thousandth of what the block may commit */
@@ -97,20 +98,31 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     c->msg[0] = '\0';
     return FW_OK;
   }
-  if (fw_case_no_slip(c)) { /* nothing wears: the state is final (exact) */
+  if (fw_case_no_slip(c) || !(c->Kw > 0)) {
+    /* nothing wears (no slip, or K_w = 0): the state is final, exactly */
     if (N_target > c->st.N) {
       c->st.dN_last = N_target - c->st.N;
       c->st.N = N_target;
+      c->st.steps++;
     }
-    c->steady_found = 1;
-    c->N_steady = 0;
+    if (!c->steady_found) {
+      c->steady_found = 1;
+      c->N_steady = 0;
+    }
     c->msg[0] = '\0';
     return FW_OK;
   }
   double h = c->h_next > 0 ? c->h_next : first_block(c);
   double newton_tol = fmax(FW_NEWTON_TOL, NEWTON_SHARE * c->model.rtol);
   int fails = 0;
-  while (c->st.N < N_target && !(to_steady && c->steady_found)) {
+  for (long blocks = 0;
+       c->st.N < N_target && !(to_steady && c->steady_found); blocks++) {
+    if (blocks == MAX_BLOCKS)
+      return fw_error(c->msg, FW_ERR_NO_CONVERGENCE,
+                      "fw_advance: %d blocks did not reach N = %.6g (the "
+                      "case is at N = %.6g, blocks of %.3g); the trapezoid "
+                      "rule rings near the steady state: use FW_SCHEME_BDF2",
+                      MAX_BLOCKS, N_target, c->st.N, c->st.dN_last);
     double left = N_target - c->st.N, dN = h;
     if (c->st.dN_last > 0) dN = fmin(dN, GROW_MAX * c->st.dN_last);
     int clipped = dN >= 0.5 * left; /* end on the target, without a sliver */
@@ -119,6 +131,7 @@ static int advance(fw_case *c, double N_target, int to_steady) {
     int st = fw_wear_trial(c, dN, c->model.scheme, newton_tol, 1, &err);
     if (st == FW_OK && err <= 1.0) {
       fw_wear_commit(c);
+      if (dN == left) c->st.N = N_target; /* N + (T - N) may miss T by an ulp */
       double grow = err > 0 ? SAFETY * pow(err, -1.0 / 3.0) : GROW_MAX;
       /* no growth right after a rejection (Hairer and Wanner) */
       if (!clipped) h = dN * fmin(fails ? 1.0 : GROW_MAX, grow);

@@ -79,6 +79,7 @@ double fw_asym_sigma(double x, double P, double Q, double d, double cstar,
                      double mu) {
   double ax = fabs(x);
   if (ax < cstar) return -fw_asym_pressure(x, P, Q, d, cstar);
+  if (P == Q) return 0.0; /* Q* = 0: no shear, nothing outside the contact */
   double sg = x > 0 ? 1.0 : -1.0;
   return -(2.0 * mu / M_PI) * (P - Q) * sg / sqrt((ax - cstar) * (ax + cstar));
 }

@@ -175,6 +175,7 @@ static int step(fw_case *c, double dN, int scheme) {
   if (fw_case_no_slip(c)) { /* nothing wears: only the cycles advance */
     c->st.N += dN;
     c->st.dN_last = dN;
+    c->st.steps++;
   } else {
     st = fw_wear_step(c, dN, scheme);
   }

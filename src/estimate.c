@@ -32,10 +32,17 @@ int fw_estimate_mesh_error(fw_case *c) {
   return FW_OK;
 }
 
-static int check_kind(fw_case *c, fw_error_kind kind) {
+static int known_kind(fw_case *c, fw_error_kind kind) {
   if (kind != FW_ERROR_TIME && kind != FW_ERROR_MESH && kind != FW_ERROR_TOTAL)
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "unknown error kind %d",
                     (int)kind);
+  return FW_OK;
+}
+
+/* A known kind whose mesh part (if it has one) is available at this N. */
+static int check_kind(fw_case *c, fw_error_kind kind) {
+  int st = known_kind(c, kind);
+  if (st) return st;
   if (kind != FW_ERROR_TIME && !c->at_infinity &&
       !(c->fine && c->fine->st.N == c->st.N))
     return fw_error(c->msg, FW_ERR_DOMAIN,
@@ -71,6 +78,17 @@ int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
   if (et < 0)
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "scalar key %d has no error estimate", (int)key);
+  if (key == FW_SCALAR_A0_DISCRETE) { /* known exactly, at every N */
+    int st = known_kind(c, kind);
+    if (st) return st;
+    *err = kind == FW_ERROR_TIME
+               ? 0.0
+               : fabs(c->a0_discrete - 1.0) * c->a0 * c->model.Lx;
+    return FW_OK;
+  }
+  if (c->at_infinity && key == FW_SCALAR_P_MAX)
+    return fw_error(c->msg, FW_ERR_DOMAIN,
+                    "p_inf is unbounded at x = +-c*: no maximum");
   int st = check_kind(c, kind);
   if (st) return st;
   if (c->at_infinity) { /* closed forms, to rounding */
@@ -78,9 +96,7 @@ int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
     return FW_OK;
   }
   double em = 0;
-  if (key == FW_SCALAR_A0_DISCRETE) {
-    em = fabs(c->a0_discrete - 1.0) * c->a0 * c->model.Lx; /* exact */
-  } else if (kind != FW_ERROR_TIME &&
+  if (kind != FW_ERROR_TIME &&
              (key == FW_SCALAR_A || key == FW_SCALAR_W ||
               key == FW_SCALAR_W_REMOVED || key == FW_SCALAR_P_MAX)) {
     double v, vf;

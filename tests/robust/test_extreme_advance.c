@@ -87,14 +87,53 @@ static void test_rows(void **state) {
 /* Q* = 0 (no slip): exact, whatever N; the steady state is the start. */
 static void test_no_slip(void **state) {
   (void)state;
-  const kv over[MAX_KV] = {KV(FW_Q_BAR, FWT_P_BAR)};
+  const kv over[MAX_KV] = {KV(FW_Q_BAR, FWT_P_BAR), KV(FW_MU, 0.5)};
   fw_case *c = make(over);
-  double a0 = fwt_scalar(c, FW_SCALAR_A0_DISCRETE);
+  double a0d = fwt_scalar(c, FW_SCALAR_A0_DISCRETE);
   assert_int_equal(fw_advance(c, 1e12), FW_OK);
   assert_true(fwt_scalar(c, FW_SCALAR_N) == 1e12);
-  assert_true(fwt_scalar(c, FW_SCALAR_A) == a0 && fwt_scalar(c, FW_SCALAR_W) == 0);
+  assert_true(fwt_scalar(c, FW_SCALAR_A) == a0d && fwt_scalar(c, FW_SCALAR_W) == 0);
+  assert_true(fwt_scalar(c, FW_SCALAR_STEPS) == 1);
   assert_int_equal(fw_advance_to_steady_state(c, 1e13), FW_OK);
   assert_true(fwt_scalar(c, FW_SCALAR_N_STEADY) == 0);
+  /* at N = infinity too: no shear, sigma_xx finite at a(0) = c* */
+  assert_int_equal(fw_advance(c, HUGE_VAL), FW_OK);
+  double x = fwt_scalar(c, FW_SCALAR_A0), sx = NAN, e = NAN;
+  assert_int_equal(fw_get_sigma_xx(c, 1, &x, &sx), FW_OK);
+  assert_true(sx == 0);
+  fw_case_destroy(c);
+  /* K_w = 0: nothing wears either, the steady state is N = 0 */
+  const kv kw0[MAX_KV] = {KV(FW_KW_BAR, 0)};
+  c = make(kw0);
+  assert_int_equal(fw_advance_to_steady_state(c, 1e6), FW_OK);
+  assert_true(fwt_scalar(c, FW_SCALAR_N_STEADY) == 0);
+  assert_true(fwt_scalar(c, FW_SCALAR_W) == 0);
+  /* the exact error of the discrete a(0), whatever the kind, at any N */
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A0_DISCRETE,
+                                       FW_ERROR_TOTAL, &e), FW_OK);
+  double a0 = fwt_scalar(c, FW_SCALAR_A0);
+  assert_close(e, fabs(fwt_scalar(c, FW_SCALAR_A0_DISCRETE) - a0),
+               1e-9, 1e-15 * a0); /* the same difference, scaled */
+  assert_int_equal(fw_advance(c, HUGE_VAL), FW_OK);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A0_DISCRETE,
+                                       FW_ERROR_MESH, &e), FW_OK);
+  assert_true(e > 0);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_P_MAX, FW_ERROR_TIME, &e),
+                   FW_ERR_DOMAIN); /* as fw_get_scalar: no maximum */
+  fw_case_destroy(c);
+}
+
+/* The last block ends on N_target exactly (N + (N_target - N) can miss it
+ * by an ulp), so a second call to the same N is a no-op. */
+static void test_ends_exactly(void **state) {
+  (void)state;
+  const kv none[MAX_KV] = {{0}};
+  fw_case *c = make(none);
+  assert_int_equal(fw_step_block(c, 10.588192781707361), FW_OK);
+  const double T = 27.065427501833941;
+  assert_int_equal(fw_advance(c, T), FW_OK);
+  assert_true(fwt_scalar(c, FW_SCALAR_N) == T);
+  assert_int_equal(fw_advance(c, T), FW_OK);
   fw_case_destroy(c);
 }
 
@@ -102,6 +141,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rows),
       cmocka_unit_test(test_no_slip),
+      cmocka_unit_test(test_ends_exactly),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
