@@ -102,6 +102,11 @@ static int setup(fw_case *c, char *msg) {
   tr->a = 1.0;
   tr->m = 0;
   while (X[tr->m] < 1.0 - c->edge) tr->m++;
+  if (tr->m < 1)
+    return fw_error(msg, FW_ERR_MESH,
+                    "the edge element (%.3g of a(0)) is as long as the "
+                    "contact at nodes = %d: raise nodes", c->edge,
+                    m->nodes);
   for (int i = 0; i < tr->m; i++)
     if ((st = guess_pressure(c, X[i], &tr->p[i], msg))) return st;
   if ((st = guess_pressure(c, 1.0 - c->edge, &tr->pb, msg))) return st;

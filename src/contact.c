@@ -217,6 +217,7 @@ static int update_active(const fw_case *c, fw_state *tr) {
   const double *X = c->mesh.X;
   double *p = c->wk.pc, b = tr->a - c->edge;
   int M = c->mesh.M;
+  if (tr->m < 1) return -1; /* no fixed node before b: no element */
   while (tr->m < M && b - X[tr->m] > JOIN * (X[tr->m] - X[tr->m - 1])) {
     int k = tr->m; /* p[k] is p_b now; the new node splits [X_{k-1}, b] */
     double pb = p[k];
