@@ -30,6 +30,9 @@ module fretwear
   ! general profiles: the function type of set_profile_function
   public :: fw_profile_fn
 
+  ! what the private routine fields returns
+  integer, parameter :: FIELD_NOW = 0, FIELD_ASYMPTOTIC = 1, FIELD_ERROR = 2
+
   type :: fw_params_t
     type(c_ptr) :: ptr = c_null_ptr
   contains
@@ -254,17 +257,7 @@ contains
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
-    real(c_double) :: xc(size(x)), oc(size(x))
-    integer(c_int) :: st
-    if (size(out) < size(x)) then
-      call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
-      return
-    end if
-    xc = x
-    st = fw_get_field_error(self%ptr, int(field, c_int), int(kind, c_int), &
-                            size(x, kind=c_size_t), xc, oc)
-    if (st == FW_OK) out(1:size(x)) = oc
-    call report(st, self%errmsg(), ierr)
+    call fields(self, FIELD_ERROR, field, kind, x, out, ierr)
   end subroutine
 
   !> A field (FW_FIELD_*) at the points x; out must be as long as x.
@@ -274,30 +267,35 @@ contains
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
-    call fields(self, .false., field, x, out, ierr)
+    call fields(self, FIELD_NOW, field, 0, x, out, ierr)
   end subroutine
 
-  ! The current (asymptotic = .false.) or asymptotic field at x.
-  subroutine fields(self, asymptotic, field, x, out, ierr)
+  ! The current field (FIELD_NOW), the asymptotic one (FIELD_ASYMPTOTIC) or
+  ! the error estimate of kind FW_ERROR_* (FIELD_ERROR) at x.
+  subroutine fields(self, which, field, kind, x, out, ierr)
     class(fw_case_t), intent(inout) :: self
-    logical, intent(in) :: asymptotic
-    integer, intent(in) :: field
+    integer, intent(in) :: which, field, kind
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
     real(c_double) :: xc(size(x)), oc(size(x))
     integer(c_int) :: st
+    integer(c_size_t) :: n
     if (size(out) < size(x)) then
       call report(FW_ERR_BAD_ARGUMENT, 'out is shorter than x', ierr)
       return
     end if
     xc = x
-    if (asymptotic) then
-      st = fw_get_asymptotic_field(self%ptr, int(field, c_int), &
-                                   size(x, kind=c_size_t), xc, oc)
-    else
-      st = fw_get_field(self%ptr, int(field, c_int), size(x, kind=c_size_t), xc, oc)
-    end if
+    n = size(x, kind=c_size_t)
+    select case (which)
+    case (FIELD_ASYMPTOTIC)
+      st = fw_get_asymptotic_field(self%ptr, int(field, c_int), n, xc, oc)
+    case (FIELD_ERROR)
+      st = fw_get_field_error(self%ptr, int(field, c_int), int(kind, c_int), &
+                              n, xc, oc)
+    case default
+      st = fw_get_field(self%ptr, int(field, c_int), n, xc, oc)
+    end select
     if (st == FW_OK) out(1:size(x)) = oc
     call report(st, self%errmsg(), ierr)
   end subroutine
@@ -349,7 +347,7 @@ contains
     real(c_double), intent(in) :: x(:)
     real(c_double), intent(out) :: out(:)
     integer, intent(out), optional :: ierr
-    call fields(self, .true., field, x, out, ierr)
+    call fields(self, FIELD_ASYMPTOTIC, field, 0, x, out, ierr)
   end subroutine
 
   !> A scalar FW_SCALAR_* (N, a, c*, W, ...).
