@@ -38,11 +38,6 @@
  * units) a thousandth of what the block may commit */
 #define NEWTON_SHARE 1e-3
 
-static double atol_W(const fw_case *c, double a) {
-  double L = c->a0;
-  return c->model.atol / (L * L * c->model.Lw) * (a - c->cstar);
-}
-
 void fw_steady_record(fw_case *c) {
   const fw_state *s = &c->st;
   double (*lg)[3] = c->steady_log;
@@ -51,7 +46,7 @@ void fw_steady_record(fw_case *c) {
     if (lg[j][0] <= 0.1 * s->N) k = j;
   if (!c->steady_found && k >= 0 &&
       fabs(s->a - lg[k][1]) <= c->model.rtol * s->a &&
-      fabs(s->W - lg[k][2]) <= c->model.rtol * s->W + atol_W(c, s->a)) {
+      fabs(s->W - lg[k][2]) <= fw_step_error_tol(c, s->W, s->a)) {
     c->steady_found = 1;
     c->N_steady = lg[k][0];
   }

@@ -383,6 +383,9 @@ double fw_wear_history_at(const fw_case *c, double x);
  * the errors of w (max norm), W, a and p (max norm) into tr's err_* (before
  * carrying: fw_step_error_carry); returns the norm against the tolerances
  * (1 = at tolerance). */
+/* The tolerance on (a change of) the wear volume W at half-width a:
+ * rtol W + atol (a - c*), scaled units. */
+double fw_step_error_tol(const fw_case *c, double W, double a);
 double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
                            double dN, int scheme);
 /* Carry the estimates of cs forward into tr (tr's err_* hold the step's

@@ -95,9 +95,14 @@ static double milne3(const fw_state *cs, double h, double C, double y,
   return fabs(Ch / (Cp - Ch) * (y - yp));
 }
 
+double fw_step_error_tol(const fw_case *c, double W, double a) {
+  const fw_model *md = &c->model;
+  double L = c->a0;
+  return md->rtol * W + md->atol / (L * L * md->Lw) * (a - c->cstar);
+}
+
 double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
                            double h, int scheme) {
-  const fw_model *md = &c->model;
   int M = c->mesh.M;
   double C = corrector_constant(cs, h, scheme), *le = c->wk.lerr;
   double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0, ew_all = 0;
@@ -133,8 +138,7 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
   if (cs->nhist >= 2)
     tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
                                        cs->a_prev2));
-  double L = c->a0, atol = md->atol / (L * L * md->Lw);
-  double tol = md->rtol * tr->W + atol * (tr->a - c->cstar);
+  double tol = fw_step_error_tol(c, tr->W, tr->a);
   return fmax(ratio(ew1, tol), ratio(ew_all, EDGE_SLACK * tol));
 }
 
