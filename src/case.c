@@ -211,7 +211,8 @@ static double interp(const double *t, const double *v, int n, double x) {
   return v[lo] + (v[hi] - v[lo]) * (ax - t[lo]) / (t[hi] - t[lo]);
 }
 
-static int check_points(fw_case *c, size_t n, const double *x, double *out) {
+int fw_case_check_points(fw_case *c, size_t n, const double *x,
+                         const double *out) {
   if (n > 0 && (!x || !out))
     return fw_error(c->msg, FW_ERR_NULL, "x or out is NULL with n = %zu", n);
   for (size_t i = 0; i < n; i++)
@@ -231,7 +232,7 @@ static int need_mu(fw_case *c, const char *what) {
 int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
                  double *out) {
   if (!c) return FW_ERR_NULL;
-  int st = check_points(c, n, x, out);
+  int st = fw_case_check_points(c, n, x, out);
   if (st) return st;
   if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_xx"))) return st;
   if (c->at_infinity) return fw_get_asymptotic_field(c, field, n, x, out);
@@ -301,7 +302,7 @@ int fw_get_sigma_xx(fw_case *c, size_t n, const double *x, double *out) {
 int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
                             const double *x, double *out) {
   if (!c) return FW_ERR_NULL;
-  int st = check_points(c, n, x, out);
+  int st = fw_case_check_points(c, n, x, out);
   if (st) return st;
   if (field == FW_FIELD_SIGMA_XX && (st = need_mu(c, "sigma_inf"))) return st;
   const fw_model *md = &c->model;

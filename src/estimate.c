@@ -111,8 +111,8 @@ int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
 int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
                        size_t n, const double *x, double *out) {
   if (!c) return FW_ERR_NULL;
-  if (n > 0 && (!x || !out))
-    return fw_error(c->msg, FW_ERR_NULL, "x or out is NULL with n = %zu", n);
+  int st = fw_case_check_points(c, n, x, out);
+  if (st) return st;
   int timed = field == FW_FIELD_PRESSURE || field == FW_FIELD_SHEAR ||
               field == FW_FIELD_WEAR;
   if (!timed && field != FW_FIELD_SLIP && field != FW_FIELD_SIGMA_XX)
@@ -121,8 +121,7 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
   if (!timed && kind != FW_ERROR_MESH)
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "field %d has a mesh-error estimate only", (int)field);
-  int st = check_kind(c, kind);
-  if (st) return st;
+  if ((st = check_kind(c, kind))) return st;
   const fw_state *s = &c->st;
   const fw_model *md = &c->model;
   double L = c->a0, Lx = L * md->Lx;
@@ -131,9 +130,6 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
               : field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
                                         : s->err_p * L * md->Lp;
   for (size_t i = 0; i < n; i++) {
-    if (!isfinite(x[i]))
-      return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "x[%zu] = %g is not finite",
-                      i, x[i]);
     double ax = fabs(x[i]), t = 0, m = 0;
     if (c->at_infinity) {
       out[i] = 0;

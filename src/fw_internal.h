@@ -298,6 +298,10 @@ struct fw_case {
 /* Q* = 0 (Q-bar = P-bar): no slip, no wear, the state is the initial
  * contact forever (exact, no solve). */
 int fw_case_no_slip(const fw_case *c);
+/* The points x[0..n-1] and out of a field getter: not NULL (n > 0), x
+ * finite; the reason into c->msg. */
+int fw_case_check_points(fw_case *c, size_t n, const double *x,
+                         const double *out);
 /* A case from a validated model and its general profile (NULL: the flat
  * punch with rounded edges); message into msg. */
 int fw_case_from_model(const fw_model *m, const fw_gprofile *gp,
