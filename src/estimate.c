@@ -86,23 +86,20 @@ int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
                : fabs(c->a0_discrete - 1.0) * c->a0 * c->model.Lx;
     return FW_OK;
   }
-  if (c->at_infinity && key == FW_SCALAR_P_MAX)
-    return fw_error(c->msg, FW_ERR_DOMAIN,
-                    "p_inf is unbounded at x = +-c*: no maximum");
-  int st = check_kind(c, kind);
-  if (st) return st;
+  double value; /* an estimate only where the value itself is defined */
+  int st = fw_get_scalar(c, key, &value);
+  if (st || (st = check_kind(c, kind))) return st;
   if (c->at_infinity) { /* closed forms, to rounding */
     *err = 0;
     return FW_OK;
   }
   double em = 0;
   if (kind != FW_ERROR_TIME &&
-             (key == FW_SCALAR_A || key == FW_SCALAR_W ||
-              key == FW_SCALAR_W_REMOVED || key == FW_SCALAR_P_MAX)) {
-    double v, vf;
-    if ((st = fw_get_scalar(c, key, &v)) || (st = fw_get_scalar(c->fine, key, &vf)))
-      return st;
-    em = RICHARDSON * fabs(v - vf);
+      (key == FW_SCALAR_A || key == FW_SCALAR_W ||
+       key == FW_SCALAR_W_REMOVED || key == FW_SCALAR_P_MAX)) {
+    double vf;
+    if ((st = fw_get_scalar(c->fine, key, &vf))) return st;
+    em = RICHARDSON * fabs(value - vf);
   }
   *err = kind == FW_ERROR_TIME ? et : kind == FW_ERROR_MESH ? em : et + em;
   return FW_OK;
