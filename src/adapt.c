@@ -96,9 +96,8 @@ static int advance(fw_case *c, double N_target, int to_steady) {
   if (fw_case_no_slip(c) || !(c->Kw > 0)) {
     /* nothing wears (no slip, or K_w = 0): the state is final, exactly */
     if (N_target > c->st.N) {
-      c->st.dN_last = N_target - c->st.N;
-      c->st.N = N_target;
-      c->st.steps++;
+      fw_case_idle(c, N_target - c->st.N);
+      c->st.N = N_target; /* N + (T - N) may miss T by an ulp */
     }
     if (!c->steady_found) {
       c->steady_found = 1;

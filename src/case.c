@@ -12,6 +12,12 @@
  * the initial contact, c* = a_inf = a(0), W = 0 (exact, no solve). */
 int fw_case_no_slip(const fw_case *c) { return c->model.Q == c->model.P; }
 
+void fw_case_idle(fw_case *c, double dN) {
+  c->st.N += dN;
+  c->st.dN_last = dN;
+  c->st.steps++;
+}
+
 /* A general profile's share of setup: a(0) by quadrature (the length
  * scale), then the profile in the scaled units; d is the end of its flat
  * part (only the mesh uses it: a node there, as for (7.1)). */
@@ -178,9 +184,7 @@ static int step(fw_case *c, double dN, int scheme) {
                     c->st.N + dN);
   int st = FW_OK;
   if (fw_case_no_slip(c)) { /* nothing wears: only the cycles advance */
-    c->st.N += dN;
-    c->st.dN_last = dN;
-    c->st.steps++;
+    fw_case_idle(c, dN);
   } else {
     st = fw_wear_step(c, dN, scheme);
   }

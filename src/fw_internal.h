@@ -298,6 +298,8 @@ struct fw_case {
 /* Q* = 0 (Q-bar = P-bar): no slip, no wear, the state is the initial
  * contact forever (exact, no solve). */
 int fw_case_no_slip(const fw_case *c);
+/* Where nothing wears: a step of dN cycles that changes nothing else. */
+void fw_case_idle(fw_case *c, double dN);
 /* The points x[0..n-1] and out of a field getter: not NULL (n > 0), x
  * finite; the reason into c->msg. */
 int fw_case_check_points(fw_case *c, size_t n, const double *x,
