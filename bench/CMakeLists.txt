@@ -44,3 +44,7 @@ if(BUILD_TESTING)
                    $<TARGET_FILE:work_precision> --smoke ${WP_DATA}_smoke)
   set_tests_properties(bench.work_precision_smoke PROPERTIES LABELS bench)
 endif()
+
+# The integrator's targets (README, "Cost"): bench_advance [nodes] [rtol].
+add_executable(bench_advance bench_advance.c)
+target_link_libraries(bench_advance PRIVATE fretwear bench_clock m)

@@ -1,7 +1,17 @@
 set(FW_SOURCES
-  errors.c params.c roots.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
-  profile_table.c profile_general.c stick_general.c asymptotic_general.c
-  stress.c asymptotic.c case.c step_error.c adapt.c estimate.c)
+  # base
+  errors.c version.c roots.c
+  # profile: closed forms (7.1), general profiles, the backend table
+  profile.c stick.c asymptotic.c profile_table.c profile_general.c
+  stick_general.c asymptotic_general.c profile_backend.c
+  # parameters
+  params.c
+  # discretisation: mesh, kernel, fields, the stage of a step
+  mesh.c kernel.c fields.c slip.c wear.c contact.c stage.c stress.c
+  # integrator: schemes, step control, error estimate, steady state, driver
+  scheme.c control.c step_error.c steady.c integ.c driver.c
+  # case: creation, stepping, results, error estimates
+  case_create.c case_step.c case_results.c estimate.c)
 
 # One set of objects gives the installed shared library (only fw_ symbols
 # visible) and a static archive the unit tests link to reach internal modules.

@@ -16,7 +16,7 @@
  * Phi' < 0 just outside c* and increases, so the root is unique. Nothing of
  * the third body (gamma, kappa, k_t) enters, as section 5 states. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 #define ASYM_MIN_RATIO 1e-4 /* Q* / (mu P): W_inf still good to 1e-4 there */
 

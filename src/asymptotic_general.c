@@ -23,7 +23,7 @@
  * (the sqrt(x^2 - c^2) part of (x - c)/(x - t) integrates against the odd
  * f' to 0). Nothing of the third body enters. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 typedef struct { fw_gprofile *gp; double c, x; int volume; } hint;
 

@@ -26,7 +26,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "fw_internal.h"
+#include "fw_disc.h"
 
 #define JOIN 0.50
 #define LEAVE 0.10
@@ -34,47 +34,13 @@
 #define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
 #define KINK_FLOOR 1e-7    /* alternating Newton updates accepted below */
 
-/* The arrays of a state, in one list for alloc, free and copy. */
-#define STATE_ARRAYS(x) {&(x)->p, &(x)->w, &(x)->w_prev, &(x)->s, \
-                         &(x)->p_prev}
-#define N_STATE_ARRAYS 5
-
-int fw_state_alloc(fw_state *s, int M) {
-  memset(s, 0, sizeof *s);
-  double **arr[N_STATE_ARRAYS] = STATE_ARRAYS(s);
-  for (int k = 0; k < N_STATE_ARRAYS; k++)
-    if (!(*arr[k] = calloc((size_t)M + 1, sizeof **arr[k]))) return FW_ERR_NOMEM;
-  return FW_OK;
-}
-
-void fw_state_free(fw_state *s) {
-  double **arr[N_STATE_ARRAYS] = STATE_ARRAYS(s);
-  for (int k = 0; k < N_STATE_ARRAYS; k++) {
-    free(*arr[k]);
-    *arr[k] = NULL;
-  }
-}
-
-/* Copy everything but the arrays' identities. */
-void fw_state_copy(fw_state *dst, const fw_state *src, int M) {
-  fw_state keep = *dst;
-  *dst = *src;
-  double **d[N_STATE_ARRAYS] = STATE_ARRAYS(dst);
-  double **k[N_STATE_ARRAYS] = STATE_ARRAYS(&keep);
-  double **sr[N_STATE_ARRAYS] = STATE_ARRAYS((fw_state *)src);
-  for (int j = 0; j < N_STATE_ARRAYS; j++) {
-    *d[j] = *k[j];
-    memcpy(*d[j], *sr[j], ((size_t)M + 1) * sizeof **d[j]);
-  }
-}
-
 int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   size_t n = (size_t)mesh->M + 3; /* fixed nodes, b and a */
   memset(wk, 0, sizeof *wk);
   wk->M = mesh->M;
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->pc, &wk->qc,
-                    &wk->wc, &wk->sc, &wk->bhist, &wk->lerr};
+                    &wk->wc, &wk->sc, &wk->bhist};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -96,29 +62,15 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
-                   wk->bhist, wk->lerr, wk->G, wk->Kfix, wk->K, wk->J};
+                   wk->bhist, wk->G, wk->Kfix, wk->K, wk->J};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   memset(wk, 0, sizeof *wk);
 }
 
-void fw_contact_nodes(const fw_case *c, const fw_state *st, double *t) {
-  memcpy(t, c->mesh.X, (size_t)st->m * sizeof *t);
-  t[st->m] = st->a - c->edge;
-  t[st->m + 1] = st->a;
-}
-
-/* Nodal values of a state on its nodes t[0..m+1] (v at a is v_edge). */
-void fw_contact_values(const fw_state *st, const double *fixed, double vb,
-                       double v_edge, double *v) {
-  memcpy(v, fixed, (size_t)st->m * sizeof *v);
-  v[st->m] = vb;
-  v[st->m + 1] = v_edge;
-}
-
 /* Kernel row of the point x against the unknown nodes t[0..n-1] (n = m+1),
  * g(x, t_k) from the table for fixed nodes (row ix of G, ix >= 0) or fresh. */
-static void kernel_row(fw_case *c, int m, double x, int ix, double *row) {
+static void kernel_row(fw_disc *c, int m, double x, int ix, double *row) {
   fw_work *wk = &c->wk;
   size_t ld = (size_t)wk->M + 1;
   if (ix >= 0)
@@ -134,11 +86,11 @@ static void kernel_row(fw_case *c, int m, double x, int ix, double *row) {
  * and kc at c*. Rows of fixed nodes take the columns of fixed elements from
  * the table Kfix; only the two columns next to the moving nodes and the row
  * of b are computed (O(n) logarithms). */
-static void assemble_kernel(fw_case *c, const fw_state *tr) {
+static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1;
   size_t nf = (size_t)wk->M + 1;
-  fw_contact_nodes(c, tr, wk->t);
+  fw_fields_nodes(c, tr, wk->t);
   for (int j = 0; j + 1 < m; j++)
     memcpy(wk->K + (size_t)j * n, wk->Kfix + (size_t)j * nf,
            (size_t)m * sizeof *wk->K);
@@ -156,16 +108,18 @@ static void assemble_kernel(fw_case *c, const fw_state *tr) {
   kernel_row(c, m, c->cstar, c->mesh.ic, wk->kc);
 }
 
-/* Wear history B at collocation point i: the node's own, or at b that of
- * the field the last state left, its own b included (wear.c). */
-static double history(const fw_case *c, int i, double x, int m) {
-  return i < m ? c->wk.bhist[i] : fw_wear_history_at(c, x);
+/* History term B at collocation point i: the node's own, or at b that of
+ * the field the last state left, its own b included (stage.c). */
+static double history(const fw_disc *c, int i, double x, int m) {
+  const fw_work *wk = &c->wk;
+  return i < m ? wk->bhist[i]
+               : fw_mesh_interp(&c->mesh, wk->bhist, wk->b_hist, wk->Bb, x);
 }
 
 /* Residual (and, if jac, the Jacobian columns in p) of the cycle equations
  * at the trial (pc, a); fills wc, sc at the collocation points. Returns -1 if
  * the pointwise wear equation has no solution. */
-static int residual(fw_case *c, const fw_state *tr, double h, double *r,
+static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
                     int jac) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic;
@@ -192,7 +146,7 @@ static int residual(fw_case *c, const fw_state *tr, double h, double *r,
       sum += (wk->ka[j] - wk->K[i + (size_t)j * n]) * p[j];
     double w = wk->wc[i];
     r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
-           fw_case_profile_f(c, a) + fw_case_profile_f(c, wk->t[i]);
+           c->prof.ops->f(c->prof.data, a) + c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
     if (jac) {
@@ -213,7 +167,7 @@ static int residual(fw_case *c, const fw_state *tr, double h, double *r,
 
 /* Move the active fixed nodes after a changed (hysteresis, see top). The
  * pressure of a joining node is read off the element it splits. */
-static int update_active(const fw_case *c, fw_state *tr) {
+static int update_active(const fw_disc *c, fw_fields *tr) {
   const double *X = c->mesh.X;
   double *p = c->wk.pc, b = tr->a - c->edge;
   int M = c->mesh.M;
@@ -237,7 +191,7 @@ static int update_active(const fw_case *c, fw_state *tr) {
 /* After convergence: scatter the collocation values into the state, step the
  * passive fixed nodes (inside the contact, not collocated) and clear the
  * nodes beyond it. */
-static int finish(fw_case *c, const fw_state *cs, fw_state *tr, double h) {
+static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
   fw_work *wk = &c->wk;
   const double *X = c->mesh.X;
   int m = tr->m, n = m + 1;
@@ -275,15 +229,15 @@ static int finish(fw_case *c, const fw_state *cs, fw_state *tr, double h) {
 /* Newton's direction: a fresh Jacobian factorised by dgesv, or (chord step)
  * the factors of the last one reused with dgetrs. rhs holds the residual on
  * entry and the update on return. */
-static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
-                            char *msg) {
+static int newton_direction(fw_disc *c, fw_fields *tr, double h, int fresh,
+                            fw_solver_stats *stats, char *msg) {
   fw_work *wk = &c->wk;
   int n = tr->m + 1, n1 = n + 1, info = 0;
   const int one = 1;
   if (fresh) {
     if (residual(c, tr, h, wk->rhs, 1)) return -1;
     /* a-column by a difference quotient of the exact residual */
-    fw_state ta = *tr;
+    fw_fields ta = *tr;
     double da = 1e-7 * tr->a;
     ta.a += da;
     if (residual(c, &ta, h, wk->r0, 0)) return -1;
@@ -293,12 +247,12 @@ static int newton_direction(fw_case *c, fw_state *tr, double h, int fresh,
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
-  c->iterations++;
-  c->factorizations += fresh;
+  stats->iterations++;
+  stats->factorizations += fresh;
   if (fresh)
     dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
   else
-    dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
+    dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
   if (info != 0)
     return fw_error(msg, FW_ERR_SINGULAR,
                     "contact Jacobian singular (dgesv info = %d, n = %d)",
@@ -317,8 +271,9 @@ double fw_newton_floor(const fw_mesh *mesh) {
   return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
 }
 
-int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
-                     double dN, double tol, char *msg) {
+int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
+                     double h, double dN, double tol, fw_solver_stats *stats,
+                     char *msg) {
   fw_work *wk = &c->wk;
   double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
   int fresh = 1;
@@ -329,10 +284,10 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
   if (update_active(c, tr))
     return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                     "the first guess a = %.6g leaves the mesh (dN = %.6g)",
-                    tr->a * c->a0 * c->model.Lx, dN);
+                    tr->a * c->Lx, dN);
   for (int it = 1; it <= NEWTON_MAXIT; it++) {
     int m = tr->m, n = m + 1;
-    int st = newton_direction(c, tr, h, fresh, msg);
+    int st = newton_direction(c, tr, h, fresh, stats, msg);
     if (st < 0)
       return fw_error(msg, FW_ERR_STEP_REJECTED,
                       "block dN = %.6g too large for the third-body term "
@@ -349,8 +304,8 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                       "Newton left the mesh at iteration %d (a = %.6g of "
                       "mesh end %.6g, dN = %.6g)%s",
-                      it, tr->a * c->a0 * c->model.Lx,
-                      c->xmax * c->a0 * c->model.Lx, dN, retry(dN));
+                      it, tr->a * c->Lx,
+                      c->xmax * c->Lx, dN, retry(dN));
     /* Converged when the error left after this step, estimated from the
      * contraction rate rho = step/prev_step as step rho/(1 - rho), is below
      * the tolerance, or when the steps stagnate at the rounding floor of the
@@ -379,7 +334,7 @@ int fw_contact_solve(fw_case *c, const fw_state *cs, fw_state *tr, double h,
                         "block dN = %.6g too large for the third-body term: "
                         "use a smaller dN", dN);
       /* a caller's profile function that failed anywhere in the solve */
-      return c->gp ? fw_gprofile_status(c->gp, msg) : FW_OK;
+      return c->prof.ops->status(c->prof.data, msg);
     }
   }
   return fw_error(msg, FW_ERR_NO_CONVERGENCE,

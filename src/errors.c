@@ -1,7 +1,7 @@
 /* The status list (one X-macro table in fretwear.h) and message formatting. */
 #include <stdarg.h>
 #include <stdio.h>
-#include "fw_internal.h"
+#include "fw_base.h"
 
 const char *fw_strerror(int status) {
 #define FW_STATUS_CASE(name, value, text) \
@@ -19,6 +19,3 @@ int fw_error(char *buf, int status, const char *fmt, ...) {
   va_end(ap);
   return status;
 }
-
-int fw_version_number(void) { return FW_VERSION_NUMBER; }
-const char *fw_version_string(void) { return FW_VERSION_STRING; }

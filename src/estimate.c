@@ -5,26 +5,27 @@
  * 2 |y(n) - y(2n)| for k = 1 (a(0), set by the edge element), 4/3 of it for
  * k = 2 (a(N), W(N) later in the run); the first-order factor bounds both. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_case.h"
 
 #define RICHARDSON 2.0 /* 1 / (1 - 2^-1) */
-#define NODES_MAX 4000 /* FW_NODES' upper bound (params.c) */
 
 int fw_estimate_mesh_error(fw_case *c) {
   if (!c) return FW_ERR_NULL;
   if (c->at_infinity) return FW_OK; /* closed forms: nothing to estimate */
   if (!c->fine) {
     fw_model m = c->model;
-    if (2 * m.nodes > NODES_MAX)
+    if (2 * m.nodes > FW_NODES_MAX)
       return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                       "the mesh-error companion needs 2n = %d elements, more "
                       "than %d; estimate at nodes <= %d",
-                      2 * m.nodes, NODES_MAX, NODES_MAX / 2);
+                      2 * m.nodes, FW_NODES_MAX, FW_NODES_MAX / 2);
     m.nodes *= 2;
-    int st = fw_case_from_model(&m, c->gp, &c->fine, c->msg);
+    const fw_profile *pr = &c->disc.prof;
+    int st = fw_case_from_model(&m, pr->ops->definition(pr->data), &c->fine,
+                                c->msg);
     if (st) return st;
   }
-  int st = fw_advance(c->fine, c->st.N);
+  int st = fw_advance(c->fine, c->integ.cur->N);
   if (st)
     return fw_error(c->msg, st, "mesh-error companion (2n elements): %s",
                     c->fine->msg);
@@ -44,23 +45,23 @@ static int check_kind(fw_case *c, fw_error_kind kind) {
   int st = known_kind(c, kind);
   if (st) return st;
   if (kind != FW_ERROR_TIME && !c->at_infinity &&
-      !(c->fine && c->fine->st.N == c->st.N))
+      !(c->fine && c->fine->integ.cur->N == c->integ.cur->N))
     return fw_error(c->msg, FW_ERR_DOMAIN,
                     "no mesh-error estimate at N = %.6g: call "
-                    "fw_estimate_mesh_error first", c->st.N);
+                    "fw_estimate_mesh_error first", c->integ.cur->N);
   return FW_OK;
 }
 
 /* Time part of a scalar's estimate, in the case's units; -1: not a key with
  * an estimate. */
 static double scalar_time(const fw_case *c, fw_scalar key) {
-  const fw_state *s = &c->st;
+  const fw_estimates *s = &c->integ.est;
   const fw_model *md = &c->model;
   double L = c->a0, LW = L * L * L * md->LW;
   switch (key) {
   case FW_SCALAR_A: return s->err_a * L * md->Lx;
   case FW_SCALAR_W: return s->err_W * LW;
-  case FW_SCALAR_W_REMOVED: return (1.0 - c->gamma) * s->err_W * LW;
+  case FW_SCALAR_W_REMOVED: return (1.0 - c->disc.gamma) * s->err_W * LW;
   case FW_SCALAR_P_MAX: return s->err_p * L * md->Lp;
   case FW_SCALAR_N: case FW_SCALAR_C_STAR: case FW_SCALAR_A0:
   case FW_SCALAR_A_INF: case FW_SCALAR_W_INF: case FW_SCALAR_W_REMOVED_INF:
@@ -119,10 +120,10 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
     return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                     "field %d has a mesh-error estimate only", (int)field);
   if ((st = check_kind(c, kind))) return st;
-  const fw_state *s = &c->st;
+  const fw_estimates *s = &c->integ.est;
   const fw_model *md = &c->model;
   double L = c->a0, Lx = L * md->Lx;
-  double a = s->a * Lx, ea = s->err_a * Lx, cs = c->cstar * Lx;
+  double a = c->integ.cur->a * Lx, ea = s->err_a * Lx, cs = c->disc.cstar * Lx;
   double et = field == FW_FIELD_WEAR    ? s->err_w * L * L * md->Lw
               : field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
                                         : s->err_p * L * md->Lp;

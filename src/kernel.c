@@ -13,7 +13,7 @@
  *   PV int_{-a}^{a} q(t)/(t - x) dt = sum_k D_k [phi(x - t_k) + phi(x + t_k)],
  * phi(u) = u ln|u|, exact on the whole line, finite at the nodes. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_disc.h"
 
 double fw_kernel_G2(double u) {
   if (u == 0.0) return 0.0;

@@ -22,7 +22,7 @@
  * the nodes that would. */
 #include <math.h>
 #include <stdlib.h>
-#include "fw_internal.h"
+#include "fw_disc.h"
 
 enum { UNIFORM, TO_END, TO_BOTH };
 typedef struct { double x0, x1, weight; int kind, min; } segment;
@@ -102,14 +102,14 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
                   char *msg) {
   if (!resolves(n, d, c, xmax)) {
     int need = n + 1;
-    while (need <= FW_MESH_MAX_NODES && !resolves(need, d, c, xmax)) need++;
-    if (need > FW_MESH_MAX_NODES)
+    while (need <= FW_NODES_MAX && !resolves(need, d, c, xmax)) need++;
+    if (need > FW_NODES_MAX)
       return fw_error(msg, FW_ERR_MESH,
                       "no mesh up to nodes = %d resolves this case: the slip "
                       "zone is %.3g of a(0) wide (a larger Q* widens it), the "
                       "rounded edge a(0) - d %.3g of a(0) (a larger P or a "
                       "smaller d widens it)",
-                      FW_MESH_MAX_NODES, 1.0 - c, 1.0 - d);
+                      FW_NODES_MAX, 1.0 - c, 1.0 - d);
     return fw_error(msg, FW_ERR_MESH,
                     "nodes = %d is too few for this case: the slip zone is "
                     "%.3g of a(0) wide, the rounded edge a(0) - d %.3g of "
@@ -144,4 +144,28 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
 void fw_mesh_free(fw_mesh *mesh) {
   free(mesh->X);
   mesh->X = NULL;
+}
+
+/* The fixed element [X_k, X_k+1] holding x (binary search). */
+static int interval(const fw_mesh *mesh, double x) {
+  int lo = 0, hi = mesh->M;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (mesh->X[mid] <= x) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+static double lin(double x0, double v0, double x1, double v1, double x) {
+  return v0 + (v1 - v0) * (x - x0) / (x1 - x0);
+}
+
+double fw_mesh_interp(const fw_mesh *mesh, const double *v, double xb,
+                      double vb, double x) {
+  int k = interval(mesh, x);
+  const double *X = mesh->X;
+  if (xb > X[k] && xb < X[k + 1])
+    return x <= xb ? lin(X[k], v[k], xb, vb, x)
+                   : lin(xb, vb, X[k + 1], v[k + 1], x);
+  return lin(X[k], v[k], X[k + 1], v[k + 1], x);
 }

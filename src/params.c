@@ -12,7 +12,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "fw_internal.h"
+#include "fw_params.h"
 
 enum { SYS_DIMLESS = 1, SYS_SI = 2, SYS_BOTH = 3 };
 
@@ -46,7 +46,7 @@ static const key_info KEYS[] = {
     {FW_KW, "Kw", SYS_SI, 0, HUGE_VAL, 0},
     {FW_KAPPA, "kappa", SYS_SI, POS, HUGE_VAL, 0},
     {FW_KT, "kt", SYS_SI, POS, HUGE_VAL, 0},
-    {FW_NODES, "nodes", SYS_BOTH, 16, FW_MESH_MAX_NODES, 1},
+    {FW_NODES, "nodes", SYS_BOTH, 16, FW_NODES_MAX, 1},
     {FW_SCHEME, "scheme", SYS_BOTH, FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, 1},
     {FW_RTOL, "rtol", SYS_BOTH, 1e-12, 0.5, 0},
     {FW_ATOL, "atol", SYS_BOTH, 0, HUGE_VAL, 0},

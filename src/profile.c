@@ -6,7 +6,7 @@
  * d = 0 is the Hertz cylinder. All functions are homogeneous: scaling x, a, d
  * by L scales f by L^2 and the pressure by L. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 double fw_profile_f(double x, double d) {
   double u = fabs(x) - d;

@@ -24,7 +24,7 @@
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 #define GL_ORDER 8 /* highest order; 2 is exact for cubics */
 #define CQUAD_INTERVALS 200
@@ -308,11 +308,4 @@ int fw_gprofile_integrate(fw_gprofile *gp, double (*g)(double, void *),
     return fw_error(msg, FW_ERR_NO_CONVERGENCE, "%s: quadrature gave %g",
                     what, *result);
   return fw_gprofile_status(gp, msg);
-}
-
-double fw_case_profile_f(fw_case *c, double X) {
-  if (!c->gp) return fw_profile_f(X, c->d);
-  double F, Fp;
-  fw_gprofile_eval(c->gp, X, &F, &Fp);
-  return F;
 }

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_interp.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 struct fw_table {
   size_t n;

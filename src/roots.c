@@ -6,7 +6,7 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
-#include "fw_internal.h"
+#include "fw_base.h"
 
 int fw_root_bracketed(double (*f)(double, void *), void *par, double lo,
                       double hi, double *root, const char *what, char *msg) {

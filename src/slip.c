@@ -5,9 +5,9 @@
  * the contact equation minus its row at x = c*, so s(c*) = 0 exactly. This
  * file gives the integral part; the third-body term is solved with the wear
  * step (wear.c), since w depends on s. */
-#include "fw_internal.h"
+#include "fw_disc.h"
 
-void fw_slip_sigma(const fw_case *c, int n, const double *K, const double *kc,
+void fw_slip_sigma(const fw_disc *c, int n, const double *K, const double *kc,
                    const double *p, double *q, double *sig) {
   int ic = c->mesh.ic;
   /* q* is 0 from c* on, so also at the moving node b (index n-1 <= M) */

@@ -1,7 +1,7 @@
 /* The local error of a step in N by Milne's device, and the time-error
  * estimate carried through a run.
  *
- * The corrector (the step's implicit scheme, wear.c) has the local error
+ * The corrector (the step's implicit scheme, scheme.c) has the local error
  *   y(N + h) - y_c = C h^3 y''' + O(h^4),
  *   C = -1/12 (trapezoid rule), C = -(1 + om)^2 / (6 om (1 + 2 om)) (BDF2 with
  *   om = h / h1, h1 the block before; -2/9 for om = 1).
@@ -40,27 +40,12 @@
  * (the exponent turns the ratio over the distance of the steps' midpoints
  * into one over h), and the step's local error added. */
 #include <math.h>
-#include <string.h>
-#include "fw_internal.h"
+#include "fw_integ.h"
 
 /* The nodes left out of the error test still count once their error
  * passes this many tolerances: the edge's jumps do not hold the blocks
  * back, but do not grow unchecked either. */
 #define EDGE_SLACK 3.0
-
-static double corrector_constant(const fw_state *cs, double h, int scheme) {
-  if (scheme == FW_SCHEME_BDF2 && cs->dN_last > 0) {
-    double om = h / cs->dN_last;
-    return -(1 + om) * (1 + om) / (6.0 * om * (1 + 2 * om));
-  }
-  return -1.0 / 12.0;
-}
-
-/* Length a fixed node stands for in a sum over the nodes (trapezoid rule). */
-static double node_width(const fw_case *c, int i) {
-  const double *X = c->mesh.X;
-  return 0.5 * ((i < c->mesh.M ? X[i + 1] : X[i]) - (i > 0 ? X[i - 1] : X[i]));
-}
 
 /* Widen [lo, hi] by the nodes that changed status between the active
  * counts m0 and m1, and the node before them. */
@@ -77,7 +62,7 @@ static double ratio(double num, double den) {
 }
 
 /* max |tr->p - cs->p| over the fixed nodes active in both. */
-static double pressure_change(const fw_state *cs, const fw_state *tr) {
+static double pressure_change(const fw_fields *cs, const fw_fields *tr) {
   int m = tr->m < cs->m ? tr->m : cs->m;
   double d = 0;
   for (int i = 0; i < m; i++) d = fmax(d, fabs(tr->p[i] - cs->p[i]));
@@ -85,9 +70,9 @@ static double pressure_change(const fw_state *cs, const fw_state *tr) {
 }
 
 /* Milne's device for y with the quadratic through the last three states. */
-static double milne3(const fw_state *cs, double h, double C, double y,
+static double milne3(const fw_history *hs, double h, double C, double y,
                      double y0, double y1, double y2) {
-  double h1 = cs->dN_last, h2 = cs->dN_prev2, Ch = C * h * h * h;
+  double h1 = hs->dN[0], h2 = hs->dN[1], Ch = C * h * h * h;
   double Cp = h * (h + h1) * (h + h1 + h2) / 6.0;
   double yp = (h + h1 + h2) * (h + h1) / ((h1 + h2) * h1) * y0 -
               h * (h + h1 + h2) / (h1 * h2) * y1 +
@@ -95,18 +80,20 @@ static double milne3(const fw_state *cs, double h, double C, double y,
   return fabs(Ch / (Cp - Ch) * (y - yp));
 }
 
-double fw_step_error_tol(const fw_case *c, double W, double a) {
-  const fw_model *md = &c->model;
-  double L = c->a0;
-  return md->rtol * W + md->atol / (L * L * md->Lw) * (a - c->cstar);
+double fw_step_error_tol(const fw_integ *ig, const fw_disc *d, double W,
+                         double a) {
+  return ig->rtol * W + ig->atol_w * (a - d->cstar);
 }
 
-double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
-                           double h, int scheme) {
-  int M = c->mesh.M;
-  double C = corrector_constant(cs, h, scheme), *le = c->wk.lerr;
-  double h1 = cs->dN_last, f = 1, ew = 0, ew1 = 0, ew_all = 0;
-  if (cs->nhist >= 1) f = fabs(C / ((1 + h1 / h) / 6.0 - C));
+double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
+                           const fw_step_coef *k, const fw_fields *tr,
+                           double h, fw_estimates *e) {
+  const fw_fields *cs = ig->cur, *cp = ig->hist.past[0];
+  const fw_history *hs = &ig->hist;
+  int M = d->mesh.M;
+  double C = k->C, *le = ig->lerr;
+  double h1 = hs->dN[0], f = 1, ew = 0, ew1 = 0, ew_all = 0;
+  if (k->Cp != 0) f = fabs(C / (k->Cp - C));
   /* The error test leaves out the fixed nodes whose wear is not solved
    * for but stepped after the solve from the interpolated pressure (passive:
    * beyond the last unknown, in the edge element), and a node that joins or
@@ -116,29 +103,28 @@ double fw_step_error_local(fw_case *c, const fw_state *cs, fw_state *tr,
    * The estimates keep them all. */
   int lo = M + 1, hi = -1;
   joined(cs->m, tr->m, &lo, &hi);
-  if (cs->nhist >= 1) joined(cs->m_prev, cs->m, &lo, &hi);
+  if (hs->n >= 1) joined(cp->m, cs->m, &lo, &hi);
   int passive = tr->m < cs->m ? tr->m : cs->m;
   for (int i = 0; i <= M; i++) {
-    double r = 2.0 * c->Kw * fabs(cs->s[i]) * cs->p[i], wp = cs->w[i] + r * h;
-    if (cs->nhist >= 1)
-      wp += (cs->w_prev[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
+    double r = fw_fields_rate(d, cs, i), wp = cs->w[i] + r * h;
+    if (hs->n >= 1) wp += (cp->w[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
     le[i] = f * (tr->w[i] - wp);
     ew = fmax(ew, fabs(le[i]));
-    double e1 = fabs(le[i]) * node_width(c, i);
+    double e1 = fabs(le[i]) * fw_fields_node_width(d, i);
     ew_all += e1;
     if ((i < lo || i > hi) && i < passive) ew1 += e1;
   }
-  tr->err_w = ew;
-  tr->err_W = fabs(fw_wear_volume(c, le, tr->a));
+  e->err_w = ew;
+  e->err_W = fabs(fw_fields_volume(d, le, tr->a));
   /* the share of the step's change of W that is error, at most all of it
    * (near the steady state W hardly changes and a, p only jitter) */
-  double share = fmin(1.0, ratio(tr->err_W, fabs(tr->W - cs->W)));
-  tr->err_a = share * fabs(tr->a - cs->a);
-  tr->err_p = share * pressure_change(cs, tr);
-  if (cs->nhist >= 2)
-    tr->err_a = fmax(tr->err_a, milne3(cs, h, C, tr->a, cs->a, cs->a_prev,
-                                       cs->a_prev2));
-  double tol = fw_step_error_tol(c, tr->W, tr->a);
+  double share = fmin(1.0, ratio(e->err_W, fabs(tr->W - cs->W)));
+  e->err_a = share * fabs(tr->a - cs->a);
+  e->err_p = share * pressure_change(cs, tr);
+  if (hs->n >= 2)
+    e->err_a = fmax(e->err_a, milne3(hs, h, C, tr->a, cs->a, cp->a,
+                                     hs->past[1]->a));
+  double tol = fw_step_error_tol(ig, d, tr->W, tr->a);
   return fmax(ratio(ew1, tol), ratio(ew_all, EDGE_SLACK * tol));
 }
 
@@ -148,17 +134,18 @@ static double decay(double v_new, double v_old, double h, double h1) {
   return fmin(1.0, pow(v_new / v_old, 2.0 * h / (h + h1)));
 }
 
-void fw_step_error_carry(const fw_case *c, const fw_state *cs, fw_state *tr,
-                         double h) {
-  int M = c->mesh.M;
-  double h1 = cs->dN_last, dw = 0;
-  for (int i = 0; i <= M; i++) dw = fmax(dw, fabs(tr->w[i] - cs->w[i]));
-  tr->vel_a = fabs(tr->a - cs->a) / h;
-  tr->vel_W = fabs(tr->W - cs->W) / h;
-  tr->vel_p = pressure_change(cs, tr) / h;
-  tr->vel_w = dw / h;
-  tr->err_a += decay(tr->vel_a, cs->vel_a, h, h1) * cs->err_a;
-  tr->err_W += decay(tr->vel_W, cs->vel_W, h, h1) * cs->err_W;
-  tr->err_p += decay(tr->vel_p, cs->vel_p, h, h1) * cs->err_p;
-  tr->err_w += decay(tr->vel_w, cs->vel_w, h, h1) * cs->err_w;
+void fw_step_error_carry(const fw_integ *ig, const fw_fields *tr, double h,
+                         fw_estimates *e) {
+  const fw_fields *cs = ig->cur;
+  const fw_estimates *ce = &ig->est;
+  double h1 = ig->hist.dN[0], dw = 0;
+  for (int i = 0; i <= ig->M; i++) dw = fmax(dw, fabs(tr->w[i] - cs->w[i]));
+  e->vel_a = fabs(tr->a - cs->a) / h;
+  e->vel_W = fabs(tr->W - cs->W) / h;
+  e->vel_p = pressure_change(cs, tr) / h;
+  e->vel_w = dw / h;
+  e->err_a += decay(e->vel_a, ce->vel_a, h, h1) * ce->err_a;
+  e->err_W += decay(e->vel_W, ce->vel_W, h, h1) * ce->err_W;
+  e->err_p += decay(e->vel_p, ce->vel_p, h, h1) * ce->err_p;
+  e->err_w += decay(e->vel_w, ce->vel_w, h, h1) * ce->err_w;
 }

@@ -3,7 +3,7 @@
  * with rounded edges is (7.2): c^2 acos(d/c) - d sqrt(c^2 - d^2) = pi Q-bar,
  * the half-width equation of a contact carrying the load Q-bar. Hence
  * q*-bar(x) = pi-bar(x, c*). c* and q* do not change with N. */
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 int fw_stick_solve(double Q, double d, double *cstar, char *msg) {
   return fw_halfwidth_solve(Q, d, cstar, msg);

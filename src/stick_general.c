@@ -19,7 +19,7 @@
  * The panels are cut at t = x, where the divided difference is 0/0 (never
  * evaluated by Gauss-Legendre; cquad drops the NaN of that one endpoint). */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_profile.h"
 
 typedef struct { fw_gprofile *gp; double a, x, fpx; } gint;
 

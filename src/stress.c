@@ -4,7 +4,7 @@
  * mesh (kernel.c). Positive is tensile; with Q = +Q* the tensile peak is on
  * the trailing side x < 0. */
 #include <math.h>
-#include "fw_internal.h"
+#include "fw_disc.h"
 
 /* p and q are nodal on t[0..m] with the value at t[m] = a implied 0; p(x) is
  * the linear interpolant (0 outside |x| < a). */

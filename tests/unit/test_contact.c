@@ -21,7 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fw_internal.h"
+#include "fw_case.h"
 #include "fw_test_util.h"
 #include "fw_test_cases.h"
 
@@ -243,12 +243,12 @@ static int record(fw_case *c, void *ctx) {
   run_stats *r = ctx;
   r->steps++;
   const double half = 0.5 * FWT_P_BAR;
-  /* raw: the solver's nodal pressures on its nodes (fw_internal.h), in
+  /* raw: the solver's nodal pressures on its nodes (fw_disc.h), in
    * scaled units; the dimensionless load is a0^2 times the scaled one */
-  const fw_state *s = &c->st;
+  const fw_fields *s = c->integ.cur;
   double *t = xs_buf, *v = ps_buf, raw = 0;
-  fw_contact_nodes(c, s, t);
-  fw_contact_values(s, s->p, s->pb, 0.0, v);
+  fw_fields_nodes(&c->disc, s, t);
+  fw_fields_values(s, s->p, s->pb, 0.0, v);
   for (int j = 0; j <= s->m; j++) raw += 0.5 * (v[j] + v[j + 1]) * (t[j + 1] - t[j]);
   raw *= c->a0 * c->a0;
   r->max_raw = fmax(r->max_raw, fabs(raw - half) / half);

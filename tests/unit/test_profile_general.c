@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fw_internal.h"
+#include "fw_case.h"
 #include "fw_test_cases.h"
 #include "fw_test_util.h"
 
@@ -84,15 +84,18 @@ static fw_case *closed_case(double Q, double d, int nodes) {
 static void test_closed_form_never_general(void **state) {
   (void)state;
   fw_case *c = closed_case(FWT_Q_BAR_HI, FWT_D_BAR, 64);
-  assert_null(c->gp); /* so no quadrature routine can be reached */
+  const fw_profile *pr = &c->disc.prof;
+  /* so no quadrature routine can be reached */
+  assert_null(pr->ops->definition(pr->data));
   for (int i = 0; i <= 50; i++) {
     double X = 0.03 * i;
-    assert_true(fw_case_profile_f(c, X) == fw_profile_f(X, c->d));
+    assert_true(pr->ops->f(pr->data, X) == fw_profile_f(X, pr->d));
   }
   fw_case_destroy(c);
   fw_case *g = table_case(FWT_Q_BAR_HI, FWT_D_BAR, 49, 64);
-  assert_non_null(g->gp);
-  assert_true(g->gp->evals > 0);
+  const fw_gprofile *gp = g->disc.prof.ops->definition(g->disc.prof.data);
+  assert_non_null(gp);
+  assert_true(gp->evals > 0);
   fw_case_destroy(g);
 }
 
@@ -114,9 +117,9 @@ static void compare_cases(fw_case *g, fw_case *c, double rtol, double ptol) {
   assert_int_equal(fw_get_pressure(g, n, x, pg), FW_OK);
   for (size_t j = 0; j < n; j++) assert_close(pg[j], pc[j], 0, ptol * pc[0]);
   /* q* (3.6) on the (same) fixed nodes, scaled units: as the scalars */
-  assert_int_equal(g->mesh.M, c->mesh.M);
-  for (int i = 0; i < c->mesh.ic; i++)
-    assert_close(g->qstar[i], c->qstar[i], 0, rtol * c->qstar[0]);
+  assert_int_equal(g->disc.mesh.M, c->disc.mesh.M);
+  for (int i = 0; i < c->disc.mesh.ic; i++)
+    assert_close(g->disc.qstar[i], c->disc.qstar[i], 0, rtol * c->disc.qstar[0]);
   double cs = fwt_scalar(c, FW_SCALAR_C_STAR), ai = fwt_scalar(c, FW_SCALAR_A_INF);
   double wmax = 0;
   for (int j = 0; j < 20; j++) {

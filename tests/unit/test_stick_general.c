@@ -28,7 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fw_internal.h"
+#include "fw_case.h"
 #include "fw_test_util.h"
 #include "fw_test_quad.h"
 #include "fw_test_profiles.h"

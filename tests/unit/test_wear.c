@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fw_internal.h"
+#include "fw_case.h"
 #include "fw_test_util.h"
 #include "fw_test_cases.h"
 #include "fw_test_snapshot.h"
@@ -308,14 +308,14 @@ static int mono_hook(fw_case *c, void *ctx) {
 
 static void mono_init(fw_case *c, mono *m) {
   memset(m, 0, sizeof *m);
-  m->n = (size_t)c->mesh.M + 1;
+  m->n = (size_t)c->disc.mesh.M + 1;
   double **v[] = {&m->x, &m->w0, &m->w1, &m->s0, &m->s1};
   for (int k = 0; k < 5; k++) {
     *v[k] = malloc(m->n * sizeof(double));
     assert_non_null(*v[k]);
   }
   assert_int_equal(fw_get_scalar(c, FW_SCALAR_A0, &m->a0), FW_OK);
-  for (size_t i = 0; i < m->n; i++) m->x[i] = c->mesh.X[i] * m->a0;
+  for (size_t i = 0; i < m->n; i++) m->x[i] = c->disc.mesh.X[i] * m->a0;
   assert_int_equal(fw_get_wear(c, m->n, m->x, m->w0), FW_OK);
   assert_int_equal(fw_get_slip(c, m->n, m->x, m->s0), FW_OK);
 }
