@@ -31,7 +31,7 @@
 #define JOIN 0.50
 #define LEAVE 0.10
 #define NEWTON_MAXIT 40
-#define CHORD_RATE 0.1     /* reuse the Jacobian while steps shrink 10x */
+#define CHORD_RATE 0.5     /* reuse the Jacobian while steps halve */
 #define KINK_FLOOR 1e-7    /* alternating Newton updates accepted below */
 
 int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
@@ -249,8 +249,12 @@ static int newton_direction(fw_disc *c, fw_fields *tr, double h, int fresh,
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
   stats->iterations++;
   stats->factorizations += fresh;
-  if (fresh)
+  if (fresh) {
     dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
+    wk->lu_n = info == 0 ? n1 : 0;
+    wk->lu_h = h;
+    wk->lu_age = 0;
+  }
   else
     dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
   if (info != 0)
@@ -271,12 +275,26 @@ double fw_newton_floor(const fw_mesh *mesh) {
   return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
 }
 
-int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
-                     double h, double dN, double tol, fw_solver_stats *stats,
-                     char *msg) {
+/* The factors of the last Jacobian serve a new solve (modified Newton
+ * across solves, as CVODE keeps its Newton matrix over steps) while they
+ * are of the same size, the stage coefficient h moved by at most
+ * LU_H_CHANGE of itself (CVODE's dgmax) and they served fewer than
+ * LU_MAX_AGE solves (its msbp); slow contraction refreshes them within a
+ * solve (CHORD_RATE), and a solve that fails on old factors is repeated
+ * with fresh ones. */
+#define LU_H_CHANGE 0.3
+#define LU_MAX_AGE 20
+
+static int reusable(const fw_work *wk, int n1, double h) {
+  return wk->lu_n == n1 && wk->lu_age < LU_MAX_AGE && h > 0 &&
+         fabs(h - wk->lu_h) <= LU_H_CHANGE * wk->lu_h;
+}
+
+static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
+                  double dN, double tol, int *stale, fw_solver_stats *stats,
+                  char *msg) {
   fw_work *wk = &c->wk;
   double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
-  int fresh = 1;
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
   /* the node set of the guess's a (a predicted a may have moved b past a
@@ -285,6 +303,9 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
     return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                     "the first guess a = %.6g leaves the mesh (dN = %.6g)",
                     tr->a * c->Lx, dN);
+  int fresh = !(*stale && reusable(wk, tr->m + 2, h));
+  *stale = !fresh;
+  wk->lu_age++;
   for (int it = 1; it <= NEWTON_MAXIT; it++) {
     int m = tr->m, n = m + 1;
     int st = newton_direction(c, tr, h, fresh, stats, msg);
@@ -317,10 +338,12 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
      * history at the new b is interpolated across the last b, a node of it,
      * and a block of dN -> 0 puts the two on top of each other). */
     double rho = step / prev_step;
+    /* stagnation is told from an old Jacobian's slow contraction only on
+     * a fresh one */
     int done = step <= tol ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= tol) ||
-               (step <= stagnant && rho > 0.25) ||
-               (it > 4 && step <= fmax(KINK_FLOOR, stagnant) &&
+               (fresh && step <= stagnant && rho > 0.25) ||
+               (fresh && it > 4 && step <= fmax(KINK_FLOOR, stagnant) &&
                 fabs(rho - 1) < 0.1);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
@@ -340,4 +363,19 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
   return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                   "Newton did not converge in %d iterations (dN = %.6g)%s",
                   NEWTON_MAXIT, dN, retry(dN));
+}
+
+int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
+                     double h, double dN, double tol, fw_solver_stats *stats,
+                     char *msg) {
+  double a = tr->a;
+  int m = tr->m, stale = 1;
+  int st = newton(c, cs, tr, h, dN, tol, &stale, stats, msg);
+  if (st == FW_ERR_NO_CONVERGENCE && stale) {
+    tr->a = a;
+    tr->m = m;
+    stale = 0;
+    st = newton(c, cs, tr, h, dN, tol, &stale, stats, msg);
+  }
+  return st;
 }

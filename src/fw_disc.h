@@ -87,6 +87,11 @@ typedef struct {
   double Bb;     /* ... and at the committed state's moving node b */
   double b_hist; /* where that node is */
   int *ipiv;
+  int lu_n;      /* J holds the LU factors of a Jacobian of this size (0:
+                    none), made for the stage coefficient lu_h, used by
+                    lu_age solves since (contact.c) */
+  double lu_h;
+  int lu_age;
 } fw_work;
 
 /* Newton's work, counted by the stage solves. */
