@@ -40,7 +40,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->M = mesh->M;
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->pc, &wk->qc,
-                    &wk->wc, &wk->sc, &wk->bhist};
+                    &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -62,21 +62,21 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
-                   wk->bhist, wk->G, wk->Kfix, wk->K, wk->J};
+                   wk->bhist, wk->kp, wk->gb, wk->ga, wk->G, wk->Kfix, wk->K,
+                   wk->J};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   memset(wk, 0, sizeof *wk);
 }
 
 /* Kernel row of the point x against the unknown nodes t[0..n-1] (n = m+1),
- * g(x, t_k) from the table for fixed nodes (row ix of G, ix >= 0) or fresh. */
-static void kernel_row(fw_disc *c, int m, double x, int ix, double *row) {
+ * given gx[k] = g(x, t_k) at the fixed nodes k < m: a row of the table G
+ * for a fixed node x, else the columns of the moving nodes (g is
+ * symmetric). */
+static void kernel_row(fw_disc *c, int m, double x, const double *gx,
+                       double *row) {
   fw_work *wk = &c->wk;
-  size_t ld = (size_t)wk->M + 1;
-  if (ix >= 0)
-    memcpy(wk->grow, wk->G + (size_t)ix * ld, (size_t)m * sizeof *wk->grow);
-  else
-    for (int k = 0; k < m; k++) wk->grow[k] = fw_kernel_g(x, wk->t[k]);
+  memcpy(wk->grow, gx, (size_t)m * sizeof *wk->grow);
   wk->grow[m] = fw_kernel_g(x, wk->t[m]);
   wk->grow[m + 1] = fw_kernel_g(x, wk->t[m + 1]);
   fw_kernel_log_row(m + 1, wk->t, wk->grow, row);
@@ -97,15 +97,15 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
     for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
-    wk->grow[m] = fw_kernel_g(wk->t[i], wk->t[m]);
-    wk->grow[m + 1] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
+    wk->grow[m] = wk->gb[i] = fw_kernel_g(wk->t[i], wk->t[m]);
+    wk->grow[m + 1] = wk->ga[i] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
     for (int j = m - 1; j <= m; j++)
       wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow);
   }
-  kernel_row(c, m, wk->t[m], -1, wk->row);
+  kernel_row(c, m, wk->t[m], wk->gb, wk->row);
   for (int j = 0; j < n; j++) wk->K[m + (size_t)j * n] = wk->row[j];
-  kernel_row(c, m, tr->a, -1, wk->ka);
-  kernel_row(c, m, c->cstar, c->mesh.ic, wk->kc);
+  kernel_row(c, m, tr->a, wk->ga, wk->ka);
+  kernel_row(c, m, c->cstar, wk->G + (size_t)c->mesh.ic * nf, wk->kc);
 }
 
 /* History term B at collocation point i: the node's own, or at b that of
@@ -116,11 +116,11 @@ static double history(const fw_disc *c, int i, double x, int m) {
                : fw_mesh_interp(&c->mesh, wk->bhist, wk->b_hist, wk->Bb, x);
 }
 
-/* Residual (and, if jac, the Jacobian columns in p) of the cycle equations
- * at the trial (pc, a); fills wc, sc at the collocation points. Returns -1 if
- * the pointwise wear equation has no solution. */
+/* Residual (and, if J is not NULL, the Jacobian columns in p) of the cycle
+ * equations at the trial (pc, a); fills wc, sc at the collocation points.
+ * Returns -1 if the pointwise wear equation has no solution. */
 static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
-                    int jac) {
+                    double *J) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic;
   double a = tr->a, gkt = c->gamma * c->kt;
@@ -139,26 +139,30 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
     wk->dws[i] = dws; /* dw_i/dsigma_i */
     wk->dwp[i] = dwp; /* dw_i/dp_i at fixed sigma */
   }
+  /* sum_j (ka_j - K_ij) p_j = ka . p - (K p)_i */
+  const double unit = 1.0, zero = 0.0;
+  const int one = 1;
+  double kap = 0;
+  for (int j = 0; j < n; j++) kap += wk->ka[j] * p[j];
+  dgemv_("N", &n, &n, &unit, wk->K, &n, p, &one, &zero, wk->kp, &one, 1);
   double load = 0;
   for (int i = 0; i < n; i++) {
-    double sum = 0;
-    for (int j = 0; j < n; j++)
-      sum += (wk->ka[j] - wk->K[i + (size_t)j * n]) * p[j];
+    double sum = kap - wk->kp[i];
     double w = wk->wc[i];
     r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
            c->prof.ops->f(c->prof.data, a) + c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
-    if (jac) {
+    if (J) {
       double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma);
       for (int j = 0; j < n; j++) {
         double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
         double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
-        wk->J[i + (size_t)j * n1] = wk->ka[j] - wk->K[i + (size_t)j * n] +
-                                    cw * dwdp +
-                                    (i == j ? c->kappa * c->gamma * w : 0);
+        J[i + (size_t)j * n1] = wk->ka[j] - wk->K[i + (size_t)j * n] +
+                                cw * dwdp +
+                                (i == j ? c->kappa * c->gamma * w : 0);
       }
-      wk->J[n + (size_t)i * n1] = 0.5 * hl;
+      J[n + (size_t)i * n1] = 0.5 * hl;
     }
   }
   r[n] = load - 0.5 * c->P;
@@ -208,7 +212,7 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
   int k = m;
   for (; k <= c->mesh.M && X[k] < tr->a; k++) {
     double sig = 0, w, s, dws, dwp, x = X[k];
-    kernel_row(c, m, x, k, wk->row);
+    kernel_row(c, m, x, wk->G + (size_t)k * (wk->M + 1), wk->row);
     for (int j = 0; j < n; j++) sig += (wk->row[j] - wk->kc[j]) * wk->qc[j];
     int e = x < wk->t[m] ? m - 1 : m; /* element of t holding x */
     double p = wk->pc[e] + (wk->pc[e + 1] - wk->pc[e]) * (x - wk->t[e]) /
@@ -226,41 +230,50 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
   return 0;
 }
 
-/* Newton's direction: a fresh Jacobian factorised by dgesv, or (chord step)
- * the factors of the last one reused with dgetrs. rhs holds the residual on
- * entry and the update on return. */
-static int newton_direction(fw_disc *c, fw_fields *tr, double h, int fresh,
+/* Newton's direction: a fresh Jacobian factorised by dgesv (FRESH), or
+ * the factors of an older one reused with dgetrs (CHORD). rhs holds the
+ * residual on entry and the update on return. */
+enum { FRESH, CHORD };
+
+/* The residual into rhs and the Jacobian into J (the a-column by a
+ * difference quotient of the exact residual). */
+static int jacobian(fw_disc *c, fw_fields *tr, double h, double *J) {
+  fw_work *wk = &c->wk;
+  int n = tr->m + 1, n1 = n + 1;
+  if (residual(c, tr, h, wk->rhs, J)) return -1;
+  fw_fields ta = *tr;
+  double da = 1e-7 * tr->a;
+  ta.a += da;
+  if (residual(c, &ta, h, wk->r0, NULL)) return -1;
+  for (int i = 0; i < n1; i++) J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
+  return 0;
+}
+
+static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,
                             fw_solver_stats *stats, char *msg) {
   fw_work *wk = &c->wk;
-  int n = tr->m + 1, n1 = n + 1, info = 0;
+  int n1 = tr->m + 2, info = 0;
   const int one = 1;
-  if (fresh) {
-    if (residual(c, tr, h, wk->rhs, 1)) return -1;
-    /* a-column by a difference quotient of the exact residual */
-    fw_fields ta = *tr;
-    double da = 1e-7 * tr->a;
-    ta.a += da;
-    if (residual(c, &ta, h, wk->r0, 0)) return -1;
-    for (int i = 0; i < n1; i++)
-      wk->J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
-  } else if (residual(c, tr, h, wk->rhs, 0)) {
+  if (mode == FRESH) {
+    if (jacobian(c, tr, h, wk->J)) return -1;
+  } else if (residual(c, tr, h, wk->rhs, NULL)) {
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
   stats->iterations++;
-  stats->factorizations += fresh;
-  if (fresh) {
+  if (mode == FRESH) {
+    stats->factorizations++;
     dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
     wk->lu_n = info == 0 ? n1 : 0;
     wk->lu_h = h;
     wk->lu_age = 0;
-  }
-  else
+    if (info != 0)
+      return fw_error(msg, FW_ERR_SINGULAR,
+                      "contact Jacobian singular (dgesv info = %d, n = %d)",
+                      info, n1);
+  } else {
     dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
-  if (info != 0)
-    return fw_error(msg, FW_ERR_SINGULAR,
-                    "contact Jacobian singular (dgesv info = %d, n = %d)",
-                    info, n1);
+  }
   return 0;
 }
 
@@ -277,7 +290,9 @@ double fw_newton_floor(const fw_mesh *mesh) {
 
 /* The factors of the last Jacobian serve a new solve (modified Newton
  * across solves, as CVODE keeps its Newton matrix over steps) while they
- * are of the same size, the stage coefficient h moved by at most
+ * are of the same size (no node joined or left: bordering the factors with
+ * the joined nodes' rows and columns was measured not to pay, the bordered
+ * iterations converging slower), the stage coefficient h moved by at most
  * LU_H_CHANGE of itself (CVODE's dgmax) and they served fewer than
  * LU_MAX_AGE solves (its msbp); slow contraction refreshes them within a
  * solve (CHORD_RATE), and a solve that fails on old factors is repeated
@@ -285,9 +300,11 @@ double fw_newton_floor(const fw_mesh *mesh) {
 #define LU_H_CHANGE 0.3
 #define LU_MAX_AGE 20
 
-static int reusable(const fw_work *wk, int n1, double h) {
-  return wk->lu_n == n1 && wk->lu_age < LU_MAX_AGE && h > 0 &&
-         fabs(h - wk->lu_h) <= LU_H_CHANGE * wk->lu_h;
+/* How a solve (or an iteration after the node set changed) starts. */
+static int start_mode(const fw_work *wk, int m, double h) {
+  int ok = wk->lu_n == m + 2 && wk->lu_age < LU_MAX_AGE && h > 0 &&
+           fabs(h - wk->lu_h) <= LU_H_CHANGE * wk->lu_h;
+  return ok ? CHORD : FRESH;
 }
 
 static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
@@ -303,12 +320,12 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
     return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                     "the first guess a = %.6g leaves the mesh (dN = %.6g)",
                     tr->a * c->Lx, dN);
-  int fresh = !(*stale && reusable(wk, tr->m + 2, h));
-  *stale = !fresh;
+  int mode = *stale ? start_mode(wk, tr->m, h) : FRESH;
+  *stale = mode != FRESH;
   wk->lu_age++;
   for (int it = 1; it <= NEWTON_MAXIT; it++) {
     int m = tr->m, n = m + 1;
-    int st = newton_direction(c, tr, h, fresh, stats, msg);
+    int st = newton_direction(c, tr, h, mode, stats, msg);
     if (st < 0)
       return fw_error(msg, FW_ERR_STEP_REJECTED,
                       "block dN = %.6g too large for the third-body term "
@@ -342,17 +359,19 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
      * a fresh one */
     int done = step <= tol ||
                (it > 1 && rho < 1 && step * rho / (1 - rho) <= tol) ||
-               (fresh && step <= stagnant && rho > 0.25) ||
-               (fresh && it > 4 && step <= fmax(KINK_FLOOR, stagnant) &&
+               (mode == FRESH && step <= stagnant && rho > 0.25) ||
+               (mode == FRESH && it > 4 && step <= fmax(KINK_FLOOR, stagnant) &&
                 fabs(rho - 1) < 0.1);
     prev_step = step;
     /* chord steps while they contract fast; a new Jacobian otherwise or when
      * the node set changed */
-    fresh = tr->m != m || rho > CHORD_RATE;
+    mode = rho > CHORD_RATE ? FRESH
+           : tr->m != m     ? start_mode(wk, tr->m, h)
+                            : CHORD;
     if (done && tr->m == m) {
       tr->newton_iters = it;
       /* w, s at the final (p, a) */
-      if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
+      if (residual(c, tr, h, wk->rhs, NULL) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term: "
                         "use a smaller dN", dN);

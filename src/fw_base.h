@@ -34,7 +34,7 @@ int fw_error(char *buf, int status, const char *fmt, ...)
 int fw_root_bracketed(double (*f)(double, void *), void *par, double lo,
                       double hi, double *root, const char *what, char *msg);
 
-/* LAPACK, as its own lapack.h declares it for gfortran-built libraries
+/* LAPACK and BLAS, as LAPACK's own lapack.h declares them for gfortran-built libraries
  * (LAPACK_FORTRAN_STRLEN_END): a character argument is followed by its
  * length, a size_t passed after the last argument. */
 void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
@@ -42,5 +42,10 @@ void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
 void dgetrs_(const char *trans, const int *n, const int *nrhs,
              const double *a, const int *lda, const int *ipiv, double *b,
              const int *ldb, int *info, size_t trans_len);
+/* BLAS: y = alpha A x + beta y (A m x n, column-major). */
+void dgemv_(const char *trans, const int *m, const int *n,
+            const double *alpha, const double *a, const int *lda,
+            const double *x, const int *incx, const double *beta, double *y,
+            const int *incy, size_t trans_len);
 
 #endif

@@ -76,6 +76,7 @@ typedef struct {
                    valid for a column j while X_{j+1} is an active node */
   double *t;    /* current nodes t[0..m+1]: X_0..X_{m-1}, b, a */
   double *grow; /* g(x, t_k) for one x */
+  double *gb, *ga; /* g(t_i, b), g(t_i, a) at the active fixed nodes */
   double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */
   double *ka;   /* the same row at x = a */
   double *kc;   /* the same row at x = c* */
@@ -83,6 +84,7 @@ typedef struct {
   double *rhs, *r0, *sig;  /* residual, difference-quotient residual, (6.4) */
   double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
   double *pc, *qc, *wc, *sc; /* p, q, w, s at the collocation points */
+  double *kp;   /* K p at the collocation points */
   double *bhist; /* history term B of the stage at the fixed nodes */
   double Bb;     /* ... and at the committed state's moving node b */
   double b_hist; /* where that node is */

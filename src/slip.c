@@ -9,13 +9,18 @@
 
 void fw_slip_sigma(const fw_disc *c, int n, const double *K, const double *kc,
                    const double *p, double *q, double *sig) {
-  int ic = c->mesh.ic;
+  int ic = c->mesh.ic, rows = n - ic - 1, one = 1;
+  const double unit = 1.0, zero = 0.0;
   /* q* is 0 from c* on, so also at the moving node b (index n-1 <= M) */
-  for (int j = 0; j < n; j++) q[j] = p[j] - c->qstar[j];
-  for (int i = 0; i < n; i++) {
-    double sum = 0;
-    if (i > ic)
-      for (int j = 0; j < n; j++) sum += (K[i + (size_t)j * n] - kc[j]) * q[j];
-    sig[i] = sum;
+  double kq = 0;
+  for (int j = 0; j < n; j++) {
+    q[j] = p[j] - c->qstar[j];
+    kq += kc[j] * q[j];
   }
+  for (int i = 0; i <= ic && i < n; i++) sig[i] = 0;
+  if (rows <= 0) return;
+  /* sig = K q - kc . q on the slip-zone rows */
+  dgemv_("N", &rows, &n, &unit, K + ic + 1, &n, q, &one, &zero, sig + ic + 1,
+         &one, 1);
+  for (int i = ic + 1; i < n; i++) sig[i] -= kq;
 }
