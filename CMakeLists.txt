@@ -20,11 +20,10 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -pedantic)
 endif()
 
-# OpenBLAS is Debian's fast LAPACK provider; FindLAPACK picks what BLA_VENDOR names.
-if(NOT DEFINED BLA_VENDOR)
-  set(BLA_VENDOR OpenBLAS)
-endif()
+# Any LAPACK FindLAPACK finds (the README installs OpenBLAS, Debian's fast
+# one; -DBLA_VENDOR=... picks another).
 find_package(LAPACK REQUIRED)
+message(STATUS "LAPACK: ${LAPACK_LIBRARIES}")
 find_package(GSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 

@@ -13,7 +13,15 @@
  *     unless it says otherwise. Nothing here prints, exits or aborts.
  *   - Handles are opaque. A handle's last error message (what was wrong, with
  *     the value) is read with fw_params_errmsg / fw_case_errmsg; a failed call
- *     leaves the handle as it was and usable.
+ *     leaves the handle as it was and usable. The one exception is a run
+ *     (fw_advance, fw_advance_to_steady_state): a failure keeps the blocks
+ *     accepted before it, so the case is then at an N between its N before
+ *     the call and the target, consistent there (every result, estimate and
+ *     getter as after a successful call to that N), and fw_get_cycles says
+ *     which N.
+ *   - Tiers: everything here is the stable API, covered by the ABI baseline
+ *     (abi/), except what is marked "diagnostic" (some scalar keys), whose
+ *     values are kept but whose meaning may change between minor versions.
  *   - Units: results are in the unit system the parameters were given in.
  *     Dimensionless (the paper's (6.1)): lengths in R, pressure and shear
  *     p-bar = 2p/(pi E*), q-bar = 2q/(pi mu E*), slip s-bar = s/(mu R),
@@ -158,6 +166,44 @@ FW_API const char *fw_param_name(fw_param key);
  * Owned by prm, valid until the next call on prm; "" when none. */
 FW_API const char *fw_params_errmsg(const fw_params *prm);
 
+/* ---------------------------------------------------------------- general profiles */
+
+/* Any symmetric profile f(x) = f(-x), non-decreasing for x >= 0 (the
+ * paper's section 1), instead of the flat punch with rounded edges (7.1).
+ * Lengths x and f are in the set's length unit: R (x-bar, f-bar) in the
+ * dimensionless system, metres in SI. A profile replaces d (FW_D_BAR, FW_D)
+ * and, in SI, R (the length unit is then 1 m): a set with a profile and
+ * one of those is refused by fw_case_create, naming the key. f(0) is
+ * subtracted (only differences of f enter). The stick zone (3.6)-(3.7), the
+ * initial half-width and the asymptotic state (5.1)-(5.7) are then computed
+ * by quadrature and root finding (a few ms to a few 100 ms at create); the
+ * stepping is the same as for the closed forms. Results, a(0) included,
+ * are as for the closed forms (FW_SCALAR_A0 is then the quadrature value). */
+
+/* A caller's profile: f(x) and f'(x) at x >= 0 into *f, *fprime; return 0,
+ * or non-zero to report a failure (the library then refuses the case or the
+ * step with FW_ERR_BAD_PARAM, naming x and the code). It must be a pure
+ * function of x: it is called at create and in every step, from the
+ * thread that calls the library; f' must be >= 0 (checked at every call). */
+typedef int (*fw_profile_fn)(double x, void *user, double *f, double *fprime);
+
+/* A table of n points (x[k], f[k]): x[0] = 0, x strictly ascending, f
+ * non-decreasing and not all equal, all finite, n >= 4. It is interpolated
+ * by Steffen's monotone cubic (GSL gsl_interp_steffen), continued
+ * linearly beyond x[n-1]; the case refuses a table that ends before
+ * 1.05 a_inf (the contact's reach). The arrays are copied. A refused table
+ * leaves the set unchanged; the message names the entry. */
+FW_API int fw_params_set_profile_table(fw_params *prm, size_t n,
+                                       const double *x, const double *f);
+/* A function profile (fn NULL: FW_ERR_NULL); user is passed to fn as is
+ * and must stay valid as long as any case made from the set exists (cases
+ * keep fn and user). The end of its flat part f = f(0), if any, is found by
+ * bisection (a mesh node goes there, as at d for (7.1)). */
+FW_API int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
+                                          void *user);
+/* Back to the closed form (7.1) (then d, and in SI R, are needed again). */
+FW_API int fw_params_clear_profile(fw_params *prm);
+
 /* ---------------------------------------------------------------- case */
 
 typedef struct fw_case fw_case;
@@ -260,6 +306,12 @@ FW_API int fw_get_slip(fw_case *c, size_t n, const double *x, double *out);
 FW_API int fw_get_wear(fw_case *c, size_t n, const double *x, double *out);
 FW_API int fw_get_sigma_xx(fw_case *c, size_t n, const double *x, double *out);
 
+/* Mesh nodes in [0, a(N)] of the current state: *count receives the number
+ * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,
+ * starting at 0 and ending at a(N)), nothing beyond x[cap - 1]. Useful for
+ * plotting profiles. FW_ERR_NULL (c or count NULL). */
+FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
+
 /* The asymptotic state N -> infinity (5.1)-(5.7) in closed form, at x:
  * FW_FIELD_PRESSURE p_inf (unbounded at x = +-c*, where +inf is NOT returned:
  * FW_ERR_DOMAIN), FW_FIELD_SHEAR q_inf (5.4), FW_FIELD_SIGMA_XX sigma_inf
@@ -267,6 +319,11 @@ FW_API int fw_get_sigma_xx(fw_case *c, size_t n, const double *x, double *out);
 FW_API int fw_get_asymptotic_field(fw_case *c, fw_field field, size_t n,
                                    const double *x, double *out);
 
+/* Scalar results. The stable keys are the results; the diagnostic keys
+ * (after the marked line) describe the work and the internals of the
+ * numerics: their values never change, but what they count may change
+ * between minor versions as the numerics improve (zstd's "advanced" tier).
+ * FW_SCALAR_N_STEADY and the work totals are stable. */
 typedef enum {
   FW_SCALAR_N = 0,             /* cycles done */
   FW_SCALAR_A = 1,             /* half-width a(N) */
@@ -278,21 +335,24 @@ typedef enum {
   FW_SCALAR_W_INF = 7,         /* W_inf (one side) */
   FW_SCALAR_W_REMOVED_INF = 8, /* (1 - gamma) W_inf, independent of gamma */
   FW_SCALAR_P_MAX = 9,         /* max p(x,N) over the unknown nodes */
-  FW_SCALAR_P_MIN_RAW = 10,    /* min(0, min nodal p before clipping) over the
-                                  unknown nodes (< 0 shows the
-                                  undershoot the getters clip away) */
   FW_SCALAR_A0_DISCRETE = 11,  /* a(0) of the discrete contact solver */
-  FW_SCALAR_DN_LAST = 12,      /* block size of the last accepted step */
-  FW_SCALAR_NEWTON_ITERS = 13, /* Newton iterations of the last step */
   FW_SCALAR_N_STEADY = 14,     /* N at which the running-in ended (see
                                   fw_advance_to_steady_state); FW_ERR_DOMAIN
                                   until it has been detected */
   FW_SCALAR_STEPS = 15,        /* accepted steps (cycles or blocks) so far */
   FW_SCALAR_REJECTED = 16,     /* blocks fw_advance rejected so far */
+  /* ---- diagnostic keys: values fixed, meaning may change */
+  FW_SCALAR_P_MIN_RAW = 10,    /* min(0, min nodal p before clipping) over the
+                                  unknown nodes (< 0 shows the
+                                  undershoot the getters clip away) */
+  FW_SCALAR_DN_LAST = 12,      /* block size of the last accepted step */
+  FW_SCALAR_NEWTON_ITERS = 13, /* Newton iterations of the last step */
   FW_SCALAR_ITERATIONS = 17,   /* Newton iterations so far, N = 0's and
                                   rejected steps' included: the work done */
   FW_SCALAR_FACTORIZATIONS = 18 /* of them, with a fresh Jacobian (one
-                                   dgesv each; the others reuse its LU) */
+                                   dgesv each; the others reuse the LU
+                                   factors of an earlier one, also across
+                                   steps) */
 } fw_scalar;
 
 /* FW_ERR_NULL (c or value NULL), FW_ERR_BAD_ARGUMENT (an unknown key). */
@@ -346,50 +406,6 @@ FW_API int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
  * FW_FIELD_SIGMA_XX for FW_ERROR_MESH only. */
 FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
                               size_t n, const double *x, double *out);
-
-/* Mesh nodes in [0, a(N)] of the current state: *count receives the number
- * of nodes; if x is not NULL, up to cap nodes are written to x (ascending,
- * starting at 0 and ending at a(N)), nothing beyond x[cap - 1]. Useful for
- * plotting profiles. FW_ERR_NULL (c or count NULL). */
-FW_API int fw_get_nodes(fw_case *c, size_t cap, double *x, size_t *count);
-
-/* ---------------------------------------------------------------- general profiles */
-
-/* Any symmetric profile f(x) = f(-x), non-decreasing for x >= 0 (the
- * paper's section 1), instead of the flat punch with rounded edges (7.1).
- * Lengths x and f are in the set's length unit: R (x-bar, f-bar) in the
- * dimensionless system, metres in SI. A profile replaces d (FW_D_BAR, FW_D)
- * and, in SI, R (the length unit is then 1 m): a set with a profile and
- * one of those is refused by fw_case_create, naming the key. f(0) is
- * subtracted (only differences of f enter). The stick zone (3.6)-(3.7), the
- * initial half-width and the asymptotic state (5.1)-(5.7) are then computed
- * by quadrature and root finding (a few ms to a few 100 ms at create); the
- * stepping is the same as for the closed forms. Results, a(0) included,
- * are as for the closed forms (FW_SCALAR_A0 is then the quadrature value). */
-
-/* A caller's profile: f(x) and f'(x) at x >= 0 into *f, *fprime; return 0,
- * or non-zero to report a failure (the library then refuses the case or the
- * step with FW_ERR_BAD_PARAM, naming x and the code). It must be a pure
- * function of x: it is called at create and in every step, from the
- * thread that calls the library; f' must be >= 0 (checked at every call). */
-typedef int (*fw_profile_fn)(double x, void *user, double *f, double *fprime);
-
-/* A table of n points (x[k], f[k]): x[0] = 0, x strictly ascending, f
- * non-decreasing and not all equal, all finite, n >= 4. It is interpolated
- * by Steffen's monotone cubic (GSL gsl_interp_steffen), continued
- * linearly beyond x[n-1]; the case refuses a table that ends before
- * 1.05 a_inf (the contact's reach). The arrays are copied. A refused table
- * leaves the set unchanged; the message names the entry. */
-FW_API int fw_params_set_profile_table(fw_params *prm, size_t n,
-                                       const double *x, const double *f);
-/* A function profile (fn NULL: FW_ERR_NULL); user is passed to fn as is
- * and must stay valid as long as any case made from the set exists (cases
- * keep fn and user). The end of its flat part f = f(0), if any, is found by
- * bisection (a mesh node goes there, as at d for (7.1)). */
-FW_API int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
-                                          void *user);
-/* Back to the closed form (7.1) (then d, and in SI R, are needed again). */
-FW_API int fw_params_clear_profile(fw_params *prm);
 
 #ifdef __cplusplus
 }

@@ -34,10 +34,35 @@
 
 enum { FAIL_NONE, FAIL_RC, FAIL_NONFINITE, FAIL_SLOPE };
 
+/* cquad's workspace, allocated here: gsl_integration_cquad_workspace_alloc
+ * reports a failed allocation through GSL's error handler, which aborts by
+ * default. */
+static gsl_integration_cquad_workspace *cquad_alloc(size_t n) {
+  gsl_integration_cquad_workspace *w = malloc(sizeof *w);
+  if (!w) return NULL;
+  w->size = n;
+  w->ivals = malloc(n * sizeof *w->ivals);
+  w->heap = malloc(n * sizeof *w->heap);
+  if (!w->ivals || !w->heap) {
+    free(w->ivals);
+    free(w->heap);
+    free(w);
+    return NULL;
+  }
+  return w;
+}
+
+static void cquad_free(gsl_integration_cquad_workspace *w) {
+  if (!w) return;
+  free(w->ivals);
+  free(w->heap);
+  free(w);
+}
+
 void fw_gprofile_free(fw_gprofile *gp) {
   if (!gp) return;
   fw_table_free(gp->table);
-  if (gp->cq) gsl_integration_cquad_workspace_free(gp->cq);
+  cquad_free(gp->cq);
   for (int q = 2; q <= GL_ORDER; q++)
     if (gp->gl[q]) gsl_integration_glfixed_table_free(gp->gl[q]);
   free(gp);
@@ -52,7 +77,7 @@ static int with_workspace(fw_gprofile *gp, fw_gprofile **out, char *msg) {
     for (int q = 2; q <= GL_ORDER; q++)
       ok = ok && (gp->gl[q] = gsl_integration_glfixed_table_alloc(q));
   else
-    ok = (gp->cq = gsl_integration_cquad_workspace_alloc(CQUAD_INTERVALS)) != NULL;
+    ok = (gp->cq = cquad_alloc(CQUAD_INTERVALS)) != NULL;
   if (!ok) {
     fw_gprofile_free(gp);
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile quadrature)");

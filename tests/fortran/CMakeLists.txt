@@ -15,3 +15,8 @@ target_link_libraries(fortran_profile PRIVATE fretwear_fortran)
 add_test(NAME fortran.profile COMMAND fortran_profile)
 set_tests_properties(fortran.twin fortran.errors fortran.profile PROPERTIES LABELS fortran
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+add_test(NAME fortran.constants
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/fretwear.h
+          -DFORTRAN=${PROJECT_SOURCE_DIR}/fortran/fretwear_c.f90
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/constants.cmake)
+set_tests_properties(fortran.constants PROPERTIES LABELS fortran)
