@@ -12,14 +12,16 @@
  * the controller then grows the block from there.
  *
  * Newton starts from the last two states extrapolated to the block's end
- * and stops at a thousandth of rtol (as CVODE predicts, and ties its
+ * and stops at a hundredth of rtol (as CVODE predicts, and ties its
  * nonlinear tolerance to the error test), not at the rounding floor. */
 #include <math.h>
 #include "fw_integ.h"
 
 /* Newton's tolerance over rtol: the iteration error (p, a ~ 1 in the scaled
- * units) a thousandth of what the block may commit */
-#define NEWTON_SHARE 1e-3
+ * units) a hundredth of what the block may commit (measured on the paper's
+ * case: 1e-1 leaves the stepping errors of a and W as they are at 1e-3,
+ * to 2 %, with a third fewer iterations; 1e-2 keeps a margin) */
+#define NEWTON_SHARE 1e-2
 
 /* Solve a step of dN into ig->trial and estimate its local error (*err: 1 =
  * at the tolerance) into ig->est_trial; the committed state is untouched. */
