@@ -10,6 +10,7 @@
  * the dimensionless system only when stresses are asked for. */
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "fw_internal.h"
@@ -104,6 +105,32 @@ const char *fw_params_errmsg(const fw_params *prm) {
   return prm ? prm->msg : "NULL parameter set";
 }
 
+/* A bound as the user writes it: the open bounds (nudged inside by one
+ * ulp in KEYS) as "> 0", "< 1", the closed ones as ">= 0", "<= 1e6". */
+static void bound_in_words(double b, int upper, char *buf, size_t cap) {
+  if (b == POS || b == -BELOW1 || b == BELOW1 || b == BELOWHALF)
+    snprintf(buf, cap, "%s %g", upper ? "<" : ">",
+             b == POS ? 0.0 : b == BELOWHALF ? 0.5 : b > 0 ? 1.0 : -1.0);
+  else
+    snprintf(buf, cap, "%s %g", upper ? "<=" : ">=", b);
+}
+
+/* "> 0", ">= 0 and < 1", "from 16 to 4000" (integers). */
+static void bounds_in_words(const key_info *k, char *buf, size_t cap) {
+  char lo[32], hi[32];
+  if (k->integer) {
+    snprintf(buf, cap, "a whole number from %g to %g", k->lo, k->hi);
+    return;
+  }
+  bound_in_words(k->lo, 0, lo, sizeof lo);
+  if (isinf(k->hi)) {
+    snprintf(buf, cap, "%s", lo);
+    return;
+  }
+  bound_in_words(k->hi, 1, hi, sizeof hi);
+  snprintf(buf, cap, "%s and %s", lo, hi);
+}
+
 static int sys_of(fw_units u) {
   return u == FW_UNITS_SI ? SYS_SI : SYS_DIMLESS;
 }
@@ -117,19 +144,25 @@ int fw_params_set(fw_params *prm, fw_param key, double value) {
   const key_info *k = &KEYS[i];
   if (!(k->sys & sys_of(prm->units)))
     return fw_error(prm->msg, FW_ERR_UNKNOWN_KEY,
-                    "%s belongs to the %s unit system, this set is %s",
+                    "%s belongs to the %s unit system, this set is %s "
+                    "(a set for %s is made with fw_params_create(%s))",
                     k->name, k->sys == SYS_SI ? "SI" : "dimensionless",
-                    prm->units == FW_UNITS_SI ? "SI" : "dimensionless");
-  if (!(value >= k->lo && value <= k->hi)) /* also refuses NaN */
-    return fw_error(prm->msg, FW_ERR_BAD_PARAM,
-                    "%s = %.17g is outside [%.17g, %.17g]", k->name, value,
-                    k->lo, k->hi);
-  if (!isfinite(value))
-    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %g is not finite",
-                    k->name, value);
+                    prm->units == FW_UNITS_SI ? "SI" : "dimensionless",
+                    k->name,
+                    k->sys == SYS_SI ? "FW_UNITS_SI" : "FW_UNITS_DIMENSIONLESS");
+  if (isnan(value) || (!isfinite(value) && value >= k->lo && value <= k->hi))
+    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %g is not a finite "
+                    "number", k->name, value);
+  if (!(value >= k->lo && value <= k->hi)) {
+    char range[96];
+    bounds_in_words(k, range, sizeof range);
+    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %.17g: %s must be %s",
+                    k->name, value, k->name, range);
+  }
   if (k->integer && value != floor(value))
-    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %.17g is not an integer",
-                    k->name, value);
+    return fw_error(prm->msg, FW_ERR_BAD_PARAM,
+                    "%s = %.17g: %s must be a whole number", k->name, value,
+                    k->name);
   prm->value[i] = value;
   prm->set[i] = 1;
   prm->msg[0] = '\0';
@@ -192,7 +225,8 @@ static int from_dimensionless(const fw_params *prm, fw_model *m, char *msg) {
   }
   if (m->Q > m->P)
     return fw_error(msg, FW_ERR_BAD_PARAM,
-                    "Q_bar = %.17g > P_bar = %.17g means Q* < 0", m->Q, m->P);
+                    "Q_bar = %.17g must be <= P_bar = %.17g (a larger Q_bar "
+                    "means a negative Q*)", m->Q, m->P);
   m->Lx = m->Lp = m->Lq = m->Ls = m->Lw = m->LW = 1.0;
   return FW_OK;
 }
@@ -214,8 +248,8 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
   }
   if (!(Qs < m->mu * P))
     return fw_error(msg, FW_ERR_BAD_PARAM,
-                    "Q_star = %.17g >= mu P = %.17g: gross slip, no stick zone",
-                    Qs, m->mu * P);
+                    "Q_star = %.17g must be < mu P = %.17g (Q_star >= mu P is "
+                    "gross slip: no stick zone)", Qs, m->mu * P);
   double Es = E / (2.0 * (1.0 - nu * nu));
   m->P = 2.0 * P / (M_PI * R * Es);
   /* Q* = 0 gives Q-bar = P-bar exactly: the no-slip case (case.c) */
@@ -230,11 +264,14 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
       {FW_KAPPA_BAR, m->kappa}, {FW_KT_BAR, m->kt}};
   for (size_t i = 0; i < sizeof derived / sizeof derived[0]; i++) {
     const key_info *k = &KEYS[key_index(derived[i].key)];
-    if (!(derived[i].v >= k->lo && derived[i].v <= k->hi))
+    if (!(derived[i].v >= k->lo && derived[i].v <= k->hi)) {
+      char range[96];
+      bounds_in_words(k, range, sizeof range);
       return fw_error(msg, FW_ERR_BAD_PARAM,
-                      "the SI values give %s = %.6g, outside [%.6g, %.6g] "
-                      "(check the units of E, R, P, Kw, kappa, kt)",
-                      k->name, derived[i].v, k->lo, k->hi);
+                      "the SI values give %s = %.6g, and %s must be %s "
+                      "(check the units of E, R, P, Kw, kappa, kt: Pa, m, "
+                      "N/m, 1/Pa)", k->name, derived[i].v, k->name, range);
+    }
   }
   m->Lx = R;
   m->Lp = M_PI * Es / 2.0;

@@ -68,10 +68,12 @@ static int build(size_t n, const double *x, const double *f, double f0,
   return FW_OK;
 }
 
+/* Points are named as the user counts them, from 1 (point k + 1 is x[k]). */
 int fw_table_create(size_t n, const double *x, const double *f,
                     fw_table **out, char *msg) {
   if (!x || !f)
-    return fw_error(msg, FW_ERR_NULL, "profile table: x or f is NULL");
+    return fw_error(msg, FW_ERR_NULL, "profile table: the array of %s is "
+                    "NULL", !x ? "x" : "f");
   if (n < FW_TABLE_MIN)
     return fw_error(msg, FW_ERR_BAD_PARAM,
                     "profile table: %zu points, at least %d are needed", n,
@@ -80,26 +82,27 @@ int fw_table_create(size_t n, const double *x, const double *f,
     if (!isfinite(x[k]) || !isfinite(f[k]))
       return fw_error(msg, FW_ERR_BAD_PARAM,
                       "profile table: point %zu (x = %g, f = %g) is not "
-                      "finite", k, x[k], f[k]);
+                      "finite", k + 1, x[k], f[k]);
   if (x[0] != 0.0)
     return fw_error(msg, FW_ERR_BAD_PARAM,
-                    "profile table: x[0] = %.17g; the table starts at the "
-                    "centre x = 0 (the profile is symmetric)", x[0]);
+                    "profile table: point 1 has x = %.15g; the table must "
+                    "start at the centre, x = 0 (the profile is symmetric)",
+                    x[0]);
   for (size_t k = 1; k < n; k++) {
     if (!(x[k] > x[k - 1]))
       return fw_error(msg, FW_ERR_BAD_PARAM,
-                      "profile table: x[%zu] = %.17g is not above x[%zu] = "
-                      "%.17g (x must ascend strictly)", k, x[k], k - 1,
-                      x[k - 1]);
+                      "profile table: point %zu has x = %.15g, not above "
+                      "x = %.15g of point %zu (x must increase from point "
+                      "to point)", k + 1, x[k], x[k - 1], k);
     if (!(f[k] >= f[k - 1]))
       return fw_error(msg, FW_ERR_BAD_PARAM,
-                      "profile table: f[%zu] = %.17g is below f[%zu] = %.17g "
-                      "(f must be non-decreasing for x >= 0)", k, f[k],
-                      k - 1, f[k - 1]);
+                      "profile table: point %zu has f = %.15g, below "
+                      "f = %.15g of point %zu (f must not decrease from the "
+                      "centre outwards)", k + 1, f[k], f[k - 1], k);
   }
   if (!(f[n - 1] > f[0]))
     return fw_error(msg, FW_ERR_BAD_PARAM,
-                    "profile table: f is constant (%.17g): a flat punch "
+                    "profile table: f is constant (%.15g): a flat punch "
                     "with sharp edges has no bounded contact", f[0]);
   return build(n, x, f, f[0], out, msg);
 }

@@ -4,6 +4,7 @@
  * the unit system is known and they go into an fw_params.
  */
 #include "case_file.h"
+#include "keys.h"
 #include "profile_input.h"
 
 #include <ctype.h>
@@ -13,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include <ini.h>
 
@@ -21,6 +23,10 @@
 
 /* Largest report cycle count: whole numbers stay exact up to 2^53. */
 #define MAX_REPORT 9007199254740992.0
+/* Most entries logspace(...) may give. */
+#define MAX_LOGSPACE 10000
+/* A table reaching beyond this x (m) in an SI case looks like mm given as m. */
+#define REACH_HINT_M 0.05
 
 /* Keys that go into the fw_params, named by fw_param_name. Which unit system
  * a key belongs to, and its bounds, are checked by fw_params_set. */
@@ -59,7 +65,10 @@ typedef struct {
 
 struct parser {
   FILE *fp;
-  int line; /* line just read */
+  int line;     /* line just read */
+  int indented; /* it starts with a blank: it may continue a list */
+  int entries;  /* key = value lines seen */
+  int report_line; /* last line of the report list (0: none yet) */
   case_file *cf;
   pending_value values[N_PARAMS];
   size_t n_values;
@@ -72,6 +81,10 @@ struct parser {
   int profile_table;
   char table[1024];
   int table_line, x_line, f_line, last_list_line;
+  int columns_line, x_unit_line, f_unit_line;
+  int col_x, col_f;       /* 1-based columns of the table file */
+  double x_scale, f_scale; /* to metres (x_unit, f_unit) */
+  number_list plines;     /* the file line of each point of the table */
   number_list px, pf;
   const char *last_list; /* "x" or "f": an indented line continues it */
 };
@@ -110,17 +123,61 @@ static const char *parse_number(const char *text, double *out) {
 /* ------------------------------------------------------------ options */
 
 static int set_profile(parser *ps, const char *value) {
-  if (strcmp(value, "table") == 0)
+  if (strcasecmp(value, "table") == 0)
     ps->profile_table = 1;
-  else if (strcmp(value, "flat_rounded") != 0)
+  else if (strcasecmp(value, "flat_rounded") != 0)
     return fail(ps, "profile = '%s': expected flat_rounded or table", value);
   return 1;
 }
 
 /* [profile] table = FILE, or x = ..., f = ... (comma-separated, continued
  * on indented lines, which inih hands over as the same key again). */
+/* x_unit, f_unit = m, mm or um: the factor to metres. */
+static int set_length_unit(parser *ps, const char *name, const char *value,
+                           double *scale) {
+  if (strcasecmp(value, "m") == 0)
+    *scale = 1.0;
+  else if (strcasecmp(value, "mm") == 0)
+    *scale = 1e-3;
+  else if (strcasecmp(value, "um") == 0)
+    *scale = 1e-6;
+  else
+    return fail(ps, "%s = '%s': expected m, mm or um", name, value);
+  return 1;
+}
+
+/* columns = X, F: the columns of x and f in the table file, from 1. */
+static int set_columns(parser *ps, const char *value) {
+  int cx, cf, used;
+  if (sscanf(value, " %d , %d %n", &cx, &cf, &used) != 2 ||
+      value[used] != '\0' || cx < 1 || cf < 1 || cx == cf)
+    return fail(ps, "columns = '%s': expected two different column numbers "
+                "counted from 1, e.g. columns = 1, 2", value);
+  ps->col_x = cx;
+  ps->col_f = cf;
+  return 1;
+}
+
+/* The keys of [profile] given once each: columns, x_unit, f_unit. */
+static int handle_profile_option(parser *ps, const char *name,
+                                 const char *value, int *line) {
+  if (*line != 0)
+    return fail(ps, "%s given twice (first on line %d)", name, *line);
+  *line = ps->line;
+  if (strcmp(name, "columns") == 0)
+    return set_columns(ps, value);
+  return set_length_unit(ps, name, value,
+                         name[0] == 'x' ? &ps->x_scale : &ps->f_scale);
+}
+
 static int handle_profile(parser *ps, const char *name, const char *value) {
   char why[CLI_ERR_LEN];
+  if (strcmp(name, "columns") == 0)
+    return handle_profile_option(ps, name, value, &ps->columns_line);
+  if (strcmp(name, "x_unit") == 0)
+    return handle_profile_option(ps, name, value, &ps->x_unit_line);
+  if (strcmp(name, "f_unit") == 0)
+    return handle_profile_option(ps, name, value, &ps->f_unit_line);
   int *line = strcmp(name, "table") == 0 ? &ps->table_line
               : strcmp(name, "x") == 0   ? &ps->x_line
               : strcmp(name, "f") == 0   ? &ps->f_line
@@ -148,9 +205,9 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
 }
 
 static int set_units(parser *ps, const char *value) {
-  if (strcmp(value, "dimensionless") == 0)
+  if (strcasecmp(value, "dimensionless") == 0)
     ps->cf->units = FW_UNITS_DIMENSIONLESS;
-  else if (strcmp(value, "si") == 0)
+  else if (strcasecmp(value, "si") == 0)
     ps->cf->units = FW_UNITS_SI;
   else
     return fail(ps, "units = '%s': expected dimensionless or si", value);
@@ -179,9 +236,9 @@ static int set_dN_max(parser *ps, const char *value) {
 /* The time scheme of the blocks: bdf2 (the default here: L-stable, so the
  * growing blocks never ring) or trapezoid (the paper's rule (6.3)). */
 static int set_scheme(parser *ps, const char *value) {
-  if (strcmp(value, "bdf2") == 0)
+  if (strcasecmp(value, "bdf2") == 0)
     ps->cf->scheme = FW_SCHEME_BDF2;
-  else if (strcmp(value, "trapezoid") == 0)
+  else if (strcasecmp(value, "trapezoid") == 0)
     ps->cf->scheme = FW_SCHEME_TRAPEZOID;
   else
     return fail(ps, "scheme = '%s': expected bdf2 or trapezoid", value);
@@ -191,9 +248,9 @@ static int set_scheme(parser *ps, const char *value) {
 /* How the blocks are chosen: adaptive (the default: fw_advance, local error
  * control against rtol, atol) or growing (dN = max(1, dN_ratio N)). */
 static int set_stepping(parser *ps, const char *value) {
-  if (strcmp(value, "adaptive") == 0)
+  if (strcasecmp(value, "adaptive") == 0)
     ps->cf->adaptive = 1;
-  else if (strcmp(value, "growing") == 0)
+  else if (strcasecmp(value, "growing") == 0)
     ps->cf->adaptive = 0;
   else
     return fail(ps, "stepping = '%s': expected adaptive or growing", value);
@@ -203,29 +260,98 @@ static int set_stepping(parser *ps, const char *value) {
 /* Whether every report also carries the mesh-error estimate (a companion
  * run on twice the nodes). */
 static int set_mesh_error(parser *ps, const char *value) {
-  if (strcmp(value, "yes") == 0)
+  if (strcasecmp(value, "yes") == 0)
     ps->cf->mesh_error = 1;
-  else if (strcmp(value, "no") == 0)
+  else if (strcasecmp(value, "no") == 0)
     ps->cf->mesh_error = 0;
   else
     return fail(ps, "mesh_error = '%s': expected yes or no", value);
   return 1;
 }
 
-/* One entry of the report list, already cut out and trimmed. */
-static int add_report(parser *ps, const char *tok) {
+/* Append N to the report list (ascending whole numbers). */
+static int push_report(parser *ps, double v, const char *tok) {
   case_file *cf = ps->cf;
-  double v;
-  const char *why = parse_number(tok, &v);
-  if (why != NULL)
-    return fail(ps, "report entry '%s': %s", tok, why);
+  double *nr;
+  if (cf->report_steady || cf->report_inf)
+    return fail(ps, "report entry %s: steady and inf come last in the list",
+                tok);
   if (v <= 0.0 || v != floor(v) || v > MAX_REPORT)
     return fail(ps, "report entry %s: must be a whole number of cycles > 0",
                 tok);
   if (cf->n_report > 0 && v <= cf->report[cf->n_report - 1])
-    return fail(ps, "report entry %s: the list must be ascending", tok);
+    return fail(ps, "report entry %s: the list must be ascending (%.17g "
+                "comes before it)", tok, cf->report[cf->n_report - 1]);
+  nr = realloc(cf->report, (cf->n_report + 1) * sizeof *nr);
+  if (nr == NULL)
+    return fail(ps, "out of memory");
+  cf->report = nr;
   cf->report[cf->n_report++] = v;
   return 1;
+}
+
+/* logspace(FROM, TO, COUNT): COUNT cycle counts from FROM to TO, evenly
+ * spaced in log N, each rounded to a whole number. */
+static int add_logspace(parser *ps, const char *tok) {
+  double from, to, count, lf, lt;
+  char num[3][64];
+  const char *why = NULL;
+  int used = 0, k;
+  if (sscanf(tok, "logspace ( %63[^, ] , %63[^, ] , %63[^) ] ) %n", num[0],
+             num[1], num[2], &used) != 3 || tok[used] != '\0')
+    return fail(ps, "report entry '%s': expected logspace(FROM, TO, COUNT)",
+                tok);
+  if ((why = parse_number(num[0], &from)) != NULL ||
+      (why = parse_number(num[1], &to)) != NULL ||
+      (why = parse_number(num[2], &count)) != NULL)
+    return fail(ps, "report entry '%s': %s", tok, why);
+  if (!(from >= 1.0) || !(to > from) || count != floor(count) ||
+      count < 2 || count > MAX_LOGSPACE)
+    return fail(ps, "report entry '%s': needs 1 <= FROM < TO and a whole "
+                "COUNT from 2 to %d", tok, MAX_LOGSPACE);
+  lf = log10(from);
+  lt = log10(to);
+  for (k = 0; k < (int)count; k++) {
+    double v = k == 0 ? from
+               : k == (int)count - 1
+                   ? to
+                   : pow(10.0, lf + (lt - lf) * k / (count - 1.0));
+    double r = floor(v + 0.5);
+    if (ps->cf->n_report > 0 && r <= ps->cf->report[ps->cf->n_report - 1])
+      return fail(ps, "report entry '%s': entries %d and %d both round to "
+                  "%.17g cycles; give fewer entries or a wider range", tok,
+                  k, k + 1, r);
+    if (!push_report(ps, r, tok))
+      return 0;
+  }
+  return 1;
+}
+
+/* One entry of the report list, already cut out and trimmed: a cycle
+ * count, logspace(...), steady or inf. */
+static int add_report(parser *ps, const char *tok) {
+  case_file *cf = ps->cf;
+  double v;
+  const char *why;
+  if (strcasecmp(tok, "steady") == 0) {
+    if (cf->report_steady || cf->report_inf)
+      return fail(ps, "report entry steady: given twice or after inf");
+    cf->report_steady = 1;
+    return 1;
+  }
+  if (strcasecmp(tok, "inf") == 0) {
+    if (cf->report_inf)
+      return fail(ps, "report entry inf: given twice");
+    cf->report_inf = 1;
+    return 1;
+  }
+  if (strncasecmp(tok, "logspace", 8) == 0)
+    return add_logspace(ps, tok);
+  why = parse_number(tok, &v);
+  if (why != NULL)
+    return fail(ps, "report entry '%s': %s (expected a cycle count, "
+                "logspace(FROM, TO, COUNT), steady or inf)", tok, why);
+  return push_report(ps, v, tok);
 }
 
 /* Cut the entry [p, p + len) of a list into tok without surrounding blanks;
@@ -244,21 +370,29 @@ static int cut_entry(const char *p, size_t len, char *tok, size_t cap) {
   return 1;
 }
 
-/* "1e3, 1e4, ...": comma-separated, blanks allowed around entries. */
+/* Length of the entry at p: up to the next comma outside parentheses. */
+static size_t entry_length(const char *p) {
+  size_t len = 0;
+  int depth = 0;
+  for (; p[len] != '\0' && (depth > 0 || p[len] != ','); len++)
+    depth += (p[len] == '(') - (p[len] == ')');
+  return len;
+}
+
+/* "1e3, 1e4, ...": comma-separated, blanks allowed around entries; a
+ * trailing comma is allowed (the list goes on on the next, indented,
+ * line). */
 static int set_report(parser *ps, const char *value) {
-  case_file *cf = ps->cf;
-  size_t cap = 1;
   const char *p;
-  for (p = value; *p != '\0'; p++)
-    cap += (*p == ',');
-  cf->report = malloc(cap * sizeof *cf->report);
-  if (cf->report == NULL)
-    return fail(ps, "out of memory");
+  ps->report_line = ps->line;
   for (p = value;; p++) {
-    char tok[64];
-    size_t len = strcspn(p, ",");
-    if (!cut_entry(p, len, tok, sizeof tok))
+    char tok[128];
+    size_t len = entry_length(p);
+    if (!cut_entry(p, len, tok, sizeof tok)) {
+      if (p[len] == '\0' && p != value && p[-1] == ',')
+        return 1; /* a trailing comma */
       return fail(ps, "report = '%s': empty or overlong entry", value);
+    }
     if (!add_report(ps, tok))
       return 0;
     p += len;
@@ -279,6 +413,9 @@ static const option_spec OPTIONS[] = {
 /* ------------------------------------------------------------ entries */
 
 static int handle_option(parser *ps, size_t i, const char *value) {
+  if (OPTIONS[i].set == set_report && ps->indented &&
+      ps->report_line == ps->line - 1)
+    return set_report(ps, value); /* a continuation line */
   if (ps->options_seen & (1u << i))
     return fail(ps, "%s given twice", OPTIONS[i].name);
   ps->options_seen |= 1u << i;
@@ -325,6 +462,7 @@ static int on_entry(void *user, const char *section, const char *name,
   size_t i;
   if (ps->fail_line != 0)
     return 1; /* only the first problem is reported */
+  ps->entries++;
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
@@ -348,6 +486,7 @@ static char *read_line(char *str, int num, void *stream) {
   if (fgets(str, num, ps->fp) == NULL)
     return NULL;
   ps->line++;
+  ps->indented = str[0] == ' ' || str[0] == '\t';
   len = strlen(str);
   if (len + 1 == (size_t)num && str[len - 1] != '\n') {
     int ch = getc(ps->fp);
@@ -360,6 +499,19 @@ static char *read_line(char *str, int num, void *stream) {
 }
 
 /* ------------------------------------------------------------ finishing */
+
+/* A key of the other unit system: say which, and the fix. */
+static void other_system(parser *ps, const char *name) {
+  if (ps->cf->units == FW_UNITS_SI)
+    fail(ps, "%s is a key of dimensionless cases, and this case has "
+         "units = si: give the SI keys (E, nu, R, d, P, Q_star, mu, Kw), or "
+         "remove units = si", name);
+  else
+    fail(ps, "%s is a key of SI cases, and this case is dimensionless%s: "
+         "add units = si to [case] (or give the dimensionless keys P_bar, "
+         "Q_bar, Kw_bar, d_bar)", name,
+         ps->options_seen & 2u ? "" : " (units is not given)");
+}
 
 /* Move the pending values into a new fw_params of the case's units. */
 static int build_params(parser *ps) {
@@ -374,6 +526,10 @@ static int build_params(parser *ps) {
     const pending_value *pv = &ps->values[i];
     ps->line = pv->line;
     st = fw_params_set(cf->prm, pv->spec->key, pv->value);
+    if (st == FW_ERR_UNKNOWN_KEY) {
+      other_system(ps, fw_param_name(pv->spec->key));
+      return -1;
+    }
     if (st != FW_OK) {
       const char *msg = fw_params_errmsg(cf->prm);
       if (msg[0] != '\0') /* the library's message names key and value */
@@ -383,8 +539,34 @@ static int build_params(parser *ps) {
              fw_strerror(st));
       return -1;
     }
+    cf->inputs[cf->n_inputs].name = fw_param_name(pv->spec->key);
+    cf->inputs[cf->n_inputs].value = pv->value;
+    cf->inputs[cf->n_inputs].line = pv->line;
+    cf->n_inputs++;
   }
   return 0;
+}
+
+static void scale(number_list *l, double factor) {
+  size_t i;
+  for (i = 0; i < l->n; i++)
+    l->v[i] *= factor;
+}
+
+/* The library refused the points: its message, with the file line of the
+ * point it names ("point K", counted from 1) when they come from a file. */
+static void profile_refused(parser *ps) {
+  const char *msg = fw_params_errmsg(ps->cf->prm);
+  const char *at = strstr(msg, "point ");
+  unsigned long k = 0;
+  if (ps->table_line && at != NULL && sscanf(at, "point %lu", &k) == 1 &&
+      k >= 1 && k <= ps->plines.n)
+    snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: %s",
+             ps->table, ps->plines.v[k - 1], msg);
+  else
+    snprintf(ps->err, ps->errlen, "[profile]%s%s: %s",
+             ps->table_line ? " table = " : "",
+             ps->table_line ? ps->table : "", msg);
 }
 
 /* The table of [profile] into the parameter set: its points from the CSV
@@ -410,8 +592,14 @@ static int build_profile(parser *ps) {
     else
       snprintf(full, sizeof full, "%.*s/%s", (int)(slash - ps->path),
                ps->path, ps->table);
-    if (profile_csv_read(full, &ps->px, &ps->pf, ps->err, ps->errlen) != 0)
+    if (profile_file_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
+                          &ps->plines, ps->err, ps->errlen) != 0)
       return -1;
+    if (ps->px.n == 0) {
+      snprintf(ps->err, ps->errlen, "[profile] table = %s: the file has no "
+               "points", ps->table);
+      return -1;
+    }
   } else if (!ps->x_line || !ps->f_line) {
     snprintf(ps->err, ps->errlen,
              "profile = table needs [profile] table = FILE, or x and f");
@@ -421,13 +609,20 @@ static int build_profile(parser *ps) {
              ps->px.n, ps->pf.n);
     return -1;
   }
-  if (fw_params_set_profile_table(ps->cf->prm, ps->px.n, ps->px.v,
-                                  ps->pf.v) != FW_OK) {
-    snprintf(ps->err, ps->errlen, "[profile]%s%s: %s",
-             ps->table_line ? " " : "", ps->table_line ? ps->table : "",
-             fw_params_errmsg(ps->cf->prm));
+  if ((ps->x_unit_line || ps->f_unit_line) && ps->cf->units != FW_UNITS_SI) {
+    snprintf(ps->err, ps->errlen, "[profile] x_unit and f_unit need "
+             "units = si (dimensionless tables are in x/R, f/R)");
     return -1;
   }
+  scale(&ps->px, ps->x_scale);
+  scale(&ps->pf, ps->f_scale);
+  if (fw_params_set_profile_table(ps->cf->prm, ps->px.n, ps->px.v,
+                                  ps->pf.v) != FW_OK) {
+    profile_refused(ps);
+    return -1;
+  }
+  ps->cf->profile_table = 1;
+  ps->cf->profile_reach = ps->px.v[ps->px.n - 1];
   return 0;
 }
 
@@ -436,8 +631,14 @@ static int finish(parser *ps) {
   case_file *cf = ps->cf;
   double v;
   int st;
-  if (cf->n_report == 0) {
-    snprintf(ps->err, ps->errlen, "[solver] report is missing");
+  if (ps->entries == 0) {
+    snprintf(ps->err, ps->errlen, "no [case] or [solver] keys: this is not "
+             "a fretwear case file (fretwear init si > case.ini writes one)");
+    return -1;
+  }
+  if (cf->n_report == 0 && !cf->report_steady && !cf->report_inf) {
+    snprintf(ps->err, ps->errlen, "[solver] report is missing: add for "
+             "example report = 1e3, 1e4, 1e5, 1e6");
     return -1;
   }
   if (build_params(ps) != 0 || build_profile(ps) != 0)
@@ -506,6 +707,9 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   cf->scheme = FW_SCHEME_BDF2;
   cf->adaptive = 1;
   set_name(cf, path);
+  ps.col_x = 1;
+  ps.col_f = 2;
+  ps.x_scale = ps.f_scale = 1.0;
   ps.cf = cf;
   ps.err = err;
   ps.errlen = errlen;
@@ -516,9 +720,18 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
     rc = finish(&ps);
   number_list_free(&ps.px);
   number_list_free(&ps.pf);
+  number_list_free(&ps.plines);
   if (rc != 0)
     case_file_free(cf);
   return rc;
+}
+
+/* A NUL byte in the first kilobytes: not a text file. */
+static int looks_binary(FILE *fp) {
+  char buf[4096];
+  size_t n = fread(buf, 1, sizeof buf, fp);
+  rewind(fp);
+  return memchr(buf, '\0', n) != NULL;
 }
 
 int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
@@ -527,6 +740,13 @@ int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
   if (fp == NULL) {
     memset(cf, 0, sizeof *cf);
     snprintf(err, errlen, "cannot open: %s", strerror(errno));
+    return -1;
+  }
+  if (looks_binary(fp)) {
+    memset(cf, 0, sizeof *cf);
+    fclose(fp);
+    snprintf(err, errlen, "not a text file: a case file is an INI text "
+             "(fretwear init si > case.ini writes one)");
     return -1;
   }
   rc = case_file_read_stream(fp, path, cf, err, errlen);
@@ -538,6 +758,18 @@ void case_file_free(case_file *cf) {
   fw_params_destroy(cf->prm);
   free(cf->report);
   memset(cf, 0, sizeof *cf);
+}
+
+size_t case_file_n_records(const case_file *cf) {
+  return 1 + cf->n_report + (size_t)cf->report_steady + (size_t)cf->report_inf;
+}
+
+const char *case_file_hint(const case_file *cf) {
+  if (cf->units == FW_UNITS_SI && cf->profile_table &&
+      cf->profile_reach > REACH_HINT_M)
+    return " (the profile table reaches x = %g m: if its numbers are in mm, "
+           "add x_unit = mm and f_unit = mm to [profile])";
+  return NULL;
 }
 
 const char *case_file_units_name(fw_units units) {

@@ -14,6 +14,16 @@
 /* Size of the error buffers the CLI passes around. */
 #define CLI_ERR_LEN 512
 
+/* A [case] or [solver] number as read, for the JSON echo. */
+typedef struct {
+  const char *name; /* fw_param_name: static */
+  double value;
+  int line;
+} case_input;
+
+/* Most numbers a case file can give (every fw_param key). */
+#define CASE_MAX_INPUTS 32
+
 typedef struct {
   char name[256];        /* file name without directory and extension */
   fw_units units;        /* from [case] units (default dimensionless) */
@@ -21,6 +31,12 @@ typedef struct {
   int has_mu;            /* mu given: sigma_xx can be computed */
   double *report;        /* report cycle counts, ascending, whole numbers */
   size_t n_report;
+  int report_steady;     /* report also the end of the running-in */
+  int report_inf;        /* report also the asymptotic state N = infinity */
+  int profile_table;     /* profile = table */
+  double profile_reach;  /* a table's last x (0 without a table) */
+  case_input inputs[CASE_MAX_INPUTS]; /* the numbers as read */
+  size_t n_inputs;
   int adaptive;          /* stepping = adaptive (default): fw_advance */
   int mesh_error;        /* mesh_error = yes: estimate it at every report */
   double dN_ratio;       /* stepping = growing: dN = max(1, dN_ratio * N) */
@@ -39,6 +55,14 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
 
 /* Free what case_file_read allocated; an empty or zeroed *cf is fine. */
 void case_file_free(case_file *cf);
+
+/* How many records a run of cf makes: N = 0, every report entry. */
+size_t case_file_n_records(const case_file *cf);
+
+/* A printf format with one %g (the table's reach in m) that suggests a fix
+ * when a refused SI case's profile table looks like mm given as m; NULL
+ * otherwise. */
+const char *case_file_hint(const case_file *cf);
 
 /* "dimensionless" or "si". */
 const char *case_file_units_name(fw_units units);

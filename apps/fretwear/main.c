@@ -1,9 +1,12 @@
 /*
  * fretwear: the command-line tool of the fretwear library.
  *
- *   fretwear run CASE.ini [--json SUMMARY.json] [--csv-dir DIR]
+ *   fretwear run CASE.ini [--json FILE] [--history FILE] [--csv-dir DIR]
+ *                         [--progress]
  *   fretwear table CASE.ini...
- *   fretwear --version | --help
+ *   fretwear init si|dimensionless
+ *   fretwear plot FILE.csv... [--out PREFIX]
+ *   fretwear --version | --help;  fretwear COMMAND --help
  *
  * Exit status: 0 success, 1 a case was refused or failed, 2 usage error.
  */
@@ -15,30 +18,61 @@
 
 #include "case_file.h"
 #include "fretwear.h"
+#include "init.h"
+#include "keys.h"
+#include "output.h"
+#include "plot.h"
 #include "run.h"
+#include "summary.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
 static const char USAGE[] =
-    "usage: fretwear run CASE.ini [--json SUMMARY.json] [--csv-dir DIR]\n"
+    "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
+    "[--csv-dir DIR] [--progress]\n"
     "       fretwear table CASE.ini...\n"
-    "       fretwear --version | --help\n";
+    "       fretwear init si|dimensionless\n"
+    "       fretwear plot FILE.csv... [--out PREFIX]\n"
+    "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
 static const char HELP[] =
     "\n"
-    "Fretting wear of a partial-slip contact (flat punch with rounded edges).\n"
+    "Fretting wear of a plane elastic contact under partial slip: a pad\n"
+    "pressed by P and rubbed by a tangential load between -Q* and Q*, cycle\n"
+    "after cycle. Wear law: dw/dN = 2 Kw |s| p per cycle (s the slip\n"
+    "amplitude; a measured Archard coefficient k gives Kw = 2 k).\n"
     "\n"
-    "run     runs one case file through its [solver] report list. Prints the\n"
-    "        table row of the case on stdout (unless --json -).\n"
-    "        --json FILE     JSON summary with the history (\"-\": stdout)\n"
-    "        --csv-dir DIR   profiles DIR/<case>_N<N>.csv at N = 0 and at\n"
-    "                        every report N (DIR is made if missing)\n"
+    "init    prints a commented case file that runs as it is:\n"
+    "        fretwear init si > case.ini\n"
+    "run     runs one case file through its [solver] report list and prints\n"
+    "        its table row (see table); fretwear run --help lists the keys\n"
+    "        of a case file and the columns of the outputs.\n"
     "table   runs every case file and prints a Markdown table, one row per\n"
     "        case: a(0), c*, a(N) and (1-gamma)W(N) at each report N, a_inf,\n"
-    "        (1-gamma)W_inf, in each case's units.\n"
+    "        (1-gamma)W_inf, the largest error estimates, the units.\n"
+    "plot    PNG plots with gnuplot: a(N) and (1-gamma)W(N) from a history\n"
+    "        CSV, p(x) and w(x) from profile CSVs.\n"
     "\n"
     "OPENBLAS_NUM_THREADS is set to 1 unless it is set already (small solves\n"
     "are much faster single-threaded).\n";
+
+static const char RUN_HELP[] =
+    "\n"
+    "Runs CASE.ini: from N = 0 through every entry of [solver] report.\n"
+    "  --json FILE      the JSON summary: version, inputs with units, the\n"
+    "                   derived dimensionless set, the history (\"-\": stdout)\n"
+    "  --history FILE   one CSV row per report: " HISTORY_HEADER "\n"
+    "  --csv-dir DIR    profiles DIR/<case>_N<N>.csv at N = 0 and every report\n"
+    "                   N (<case>_steady.csv, <case>_inf.csv), columns\n"
+    "                   x,p,q,s,w,sigma_xx,p_err,w_err (DIR is made if missing)\n"
+    "  --progress       the progress line (N, a(N), time) on stderr also when\n"
+    "                   it is not a terminal, one line per stretch\n"
+    "Every output path is checked before the run; files appear when complete.\n"
+    "Units (SI cases): x, a, c*, s, w in m; p, q, sigma_xx in Pa; W in m^2\n"
+    "per metre of contact length (one side, the area of the worn profile).\n"
+    "Dimensionless cases: lengths in R, stresses in pi E*/2, W in R^2.\n"
+    "\n"
+    "Keys of a case file (SI: units = si only; dim.: dimensionless only):\n";
 
 static int usage_error(const char *what) {
   fprintf(stderr, "fretwear: %s\n%s", what, USAGE);
@@ -100,7 +134,16 @@ static double *report_union(const case_file *cf, size_t n_cases, size_t *n) {
   return all;
 }
 
-static void print_header(const double *cols, size_t n_cols) {
+/* Whether any case reports the end of the running-in. */
+static int any_steady(const case_file *cf, size_t n_cases) {
+  size_t i;
+  for (i = 0; i < n_cases; i++)
+    if (cf[i].report_steady)
+      return 1;
+  return 0;
+}
+
+static void print_header(const double *cols, size_t n_cols, int steady) {
   char label[32];
   size_t j;
   printf("| case | a(0) | c* |");
@@ -108,14 +151,32 @@ static void print_header(const double *cols, size_t n_cols) {
     format_cycles(label, sizeof label, cols[j]);
     printf(" a(%s) | (1-gamma)W(%s) |", label, label);
   }
-  printf(" a_inf | (1-gamma)W_inf |\n|:---|---:|---:|");
-  for (j = 0; j < n_cols; j++)
+  if (steady)
+    printf(" N_steady | a(steady) | (1-gamma)W(steady) |");
+  printf(" a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\n"
+         "|:---|---:|---:|");
+  for (j = 0; j < n_cols + (steady ? 1 : 0); j++)
     printf("---:|---:|");
-  printf("---:|---:|\n");
+  if (steady)
+    printf("---:|");
+  printf("---:|---:|---:|---:|:---|\n");
+}
+
+/* The largest error estimate of result k over the records. */
+static double max_error(const case_file *cf, const run_result *res,
+                        size_t k) {
+  double e = 0.0;
+  size_t i;
+  for (i = 0; i < res->n_history; i++) {
+    double v = run_record_error(cf, &res->history[i], k);
+    if (v > e)
+      e = v;
+  }
+  return e;
 }
 
 static void print_row(const case_file *cf, const run_result *res,
-                      const double *cols, size_t n_cols) {
+                      const double *cols, size_t n_cols, int steady) {
   size_t j, k = 0;
   printf("| %s | %#.5g | %#.5g |", cf->name, res->a0, res->c_star);
   for (j = 0; j < n_cols; j++) {
@@ -127,7 +188,16 @@ static void print_row(const case_file *cf, const run_result *res,
     else
       printf(" | |");
   }
-  printf(" %#.5g | %#.5g |\n", res->a_inf, res->W_removed_inf);
+  if (steady && cf->report_steady) {
+    const run_record *h = &res->history[cf->n_report + 1];
+    printf(" %.3g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
+  } else if (steady) {
+    printf(" | | |");
+  }
+  printf(" %#.5g | %#.5g | %.1e | %.1e | %s |\n", res->a_inf,
+         res->W_removed_inf, max_error(cf, res, 0), max_error(cf, res, 2),
+         cf->units == FW_UNITS_SI ? "lengths m, W m^2/m"
+                                  : "lengths R, W R^2");
 }
 
 /* The Markdown table of the cases that ran; -1 if out of memory. */
@@ -135,11 +205,12 @@ static int print_table(const case_file *cf, const run_result *res,
                        size_t n_cases) {
   size_t n_cols = 0, i;
   double *cols = report_union(cf, n_cases, &n_cols);
+  int steady = any_steady(cf, n_cases);
   if (cols == NULL)
     return -1;
-  print_header(cols, n_cols);
+  print_header(cols, n_cols, steady);
   for (i = 0; i < n_cases; i++)
-    print_row(&cf[i], &res[i], cols, n_cols);
+    print_row(&cf[i], &res[i], cols, n_cols, steady);
   free(cols);
   return fflush(stdout) == 0 ? 0 : -1;
 }
@@ -150,12 +221,17 @@ static int print_table(const case_file *cf, const run_result *res,
 static int run_file(const char *path, const run_options *opt, case_file *cf,
                     run_result *res) {
   char err[CLI_ERR_LEN] = "";
+  const char *hint;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
-    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    fprintf(stderr, "fretwear: %s: %s", path, err);
+    hint = case_file_hint(cf);
+    if (hint != NULL)
+      fprintf(stderr, hint, cf->profile_reach);
+    fputc('\n', stderr);
     case_file_free(cf);
     return EXIT_REFUSED;
   }
@@ -178,37 +254,88 @@ static int option_value(int argc, char **argv, int *i, const char *name,
   return 1;
 }
 
-static int finish_run(const char *path, const char *json, case_file *cf,
+static int is_help(const char *arg) {
+  return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+/* The outputs of a run, opened before it starts. */
+typedef struct {
+  const char *json, *history;
+  out_file json_out, history_out;
+} run_outputs;
+
+static int open_outputs(const char *path, run_outputs *o,
+                        const run_options *opt) {
+  char err[CLI_ERR_LEN] = "";
+  if ((o->json != NULL &&
+       out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
+      (o->history != NULL &&
+       out_open(&o->history_out, o->history, err, sizeof err) != 0) ||
+      (opt->csv_dir != NULL && out_make_dir(opt->csv_dir, err, sizeof err))) {
+    fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", path, err);
+    out_abort(&o->json_out);
+    out_abort(&o->history_out);
+    return EXIT_REFUSED;
+  }
+  return 0;
+}
+
+static int finish_run(const char *path, run_outputs *o, case_file *cf,
                       run_result *res) {
   char err[CLI_ERR_LEN] = "";
   int rc = 0;
-  if (json != NULL && run_write_json(cf, res, json, err, sizeof err) != 0) {
-    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+  if (o->json != NULL &&
+      (summary_write_json(cf, res, o->json_out.fp) != 0 ||
+       out_commit(&o->json_out, err, sizeof err) != 0)) {
+    fprintf(stderr, "fretwear: %s: %s\n", path,
+            err[0] ? err : "out of memory writing the JSON summary");
     rc = EXIT_REFUSED;
   }
-  if (rc == 0 && (json == NULL || strcmp(json, "-") != 0) &&
+  if (rc == 0 && o->history != NULL) {
+    summary_write_history(cf, res, o->history_out.fp);
+    if (out_commit(&o->history_out, err, sizeof err) != 0) {
+      fprintf(stderr, "fretwear: %s: %s\n", path, err);
+      rc = EXIT_REFUSED;
+    }
+  }
+  if (rc == 0 && (o->json == NULL || strcmp(o->json, "-") != 0) &&
+      (o->history == NULL || strcmp(o->history, "-") != 0) &&
       print_table(cf, res, 1) != 0) {
     fprintf(stderr, "fretwear: %s: cannot print the table\n", path);
     rc = EXIT_REFUSED;
   }
+  out_abort(&o->json_out);
+  out_abort(&o->history_out);
   run_result_free(res);
   case_file_free(cf);
   return rc;
 }
 
 static int cmd_run(int argc, char **argv) {
-  const char *path = NULL, *json = NULL;
+  const char *path = NULL;
+  run_outputs o;
   run_options opt = {NULL, 0};
   case_file cf;
   run_result res;
-  int i, rc;
+  int i, rc, forced = 0;
+  memset(&o, 0, sizeof o);
   for (i = 2; i < argc; i++) {
-    if (option_value(argc, argv, &i, "--json", &json)) {
-      if (json == NULL || json[0] == '\0')
+    if (is_help(argv[i])) {
+      printf("usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
+             "[--csv-dir DIR] [--progress]\n%s", RUN_HELP);
+      keys_print_help(stdout);
+      return 0;
+    } else if (option_value(argc, argv, &i, "--json", &o.json)) {
+      if (o.json == NULL || o.json[0] == '\0')
         return usage_error("--json needs a file name");
+    } else if (option_value(argc, argv, &i, "--history", &o.history)) {
+      if (o.history == NULL || o.history[0] == '\0')
+        return usage_error("--history needs a file name");
     } else if (option_value(argc, argv, &i, "--csv-dir", &opt.csv_dir)) {
       if (opt.csv_dir == NULL || opt.csv_dir[0] == '\0')
         return usage_error("--csv-dir needs a directory");
+    } else if (strcmp(argv[i], "--progress") == 0) {
+      forced = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       fprintf(stderr, "fretwear: unknown option %s\n%s", argv[i], USAGE);
       return EXIT_USAGE;
@@ -220,9 +347,19 @@ static int cmd_run(int argc, char **argv) {
   }
   if (path == NULL)
     return usage_error("run needs a case file");
-  opt.progress = isatty(2);
+  if (o.json != NULL && o.history != NULL && strcmp(o.json, "-") == 0 &&
+      strcmp(o.history, "-") == 0)
+    return usage_error("--json - and --history - cannot both be stdout");
+  opt.progress = forced ? 2 : isatty(2);
+  if (open_outputs(path, &o, &opt) != 0)
+    return EXIT_REFUSED;
   rc = run_file(path, &opt, &cf, &res);
-  return rc != 0 ? rc : finish_run(path, json, &cf, &res);
+  if (rc != 0) {
+    out_abort(&o.json_out);
+    out_abort(&o.history_out);
+    return rc;
+  }
+  return finish_run(path, &o, &cf, &res);
 }
 
 /* Run every case; the table shows those that ran. */
@@ -232,6 +369,10 @@ static int cmd_table(int argc, char **argv) {
   case_file *cf;
   run_result *res;
   int rc = 0;
+  if (n == 1 && is_help(argv[2])) {
+    printf("usage: fretwear table CASE.ini...\n%s", HELP);
+    return 0;
+  }
   if (n == 0)
     return usage_error("table needs case files");
   for (i = 0; i < n; i++)
@@ -265,23 +406,99 @@ static int cmd_table(int argc, char **argv) {
   return rc;
 }
 
+static int cmd_init(int argc, char **argv) {
+  const char *text;
+  if (argc == 3 && is_help(argv[2])) {
+    printf("usage: fretwear init si|dimensionless > case.ini\n\n"
+           "Prints a commented case file that runs as it is.\n");
+    return 0;
+  }
+  if (argc != 3)
+    return usage_error("init needs one unit system: si or dimensionless");
+  text = init_template(argv[2]);
+  if (text == NULL) {
+    fprintf(stderr, "fretwear: init '%s': expected si or dimensionless\n%s",
+            argv[2], USAGE);
+    return EXIT_USAGE;
+  }
+  fputs(text, stdout);
+  return fflush(stdout) == 0 ? 0 : EXIT_REFUSED;
+}
+
+static int cmd_plot(int argc, char **argv) {
+  const char **files = calloc((size_t)argc, sizeof *files);
+  const char *prefix = NULL;
+  char err[CLI_ERR_LEN] = "";
+  size_t n = 0;
+  int i, rc = 0;
+  if (files == NULL) {
+    fprintf(stderr, "fretwear: out of memory\n");
+    return EXIT_REFUSED;
+  }
+  for (i = 2; i < argc && rc == 0; i++) {
+    if (is_help(argv[i])) {
+      printf("usage: fretwear plot FILE.csv... [--out PREFIX]\n\n"
+             "PNG plots with gnuplot of the CSV files of fretwear run:\n"
+             "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
+             "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
+             "PREFIX-profiles.png, p(x) and w(x), one line per file.\n"
+             "PREFIX defaults to the first file's name without .csv.\n");
+      free(files);
+      return 0;
+    } else if (option_value(argc, argv, &i, "--out", &prefix)) {
+      if (prefix == NULL || prefix[0] == '\0')
+        rc = usage_error("--out needs a prefix");
+    } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      fprintf(stderr, "fretwear: unknown option %s\n%s", argv[i], USAGE);
+      rc = EXIT_USAGE;
+    } else {
+      files[n++] = argv[i];
+    }
+  }
+  if (rc == 0 && n == 0)
+    rc = usage_error("plot needs CSV files (from run --history, --csv-dir)");
+  if (rc == 0 && plot_files(files, n, prefix, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: plot: %s\n", err);
+    rc = EXIT_REFUSED;
+  }
+  free(files);
+  return rc;
+}
+
+static int cmd_version(int argc, char **argv) {
+  (void)argc;
+  (void)argv;
+  printf("fretwear %s (library %s)\n", FW_VERSION_STRING,
+         fw_version_string());
+  return 0;
+}
+
+static int cmd_help(int argc, char **argv) {
+  (void)argc;
+  (void)argv;
+  printf("%s%s", USAGE, HELP);
+  return 0;
+}
+
+/* The commands; one more is one more row. */
+static const struct {
+  const char *name;
+  int (*run)(int argc, char **argv);
+} COMMANDS[] = {
+    {"run", cmd_run},         {"table", cmd_table},
+    {"init", cmd_init},       {"plot", cmd_plot},
+    {"--version", cmd_version}, {"--help", cmd_help},
+    {"-h", cmd_help},
+};
+
 int main(int argc, char **argv) {
+  size_t i;
   single_threaded_blas(argv);
   if (argc < 2)
     return usage_error("no command");
-  if (strcmp(argv[1], "run") == 0)
-    return cmd_run(argc, argv);
-  if (strcmp(argv[1], "table") == 0)
-    return cmd_table(argc, argv);
-  if (strcmp(argv[1], "--version") == 0) {
-    printf("fretwear %s (library %s)\n", FW_VERSION_STRING,
-           fw_version_string());
-    return 0;
-  }
-  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-    printf("%s%s", USAGE, HELP);
-    return 0;
-  }
+  for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++)
+    if (strcmp(argv[1], COMMANDS[i].name) == 0)
+      return COMMANDS[i].run(argc, argv);
   fprintf(stderr, "fretwear: unknown command '%s'\n%s", argv[1], USAGE);
   return EXIT_USAGE;
 }

@@ -1,6 +1,6 @@
 /*
  * Tabulated profiles for case files: numbers from inline lists and from a
- * two-column CSV file. The library checks the points themselves (x[0] = 0,
+ * text file of columns (a CSV file or a profilometer export). The library checks the points themselves (x[0] = 0,
  * ascending, f non-decreasing, ...) and names the bad entry.
  */
 #include "profile_input.h"
@@ -79,50 +79,104 @@ int number_list_append(number_list *l, const char *text, char *err,
   }
 }
 
-int profile_csv_read(const char *path, number_list *x, number_list *f,
-                     char *err, size_t errlen) {
+/* Cut line into fields: at commas if it has one (blanks around the fields
+ * are trimmed later), else at runs of blanks and tabs. Returns the number
+ * of fields (at most cap); field k is [start[k], start[k] + len[k]). */
+static size_t split_fields(const char *line, const char **start, size_t *len,
+                           size_t cap) {
+  const char *p = line;
+  const char *seps = strchr(line, ',') != NULL ? ",\r\n" : " \t\r\n";
+  size_t n = 0;
+  if (seps[0] != ',')
+    p += strspn(p, " \t");
+  while (n < cap && *p != '\0' && *p != '\r' && *p != '\n') {
+    size_t l = strcspn(p, seps);
+    start[n] = p;
+    len[n++] = l;
+    p += l;
+    if (seps[0] == ',') {
+      if (*p != ',')
+        break;
+      p++;
+      if (*p == '\0' || *p == '\r' || *p == '\n') { /* "x,f," */
+        if (n < cap) {
+          start[n] = p;
+          len[n++] = 0;
+        }
+        break;
+      }
+    } else {
+      p += strspn(p, " \t");
+    }
+  }
+  return n;
+}
+
+/* A point line starts with a number (sign, digit or point); anything else
+ * before the first point is a header. */
+static int starts_numeric(const char *line) {
+  while (*line == ' ' || *line == '\t')
+    line++;
+  return isdigit((unsigned char)*line) || *line == '-' || *line == '+' ||
+         *line == '.';
+}
+
+/* The numbers of columns col_x, col_f (from 1) of one point line; 0, or -1
+ * with the reason in err. */
+static int point_of(const char *line, int col_x, int col_f, double *vx,
+                    double *vf, char *err, size_t errlen) {
+  const char *start[64];
+  size_t len[64], n = split_fields(line, start, len, 64);
+  int need = col_x > col_f ? col_x : col_f, j;
+  char tok[64];
+  if (n < (size_t)need) {
+    snprintf(err, errlen, "%zu column%s, column %d is needed (columns are "
+             "separated by commas, tabs or blanks)", n, n == 1 ? "" : "s",
+             need);
+    return -1;
+  }
+  for (j = 0; j < 2; j++) {
+    int col = j == 0 ? col_x : col_f;
+    const char *why = number_of(start[col - 1], len[col - 1], tok,
+                                sizeof tok, j == 0 ? vx : vf);
+    if (why != NULL) {
+      snprintf(err, errlen, "column %d ('%s'): %s", col, tok, why);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
+                      number_list *f, number_list *lines, char *err,
+                      size_t errlen) {
   FILE *fp = fopen(path, "r");
-  char line[CSV_LINE];
-  int lineno = 0, rc = 0, header_seen = 0;
+  char line[CSV_LINE], why[256];
+  int lineno = 0, rc = 0;
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
   while (rc == 0 && fgets(line, sizeof line, fp) != NULL) {
-    const char *p = line, *why = NULL;
-    char tok[64] = "";
+    const char *p = line;
     double vx = 0, vf = 0;
-    size_t len = strlen(line), comma;
+    size_t len = strlen(line);
     lineno++;
     if (len + 1 == sizeof line && line[len - 1] != '\n') {
-      snprintf(err, errlen, "%s:%d: line longer than %d characters", path,
+      snprintf(err, errlen, "%s, line %d: longer than %d characters", path,
                lineno, CSV_LINE - 2);
       rc = -1;
       break;
     }
     while (isspace((unsigned char)*p))
       p++;
-    if (*p == '\0' || *p == '#')
-      continue;
-    comma = strcspn(p, ",");
-    why = p[comma] != ',' ? "expected two columns x,f"
-                          : number_of(p, comma, tok, sizeof tok, &vx);
-    if (why == NULL) {
-      const char *q = p + comma + 1;
-      if (strchr(q, ',') != NULL)
-        why = "expected two columns x,f";
-      else
-        why = number_of(q, strlen(q), tok, sizeof tok, &vf);
-    }
-    if (why != NULL && x->n == 0 && !header_seen) {
-      header_seen = 1; /* "x,f" or similar */
-      continue;
-    }
-    if (why != NULL) {
-      snprintf(err, errlen, "%s:%d: %s%s%s%s", path, lineno, why,
-               tok[0] ? " ('" : "", tok, tok[0] ? "')" : "");
+    if (*p == '\0' || *p == '#' || (x->n == 0 && !starts_numeric(p)))
+      continue; /* blank, comment or header */
+    if (point_of(p, col_x, col_f, &vx, &vf, why, sizeof why) != 0) {
+      snprintf(err, errlen, "%s, line %d: %s", path, lineno, why);
       rc = -1;
-    } else if (push(x, vx) != 0 || push(f, vf) != 0) {
+    } else if (push(x, vx) != 0 || push(f, vf) != 0 ||
+               push(lines, (double)lineno) != 0) {
       snprintf(err, errlen, "out of memory");
       rc = -1;
     }

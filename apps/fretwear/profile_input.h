@@ -1,6 +1,6 @@
 /*
  * Tabulated profiles for case files: the points (x, f) of a [profile]
- * section, from a CSV file (table = FILE) or from inline lists (x = ...,
+ * section, from a text file of columns (table = FILE) or from inline lists (x = ...,
  * f = ..., continued on indented lines), in the case's length unit.
  */
 #ifndef FRETWEAR_CLI_PROFILE_INPUT_H
@@ -20,11 +20,15 @@ typedef struct {
 int number_list_append(number_list *l, const char *text, char *err,
                        size_t errlen);
 
-/* Read a CSV file of two columns x,f (one point a line; '#' starts a
- * comment line; blank lines and one header line before the first point are
- * skipped) into x and f. 0, or -1 with "FILE:LINE: reason" in err. */
-int profile_csv_read(const char *path, number_list *x, number_list *f,
-                     char *err, size_t errlen);
+/* Read the points of a text file, one a line, into x and f: columns
+ * col_x and col_f (counted from 1) of fields separated by a comma (blanks
+ * around it allowed), or by blanks or tabs; '#' starts a comment line;
+ * blank lines and the lines before the first point that do not start with
+ * a number (headers) are skipped. lines gets the file line of each point.
+ * 0, or -1 with "FILE, line L: reason" in err. */
+int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
+                      number_list *f, number_list *lines, char *err,
+                      size_t errlen);
 
 void number_list_free(number_list *l);
 

@@ -1,11 +1,15 @@
 /*
  * Running a case: by default fw_advance to each report N (blocks under the
- * library's local error control); with stepping = growing, cycle blocks
+ * library's local error control), in stretches that end on the ladder
+ * N = 10^(k/2) so that the progress line moves (the same stretches with or
+ * without it); with stepping = growing, cycle blocks
  * dN = max(1, dN_ratio N) (bounded by dN_max, by the next report N and by
  * twice the last accepted block, so that after a rejection the blocks grow
  * back gradually), halved while the library rejects them. At N = 0 and at
  * every report N a record with the error estimates (the mesh part when
- * mesh_error = yes), and a profile CSV if asked for.
+ * mesh_error = yes), and a profile CSV if asked for. Report entry steady
+ * goes on until the running-in has ended; inf jumps to the closed-form
+ * asymptotic state.
  */
 #include "run.h"
 
@@ -17,7 +21,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#include <cjson/cJSON.h>
+#include "output.h"
 
 /* A rejected block is halved down to this size, then the run gives up. */
 #define MIN_DN 1e-3
@@ -27,6 +31,10 @@
 #define PROGRESS_EVERY_S 0.2
 /* Outside the contact, sigma_xx is written up to this multiple of a(N). */
 #define SIGMA_REACH 1.5
+/* Stretches of stepping end on N = 10^(k / LADDER_PER_DECADE). */
+#define LADDER_PER_DECADE 2.0
+/* Report entry steady gives up beyond this N. */
+#define STEADY_MAX_N 1e15
 
 typedef struct {
   fw_case *c;
@@ -74,20 +82,41 @@ static void progress_clear(runner *r) {
   r->progress_width = 0;
 }
 
-/* "N = ... of <last report N>", after PROGRESS_AFTER_S, on a terminal. */
+/* The largest N the run steps to before the asymptote (for the progress
+ * line): the last report N, or the steady state's limit. */
+static double last_target(const case_file *cf) {
+  if (cf->report_steady)
+    return STEADY_MAX_N;
+  return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
+}
+
+/* "N = ... of <last report N>, a = ..., <elapsed> s": on a terminal after
+ * PROGRESS_AFTER_S, redrawn in place; with --progress from the start, one a
+ * line. */
 static void progress_show(runner *r, double N) {
-  double t = now_s(), last = r->cf->report[r->cf->n_report - 1];
-  int n;
-  if (!r->opt->progress || t - r->t0 < PROGRESS_AFTER_S ||
-      t - r->t_progress < PROGRESS_EVERY_S)
+  double t = now_s(), a = NAN;
+  int forced = r->opt->progress == 2, n;
+  char of[48] = "";
+  if (!r->opt->progress ||
+      (!forced && (t - r->t0 < PROGRESS_AFTER_S ||
+                   t - r->t_progress < PROGRESS_EVERY_S)))
     return;
   r->t_progress = t;
-  n = fprintf(stderr, "\rfretwear: %s: N = %.0f of %.0f (%.0f s)",
-              r->cf->name, N, last, t - r->t0);
-  if (n < r->progress_width) /* wipe the rest of a longer line */
-    fprintf(stderr, "%*s", r->progress_width - n, "");
-  if (n > r->progress_width)
-    r->progress_width = n;
+  if (fw_get_scalar(r->c, FW_SCALAR_A, &a) != FW_OK)
+    a = NAN; /* only for the line */
+  if (!r->cf->report_steady)
+    snprintf(of, sizeof of, " of %.3g", last_target(r->cf));
+  n = fprintf(stderr, "%sfretwear: %s: N = %.3g%s, a = %.5g %s, %.0f s",
+              forced ? "" : "\r", r->cf->name, N, of, a,
+              r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0);
+  if (forced) {
+    fputc('\n', stderr);
+  } else {
+    if (n < r->progress_width) /* wipe the rest of a longer line */
+      fprintf(stderr, "%*s", r->progress_width - n, "");
+    if (n > r->progress_width)
+      r->progress_width = n;
+  }
   fflush(stderr);
 }
 
@@ -224,10 +253,14 @@ static void write_rows(runner *r, FILE *fp, size_t n, const double *x,
   }
 }
 
-/* DIR/<case>_N<N>.csv */
-static int csv_path(runner *r, double N, char *path, size_t cap) {
-  int len = snprintf(path, cap, "%s/%s_N%.0f.csv", r->opt->csv_dir,
-                     r->cf->name, N);
+/* DIR/<case>_N<N>.csv; DIR/<case>_steady.csv, DIR/<case>_inf.csv */
+static int csv_path(runner *r, const run_record *rec, char *path,
+                    size_t cap) {
+  int len = rec->kind == RECORD_STEADY || rec->kind == RECORD_INF
+                ? snprintf(path, cap, "%s/%s_%s.csv", r->opt->csv_dir,
+                           r->cf->name, run_record_kind_name(rec->kind))
+                : snprintf(path, cap, "%s/%s_N%.0f.csv", r->opt->csv_dir,
+                           r->cf->name, rec->N);
   if (len < 0 || (size_t)len >= cap) {
     snprintf(r->err, r->errlen, "CSV path too long in %s", r->opt->csv_dir);
     return -1;
@@ -238,39 +271,87 @@ static int csv_path(runner *r, double N, char *path, size_t cap) {
 static int write_csv_file(runner *r, const char *path, size_t n,
                           const double *x, const double *values,
                           const double *errors) {
-  FILE *fp = fopen(path, "w");
-  int bad;
-  if (fp == NULL) {
-    snprintf(r->err, r->errlen, "%s: %s", path, strerror(errno));
+  out_file o;
+  if (out_open(&o, path, r->err, r->errlen) != 0)
     return -1;
+  write_rows(r, o.fp, n, x, values, errors);
+  return out_commit(&o, r->err, r->errlen);
+}
+
+/* The wear-scar depth (max w) and width (2 x the largest |x| with w > 0)
+ * from w at the points x >= 0. */
+static void scar(run_record *rec, size_t n, const double *x,
+                 const double *w) {
+  size_t i;
+  rec->wear_depth = 0.0;
+  rec->scar_width = 0.0;
+  for (i = 0; i < n; i++) {
+    if (x[i] >= 0 && w[i] > rec->wear_depth)
+      rec->wear_depth = w[i];
+    if (x[i] >= 0 && w[i] > 0 && 2.0 * x[i] > rec->scar_width)
+      rec->scar_width = 2.0 * x[i];
   }
-  write_rows(r, fp, n, x, values, errors);
-  bad = ferror(fp);
-  if (fclose(fp) != 0 || bad) {
-    snprintf(r->err, r->errlen, "%s: write error", path);
-    return -1;
+}
+
+/* At N = infinity: points over [0, a_inf] as many as the mesh has nodes,
+ * without x = c* (where p_inf is unbounded), and with mu points out to
+ * SIGMA_REACH a_inf. */
+static int asymptote_points(runner *r, double **xs, size_t *n) {
+  size_t m = (size_t)r->res->nodes, k, count = 0;
+  size_t extra = r->cf->has_mu ? m / 2 + 1 : 0;
+  double a = r->res->a_inf, cs = r->res->c_star;
+  double *x = malloc((m + 1 + extra) * sizeof *x);
+  if (x == NULL)
+    return out_of_memory(r);
+  for (k = 0; k <= m; k++) {
+    double v = a * (double)k / (double)m;
+    if (fabs(v - cs) > 1e-9 * a)
+      x[count++] = v;
   }
+  for (k = 1; k <= extra; k++)
+    x[count++] = a * (1.0 + (SIGMA_REACH - 1.0) * (double)(k * k) /
+                                (double)(extra * extra));
+  *xs = x;
+  *n = count;
   return 0;
 }
 
-/* The profile at the current state, labelled with the report N. */
-static int write_profile(runner *r, double N) {
+/* The points of the profile at the current state. */
+static int state_points(runner *r, const run_record *rec, double **xs,
+                        size_t *n) {
+  if (rec->kind == RECORD_INF) {
+    if (asymptote_points(r, xs, n) != 0)
+      return -1;
+    if (r->cf->has_mu && mirror_points(r, xs, n) != 0) {
+      free(*xs);
+      return -1;
+    }
+    return 0;
+  }
+  return profile_points(r, rec->a, xs, n);
+}
+
+/* The fields at the current state: the wear scar into rec, and the
+ * profile CSV if asked for. */
+static int write_profile(runner *r, run_record *rec) {
   char path[4096];
-  double a, *x = NULL, *values = NULL;
+  double *x = NULL, *values = NULL;
   size_t n;
   int rc = -1;
-  if (r->opt->csv_dir == NULL)
-    return 0;
-  if (csv_path(r, N, path, sizeof path) != 0 ||
-      get_scalar(r, FW_SCALAR_A, "a(N)", &a) != 0 ||
-      profile_points(r, a, &x, &n) != 0)
+  if (state_points(r, rec, &x, &n) != 0)
     return -1;
   values = malloc(n * (n_columns(r) + N_ERROR_COLUMNS) * sizeof *values);
   if (values == NULL)
     out_of_memory(r);
   else if (profile_fields(r, n, x, values) == 0 &&
-           profile_errors(r, n, x, values + n * n_columns(r)) == 0)
-    rc = write_csv_file(r, path, n, x, values, values + n * n_columns(r));
+           profile_errors(r, n, x, values + n * n_columns(r)) == 0) {
+    scar(rec, n, x, values + 3 * n); /* COLUMNS[3]: w */
+    rc = r->opt->csv_dir == NULL ? 0
+         : csv_path(r, rec, path, sizeof path) != 0
+             ? -1
+             : write_csv_file(r, path, n, x, values,
+                              values + n * n_columns(r));
+  }
   free(values);
   free(x);
   return rc;
@@ -280,11 +361,7 @@ static int write_profile(runner *r, double N) {
 static int make_csv_dir(runner *r) {
   if (r->opt->csv_dir == NULL)
     return 0;
-  if (mkdir(r->opt->csv_dir, 0777) != 0 && errno != EEXIST) {
-    snprintf(r->err, r->errlen, "%s: %s", r->opt->csv_dir, strerror(errno));
-    return -1;
-  }
-  return 0;
+  return out_make_dir(r->opt->csv_dir, r->err, r->errlen);
 }
 
 /* ------------------------------------------------------------ stepping */
@@ -297,13 +374,18 @@ static const fw_scalar ESTIMATED[RUN_N_ESTIMATED] = {
 static int record_errors(runner *r, run_record *rec) {
   size_t k;
   int st;
-  if (r->cf->mesh_error && (st = fw_estimate_mesh_error(r->c)) != FW_OK)
+  if (r->cf->mesh_error && rec->kind != RECORD_INF &&
+      (st = fw_estimate_mesh_error(r->c)) != FW_OK)
     return case_error(r, st, "fw_estimate_mesh_error");
   for (k = 0; k < RUN_N_ESTIMATED; k++) {
+    rec->err_mesh[k] = NAN;
+    if (rec->kind == RECORD_INF && ESTIMATED[k] == FW_SCALAR_P_MAX) {
+      rec->err_time[k] = NAN; /* p_inf has no maximum */
+      continue;
+    }
     st = fw_get_scalar_error(r->c, ESTIMATED[k], FW_ERROR_TIME,
                              &rec->err_time[k]);
-    rec->err_mesh[k] = NAN;
-    if (st == FW_OK && r->cf->mesh_error)
+    if (st == FW_OK && r->cf->mesh_error && rec->kind != RECORD_INF)
       st = fw_get_scalar_error(r->c, ESTIMATED[k], FW_ERROR_MESH,
                                &rec->err_mesh[k]);
     if (st != FW_OK)
@@ -313,19 +395,22 @@ static int record_errors(runner *r, run_record *rec) {
 }
 
 /* Append the record of the current state and its CSV. */
-static int record(runner *r, double report_N) {
+static int record(runner *r, record_kind kind) {
   run_record *rec = &r->res->history[r->res->n_history];
+  rec->kind = kind;
   rec->wall_s = r->res->n_history == 0 ? 0.0 : now_s() - r->t0;
+  rec->p_max = NAN;
   if (get_cycles(r, &rec->N) != 0 ||
       get_scalar(r, FW_SCALAR_A, "a(N)", &rec->a) != 0 ||
       get_scalar(r, FW_SCALAR_W, "W(N)", &rec->W) != 0 ||
       get_scalar(r, FW_SCALAR_W_REMOVED, "W_removed(N)", &rec->W_removed) !=
           0 ||
-      get_scalar(r, FW_SCALAR_P_MAX, "p_max(N)", &rec->p_max) != 0 ||
-      record_errors(r, rec) != 0)
+      (kind != RECORD_INF &&
+       get_scalar(r, FW_SCALAR_P_MAX, "p_max(N)", &rec->p_max) != 0) ||
+      record_errors(r, rec) != 0 || write_profile(r, rec) != 0)
     return -1;
   r->res->n_history++;
-  return write_profile(r, report_N);
+  return 0;
 }
 
 /* One block of at most dN cycles, halved while it is rejected. */
@@ -354,14 +439,17 @@ static int step_block(runner *r, double dN) {
   }
 }
 
-/* Cycle blocks from the current N up to target. */
-static int step_to(runner *r, double target) {
+/* The next N of the ladder 10^(k / LADDER_PER_DECADE) above N. */
+static double ladder_after(double N) {
+  double k = floor(LADDER_PER_DECADE * log10(fmax(N, 1.0))) + 1.0;
+  double next = pow(10.0, k / LADDER_PER_DECADE);
+  return next > N ? next : pow(10.0, (k + 1.0) / LADDER_PER_DECADE);
+}
+
+/* Growing cycle blocks from the current N up to target. */
+static int grow_to(runner *r, double target) {
   const case_file *cf = r->cf;
   double N, before;
-  if (cf->adaptive) {
-    int st = fw_advance(r->c, target);
-    return st == FW_OK ? 0 : case_error(r, st, "fw_advance");
-  }
   if (get_cycles(r, &N) != 0)
     return -1;
   while (N < target) {
@@ -376,7 +464,40 @@ static int step_to(runner *r, double target) {
       snprintf(r->err, r->errlen, "N did not advance from %.17g", before);
       return -1;
     }
+  }
+  return 0;
+}
+
+/* Whether the running-in has ended (FW_SCALAR_N_STEADY exists). */
+static int steady(runner *r) {
+  double Ns;
+  return fw_get_scalar(r->c, FW_SCALAR_N_STEADY, &Ns) == FW_OK;
+}
+
+/* From the current N up to target, stretch by stretch along the ladder;
+ * until_steady: stop after the stretch where the running-in ended. */
+static int step_to(runner *r, double target, int until_steady) {
+  double N;
+  if (get_cycles(r, &N) != 0)
+    return -1;
+  while (N < target && !(until_steady && steady(r))) {
+    double next = fmin(target, ladder_after(N));
+    if (r->cf->adaptive) {
+      int st = fw_advance(r->c, next);
+      if (st != FW_OK)
+        return case_error(r, st, "stepping");
+    } else if (grow_to(r, next) != 0) {
+      return -1;
+    }
+    if (get_cycles(r, &N) != 0)
+      return -1;
     progress_show(r, N);
+  }
+  if (until_steady && !steady(r)) {
+    snprintf(r->err, r->errlen, "report entry steady: the running-in had "
+             "not ended by N = %g (a(N) and W(N) still changed by more than "
+             "rtol over a decade); raise rtol or report a fixed N", target);
+    return -1;
   }
   return 0;
 }
@@ -413,12 +534,16 @@ static int run_created(runner *r) {
   size_t k;
   if (case_scalars(r) != 0 || make_csv_dir(r) != 0)
     return -1;
-  if (record(r, 0.0) != 0)
+  if (record(r, RECORD_START) != 0)
     return -1;
   r->t0 = now_s(); /* stepping starts */
+  r->t_progress = -HUGE_VAL;
   for (k = 0; k < r->cf->n_report; k++)
-    if (step_to(r, r->cf->report[k]) != 0 || record(r, r->cf->report[k]) != 0)
+    if (step_to(r, r->cf->report[k], 0) != 0 || record(r, RECORD_REPORT) != 0)
       return -1;
+  if (r->cf->report_steady &&
+      (step_to(r, STEADY_MAX_N, 1) != 0 || record(r, RECORD_STEADY) != 0))
+    return -1;
   /* the steady state, if the run got to where it shows */
   if (fw_get_scalar(r->c, FW_SCALAR_N_STEADY, &r->res->N_steady) != FW_OK)
     r->res->N_steady = NAN;
@@ -429,6 +554,13 @@ static int run_created(runner *r) {
       return -1;
     r->res->steps = (size_t)steps;
     r->res->rejections = (size_t)rejected;
+  }
+  if (r->cf->report_inf) {
+    int st = fw_advance(r->c, INFINITY);
+    if (st != FW_OK)
+      return case_error(r, st, "report entry inf");
+    if (record(r, RECORD_INF) != 0)
+      return -1;
   }
   return 0;
 }
@@ -451,7 +583,7 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
     snprintf(err, errlen, "%s", msg[0] != '\0' ? msg : fw_strerror(st));
     return -1;
   }
-  res->history = malloc((cf->n_report + 1) * sizeof *res->history);
+  res->history = calloc(case_file_n_records(cf), sizeof *res->history);
   rc = res->history == NULL ? out_of_memory(&r) : run_created(&r);
   progress_clear(&r);
   fw_case_destroy(r.c);
@@ -465,99 +597,22 @@ void run_result_free(run_result *res) {
   memset(res, 0, sizeof *res);
 }
 
-/* ------------------------------------------------------------ JSON */
-
-/* Number members named names[i] with values[i]; 0 on success. */
-static int add_numbers(cJSON *obj, const char *const *names,
-                       const double *values, size_t n) {
-  size_t i;
-  for (i = 0; i < n; i++)
-    if (cJSON_AddNumberToObject(obj, names[i], values[i]) == NULL)
-      return -1;
-  return 0;
+const char *run_record_kind_name(record_kind kind) {
+  switch (kind) {
+  case RECORD_START: return "start";
+  case RECORD_REPORT: return "report";
+  case RECORD_STEADY: return "steady";
+  case RECORD_INF: return "inf";
+  }
+  return "";
 }
 
-static int add_history(cJSON *root, const run_result *res) {
-  static const char *const names[] = {
-      "N",           "a",           "W",           "W_removed",
-      "p_max",       "wall_s",      "a_err_time",  "W_err_time",
-      "W_removed_err_time",         "p_max_err_time",
-      "a_err_mesh",  "W_err_mesh",  "W_removed_err_mesh", "p_max_err_mesh"};
-  cJSON *arr = cJSON_AddArrayToObject(root, "history");
-  size_t k;
-  if (arr == NULL)
-    return -1;
-  for (k = 0; k < res->n_history; k++) {
-    const run_record *h = &res->history[k];
-    const double values[] = {
-        h->N,           h->a,           h->W,           h->W_removed,
-        h->p_max,       h->wall_s,      h->err_time[0], h->err_time[1],
-        h->err_time[2], h->err_time[3], h->err_mesh[0], h->err_mesh[1],
-        h->err_mesh[2], h->err_mesh[3]};
-    cJSON *item = cJSON_CreateObject();
-    if (item == NULL)
-      return -1;
-    if (!cJSON_AddItemToArray(arr, item)) {
-      cJSON_Delete(item);
-      return -1;
-    }
-    if (add_numbers(item, names, values, sizeof values / sizeof values[0]))
-      return -1;
-  }
-  return 0;
+const char *run_error_kind(const case_file *cf) {
+  return cf->mesh_error ? "total" : "time";
 }
 
-static cJSON *summary_json(const case_file *cf, const run_result *res) {
-  static const char *const names[] = {
-      "nodes", "a0",           "a0_discrete", "c_star", "a_inf", "W_inf",
-      "W_removed_inf", "steps", "rejected_steps", "N_steady"};
-  const double values[] = {res->nodes,  res->a0,    res->a0_discrete,
-                           res->c_star, res->a_inf, res->W_inf,
-                           res->W_removed_inf, (double)res->steps,
-                           (double)res->rejections, res->N_steady};
-  cJSON *root = cJSON_CreateObject();
-  if (root == NULL ||
-      cJSON_AddStringToObject(root, "case", cf->name) == NULL ||
-      cJSON_AddStringToObject(root, "units",
-                              case_file_units_name(cf->units)) == NULL ||
-      add_numbers(root, names, values, sizeof values / sizeof values[0]) ||
-      add_history(root, res) != 0) {
-    cJSON_Delete(root);
-    return NULL;
-  }
-  return root;
-}
-
-static int write_text(const char *path, const char *text, char *err,
-                      size_t errlen) {
-  int to_stdout = strcmp(path, "-") == 0, bad;
-  FILE *fp = to_stdout ? stdout : fopen(path, "w");
-  if (fp == NULL) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    return -1;
-  }
-  fputs(text, fp);
-  fputc('\n', fp);
-  bad = to_stdout ? fflush(fp) != 0 || ferror(fp) : ferror(fp);
-  if (!to_stdout && fclose(fp) != 0)
-    bad = 1;
-  if (bad) {
-    snprintf(err, errlen, "%s: write error", path);
-    return -1;
-  }
-  return 0;
-}
-
-int run_write_json(const case_file *cf, const run_result *res,
-                   const char *path, char *err, size_t errlen) {
-  cJSON *root = summary_json(cf, res);
-  char *text = root != NULL ? cJSON_Print(root) : NULL;
-  int rc = -1;
-  if (text == NULL)
-    snprintf(err, errlen, "out of memory building the JSON summary");
-  else
-    rc = write_text(path, text, err, errlen);
-  cJSON_free(text);
-  cJSON_Delete(root);
-  return rc;
+double run_record_error(const case_file *cf, const run_record *h, size_t k) {
+  return cf->mesh_error && h->kind != RECORD_INF
+             ? h->err_time[k] + h->err_mesh[k]
+             : h->err_time[k];
 }

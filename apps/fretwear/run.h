@@ -13,9 +13,20 @@
 /* The results of a record that carry error estimates, in this order. */
 #define RUN_N_ESTIMATED 4 /* a, W, W_removed, p_max */
 
+/* What a record is of. */
+typedef enum {
+  RECORD_START,  /* N = 0 */
+  RECORD_REPORT, /* a report N of the list */
+  RECORD_STEADY, /* the end of the running-in (report entry steady) */
+  RECORD_INF     /* the asymptotic state, N = infinity (report entry inf) */
+} record_kind;
+
 /* The state at one report N (N = 0 first). */
 typedef struct {
-  double N, a, W, W_removed, p_max;
+  record_kind kind;
+  double N, a, W, W_removed, p_max; /* p_max: NAN at N = infinity */
+  double wear_depth; /* max w over the contact */
+  double scar_width; /* 2 x the largest |x| with w > 0 */
   double err_time[RUN_N_ESTIMATED]; /* estimated errors of a, W, W_removed,
                                        p_max: of the stepping in N */
   double err_mesh[RUN_N_ESTIMATED]; /* of the mesh (NAN unless mesh_error) */
@@ -33,7 +44,8 @@ typedef struct {
 
 typedef struct {
   const char *csv_dir; /* write profiles there; NULL: none */
-  int progress;        /* nonzero: a progress line on stderr is allowed */
+  int progress;        /* 1: a progress line on stderr (a terminal) after
+                          1 s; 2: always, from the start, one a line */
 } run_options;
 
 /* Run cf through its report list. Returns 0 and fills *res (free with
@@ -43,8 +55,15 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
 
 void run_result_free(run_result *res);
 
-/* Write the JSON summary of a run to path ("-": standard output). */
-int run_write_json(const case_file *cf, const run_result *res,
-                   const char *path, char *err, size_t errlen);
+/* "start", "report", "steady" or "inf". */
+const char *run_record_kind_name(record_kind kind);
+
+/* The kind of the error estimates of a case's records: "time" (of the
+ * stepping) or "total" (stepping and mesh, with mesh_error = yes). */
+const char *run_error_kind(const case_file *cf);
+
+/* The error estimate of estimated result k (RUN_N_ESTIMATED) of h: the
+ * time part, plus the mesh part with mesh_error = yes. */
+double run_record_error(const case_file *cf, const run_record *h, size_t k);
 
 #endif /* FRETWEAR_CLI_RUN_H */

@@ -70,14 +70,14 @@ cli_refused(syntax "line 9: expected [section] or key = value")
 cli_refused(edge_element "the edge element (4.52 of a(0)) is as long as the contact at nodes = 60: raise nodes")
 cli_refused(stepping "line 12: stepping = 'fast': expected adaptive or growing")
 cli_refused(mesh_error "line 12: mesh_error = 'maybe': expected yes or no")
-cli_refused(rtol "line 12: rtol = 0 is outside")
+cli_refused(rtol "line 12: rtol = 0: rtol must be >= 1e-12 and <= 0.5")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5")
 # Tabulated profiles ([profile]).
 cli_refused(table_no_section "profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "d_bar = 0.002")
-cli_refused(table_csv "${DIR}/refused/bad_table.csv:4: not a number ('0.5e-6 7')")
-cli_refused(table_order "[profile]: profile table: x[2] = 0.002 is not above")
+cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
+cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
 cli_refused(profile_section "[profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
@@ -103,8 +103,8 @@ cli_expect(table 0 "table|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
 || small_g0 | || small_g05 | ")
 # An inline table with d on a knot gives the closed form's numbers.
 cli_expect(table_profile 0 "table|${DIR}/small_g0.ini|${DIR}/small_table.ini"
-  STDOUT "| small_g0 | 0.0050006 | 0.0028710 | 0.0050181 | 1.3051e-11 |\
-|| small_table | 0.0050006 | 0.0028710 | 0.0050181 | 1.3051e-11 |")
+  STDOUT "| small_g0 | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |\
+|| small_table | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |")
 # A refused case among others: the others are still tabulated, status 1.
 cli_expect(table_refused 1
   "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"

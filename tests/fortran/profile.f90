@@ -74,10 +74,10 @@ program profile
     call cs%destroy()
   end do
 
-  f(5) = -1.0d0 ! decreasing: refused, named (C's 0-based index)
+  f(5) = -1.0d0 ! decreasing: refused, named as point 5 (counted from 1)
   call prm%set_profile_table(x, f, ierr)
   msg = prm%errmsg()
-  if (ierr /= FW_ERR_BAD_PARAM .or. index(msg, 'f[4]') == 0) then
+  if (ierr /= FW_ERR_BAD_PARAM .or. index(msg, 'point 5 has f') == 0) then
     print '(a, i0, 2a)', 'ierr = ', ierr, ': ', msg
     error stop 1
   end if

@@ -1,0 +1,120 @@
+/*
+ * The key reference of case files (keys.h). The bounds printed here are the
+ * library's (fw_param_bounds), said in words.
+ */
+#include "keys.h"
+
+#include <string.h>
+
+static const key_doc KEYS[] = {
+    {"case", "units", KEY_BOTH, "", "dimensionless",
+     "dimensionless (the paper's scaling) or si (not case-sensitive)"},
+    {"case", "profile", KEY_BOTH, "", "flat_rounded",
+     "flat_rounded (flat part d with edges of radius R; d = 0: Hertz "
+     "cylinder) or table (the points of [profile])"},
+    {"case", "E", KEY_SI, "Pa", "", "Young's modulus of both bodies, > 0"},
+    {"case", "nu", KEY_SI, "-", "", "Poisson's ratio, > -1 and < 0.5"},
+    {"case", "R", KEY_SI, "m", "", "radius of the rounded edges, > 0"},
+    {"case", "d", KEY_SI, "m", "",
+     "half-width of the flat part, >= 0 (0: Hertz cylinder of radius R)"},
+    {"case", "P", KEY_SI, "N/m", "", "normal load per metre of contact "
+     "length, > 0"},
+    {"case", "Q_star", KEY_SI, "N/m", "", "amplitude of the tangential "
+     "load per metre of contact length, >= 0 and < mu P"},
+    {"case", "mu", KEY_BOTH, "-", "", "friction coefficient, > 0 (SI: "
+     "required; dimensionless: only for sigma_xx)"},
+    {"case", "Kw", KEY_SI, "1/Pa", "", "wear coefficient of dw/dN = "
+     "2 Kw |s| p, >= 0: a measured Archard coefficient k (m^3/(N m) = "
+     "1/Pa) is Kw = 2 k"},
+    {"case", "gamma", KEY_BOTH, "-", "", "share of the worn material kept "
+     "in the contact as a third body, >= 0 and < 1 (0: all removed)"},
+    {"case", "kappa", KEY_SI, "Pa", "", "Winkler modulus of the third body, "
+     "> 0; only if gamma > 0"},
+    {"case", "kt", KEY_SI, "Pa", "", "tangential stiffness of the third "
+     "body, > 0; only if gamma > 0"},
+    {"case", "P_bar", KEY_DIMLESS, "-", "", "normal load 2P/(pi R E*), > 0 "
+     "and <= 1; E* = E/(2(1 - nu^2))"},
+    {"case", "Q_bar", KEY_DIMLESS, "-", "", "stick-zone load "
+     "2(mu P - Q*)/(pi mu R E*), > 0 and <= P_bar"},
+    {"case", "Kw_bar", KEY_DIMLESS, "-", "", "wear coefficient "
+     "pi mu E* Kw / 2, >= 0"},
+    {"case", "d_bar", KEY_DIMLESS, "-", "", "flat half-width d/R, >= 0"},
+    {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body modulus "
+     "pi E*/(2 kappa), >= 0; only if gamma > 0"},
+    {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body tangential "
+     "stiffness pi E*/(2 kt), >= 0; only if gamma > 0"},
+    {"solver", "report", KEY_BOTH, "cycles", "",
+     "the N to report, ascending whole numbers, comma-separated, continued "
+     "on indented lines; logspace(FROM, TO, COUNT); then optionally steady "
+     "(the end of the running-in) and inf (the asymptotic state)"},
+    {"solver", "nodes", KEY_BOTH, "-", "200", "mesh elements n, a whole "
+     "number from 16 to 4000"},
+    {"solver", "stepping", KEY_BOTH, "", "adaptive",
+     "adaptive (blocks under error control) or growing (dN = dN_ratio N)"},
+    {"solver", "rtol", KEY_BOTH, "-", "1e-4", "relative tolerance of a "
+     "block's local error, >= 1e-12 and <= 0.5"},
+    {"solver", "atol", KEY_BOTH, "m", "0", "absolute tolerance on the wear "
+     "depth w (dimensionless cases: w/R), >= 0"},
+    {"solver", "mesh_error", KEY_BOTH, "", "no", "yes: also estimate the "
+     "mesh error at every report (about 4x the run time)"},
+    {"solver", "dN_ratio", KEY_BOTH, "-", "0.02", "growing: dN = max(1, "
+     "dN_ratio N), > 0"},
+    {"solver", "dN_max", KEY_BOTH, "cycles", "none", "growing: largest "
+     "block, > 0"},
+    {"solver", "scheme", KEY_BOTH, "", "bdf2", "bdf2 (L-stable) or "
+     "trapezoid (the paper's rule, rings for long blocks)"},
+    {"profile", "table", KEY_BOTH, "", "", "a text file of points, one a "
+     "line, columns separated by commas, tabs or blanks (relative to the "
+     "case file)"},
+    {"profile", "columns", KEY_BOTH, "", "1, 2", "the columns of x and f "
+     "in the file, counted from 1"},
+    {"profile", "x_unit", KEY_SI, "", "m", "unit of x in the table: m, mm "
+     "or um"},
+    {"profile", "f_unit", KEY_SI, "", "m", "unit of f in the table: m, mm "
+     "or um"},
+    {"profile", "x", KEY_BOTH, "m", "", "or the points inline: x, "
+     "comma-separated (dimensionless: x/R)"},
+    {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "
+     "centre (dimensionless: f/R)"},
+};
+#define N_KEYS (sizeof KEYS / sizeof KEYS[0])
+
+const key_doc *key_find(const char *section, const char *name) {
+  size_t i;
+  for (i = 0; i < N_KEYS; i++)
+    if (strcmp(KEYS[i].section, section) == 0 &&
+        strcmp(KEYS[i].name, name) == 0)
+      return &KEYS[i];
+  return NULL;
+}
+
+const char *key_unit(const char *name, int system) {
+  size_t i;
+  for (i = 0; i < N_KEYS; i++)
+    if (strcmp(KEYS[i].section, "profile") != 0 &&
+        strcmp(KEYS[i].name, name) == 0 && (KEYS[i].systems & system))
+      return system == KEY_DIMLESS && strcmp(KEYS[i].unit, "m") == 0
+                 ? "-"
+                 : KEYS[i].unit;
+  return "";
+}
+
+void keys_print_help(FILE *fp) {
+  const char *section = "";
+  size_t i;
+  for (i = 0; i < N_KEYS; i++) {
+    const key_doc *k = &KEYS[i];
+    if (strcmp(section, k->section) != 0) {
+      section = k->section;
+      fprintf(fp, "\n[%s]\n", section);
+    }
+    fprintf(fp, "  %-10s %-6s %s", k->name,
+            k->systems == KEY_SI ? "SI" : k->systems == KEY_DIMLESS ? "dim." : "",
+            k->meaning);
+    if (k->unit[0] != '\0' && strcmp(k->unit, "-") != 0)
+      fprintf(fp, " [%s]", k->unit);
+    if (k->dflt[0] != '\0')
+      fprintf(fp, " (default %s)", k->dflt);
+    fputc('\n', fp);
+  }
+}

@@ -1,0 +1,34 @@
+/*
+ * The keys of a case file as the user sees them: section, unit system,
+ * unit, default and meaning. One table serves `fretwear run --help`, the
+ * JSON echo of the inputs (with their units) and the fix named when a key
+ * of the other unit system appears.
+ */
+#ifndef FRETWEAR_CLI_KEYS_H
+#define FRETWEAR_CLI_KEYS_H
+
+#include <stdio.h>
+
+/* Which unit system a key belongs to. */
+enum { KEY_DIMLESS = 1, KEY_SI = 2, KEY_BOTH = 3 };
+
+typedef struct {
+  const char *section; /* "case", "solver" or "profile" */
+  const char *name;
+  int systems;         /* KEY_DIMLESS, KEY_SI or KEY_BOTH */
+  const char *unit;    /* SI unit, "-" for a pure number, "" for words */
+  const char *dflt;    /* default, "" if required or none */
+  const char *meaning;
+} key_doc;
+
+/* The key of section named name, or NULL. */
+const key_doc *key_find(const char *section, const char *name);
+
+/* The unit of a [case] or [solver] key in a case of the given systems
+ * (KEY_DIMLESS or KEY_SI): "" if unknown, "-" for dimensionless numbers. */
+const char *key_unit(const char *name, int system);
+
+/* The key reference of `fretwear run --help`. */
+void keys_print_help(FILE *fp);
+
+#endif /* FRETWEAR_CLI_KEYS_H */

@@ -1,0 +1,96 @@
+/*
+ * Output files written to a temporary name and renamed when complete
+ * (output.h).
+ */
+#include "output.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* The process's umask (mkstemp makes files 0600; outputs get the usual
+ * 0666 & ~umask). */
+static mode_t umask_value(void) {
+  mode_t m = umask(0);
+  umask(m);
+  return m;
+}
+
+int out_open(out_file *o, const char *path, char *err, size_t errlen) {
+  int fd, len;
+  memset(o, 0, sizeof *o);
+  o->path = path;
+  if (strcmp(path, "-") == 0) {
+    o->fp = stdout;
+    return 0;
+  }
+  len = snprintf(o->tmp, sizeof o->tmp, "%s.tmp-XXXXXX", path);
+  if (len < 0 || (size_t)len >= sizeof o->tmp) {
+    snprintf(err, errlen, "%s: path too long", path);
+    return -1;
+  }
+  fd = mkstemp(o->tmp);
+  if (fd < 0 || (o->fp = fdopen(fd, "w")) == NULL) {
+    snprintf(err, errlen, "%s: cannot write there: %s", path,
+             strerror(errno));
+    if (fd >= 0) {
+      close(fd);
+      unlink(o->tmp);
+    }
+    o->tmp[0] = '\0';
+    return -1;
+  }
+  return 0;
+}
+
+int out_commit(out_file *o, char *err, size_t errlen) {
+  int bad;
+  if (o->fp == NULL)
+    return 0;
+  if (o->fp == stdout) {
+    o->fp = NULL;
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+      snprintf(err, errlen, "standard output: write error");
+      return -1;
+    }
+    return 0;
+  }
+  bad = ferror(o->fp);
+  if (fclose(o->fp) != 0)
+    bad = 1;
+  o->fp = NULL;
+  if (!bad && chmod(o->tmp, 0666 & ~umask_value()) != 0)
+    bad = 1;
+  if (bad || rename(o->tmp, o->path) != 0) {
+    snprintf(err, errlen, "%s: write error: %s", o->path, strerror(errno));
+    unlink(o->tmp);
+    o->tmp[0] = '\0';
+    return -1;
+  }
+  o->tmp[0] = '\0';
+  return 0;
+}
+
+void out_abort(out_file *o) {
+  if (o->fp != NULL && o->fp != stdout)
+    fclose(o->fp);
+  if (o->tmp[0] != '\0')
+    unlink(o->tmp);
+  o->fp = NULL;
+  o->tmp[0] = '\0';
+}
+
+int out_make_dir(const char *dir, char *err, size_t errlen) {
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+    snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
+             strerror(errno));
+    return -1;
+  }
+  if (access(dir, W_OK | X_OK) != 0) {
+    snprintf(err, errlen, "%s: cannot write there: %s", dir, strerror(errno));
+    return -1;
+  }
+  return 0;
+}

@@ -1,0 +1,34 @@
+/*
+ * Output files that appear only when complete: each is written to a
+ * temporary file in its own directory, made when the file is opened (so a
+ * path that cannot be written is found before a run starts), and renamed
+ * to its name once it is complete; a file given up on is removed. "-" is
+ * standard output.
+ */
+#ifndef FRETWEAR_CLI_OUTPUT_H
+#define FRETWEAR_CLI_OUTPUT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct {
+  const char *path; /* the final name; "-": standard output */
+  char tmp[4096];   /* the temporary file ("" for standard output) */
+  FILE *fp;         /* NULL while closed */
+} out_file;
+
+/* Create the temporary file of path. 0, or -1 with "PATH: reason" in err. */
+int out_open(out_file *o, const char *path, char *err, size_t errlen);
+
+/* Close, check for write errors and rename to the final name. 0, or -1
+ * with the reason in err (the temporary file is then removed). */
+int out_commit(out_file *o, char *err, size_t errlen);
+
+/* Remove the temporary file (nothing if closed or standard output). */
+void out_abort(out_file *o);
+
+/* The CSV directory dir, made if it is missing (one level), and checked to
+ * be writable. 0, or -1 with "DIR: reason" in err. */
+int out_make_dir(const char *dir, char *err, size_t errlen);
+
+#endif /* FRETWEAR_CLI_OUTPUT_H */

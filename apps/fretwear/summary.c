@@ -1,0 +1,164 @@
+/*
+ * The JSON summary (cJSON) and the history CSV of a run (summary.h).
+ */
+#include "summary.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "derived.h"
+#include "fretwear.h"
+#include "keys.h"
+
+/* ------------------------------------------------------------ JSON */
+
+/* Number members named names[i] with values[i]; 0 on success. */
+static int add_numbers(cJSON *obj, const char *const *names,
+                       const double *values, size_t n) {
+  size_t i;
+  for (i = 0; i < n; i++)
+    if (cJSON_AddNumberToObject(obj, names[i], values[i]) == NULL)
+      return -1;
+  return 0;
+}
+
+static int add_history(cJSON *root, const run_result *res) {
+  static const char *const names[] = {
+      "N",           "a",           "W",           "W_removed",
+      "p_max",       "wall_s",      "a_err_time",  "W_err_time",
+      "W_removed_err_time",         "p_max_err_time",
+      "a_err_mesh",  "W_err_mesh",  "W_removed_err_mesh", "p_max_err_mesh",
+      "wear_depth",  "scar_width"};
+  cJSON *arr = cJSON_AddArrayToObject(root, "history");
+  size_t k;
+  if (arr == NULL)
+    return -1;
+  for (k = 0; k < res->n_history; k++) {
+    const run_record *h = &res->history[k];
+    const double values[] = {
+        h->N,           h->a,           h->W,           h->W_removed,
+        h->p_max,       h->wall_s,      h->err_time[0], h->err_time[1],
+        h->err_time[2], h->err_time[3], h->err_mesh[0], h->err_mesh[1],
+        h->err_mesh[2], h->err_mesh[3], h->wear_depth,  h->scar_width};
+    cJSON *item = cJSON_CreateObject();
+    if (item == NULL)
+      return -1;
+    if (!cJSON_AddItemToArray(arr, item)) {
+      cJSON_Delete(item);
+      return -1;
+    }
+    if (cJSON_AddStringToObject(item, "state",
+                                run_record_kind_name(h->kind)) == NULL ||
+        add_numbers(item, names, values, sizeof values / sizeof values[0]))
+      return -1;
+  }
+  return 0;
+}
+
+/* "inputs": {"E": {"value": 2.1e11, "unit": "Pa"}, ...} as read. */
+static int add_inputs(cJSON *root, const case_file *cf) {
+  cJSON *obj = cJSON_AddObjectToObject(root, "inputs");
+  int system = cf->units == FW_UNITS_SI ? KEY_SI : KEY_DIMLESS;
+  size_t i;
+  if (obj == NULL)
+    return -1;
+  for (i = 0; i < cf->n_inputs; i++) {
+    cJSON *item = cJSON_AddObjectToObject(obj, cf->inputs[i].name);
+    if (item == NULL ||
+        cJSON_AddNumberToObject(item, "value", cf->inputs[i].value) == NULL ||
+        cJSON_AddStringToObject(item, "unit",
+                                key_unit(cf->inputs[i].name, system)) == NULL)
+      return -1;
+  }
+  return 0;
+}
+
+static int add_derived(cJSON *root, const case_file *cf) {
+  derived_set d;
+  cJSON *obj = cJSON_AddObjectToObject(root, "derived");
+  derived_compute(cf, &d);
+  return obj == NULL ? -1 : add_numbers(obj, d.name, d.value, d.n);
+}
+
+static cJSON *summary_json(const case_file *cf, const run_result *res) {
+  static const char *const names[] = {
+      "nodes", "a0",           "a0_discrete", "c_star", "a_inf", "W_inf",
+      "W_removed_inf", "steps", "rejected_steps", "N_steady"};
+  const double values[] = {res->nodes,  res->a0,    res->a0_discrete,
+                           res->c_star, res->a_inf, res->W_inf,
+                           res->W_removed_inf, (double)res->steps,
+                           (double)res->rejections, res->N_steady};
+  cJSON *root = cJSON_CreateObject();
+  if (root == NULL ||
+      cJSON_AddStringToObject(root, "version", fw_version_string()) == NULL ||
+      cJSON_AddStringToObject(root, "case", cf->name) == NULL ||
+      cJSON_AddStringToObject(root, "units",
+                              case_file_units_name(cf->units)) == NULL ||
+      cJSON_AddStringToObject(root, "profile",
+                              cf->profile_table ? "table" : "flat_rounded") ==
+          NULL ||
+      cJSON_AddStringToObject(root, "error_kind", run_error_kind(cf)) ==
+          NULL ||
+      add_inputs(root, cf) != 0 || add_derived(root, cf) != 0 ||
+      add_numbers(root, names, values, sizeof values / sizeof values[0]) ||
+      add_history(root, res) != 0) {
+    cJSON_Delete(root);
+    return NULL;
+  }
+  return root;
+}
+
+int summary_write_json(const case_file *cf, const run_result *res,
+                       FILE *fp) {
+  cJSON *root = summary_json(cf, res);
+  char *text = root != NULL ? cJSON_Print(root) : NULL;
+  if (text != NULL) {
+    fputs(text, fp);
+    fputc('\n', fp);
+  }
+  cJSON_free(text);
+  cJSON_Delete(root);
+  return text != NULL ? 0 : -1;
+}
+
+/* ------------------------------------------------------------ history CSV */
+
+/* A number at full precision; an empty cell for one that does not exist
+ * (NaN), "inf" for N = infinity. */
+static void cell(FILE *fp, double v, int first) {
+  char buf[32];
+  if (!first)
+    fputc(',', fp);
+  if (isnan(v))
+    return;
+  if (isinf(v)) {
+    fputs(v > 0 ? "inf" : "-inf", fp);
+    return;
+  }
+  snprintf(buf, sizeof buf, "%.15g", v);
+  if (strtod(buf, NULL) != v)
+    snprintf(buf, sizeof buf, "%.17g", v);
+  fputs(buf, fp);
+}
+
+void summary_write_history(const case_file *cf, const run_result *res,
+                           FILE *fp) {
+  size_t k, j;
+  fputs(HISTORY_HEADER "\n", fp);
+  for (k = 0; k < res->n_history; k++) {
+    const run_record *h = &res->history[k];
+    cell(fp, h->N, 1);
+    cell(fp, h->a, 0);
+    cell(fp, h->W, 0);
+    cell(fp, h->W_removed, 0);
+    cell(fp, h->p_max, 0);
+    cell(fp, h->wear_depth, 0);
+    cell(fp, h->scar_width, 0);
+    for (j = 0; j < RUN_N_ESTIMATED; j++)
+      cell(fp, run_record_error(cf, h, j), 0);
+    fprintf(fp, ",%s,%s\n", run_error_kind(cf), run_record_kind_name(h->kind));
+  }
+}
