@@ -72,6 +72,10 @@ if(TARGET fretwear_fortran)
   install(FILES ${PROJECT_BINARY_DIR}/fretwear-fortran.pc
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
+# The example case files and the licence, next to the CLI.
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fretwear/examples)
+install(FILES LICENSE README.md CHANGELOG.md CITATION.cff
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 add_subdirectory(bench)
 option(FRETWEAR_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(FRETWEAR_FUZZ)

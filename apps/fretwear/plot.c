@@ -52,7 +52,7 @@ static void quoted(FILE *gp, const char *s) {
 }
 
 static void history_script(FILE *gp, const char *png, const char *file) {
-  fputs("set terminal pngcairo size 1000,450\nset output ", gp);
+  fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fputs("\nset datafile separator ','\nset multiplot layout 1,2\n"
         "set logscale x\nset xlabel 'N (cycles)'\nset grid\nunset key\n"
@@ -71,7 +71,7 @@ static void profile_script(FILE *gp, const char *png,
                            size_t n) {
   size_t i;
   int col, first;
-  fputs("set terminal pngcairo size 1000,450\nset output ", gp);
+  fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fputs("\nset datafile separator ','\nset multiplot layout 1,2\n"
         "set xlabel 'x'\nset grid\nset key top left\n", gp);
