@@ -278,17 +278,20 @@ static int write_csv_file(runner *r, const char *path, size_t n,
   return out_commit(&o, r->err, r->errlen);
 }
 
-/* The wear-scar depth (max w) and width (2 x the largest |x| with w > 0)
- * from w at the points x >= 0. */
+/* The wear-scar depth (max w) and width (2 x the largest x with w > 0)
+ * from w at the points 0 <= x <= a(N) (the contact: nothing wears outside
+ * it). */
 static void scar(run_record *rec, size_t n, const double *x,
                  const double *w) {
   size_t i;
   rec->wear_depth = 0.0;
   rec->scar_width = 0.0;
   for (i = 0; i < n; i++) {
-    if (x[i] >= 0 && w[i] > rec->wear_depth)
+    if (x[i] < 0 || x[i] > rec->a)
+      continue;
+    if (w[i] > rec->wear_depth)
       rec->wear_depth = w[i];
-    if (x[i] >= 0 && w[i] > 0 && 2.0 * x[i] > rec->scar_width)
+    if (w[i] > 0 && 2.0 * x[i] > rec->scar_width)
       rec->scar_width = 2.0 * x[i];
   }
 }

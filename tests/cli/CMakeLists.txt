@@ -58,12 +58,12 @@ cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
 cli_refused(inf "line 7: d_bar = 'inf': not a finite number")
 cli_refused(section "line 11: unknown section [solvr]")
 cli_refused(outside "line 2: key 'nodes' outside a section")
-cli_refused(units_key "line 9: E ")
+cli_refused(units_key "line 9: E is a key of SI cases, and this case is dimensionless: add units = si to [case]")
 cli_refused(units "line 3: units = 'imperial'")
 cli_refused(profile "line 3: profile = 'hertz'")
 cli_refused(report "line 12: report entry 1e2: the list must be ascending")
 cli_refused(report_empty "line 12: report = '1e2,, 1e3': empty")
-cli_refused(no_report "[solver] report is missing")
+cli_refused(no_report "[solver] report is missing: add for example report = ")
 cli_refused(nodes "line 11: nodes = 60.5")
 cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
 cli_refused(syntax "line 9: expected [section] or key = value")
@@ -72,7 +72,7 @@ cli_refused(stepping "line 12: stepping = 'fast': expected adaptive or growing")
 cli_refused(mesh_error "line 12: mesh_error = 'maybe': expected yes or no")
 cli_refused(rtol "line 12: rtol = 0: rtol must be >= 1e-12 and <= 0.5")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
-cli_refused(bound "line 8: gamma = 1.5")
+cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
 cli_refused(table_no_section "profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "d_bar = 0.002")
@@ -109,3 +109,78 @@ cli_expect(table_profile 0 "table|${DIR}/small_g0.ini|${DIR}/small_table.ini"
 cli_expect(table_refused 1
   "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"
   STDOUT "| small_g0 | " STDERR "unknown key 'Kw_barr'")
+
+# Messages in words (bounds, the unit system's fix, what kind of file).
+cli_refused(negative_load "line 7: P = -500000: P must be > 0")
+cli_refused(units_missing "line 3: E is a key of SI cases, and this case is dimensionless (units is not given): add units = si to [case]")
+cli_refused(dimless_in_si "line 7: P_bar is a key of dimensionless cases, and this case has units = si: give the SI keys")
+cli_refused(empty "no [case] or [solver] keys: this is not a fretwear case file (fretwear init si > case.ini writes one)")
+cli_refused(binary "not a text file")
+# Report lists.
+cli_refused(report_logspace "line 15: report entry 'logspace(1, 10, 26)': entries 1 and 2 both round to 1 cycles")
+cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
+cli_refused(report_word "line 15: report entry 'often': not a number (expected a cycle count, logspace(FROM, TO, COUNT), steady or inf)")
+# Profile files: the bad point by its file line, the columns, the units.
+cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002, not above x = 0.0025 of point 3")
+cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
+  STDERR "(the profile table reaches x = 3.2 m: if its numbers are in mm, add x_unit = mm and f_unit = mm to [profile])")
+cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
+cli_refused(columns "line 15: columns = '1': expected two different column numbers")
+cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
+# A profilometer export (tabs, three columns, mm and um, a header) gives
+# the numbers of the closed form (d is a knot); units and profile words in
+# capitals.
+cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table.ini"
+  STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
+|| small_si_table | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
+# The table's added columns: the largest error estimates and the units.
+cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini"
+  STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
+| lengths m, W m^2/m ||| lengths R, W R^2 |")
+
+# Help, init, progress.
+cli_expect(help_commands 0 "--help"
+  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k")
+cli_expect(run_help 0 "run|--help"
+  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit")
+cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png")
+cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
+cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
+cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"
+  STDERR "--history needs a file name")
+cli_expect(usage.both_stdout 2 "run|${DIR}/small_g0.ini|--json|-|--history|-"
+  STDERR "cannot both be stdout")
+cli_expect(usage.plot_none 2 "plot" STDERR "plot needs CSV files")
+cli_expect(plot_not_csv 1 "plot|${DIR}/small_g0.ini"
+  STDERR "small_g0.ini: not a fretwear history CSV (--history) or profile CSV (--csv-dir)")
+cli_expect(progress 0 "run|${DIR}/small_si.ini|--progress"
+  STDERR "fretwear: small_si: N = 3.16 of 1e+03, a = |fretwear: small_si: N = 1e+03 of 1e+03, a = 0.002335 m, ")
+cli_expect(history_stdout 0 "run|${DIR}/small_nomu.ini|--history|-"
+  STDOUT "N,a,W,W_removed,p_max,wear_depth,scar_width,a_err,W_err,W_removed_err,p_max_err,err_kind,state|,time,report")
+
+foreach(units si dimensionless)
+  add_test(NAME cli.init.${units}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DUNITS=${units}
+            -DWORKDIR=${WORK}/init_${units} -P ${DIR}/check_init.cmake)
+  set_tests_properties(cli.init.${units} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endforeach()
+add_test(NAME cli.outputs
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_report.ini
+          -DWORKDIR=${WORK}/outputs -DVERSION=${PROJECT_VERSION}
+          -P ${DIR}/check_outputs.cmake)
+add_test(NAME cli.nothing_lost
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
+          -DREFUSED=${DIR}/refused/edge_element.ini
+          -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
+set_tests_properties(cli.outputs cli.nothing_lost PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  add_test(NAME cli.plot
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
+            -DWORKDIR=${WORK}/plot -P ${DIR}/check_plot.cmake)
+  set_tests_properties(cli.plot PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endif()

@@ -1,0 +1,33 @@
+# `fretwear plot` makes the two PNGs from a run's CSV outputs.
+#   cmake -DCLI=... -DCASE=case.ini -DWORKDIR=dir -P check_plot.cmake
+cmake_minimum_required(VERSION 3.25)
+
+get_filename_component(name "${CASE}" NAME_WLE)
+file(REMOVE_RECURSE "${WORKDIR}")
+file(MAKE_DIRECTORY "${WORKDIR}")
+execute_process(COMMAND ${CLI} run ${CASE} --history ${WORKDIR}/h.csv
+                        --csv-dir ${WORKDIR}/csv
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run: status ${rc}\n${err}")
+endif()
+execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv
+                        ${WORKDIR}/csv/${name}_N0.csv
+                        ${WORKDIR}/csv/${name}_N1000.csv --out ${WORKDIR}/p
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "plot: status ${rc}\n${out}\n${err}")
+endif()
+foreach(png p-history.png p-profiles.png)
+  if(NOT EXISTS "${WORKDIR}/${png}" OR NOT out MATCHES "${png}")
+    message(FATAL_ERROR "plot made no ${png}:\n${out}")
+  endif()
+  file(READ "${WORKDIR}/${png}" magic LIMIT 4 HEX)
+  if(NOT magic STREQUAL "89504e47")
+    message(FATAL_ERROR "${png} is not a PNG (${magic})")
+  endif()
+endforeach()
+file(GLOB left "${WORKDIR}/*tmp-*")
+if(left)
+  message(FATAL_ERROR "temporary files left: ${left}")
+endif()
