@@ -442,7 +442,7 @@ static int cmd_plot(int argc, char **argv) {
              "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
              "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
              "PREFIX-profiles.png, p(x) and w(x), one line per file.\n"
-             "PREFIX defaults to the first file's name without .csv.\n");
+             "PREFIX defaults to fretwear in the first file's directory.\n");
       free(files);
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &prefix)) {

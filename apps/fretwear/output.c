@@ -18,6 +18,12 @@ static mode_t umask_value(void) {
   return m;
 }
 
+int out_rename(const char *tmp, const char *path) {
+  if (chmod(tmp, 0666 & ~umask_value()) != 0)
+    return -1;
+  return rename(tmp, path);
+}
+
 int out_open(out_file *o, const char *path, char *err, size_t errlen) {
   int fd, len;
   memset(o, 0, sizeof *o);
@@ -61,9 +67,7 @@ int out_commit(out_file *o, char *err, size_t errlen) {
   if (fclose(o->fp) != 0)
     bad = 1;
   o->fp = NULL;
-  if (!bad && chmod(o->tmp, 0666 & ~umask_value()) != 0)
-    bad = 1;
-  if (bad || rename(o->tmp, o->path) != 0) {
+  if (bad || out_rename(o->tmp, o->path) != 0) {
     snprintf(err, errlen, "%s: write error: %s", o->path, strerror(errno));
     unlink(o->tmp);
     o->tmp[0] = '\0';

@@ -24,6 +24,10 @@ int out_open(out_file *o, const char *path, char *err, size_t errlen);
  * with the reason in err (the temporary file is then removed). */
 int out_commit(out_file *o, char *err, size_t errlen);
 
+/* Give the temporary file tmp (made 0600 by mkstemp) the usual
+ * permissions (0666 less the umask) and rename it to path; 0 or -1. */
+int out_rename(const char *tmp, const char *path);
+
 /* Remove the temporary file (nothing if closed or standard output). */
 void out_abort(out_file *o);
 

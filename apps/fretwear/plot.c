@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "output.h"
 #include "summary.h"
 
 #define PROFILE_HEADER "x,p,q,s,w,sigma_xx,p_err,w_err"
@@ -74,7 +75,8 @@ static void profile_script(FILE *gp, const char *png,
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fputs("\nset datafile separator ','\nset multiplot layout 1,2\n"
-        "set xlabel 'x'\nset grid\nset key top left\n", gp);
+        "set xlabel 'x'\nset xtics rotate by -30\nset grid\n"
+        "set key top left\n", gp);
   for (col = 2; col <= 5; col += 3) {
     fputs(col == 2 ? "set ylabel 'p: contact pressure'\nplot "
                    : "set ylabel 'w: wear depth'\nplot ",
@@ -127,7 +129,7 @@ static int run_gnuplot(const char *png, int is_history,
              "gnuplot installed (apt-get install gnuplot-nox)?", rc, png);
     return -1;
   }
-  if (rename(tmp, png) != 0) {
+  if (out_rename(tmp, png) != 0) {
     unlink(tmp);
     snprintf(err, errlen, "%s: %s", png, strerror(errno));
     return -1;
@@ -159,12 +161,12 @@ int plot_files(const char *const *files, size_t n, const char *prefix,
     } else
       history = i;
   }
-  if (rc == 0) {
-    size_t len;
-    snprintf(stem, sizeof stem, "%s", prefix != NULL ? prefix : files[0]);
-    len = strlen(stem);
-    if (prefix == NULL && len > 4 && strcmp(stem + len - 4, ".csv") == 0)
-      stem[len - 4] = '\0';
+  if (rc == 0 && prefix != NULL) {
+    snprintf(stem, sizeof stem, "%s", prefix);
+  } else if (rc == 0) { /* DIR/fretwear, DIR the first file's directory */
+    const char *slash = strrchr(files[0], '/');
+    snprintf(stem, sizeof stem, "%.*sfretwear",
+             slash != NULL ? (int)(slash - files[0] + 1) : 0, files[0]);
   }
   if (rc == 0 && history < n) {
     snprintf(png, sizeof png, "%s-history.png", stem);

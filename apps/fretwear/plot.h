@@ -9,7 +9,7 @@
 
 #include <stddef.h>
 
-/* Plot the files; prefix NULL: the first file's name without ".csv".
+/* Plot the files; prefix NULL: "fretwear" in the first file's directory.
  * Writes the names of the PNGs made to stdout. 0, or -1 with the reason in
  * err. */
 int plot_files(const char *const *files, size_t n, const char *prefix,
