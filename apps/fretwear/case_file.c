@@ -422,6 +422,15 @@ static int handle_option(parser *ps, size_t i, const char *value) {
   return OPTIONS[i].set(ps, value);
 }
 
+/* The SI unit of a key, "" if it has none (or the case is dimensionless). */
+static const char *unit_hint(const parser *ps, const char *name) {
+  const char *unit = key_unit(name, KEY_SI);
+  if (ps->cf->units != FW_UNITS_SI || unit[0] == '\0' ||
+      strcmp(unit, "-") == 0)
+    return "";
+  return unit;
+}
+
 static int handle_param(parser *ps, const param_spec *spec,
                         const char *value) {
   const char *name = fw_param_name(spec->key);
@@ -435,7 +444,10 @@ static int handle_param(parser *ps, const param_spec *spec,
   pv = &ps->values[ps->n_values];
   why = parse_number(value, &pv->value);
   if (why != NULL)
-    return fail(ps, "%s = '%s': %s", name, value, why);
+    return fail(ps, "%s = '%s': %s%s%s%s", name, value, why,
+                unit_hint(ps, name)[0] != '\0' ? " (write the number alone, in " : "",
+                unit_hint(ps, name),
+                unit_hint(ps, name)[0] != '\0' ? "; a comment after it starts with ' ;')" : "");
   pv->spec = spec;
   pv->line = ps->line;
   snprintf(pv->text, sizeof pv->text, "%s", value);

@@ -105,9 +105,10 @@ static void progress_show(runner *r, double N) {
   if (fw_get_scalar(r->c, FW_SCALAR_A, &a) != FW_OK)
     a = NAN; /* only for the line */
   if (!r->cf->report_steady)
-    snprintf(of, sizeof of, " of %.3g", last_target(r->cf));
-  n = fprintf(stderr, "%sfretwear: %s: N = %.3g%s, a = %.5g %s, %.0f s",
-              forced ? "" : "\r", r->cf->name, N, of, a,
+    snprintf(of, sizeof of, " of %.*g", last_target(r->cf) < 1e9 ? 9 : 3,
+             last_target(r->cf));
+  n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.0f s",
+              forced ? "" : "\r", r->cf->name, N < 1e9 ? 9 : 3, N, of, a,
               r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0);
   if (forced) {
     fputc('\n', stderr);
@@ -442,11 +443,16 @@ static int step_block(runner *r, double dN) {
   }
 }
 
-/* The next N of the ladder 10^(k / LADDER_PER_DECADE) above N. */
+/* The next N of the ladder 10^(k / LADDER_PER_DECADE), rounded to whole
+ * cycles (3, 10, 32, 100, ...), above N. */
 static double ladder_after(double N) {
-  double k = floor(LADDER_PER_DECADE * log10(fmax(N, 1.0))) + 1.0;
-  double next = pow(10.0, k / LADDER_PER_DECADE);
-  return next > N ? next : pow(10.0, (k + 1.0) / LADDER_PER_DECADE);
+  double k = floor(LADDER_PER_DECADE * log10(fmax(N, 1.0)));
+  double next;
+  do {
+    k += 1.0;
+    next = floor(pow(10.0, k / LADDER_PER_DECADE) + 0.5);
+  } while (!(next > N));
+  return next;
 }
 
 /* Growing cycle blocks from the current N up to target. */

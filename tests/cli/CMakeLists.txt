@@ -155,7 +155,8 @@ cli_expect(usage.plot_none 2 "plot" STDERR "plot needs CSV files")
 cli_expect(plot_not_csv 1 "plot|${DIR}/small_g0.ini"
   STDERR "small_g0.ini: not a fretwear history CSV (--history) or profile CSV (--csv-dir)")
 cli_expect(progress 0 "run|${DIR}/small_si.ini|--progress"
-  STDERR "fretwear: small_si: N = 3.16 of 1e+03, a = |fretwear: small_si: N = 1e+03 of 1e+03, a = 0.002335 m, ")
+  STDERR "fretwear: small_si: N = 3 of 1000, a = |fretwear: small_si: N = 1000 of 1000, a = 0.002335 m, ")
+cli_refused(unit_in_value "line 11: Kw = '5.5e-13 1/Pa': not a number (write the number alone, in 1/Pa; a comment after it starts with ' ;')")
 cli_expect(history_stdout 0 "run|${DIR}/small_nomu.ini|--history|-"
   STDOUT "N,a,W,W_removed,p_max,wear_depth,scar_width,a_err,W_err,W_removed_err,p_max_err,err_kind,state|,time,report")
 
