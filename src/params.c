@@ -1,6 +1,6 @@
 /* Parameter sets: one table of keys (name, unit system, bounds), the setters,
  * and the reduction of either unit system to the dimensionless model (6.1)
- * with the corrected scalings (README, correction 3):
+ * with the corrected scalings (docs/internals.md, correction 3):
  *   E* = E / (2 (1 - nu^2)),  P-bar = 2P/(pi R E*),
  *   Q-bar = 2 (mu P - Q*)/(pi mu R E*),  K_w-bar = pi mu E* K_w / 2,
  *   d-bar = d/R,  kappa-bar = pi E* / (2 kappa),  k_t-bar = pi E* / (2 k_t),

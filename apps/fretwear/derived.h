@@ -1,6 +1,6 @@
 /*
  * The dimensionless set (6.1) a case reduces to, for the JSON summary: for
- * an SI case the scalings of the library (README, "The model"), for a
+ * an SI case the scalings of the library (docs/internals.md, correction 3), for a
  * dimensionless case its own keys; and Q* / (mu P) for both.
  */
 #ifndef FRETWEAR_CLI_DERIVED_H
