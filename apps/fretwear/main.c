@@ -45,8 +45,8 @@ static const char HELP[] =
     "init    prints a commented case file that runs as it is:\n"
     "        fretwear init si > case.ini\n"
     "run     runs one case file through its [solver] report list and prints\n"
-    "        its table row (see table); fretwear run --help lists the keys\n"
-    "        of a case file and the columns of the outputs.\n"
+    "        its table row (see table); fretwear run --help lists its\n"
+    "        options and the units of the outputs.\n"
     "table   runs every case file and prints a Markdown table, one row per\n"
     "        case: a(0), c*, a(N) and (1-gamma)W(N) at each report N, a_inf,\n"
     "        (1-gamma)W_inf, the largest error estimates, the units.\n"
@@ -476,7 +476,9 @@ static int cmd_version(int argc, char **argv) {
 static int cmd_help(int argc, char **argv) {
   (void)argc;
   (void)argv;
-  printf("%s%s", USAGE, HELP);
+  printf("%s%s\nKeys of a case file (SI: units = si only; dim.: "
+         "dimensionless only):\n", USAGE, HELP);
+  keys_print_help(stdout);
   return 0;
 }
 

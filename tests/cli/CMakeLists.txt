@@ -140,7 +140,7 @@ cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini"
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
-  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k")
+  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
