@@ -1,5 +1,6 @@
-# The fretwear command-line tool: case files (INI, libinih) in, profiles
-# (CSV) and a summary (JSON, cJSON) out.
+# The fretwear command-line tool: case files (INI, libinih) in; profiles
+# and a history (CSV), a summary (JSON, cJSON) and plots (gnuplot, run as
+# a program) out.
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 
@@ -7,7 +8,7 @@ add_executable(fretwear_cli main.c case_file.c derived.c init.c keys.c output.c
   plot.c profile_input.c run.c summary.c)
 set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-# POSIX: clock_gettime, isatty, setenv, execv, mkdir.
+# POSIX: clock_gettime, isatty, setenv, execv, mkdir, mkstemp, popen, strcasecmp.
 target_compile_definitions(fretwear_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(fretwear_cli PRIVATE
   fretwear PkgConfig::INIH PkgConfig::CJSON m)

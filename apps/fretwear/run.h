@@ -1,7 +1,9 @@
 /*
- * Running a case file: cycle blocks up to each report N, profiles as CSV
- * (with the error estimates of p and w), the summary as JSON (with those of
- * a, W, W_removed and p_max).
+ * Running a case file: cycle blocks up to each report N (then the steady
+ * state and the asymptote if asked for), a record of the state with the
+ * error estimates of a, W, W_removed and p_max at each, and the profiles
+ * as CSV (with the error estimates of p and w). summary.h writes the
+ * records out.
  */
 #ifndef FRETWEAR_CLI_RUN_H
 #define FRETWEAR_CLI_RUN_H
