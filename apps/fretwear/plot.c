@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fretwear.h"
 #include "output.h"
 #include "summary.h"
 
@@ -55,8 +56,9 @@ static void quoted(FILE *gp, const char *s) {
 static void history_script(FILE *gp, const char *png, const char *file) {
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
-  fputs("\nset datafile separator ','\nset multiplot layout 1,2\n"
-        "set logscale x\nset xlabel 'N (cycles)'\nset grid\nunset key\n"
+  fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
+          "title 'fretwear %s'\n", fw_version_string());
+  fputs("set logscale x\nset xlabel 'N (cycles)'\nset grid\nunset key\n"
         "finite(v) = (v > 0 && v < 1e300) ? v : NaN\n"
         "set ylabel 'a(N): half-width of the contact'\nplot ", gp);
   quoted(gp, file);
@@ -74,8 +76,9 @@ static void profile_script(FILE *gp, const char *png,
   int col, first;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
-  fputs("\nset datafile separator ','\nset multiplot layout 1,2\n"
-        "set xlabel 'x'\nset xtics rotate by -30\nset grid\n"
+  fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
+          "title 'fretwear %s'\n", fw_version_string());
+  fputs("set xlabel 'x'\nset xtics rotate by -30\nset grid\n"
         "set key top left\n", gp);
   for (col = 2; col <= 5; col += 3) {
     fputs(col == 2 ? "set ylabel 'p: contact pressure'\nplot "
