@@ -488,11 +488,55 @@ static void test_si_matches_dimensionless(void **state) {
   fw_case_destroy(cs);
 }
 
+/* The bounds are said in words, as the user writes them: open bounds with
+ * < and > (not the ulp-nudged doubles), integers as a range of whole
+ * numbers; a key of the other system names the set it needs. */
+static void test_messages_in_words(void **state) {
+  (void)state;
+  static const struct {
+    fw_units units;
+    fw_param key;
+    double value;
+    const char *want;
+  } rows[] = {
+      {FW_UNITS_SI, FW_P, -5e5, "P = -500000: P must be > 0"},
+      {FW_UNITS_SI, FW_E, 0, "E = 0: E must be > 0"},
+      {FW_UNITS_SI, FW_NU, 0.5, "nu = 0.5: nu must be > -1 and < 0.5"},
+      {FW_UNITS_SI, FW_NU, -1, "nu = -1: nu must be > -1 and < 0.5"},
+      {FW_UNITS_SI, FW_GAMMA, 1, "gamma = 1: gamma must be >= 0 and < 1"},
+      {FW_UNITS_SI, FW_Q_STAR, -1, "Q_star = -1: Q_star must be >= 0"},
+      {FW_UNITS_DIMENSIONLESS, FW_P_BAR, 2,
+       "P_bar = 2: P_bar must be > 0 and <= 1"},
+      {FW_UNITS_DIMENSIONLESS, FW_RTOL, 0,
+       "rtol = 0: rtol must be >= 1e-12 and <= 0.5"},
+      {FW_UNITS_DIMENSIONLESS, FW_NODES, 15,
+       "nodes = 15: nodes must be a whole number from 16 to 4000"},
+      {FW_UNITS_DIMENSIONLESS, FW_NODES, 20.5,
+       "nodes = 20.5: nodes must be a whole number"},
+      {FW_UNITS_DIMENSIONLESS, FW_MU, NAN, "mu = nan is not a finite number"},
+      {FW_UNITS_DIMENSIONLESS, FW_E, 2e11,
+       "E belongs to the SI unit system, this set is dimensionless (a set "
+       "for E is made with fw_params_create(FW_UNITS_SI))"},
+  };
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    fw_params *p = new_set(rows[i].units);
+    assert_int_not_equal(fw_params_set(p, rows[i].key, rows[i].value), FW_OK);
+    const char *msg = fw_params_errmsg(p);
+    if (!strstr(msg, rows[i].want))
+      print_error("message \"%s\" lacks \"%s\"\n", msg, rows[i].want);
+    assert_non_null(strstr(msg, rows[i].want));
+    assert_null(strstr(msg, "e-324"));
+    assert_null(strstr(msg, "0.99999"));
+    fw_params_destroy(p);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_bounds_enforced_for_every_key),
       cmocka_unit_test(test_integer_keys_refuse_fractions),
       cmocka_unit_test(test_wrong_unit_system_key),
+      cmocka_unit_test(test_messages_in_words),
       cmocka_unit_test(test_case_create_refusals),
       cmocka_unit_test(test_null_pointers),
       cmocka_unit_test(test_si_matches_dimensionless),
