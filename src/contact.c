@@ -349,7 +349,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
      * the tolerance, or when the steps stagnate at the rounding floor of the
      * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
      * slip-zone pressure vanishes and the edge is weakly determined, at
-     * n = 200 in the paper's case; more on finer meshes, fw_internal.h), or
+     * n = 200 in the paper's case; more on finer meshes, fw_disc.h), or
      * when they alternate between two iterates (rho ~ 1) no farther apart
      * than KINK_FLOOR: the residual has kinks in a of that size (the wear
      * history at the new b is interpolated across the last b, a node of it,

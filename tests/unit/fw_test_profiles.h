@@ -1,6 +1,6 @@
 /* Profiles as general (tabulated) profiles for the unit tests of the
  * quadrature path: the flat punch with rounded edges (7.1) as a table.
- * Include after fw_internal.h and fw_test_util.h. */
+ * Include after fw_case.h and fw_test_util.h. */
 #ifndef FW_TEST_PROFILES_H
 #define FW_TEST_PROFILES_H
 #include <stdlib.h>

@@ -262,10 +262,10 @@ static void test_refused_step_leaves_state_unchanged(void **state) {
 
 /* ------------------------------------------------------------ monotone */
 
-/* Wear at every fixed mesh node (fw_internal.h: the nodes the wear lives on)
+/* Wear at every fixed mesh node (fw_disc.h: the nodes the wear lives on)
  * and W after every step, against the previous step.
  * Tolerance, per node and step: the solver accepts a step when its Newton
- * updates stagnate below FW_NEWTON_FLOOR (fw_internal.h) in the scaled pressure
+ * updates stagnate below FW_NEWTON_FLOOR (fw_disc.h) in the scaled pressure
  * (p-bar / a0), and the wear responds to a pressure error dp through
  * w = B + h |s| p with h <= 2 K_w dN (both schemes), so a converged step may
  * move w by up to 2 K_w-bar dN |s-bar| 1e-8 a0 (the slip taken at both ends
