@@ -69,7 +69,8 @@ void fw_gprofile_free(fw_gprofile *gp) {
 }
 
 /* A profile with its workspace: the cquad workspace for a function, the
- * Gauss-Legendre table for a table. */
+ * Gauss-Legendre tables for a table (GSL's precomputed ones for these
+ * orders: static, nothing is allocated). */
 static int with_workspace(fw_gprofile *gp, fw_gprofile **out, char *msg) {
   gp->L = 1.0;
   int ok = 1;

@@ -442,6 +442,42 @@ static void test_pressure_never_negative(void **state) {
   assert_true(clipped > 0);
 }
 
+/* The wear getter is the wear the volume W integrates: 0 beyond a(N),
+ * where the bodies never touched (the contact only widens), and its
+ * integral over [c*, a(N)] W(N) itself. The fixed mesh's interpolant is
+ * piecewise linear, so the trapezoid rule on its nodes cut at a(N) is exact
+ * (to rounding); the getter is sampled at those nodes and at a(N). */
+static void test_wear_zero_beyond_edge(void **state) {
+  (void)state;
+  fw_case *c = fwt_paper_case(FWT_Q_BAR_HI, 0.5, 120, FW_SCHEME_BDF2);
+  assert_non_null(c);
+  assert_int_equal(fw_advance(c, 1e4), FW_OK);
+  double a = fwt_scalar(c, FW_SCALAR_A), cs = fwt_scalar(c, FW_SCALAR_C_STAR);
+  double ainf = fwt_scalar(c, FW_SCALAR_A_INF), W = fwt_scalar(c, FW_SCALAR_W);
+  enum { NO = 200 };
+  double x[NO], w[NO];
+  for (int i = 0; i < NO; i++) x[i] = a + (1.2 * ainf - a) * (i + 1.0) / NO;
+  assert_int_equal(fw_get_wear(c, NO, x, w), FW_OK);
+  for (int i = 0; i < NO; i++) assert_true(w[i] == 0.0);
+  /* W from the getter: the fixed nodes are where the interpolant kinks;
+   * sample finely enough to hit them within rounding of the total */
+  enum { NI = 20001 };
+  static double xs[NI], ws[NI];
+  for (int i = 0; i < NI; i++) xs[i] = cs + (a - cs) * i / (NI - 1.0);
+  xs[NI - 1] = nextafter(a, 0.0);
+  assert_int_equal(fw_get_wear(c, NI, xs, ws), FW_OK);
+  double Wq = 0;
+  for (int i = 0; i + 1 < NI; i++)
+    Wq += 0.5 * (ws[i] + ws[i + 1]) * (xs[i + 1] - xs[i]);
+  print_message("W(1e4) %.10g, by quadrature of the getter %.10g (%.2g)\n", W,
+                Wq, Wq / W - 1);
+  /* the trapezoid rule on a piecewise-linear function errs only in the
+   * samples' intervals holding a kink: about (h / element)^2 of each
+   * element's share; measured 8.7e-11 relative */
+  assert_close(Wq, W, 1e-9, 0);
+  fw_case_destroy(c);
+}
+
 /* BDF2 blocks dN = max(1, 0.02 N), halved and retried when refused as the
  * API advises (a refused block leaves the case unchanged), reach N = 1e6 on
  * every mesh n = 60, 80, 100, 120, 160, 200, both Q, gamma = 0, with a(1e6)
@@ -677,6 +713,7 @@ int main(void) {
       cmocka_unit_test(test_sigma_far_field),
       cmocka_unit_test(test_null_handle_everywhere),
       cmocka_unit_test(test_getter_arguments),
+      cmocka_unit_test(test_wear_zero_beyond_edge),
       cmocka_unit_test(test_strerror),
       cmocka_unit_test(test_version),
   };
