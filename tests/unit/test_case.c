@@ -444,9 +444,12 @@ static void test_pressure_never_negative(void **state) {
 
 /* The wear getter is the wear the volume W integrates: 0 beyond a(N),
  * where the bodies never touched (the contact only widens), and its
- * integral over [c*, a(N)] W(N) itself. The fixed mesh's interpolant is
- * piecewise linear, so the trapezoid rule on its nodes cut at a(N) is exact
- * (to rounding); the getter is sampled at those nodes and at a(N). */
+ * integral over [c*, a(N)] W(N) itself. The getter interpolates linearly
+ * between the fixed mesh nodes: the trapezoid rule on the state's nodes
+ * (fw_get_nodes: the fixed nodes up to the last active one, then b, a) is
+ * exact up to that last fixed node; the edge element, which may hold a
+ * passive fixed node (not among the state's nodes), is sampled at 20001
+ * points, where a kink costs at most (its slope jump) (h^2 / 8). */
 static void test_wear_zero_beyond_edge(void **state) {
   (void)state;
   fw_case *c = fwt_paper_case(FWT_Q_BAR_HI, 0.5, 120, FW_SCHEME_BDF2);
@@ -454,27 +457,30 @@ static void test_wear_zero_beyond_edge(void **state) {
   assert_int_equal(fw_advance(c, 1e4), FW_OK);
   double a = fwt_scalar(c, FW_SCALAR_A), cs = fwt_scalar(c, FW_SCALAR_C_STAR);
   double ainf = fwt_scalar(c, FW_SCALAR_A_INF), W = fwt_scalar(c, FW_SCALAR_W);
-  enum { NO = 200 };
-  double x[NO], w[NO];
+  enum { NO = 200, NCAP = 400, NT = 20001 };
+  double x[NCAP], w[NCAP];
   for (int i = 0; i < NO; i++) x[i] = a + (1.2 * ainf - a) * (i + 1.0) / NO;
   assert_int_equal(fw_get_wear(c, NO, x, w), FW_OK);
   for (int i = 0; i < NO; i++) assert_true(w[i] == 0.0);
-  /* W from the getter: the fixed nodes are where the interpolant kinks;
-   * sample finely enough to hit them within rounding of the total */
-  enum { NI = 20001 };
-  static double xs[NI], ws[NI];
-  for (int i = 0; i < NI; i++) xs[i] = cs + (a - cs) * i / (NI - 1.0);
-  xs[NI - 1] = nextafter(a, 0.0);
-  assert_int_equal(fw_get_wear(c, NI, xs, ws), FW_OK);
+  size_t n = 0;
+  assert_int_equal(fw_get_nodes(c, NCAP, x, &n), FW_OK);
+  assert_true(n <= NCAP && n >= 3);
+  size_t k0 = 0, kl = n - 3; /* c*, and the last active fixed node */
+  while (x[k0] < cs) k0++;
+  assert_true(x[k0] == cs && kl > k0);
+  assert_int_equal(fw_get_wear(c, n, x, w), FW_OK);
   double Wq = 0;
-  for (int i = 0; i + 1 < NI; i++)
-    Wq += 0.5 * (ws[i] + ws[i + 1]) * (xs[i + 1] - xs[i]);
+  for (size_t j = k0; j < kl; j++) Wq += 0.5 * (w[j] + w[j + 1]) * (x[j + 1] - x[j]);
+  static double xt[NT], wt[NT];
+  for (int i = 0; i < NT; i++) xt[i] = x[kl] + (a - x[kl]) * i / (NT - 1.0);
+  xt[NT - 1] = nextafter(a, 0.0);
+  assert_int_equal(fw_get_wear(c, NT, xt, wt), FW_OK);
+  for (int i = 0; i + 1 < NT; i++)
+    Wq += 0.5 * (wt[i] + wt[i + 1]) * (xt[i + 1] - xt[i]);
   print_message("W(1e4) %.10g, by quadrature of the getter %.10g (%.2g)\n", W,
                 Wq, Wq / W - 1);
-  /* the trapezoid rule on a piecewise-linear function errs only in the
-   * samples' intervals holding a kink: about (h / element)^2 of each
-   * element's share; measured 8.7e-11 relative */
-  assert_close(Wq, W, 1e-9, 0);
+  /* measured 7.5e-13 (Release and the sanitizer build alike) */
+  assert_close(Wq, W, 1e-11, 0);
   fw_case_destroy(c);
 }
 
