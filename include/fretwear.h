@@ -391,6 +391,63 @@ FW_API int fw_params_set_profile_function(fw_params *prm, fw_profile_fn fn,
 /* Back to the closed form (7.1) (then d, and in SI R, are needed again). */
 FW_API int fw_params_clear_profile(fw_params *prm);
 
+/* ---------------------------------------------------------------- load cycle and stresses below the surface */
+
+/* Over one load cycle at the case's current N the tangential load runs
+ * down from +Q* to -Q* (unloading) and back up (reloading); the pressure p
+ * does not change (identical bodies). The shear follows the
+ * Ciavarella-Jaeger superposition: unloading to Q,
+ *   q(x, Q) = q(x, Q*) - 2 mu (p - p'),
+ * p' the bounded solution of the contact equation with the current (worn)
+ * gap on |x| < c', whose load is P - (Q* - Q) / (2 mu); reloading from -Q*
+ * mirrors it. At Q = +Q* the shear is fw_get_shear's, at -Q* its negative;
+ * |q| <= mu p, with |q| = mu p where the slip has reversed. At N = infinity
+ * (fw_advance to +infinity) the whole contact |x| < c* sticks and the shear
+ * is proportional to the load: q(x, Q) = (Q/Q*) q_inf(x).
+ * The load is given as the ratio load_ratio = Q/Q* in [-1, 1].
+ * gamma > 0 with a tangential third-body stiffness (k_t) is refused
+ * (FW_ERR_DOMAIN): the layer's tangential compliance couples the stick
+ * condition to q itself and the superposition does not hold. */
+typedef enum {
+  FW_BRANCH_UNLOAD = 0, /* Q from +Q* down to -Q* */
+  FW_BRANCH_RELOAD = 1  /* Q from -Q* up to +Q* */
+} fw_branch;
+
+/* Shear q(x, Q) on a branch at x[0..n-1], in the units of fw_get_shear.
+ * FW_ERR_BAD_ARGUMENT: an unknown branch, load_ratio outside [-1, 1], a
+ * non-finite x (named). */
+FW_API int fw_cycle_get_shear(fw_case *c, fw_branch branch, double load_ratio,
+                              size_t n, const double *x, double *out);
+
+/* Stresses in the lower body at the points (x[i], z[i]), z >= 0 the depth
+ * (the case's length unit), at Q = load_ratio Q* on a branch, in the case's
+ * stress unit (dimensionless: sigma-bar = 2 sigma / (pi E*); needs mu, as
+ * sigma_xx does). out[4 i + 0..3] = sigma_xx, sigma_zz, tau_xz, sigma_yy.
+ * Conventions (Johnson, Contact Mechanics): tension positive; z into the
+ * lower body; the shear acts on the lower body's surface in +x at
+ * Q = +Q*; sigma_zz(x, 0) = -p, tau_xz(x, 0) = -q, and sigma_xx(x, 0) at
+ * Q = Q* is fw_get_sigma_xx. Plane strain: sigma_yy = nu (sigma_xx +
+ * sigma_zz), nu the Poisson's ratio of the bodies (-1 < nu < 0.5; in SI
+ * the FW_NU the case was made with). Closed form element by element for
+ * the piecewise-linear tractions; at N = infinity the 1/sqrt parts of
+ * p_inf and q_inf in closed form and the bounded part pi(x, c*) on the
+ * mesh nodes. Refusals name the value: a z < 0 or a non-finite x, z
+ * (FW_ERR_BAD_ARGUMENT), nu out of range (FW_ERR_BAD_PARAM), no mu
+ * (FW_ERR_MISSING_PARAM), at N = infinity a surface point at x = +-c*
+ * (FW_ERR_DOMAIN: unbounded). */
+FW_API int fw_cycle_get_stress(fw_case *c, fw_branch branch,
+                               double load_ratio, double nu, size_t n,
+                               const double *x, const double *z, double *out);
+
+/* The same over the whole cycle: M >= 2 instants equally spaced in Q on
+ * each branch, ends included (unloading Q_j = (1 - 2j/(M-1)) Q*, reloading
+ * Q_j = -(1 - 2j/(M-1)) Q*); out[((i * 2 + branch) * M + j) * 4 + k], k as
+ * in fw_cycle_get_stress (8 M n values). Faster than M calls (the bounded
+ * solutions and the logarithms of each point are shared). */
+FW_API int fw_cycle_get_stress_history(fw_case *c, size_t M, double nu,
+                                       size_t n, const double *x,
+                                       const double *z, double *out);
+
 #ifdef __cplusplus
 }
 #endif

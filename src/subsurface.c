@@ -1,0 +1,124 @@
+/* Stresses below the surface of the half-plane z >= 0 under even
+ * piecewise-linear normal and tangential tractions, in closed form element
+ * by element (fw_cycle.h gives the formulas). Johnson's conventions
+ * (Contact Mechanics, eq. 2.23): tension positive, z into the lower body,
+ * the pressure p pressing it and the shear q acting on it in +x; then
+ * szz(x, 0) = -p, sxz(x, 0) = -q and sxx(x, 0) = -p - (2/pi) PV int q /
+ * (x - s) ds, the surface stress (4.10).
+ *
+ * The logarithms: ln w is the principal branch. For z > 0 the points
+ * zeta - s lie in the upper half-plane; on the surface z = +0 keeps the
+ * imaginary part +0, so ln(x - s) = ln|x - s| + i pi for s > x, the limit
+ * from inside the body. A constant C = ln zeta is subtracted from every
+ * logarithm (it cancels, sum_k J_k = sum_k J_k s_k = 0): what is summed is
+ * then ln(1 - s/zeta), small far from the contact, which keeps the far
+ * field (~ P / r) from drowning in the cancellation of ~ zeta ln zeta
+ * terms. */
+#include <math.h>
+#include <stdlib.h>
+#include "fw_cycle.h"
+#include "fw_internal.h"
+
+static double complex mkc(double re, double im) {
+  double complex r;
+  ((double *)&r)[0] = re;
+  ((double *)&r)[1] = im;
+  return r;
+}
+
+int fw_sub_point_alloc(fw_sub_point *pt, int n) {
+  pt->n = n;
+  pt->A = malloc((size_t)n * sizeof *pt->A);
+  pt->B = malloc((size_t)n * sizeof *pt->B);
+  if (!pt->A || !pt->B) {
+    fw_sub_point_free(pt);
+    return FW_ERR_NOMEM;
+  }
+  return FW_OK;
+}
+
+void fw_sub_point_free(fw_sub_point *pt) {
+  free(pt->A);
+  free(pt->B);
+  pt->A = pt->B = NULL;
+}
+
+/* w (ln w - C) and ln w - C of w = zeta - s; 0 and 0 at w = 0 (only on the
+ * surface, where Phi' is not used: its coefficient is z = 0). */
+static void term(double complex zeta, double complex C, double s,
+                 double complex *A, double complex *B) {
+  double complex w = mkc(creal(zeta) - s, cimag(zeta));
+  if (w == 0) {
+    *A = *B = 0;
+    return;
+  }
+  double complex l = clog(w) - C;
+  *A = w * l;
+  *B = l;
+}
+
+static double complex shift(double complex zeta) {
+  return zeta == 0 ? 0 : clog(zeta);
+}
+
+void fw_sub_point_set(fw_sub_point *pt, const double *t, double x, double z) {
+  double complex zeta = mkc(x, z + 0.0), C = shift(zeta);
+  pt->zeta = zeta;
+  term(zeta, C, 0.0, &pt->A[0], &pt->B[0]);
+  for (int k = 1; k < pt->n; k++) {
+    double complex Ap, Bp, Am, Bm;
+    term(zeta, C, t[k], &Ap, &Bp);
+    term(zeta, C, -t[k], &Am, &Bm);
+    pt->A[k] = Ap + Am;
+    pt->B[k] = Bp + Bm;
+  }
+}
+
+void fw_sub_density(const fw_sub_point *pt, const double *t, const double *v,
+                    int k, double tend, double complex *Phi,
+                    double complex *dPhi) {
+  double complex sA = 0, sB = 0;
+  double s_prev = 0;
+  for (int j = 0; j < k; j++) {
+    double t1 = j + 1 < k ? t[j + 1] : tend, v1 = j + 1 < k ? v[j + 1] : 0.0;
+    double s = (v1 - v[j]) / (t1 - t[j]);
+    double J = j == 0 ? 2.0 * s : s - s_prev; /* the node 0 is counted once */
+    sA += J * pt->A[j];
+    sB += J * pt->B[j];
+    s_prev = s;
+  }
+  if (k > 0) { /* the jump -s_prev at +-tend */
+    double complex A, B;
+    if (k < pt->n && tend == t[k]) {
+      A = pt->A[k];
+      B = pt->B[k];
+    } else {
+      double complex C = shift(pt->zeta), Ap, Bp, Am, Bm;
+      term(pt->zeta, C, tend, &Ap, &Bp);
+      term(pt->zeta, C, -tend, &Am, &Bm);
+      A = Ap + Am;
+      B = Bp + Bm;
+    }
+    sA -= s_prev * A;
+    sB -= s_prev * B;
+  }
+  *Phi = sA / M_PI;
+  *dPhi = sB / M_PI;
+}
+
+void fw_sub_singular(double complex zeta, double B, double c,
+                     double complex *Phi, double complex *dPhi) {
+  double complex r = csqrt(mkc(creal(zeta) - c, cimag(zeta))) *
+                     csqrt(mkc(creal(zeta) + c, cimag(zeta)));
+  *Phi = B / r;
+  *dPhi = -B * zeta / (r * r * r);
+}
+
+void fw_sub_stress(double z, double complex Phi, double complex dPhi,
+                   double complex Psi, double complex dPsi, double *sxx,
+                   double *szz, double *sxz) {
+  if (z == 0) dPhi = dPsi = 0; /* their coefficient; infinite at nodes */
+  *sxx = cimag(Phi) + z * creal(dPhi) - 2.0 * creal(Psi) + z * cimag(dPsi);
+  *szz = cimag(Phi) - z * creal(dPhi) - z * cimag(dPsi);
+  *sxz = -z * cimag(dPhi) + cimag(Psi) + z * creal(dPsi);
+}
