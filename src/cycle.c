@@ -15,7 +15,7 @@
  * at those nodes, the row at c' subtracted (the rigid approach), so that at
  * c' = a it is the case's own linear system and p' = p. A node closer to
  * c' than DROP of its element is left out (its value interpolated), so no
- * element degenerates. The load of p' rises steeply with c' just outside
+ * element degenerates (as the active node set of contact.c). The load of p' rises steeply with c' just outside
  * c* on a worn state (the wear grows like sqrt(x - c*) there): c' is
  * bracketed from c* outwards with geometrically growing steps, then found
  * by Brent's method. Between the load of p_c* and that of the discrete p'
@@ -28,7 +28,10 @@
 #include "fw_cycle.h"
 #include "fw_internal.h"
 
-#define DROP 1e-3
+#define DROP 1e-3 /* the element next to c' no shorter than this of the one
+                     before it: its divided differences in the kernel rows
+                     lose digits like 1/DROP (a load noise of up to 6e-9
+                     of P at this value; larger values cost accuracy) */
 #define FIRST_STEP 1e-7 /* first bracket step, of a - c* */
 
 struct fw_cycle_work {

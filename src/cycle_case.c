@@ -169,7 +169,7 @@ static int check_stress_points(fw_case *c, double nu, size_t n,
                     "case was not given");
   if (!(nu > -1 && nu < 0.5))
     return fw_error(c->msg, FW_ERR_BAD_PARAM,
-                    "nu = %.17g is outside (-1, 0.5)", nu);
+                    "nu = %g is outside (-1, 0.5)", nu);
   double s = 1.0 / (c->a0 * c->model.Lx), cs = c->cstar * c->a0 * c->model.Lx;
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]) || !isfinite(z[i]))

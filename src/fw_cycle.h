@@ -76,7 +76,8 @@ double fw_cycle_interp(int n, const double *t, const double *v, double x);
  * and shared by every density on those nodes (and prefixes of them). */
 typedef struct {
   int n;
-  double complex zeta;
+  double complex zeta, C; /* the point; ln zeta (0 at zeta = 0) */
+  int far;           /* far out: the series (subsurface.c) */
   double complex *A; /* w ln w summed over +-t_k (k = 0: once) */
   double complex *B; /* ln w summed likewise */
 } fw_sub_point;

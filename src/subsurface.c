@@ -13,7 +13,12 @@
  * logarithm (it cancels, sum_k J_k = sum_k J_k s_k = 0): what is summed is
  * then ln(1 - s/zeta), small far from the contact, which keeps the far
  * field (~ P / r) from drowning in the cancellation of ~ zeta ln zeta
- * terms. */
+ * terms. Far out (|zeta| > FAR times the last node) even that loses digits
+ * like r/a; there, with u = s / zeta, the pairs +-s are summed as series
+ * in v = u^2 with their linear parts taken out (sum J_k s_k = 0):
+ *   w ln w -> zeta [chi(u) + chi(-u)] = 2 zeta sum_i v^i / (2i (2i - 1)),
+ *   ln w   -> lambda(u) + lambda(-u) = -sum_i v^i / i,
+ * chi(u) = (1 - u) ln(1 - u) + u, lambda(u) = ln(1 - u) + u. */
 #include <math.h>
 #include <stdlib.h>
 #include "fw_cycle.h"
@@ -61,17 +66,46 @@ static double complex shift(double complex zeta) {
   return zeta == 0 ? 0 : clog(zeta);
 }
 
-void fw_sub_point_set(fw_sub_point *pt, const double *t, double x, double z) {
-  double complex zeta = mkc(x, z + 0.0), C = shift(zeta);
-  pt->zeta = zeta;
-  term(zeta, C, 0.0, &pt->A[0], &pt->B[0]);
-  for (int k = 1; k < pt->n; k++) {
-    double complex Ap, Bp, Am, Bm;
-    term(zeta, C, t[k], &Ap, &Bp);
-    term(zeta, C, -t[k], &Am, &Bm);
-    pt->A[k] = Ap + Am;
-    pt->B[k] = Bp + Bm;
+#define FAR 4.0
+
+/* The pair +-s far out: A and B of the series (|s / zeta| <= 1/FAR). */
+static void far_pair(double complex zeta, double s, double complex *A,
+                     double complex *B) {
+  double complex u = s / zeta, v = u * u, vi = v, sa = 0, sb = 0;
+  for (int i = 1; i < 60; i++) {
+    double complex ta = vi / (2.0 * i * (2.0 * i - 1)), tb = vi / i;
+    sa += ta;
+    sb += tb;
+    if (cabs(tb) <= 1e-17 * cabs(sb)) break;
+    vi *= v;
   }
+  *A = 2.0 * zeta * sa;
+  *B = -sb;
+}
+
+/* A and B of the pair +-s (one node at s = 0). */
+static void pair(const fw_sub_point *pt, double s, double complex *A,
+                 double complex *B) {
+  if (pt->far) {
+    far_pair(pt->zeta, s, A, B);
+    return;
+  }
+  double complex C = pt->C, Ap, Bp, Am, Bm;
+  if (s == 0) {
+    term(pt->zeta, C, 0.0, A, B);
+    return;
+  }
+  term(pt->zeta, C, s, &Ap, &Bp);
+  term(pt->zeta, C, -s, &Am, &Bm);
+  *A = Ap + Am;
+  *B = Bp + Bm;
+}
+
+void fw_sub_point_set(fw_sub_point *pt, const double *t, double x, double z) {
+  pt->zeta = mkc(x, z + 0.0);
+  pt->C = shift(pt->zeta);
+  pt->far = cabs(pt->zeta) > FAR * t[pt->n - 1];
+  for (int k = 0; k < pt->n; k++) pair(pt, t[k], &pt->A[k], &pt->B[k]);
 }
 
 void fw_sub_density(const fw_sub_point *pt, const double *t, const double *v,
@@ -93,11 +127,7 @@ void fw_sub_density(const fw_sub_point *pt, const double *t, const double *v,
       A = pt->A[k];
       B = pt->B[k];
     } else {
-      double complex C = shift(pt->zeta), Ap, Bp, Am, Bm;
-      term(pt->zeta, C, tend, &Ap, &Bp);
-      term(pt->zeta, C, -tend, &Am, &Bm);
-      A = Ap + Am;
-      B = Bp + Bm;
+      pair(pt, tend, &A, &B);
     }
     sA -= s_prev * A;
     sB -= s_prev * B;

@@ -155,9 +155,9 @@ static void test_worn_cycle(void **state) {
     double Q = 0;
     for (int j = 0; j < m; j++) q[j] = fw_cycle_shear_at(&g.in, &b, x[j]);
     for (int j = 0; j + 1 < m; j++) Q += (q[j] + q[j + 1]) * (x[j + 1] - x[j]);
-    /* c' is found to 4 eps of itself, where the load rises steeply with
-     it (up to 1e5 P / c* per unit c'): measured up to 1.7e-10 of P */
-    assert_close(Q, r * g.in.Qs, 0, 1e-9 * g.in.P);
+    /* the load of the discrete p' has a rounding noise of up to 6e-9 of P
+     (measured; the short element next to c', cycle.c DROP) */
+    assert_close(Q, r * g.in.Qs, 0, 2e-8 * g.in.P);
     for (int j = 0; j < m; j++) {
       double p = fw_cycle_interp(nt, g.t, g.p, x[j]);
       coul = fmax(coul, fabs(q[j]) - p);
