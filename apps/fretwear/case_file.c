@@ -327,6 +327,8 @@ static int on_entry(void *user, const char *section, const char *name,
     return 1; /* only the first problem is reported */
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
+  if (strcmp(section, "fatigue") == 0)
+    return 1; /* read by fretwear stress and fatigue (stress_cmd.c) */
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)

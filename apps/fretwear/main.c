@@ -3,6 +3,8 @@
  *
  *   fretwear run CASE.ini [--json SUMMARY.json] [--csv-dir DIR]
  *   fretwear table CASE.ini...
+ *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv [--instants M]
+ *   fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv
  *   fretwear --version | --help
  *
  * Exit status: 0 success, 1 a case was refused or failed, 2 usage error.
@@ -16,12 +18,16 @@
 #include "case_file.h"
 #include "fretwear.h"
 #include "run.h"
+#include "stress_cmd.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
 static const char USAGE[] =
     "usage: fretwear run CASE.ini [--json SUMMARY.json] [--csv-dir DIR]\n"
     "       fretwear table CASE.ini...\n"
+    "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
+    "[--instants M]\n"
+    "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
     "       fretwear --version | --help\n";
 
 static const char HELP[] =
@@ -36,6 +42,11 @@ static const char HELP[] =
     "table   runs every case file and prints a Markdown table, one row per\n"
     "        case: a(0), c*, a(N) and (1-gamma)W(N) at each report N, a_inf,\n"
     "        (1-gamma)W_inf, in each case's units.\n"
+    "stress  runs the case to N (0: unworn, inf: the asymptote) and writes the\n"
+    "        stresses at the points x,z of POINTS.csv over the load cycle, M\n"
+    "        instants (default 21) per branch: x,z,branch,Q,sxx,szz,sxz,syy.\n"
+    "fatigue the same to N, then SWT, Findley and Fatemi-Socie with their\n"
+    "        critical planes at each point (constants from [fatigue]).\n"
     "\n"
     "OPENBLAS_NUM_THREADS is set to 1 unless it is set already (small solves\n"
     "are much faster single-threaded).\n";
@@ -273,6 +284,10 @@ int main(int argc, char **argv) {
     return cmd_run(argc, argv);
   if (strcmp(argv[1], "table") == 0)
     return cmd_table(argc, argv);
+  if (strcmp(argv[1], "stress") == 0)
+    return cmd_stress(argc, argv);
+  if (strcmp(argv[1], "fatigue") == 0)
+    return cmd_fatigue(argc, argv);
   if (strcmp(argv[1], "--version") == 0) {
     printf("fretwear %s (library %s)\n", FW_VERSION_STRING,
            fw_version_string());

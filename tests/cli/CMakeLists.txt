@@ -109,3 +109,42 @@ cli_expect(table_profile 0 "table|${DIR}/small_g0.ini|${DIR}/small_table.ini"
 cli_expect(table_refused 1
   "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"
   STDOUT "| small_g0 | " STDERR "unknown key 'Kw_barr'")
+
+# fretwear stress: the CSV contract (header, one row per point and instant).
+function(cli_cycle name rows header args)
+  cmake_parse_arguments(X "CENTER" "" "" ${ARGN})
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}"
+            -DOUT=${WORK}/${name}.csv -DROWS=${rows} "-DHEADER=${header}"
+            -DCENTER=${X_CENTER} -P ${DIR}/check_cycle.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endfunction()
+set(STRESS_HEADER "x,z,branch,Q,sxx,szz,sxz,syy")
+cli_cycle(stress.n0 168 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.n0.csv"
+  CENTER)
+cli_cycle(stress.worn 40 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N=300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.worn.csv|--instants|5"
+  CENTER)
+cli_cycle(stress.inf 16 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|inf|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.inf.csv|--instants|2"
+  CENTER)
+cli_cycle(stress.si 18 ${STRESS_HEADER}
+  "stress|${DIR}/small_si.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/stress.si.csv|--instants|3"
+  CENTER)
+cli_expect(stress.no_N 2
+  "stress|${DIR}/small_fatigue.ini|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "--N is needed")
+cli_expect(stress.instants 2
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv|--instants|1"
+  STDERR "--instants: a whole number from 2")
+cli_expect(stress.header 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 1: the header must be x,z")
+cli_expect(stress.negative_z 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
+  STDERR "z[1] = -0.002 < 0")
+cli_expect(stress.no_nu 1
+  "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] nu is missing")

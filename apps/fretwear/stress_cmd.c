@@ -1,0 +1,339 @@
+/*
+ * fretwear stress / fretwear fatigue: a case file run to N, then the
+ * stresses below the surface over the load cycle, or the fatigue
+ * parameters, at the points of a CSV file (header x,z; the case's length
+ * unit). The constants come from the case file's [fatigue] section:
+ *   nu         Poisson's ratio, dimensionless cases only (SI: [case] nu)
+ *   k_findley  Findley's constant (fatigue)
+ *   k_fs       Fatemi-Socie's constant, with sigma_y (fatigue)
+ *   sigma_y    yield stress, in the case's stress unit (fatigue)
+ *   L          critical distance, in the case's length unit (optional)
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ini.h>
+
+#include "case_file.h"
+#include "fretwear.h"
+#include "stress_cmd.h"
+
+enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
+
+#define DEFAULT_INSTANTS 21
+
+/* ------------------------------------------------------------ [fatigue] */
+
+typedef struct {
+  double nu, k_findley, k_fs, sigma_y, L; /* NAN: not given */
+  int line; /* first problem's line, 0: none */
+  char err[CLI_ERR_LEN];
+} fatigue_section;
+
+static int on_fatigue(void *user, const char *section, const char *name,
+                      const char *value) {
+  fatigue_section *fs = user;
+  static const char *const keys[] = {"nu", "k_findley", "k_fs", "sigma_y",
+                                     "L"};
+  double *slots[] = {&fs->nu, &fs->k_findley, &fs->k_fs, &fs->sigma_y,
+                     &fs->L};
+  if (strcmp(section, "fatigue") != 0 || fs->err[0] != '\0') return 1;
+  for (size_t i = 0; i < sizeof keys / sizeof *keys; i++) {
+    if (strcmp(name, keys[i]) != 0) continue;
+    char *end;
+    errno = 0;
+    double v = strtod(value, &end);
+    while (isspace((unsigned char)*end)) end++;
+    if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v))
+      snprintf(fs->err, sizeof fs->err,
+               "[fatigue] %s = '%s': not a finite number", name, value);
+    else
+      *slots[i] = v;
+    return 1;
+  }
+  snprintf(fs->err, sizeof fs->err, "unknown key '%s' in [fatigue]", name);
+  return 1;
+}
+
+/* Read [fatigue] and settle nu (SI: from [case]); 0 or -1 with err. */
+static int read_fatigue(const char *path, const case_file *cf,
+                        fatigue_section *fs, char *err, size_t errlen) {
+  memset(fs, 0, sizeof *fs);
+  fs->nu = fs->k_findley = fs->k_fs = fs->sigma_y = fs->L = NAN;
+  if (ini_parse(path, on_fatigue, fs) < 0) {
+    snprintf(err, errlen, "cannot read the file");
+    return -1;
+  }
+  if (fs->err[0] != '\0') {
+    snprintf(err, errlen, "%s", fs->err);
+    return -1;
+  }
+  if (cf->units == FW_UNITS_SI) {
+    if (!isnan(fs->nu)) {
+      snprintf(err, errlen, "[fatigue] nu: an SI case's nu is [case] nu");
+      return -1;
+    }
+    fw_params_get(cf->prm, FW_NU, &fs->nu);
+  } else if (isnan(fs->nu)) {
+    snprintf(err, errlen,
+             "[fatigue] nu is missing: the stresses (sigma_yy) and strains "
+             "of a dimensionless case need Poisson's ratio");
+    return -1;
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------ points */
+
+/* The points of a CSV file with the header x,z; 0, or -1 with err. */
+static int read_points(const char *path, double **x, double **z, size_t *n,
+                       char *err, size_t errlen) {
+  FILE *fp = fopen(path, "r");
+  char line[512];
+  size_t cap = 0, k = 0;
+  int ln = 0;
+  *x = *z = NULL;
+  if (fp == NULL) {
+    snprintf(err, errlen, "%s: cannot open", path);
+    return -1;
+  }
+  while (fgets(line, sizeof line, fp) != NULL) {
+    ln++;
+    char *s = line;
+    while (isspace((unsigned char)*s)) s++;
+    if (*s == '\0') continue;
+    if (ln == 1) {
+      if (strncmp(s, "x,z", 3) != 0 || (s[3] != '\0' && !isspace((unsigned char)s[3]))) {
+        snprintf(err, errlen, "%s: line 1: the header must be x,z", path);
+        break;
+      }
+      continue;
+    }
+    char *end, *e2;
+    double xv = strtod(s, &end), zv;
+    if (end == s || *end != ',') {
+      snprintf(err, errlen, "%s: line %d: expected x,z", path, ln);
+      break;
+    }
+    zv = strtod(end + 1, &e2);
+    while (isspace((unsigned char)*e2)) e2++;
+    if (e2 == end + 1 || *e2 != '\0' || !isfinite(xv) || !isfinite(zv)) {
+      snprintf(err, errlen, "%s: line %d: expected two finite numbers x,z",
+               path, ln);
+      break;
+    }
+    if (k == cap) {
+      cap = cap ? 2 * cap : 256;
+      double *nx = realloc(*x, cap * sizeof *nx), *nz;
+      if (nx) *x = nx;
+      nz = nx ? realloc(*z, cap * sizeof *nz) : NULL;
+      if (!nz) {
+        snprintf(err, errlen, "out of memory");
+        break;
+      }
+      *z = nz;
+    }
+    (*x)[k] = xv;
+    (*z)[k] = zv;
+    k++;
+  }
+  fclose(fp);
+  if (err[0] == '\0' && k == 0)
+    snprintf(err, errlen, "%s: no points", path);
+  if (err[0] != '\0') {
+    free(*x);
+    free(*z);
+    *x = *z = NULL;
+    return -1;
+  }
+  *n = k;
+  return 0;
+}
+
+/* ------------------------------------------------------------ options */
+
+typedef struct {
+  const char *path, *points, *out;
+  double N;
+  int has_N;
+  long instants;
+} cycle_options;
+
+static int usage(const char *cmd, const char *what) {
+  fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
+          "--points POINTS.csv --out OUT.csv%s\n", cmd, what, cmd,
+          strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
+  return EXIT_USAGE;
+}
+
+/* "--name VALUE" or "--name=VALUE" at argv[*i]; 1 if it matched. */
+static int option_value(int argc, char **argv, int *i, const char *name,
+                        const char **value) {
+  size_t len = strlen(name);
+  if (strncmp(argv[*i], name, len) != 0) return 0;
+  if (argv[*i][len] == '=') {
+    *value = argv[*i] + len + 1;
+    return 1;
+  }
+  if (argv[*i][len] != '\0') return 0;
+  *value = *i + 1 < argc ? argv[++*i] : NULL;
+  return 1;
+}
+
+static int parse_options(int argc, char **argv, int instants,
+                         cycle_options *o) {
+  const char *cmd = argv[1], *v;
+  memset(o, 0, sizeof *o);
+  o->instants = DEFAULT_INSTANTS;
+  for (int i = 2; i < argc; i++) {
+    if (option_value(argc, argv, &i, "--N", &v)) {
+      char *end;
+      if (v == NULL) return usage(cmd, "--N needs a cycle count");
+      o->N = strtod(v, &end);
+      if (end == v || *end != '\0' || !(o->N >= 0))
+        return usage(cmd, "--N: a cycle count >= 0 (or inf) is expected");
+      o->has_N = 1;
+    } else if (option_value(argc, argv, &i, "--points", &o->points)) {
+      if (o->points == NULL) return usage(cmd, "--points needs a file");
+    } else if (option_value(argc, argv, &i, "--out", &o->out)) {
+      if (o->out == NULL) return usage(cmd, "--out needs a file");
+    } else if (instants && option_value(argc, argv, &i, "--instants", &v)) {
+      char *end;
+      if (v == NULL) return usage(cmd, "--instants needs a number");
+      o->instants = strtol(v, &end, 10);
+      if (end == v || *end != '\0' || o->instants < 2 || o->instants > 100000)
+        return usage(cmd, "--instants: a whole number from 2 to 100000");
+    } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      fprintf(stderr, "fretwear %s: unknown option %s\n", cmd, argv[i]);
+      return usage(cmd, "see the usage");
+    } else if (o->path != NULL) {
+      return usage(cmd, "one case file only");
+    } else {
+      o->path = argv[i];
+    }
+  }
+  if (o->path == NULL) return usage(cmd, "a case file is needed");
+  if (!o->has_N) return usage(cmd, "--N is needed");
+  if (o->points == NULL) return usage(cmd, "--points is needed");
+  if (o->out == NULL) return usage(cmd, "--out is needed");
+  return 0;
+}
+
+/* ------------------------------------------------------------ the case */
+
+typedef struct {
+  case_file cf;
+  fatigue_section fs;
+  fw_case *c;
+  double *x, *z;
+  size_t n;
+  double Qstar; /* Q* in the case's force unit (dimensionless: P-bar -
+                   Q-bar, the tangential load 2 Q / (pi mu R E*)) */
+} cycle_run;
+
+static void cycle_run_free(cycle_run *r) {
+  fw_case_destroy(r->c);
+  case_file_free(&r->cf);
+  free(r->x);
+  free(r->z);
+  memset(r, 0, sizeof *r);
+}
+
+/* Read everything and run the case to N; 0, or the exit status. */
+static int prepare(const cycle_options *o, cycle_run *r) {
+  char err[CLI_ERR_LEN] = "";
+  int st;
+  memset(r, 0, sizeof *r);
+  if (case_file_read(o->path, &r->cf, err, sizeof err) != 0 ||
+      read_fatigue(o->path, &r->cf, &r->fs, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  if (read_points(o->points, &r->x, &r->z, &r->n, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s\n", err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
+    fprintf(stderr, "fretwear: %s: %s\n", o->path,
+            fw_params_errmsg(r->cf.prm));
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  if (o->N > 0 && (st = fw_advance(r->c, o->N)) != FW_OK) {
+    fprintf(stderr, "fretwear: %s: fw_advance to N = %g: %s\n", o->path,
+            o->N, fw_case_errmsg(r->c));
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  double P = 0, Q = 0;
+  if (r->cf.units == FW_UNITS_SI) {
+    fw_params_get(r->cf.prm, FW_Q_STAR, &r->Qstar);
+  } else {
+    fw_params_get(r->cf.prm, FW_P_BAR, &P);
+    fw_params_get(r->cf.prm, FW_Q_BAR, &Q);
+    r->Qstar = P - Q;
+  }
+  return 0;
+}
+
+/* Q / Q* of instant j of M on a branch (fretwear.h). */
+static double load_ratio(int branch, long j, long M) {
+  double r = j + 1 == M ? -1.0 : 1.0 - 2.0 * (double)j / (double)(M - 1);
+  return branch == FW_BRANCH_UNLOAD ? r : -r;
+}
+
+int cmd_stress(int argc, char **argv) {
+  cycle_options o;
+  cycle_run r;
+  int rc = parse_options(argc, argv, 1, &o);
+  if (rc != 0) return rc;
+  if ((rc = prepare(&o, &r)) != 0) return rc;
+  size_t M = (size_t)o.instants;
+  double *out = malloc(8 * M * r.n * sizeof *out);
+  if (out == NULL) {
+    fprintf(stderr, "fretwear: out of memory (%zu points)\n", r.n);
+    cycle_run_free(&r);
+    return EXIT_REFUSED;
+  }
+  int st = fw_cycle_get_stress_history(r.c, M, r.fs.nu, r.n, r.x, r.z, out);
+  FILE *fp = st == FW_OK ? fopen(o.out, "w") : NULL;
+  if (st != FW_OK) {
+    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    rc = EXIT_REFUSED;
+  } else if (fp == NULL) {
+    fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
+    rc = EXIT_REFUSED;
+  } else {
+    static const char *const names[2] = {"unload", "reload"};
+    fprintf(fp, "x,z,branch,Q,sxx,szz,sxz,syy\n");
+    for (int b = 0; b < 2; b++)
+      for (size_t j = 0; j < M; j++)
+        for (size_t i = 0; i < r.n; i++) {
+          const double *s = out + ((i * 2 + (size_t)b) * M + j) * 4;
+          fprintf(fp, "%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                  r.x[i], r.z[i], names[b],
+                  load_ratio(b, (long)j, (long)M) * r.Qstar + 0.0, s[0], s[1], s[2],
+                  s[3]);
+        }
+    if (fclose(fp) != 0) {
+      fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
+      rc = EXIT_REFUSED;
+    }
+  }
+  free(out);
+  cycle_run_free(&r);
+  return rc;
+}
+
+int cmd_fatigue(int argc, char **argv) {
+  (void)argc;
+  (void)argv;
+  fprintf(stderr, "fretwear fatigue: not available yet\n");
+  return EXIT_REFUSED;
+}

@@ -1,0 +1,45 @@
+# Run `fretwear stress` or `fretwear fatigue` and check its CSV:
+#   cmake -DCLI=... -DARGS="a|b|c" -DOUT=file -DHEADER=... -DROWS=n
+#         [-DCENTER=1] -P check_cycle.cmake
+# HEADER is the exact first line (or its start, for fatigue); ROWS the data
+# rows. CENTER=1 (stress): at x = 0, z = 0 every row has sxx = szz (= -p:
+# the Hilbert transform of the even shear vanishes at the centre).
+cmake_minimum_required(VERSION 3.25)
+
+string(REPLACE "|" ";" args "${ARGS}")
+file(REMOVE "${OUT}")
+execute_process(COMMAND ${CLI} ${args}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit status ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+file(STRINGS "${OUT}" lines)
+list(LENGTH lines n)
+math(EXPR want "${ROWS} + 1")
+if(NOT n EQUAL want)
+  message(FATAL_ERROR "${n} lines in ${OUT}, expected ${want}")
+endif()
+list(GET lines 0 head)
+string(FIND "${head}" "${HEADER}" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "header '${head}' does not start with '${HEADER}'")
+endif()
+if(CENTER)
+  set(seen 0)
+  foreach(line IN LISTS lines)
+    string(REPLACE "," ";" f "${line}")
+    list(GET f 0 x)
+    list(GET f 1 z)
+    if(x STREQUAL "0" AND z STREQUAL "0")
+      list(GET f 4 sxx)
+      list(GET f 5 szz)
+      if(NOT sxx STREQUAL szz)
+        message(FATAL_ERROR "at x = 0, z = 0: sxx ${sxx} != szz ${szz}")
+      endif()
+      math(EXPR seen "${seen} + 1")
+    endif()
+  endforeach()
+  if(seen EQUAL 0)
+    message(FATAL_ERROR "no row at x = 0, z = 0")
+  endif()
+endif()
