@@ -448,6 +448,49 @@ FW_API int fw_cycle_get_stress_history(fw_case *c, size_t M, double nu,
                                        size_t n, const double *x,
                                        const double *z, double *out);
 
+/* ---------------------------------------------------------------- fatigue parameters */
+
+/* Critical-plane parameters over the load cycle (M instants per branch as
+ * fw_cycle_get_stress_history) at points (x, z), z >= 0, over the planes
+ * normal to the x-z plane; a plane is given by the angle theta of its
+ * normal n = (cos theta, sin theta) in (x, z), in degrees in [0, 180),
+ * searched on a 0.5 degree grid and refined to 1e-6 degree:
+ *   SWT          max sigma_n,max (eps_n,max - eps_n,min) / 2 (stress unit)
+ *   Findley      max (tau_max - tau_min) / 2 + k_findley sigma_n,max
+ *   Fatemi-Socie max (gamma_max - gamma_min) / 2
+ *                    (1 + k_fs sigma_n,max / sigma_y) (strain)
+ * Strains by plane-strain Hooke's law with E = 2 (1 - nu^2) E*; they are
+ * true strains in both unit systems (dimensionless: E = 4 (1 - nu^2) / pi in
+ * the stress unit sigma-bar). Stresses and sigma_y in the case's stress
+ * unit. */
+#define FW_FATIGUE_SWT 1u
+#define FW_FATIGUE_FINDLEY 2u
+#define FW_FATIGUE_FATEMI_SOCIE 4u
+typedef struct {
+  unsigned criteria; /* FW_FATIGUE_* bits: what to compute */
+  double nu;         /* Poisson's ratio (as in fw_cycle_get_stress) */
+  double k_findley;  /* Findley's constant (needed by FW_FATIGUE_FINDLEY) */
+  double k_fs;       /* Fatemi-Socie's constant and the yield stress */
+  double sigma_y;    /* (needed by FW_FATIGUE_FATEMI_SOCIE; sigma_y > 0) */
+} fw_fatigue_constants;
+
+/* out[6 i + 0..5] = SWT, its angle, Findley, its angle, Fatemi-Socie, its
+ * angle at point i; entries of criteria not asked for are not written.
+ * Refusals as fw_cycle_get_stress_history, and FW_ERR_MISSING_PARAM for a
+ * criterion asked for without its constants (not finite; named),
+ * FW_ERR_BAD_ARGUMENT for no criterion or unknown bits. */
+FW_API int fw_fatigue_parameters(fw_case *c, const fw_fatigue_constants *k,
+                                 size_t M, size_t n, const double *x,
+                                 const double *z, double *out);
+
+/* Ruiz's F2 at surface points x[0..n-1]: the largest tensile sigma_xx(x, 0)
+ * over the cycle (M instants per branch) times the largest shear traction
+ * |q(x)| over the cycle times the slip amplitude s(x, N) (fw_get_slip);
+ * in stress^2 length (SI: Pa^2 m). 0 in the stick zone and outside the
+ * contact. Needs mu. At N = infinity the slip is 0, so F2 = 0. */
+FW_API int fw_fatigue_ruiz(fw_case *c, size_t M, size_t n, const double *x,
+                           double *out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,7 +2,7 @@ set(FW_SOURCES
   errors.c params.c roots.c profile.c stick.c mesh.c kernel.c contact.c slip.c wear.c
   profile_table.c profile_general.c stick_general.c asymptotic_general.c
   stress.c asymptotic.c case.c step_error.c adapt.c estimate.c
-  cycle.c subsurface.c cycle_case.c)
+  cycle.c subsurface.c cycle_case.c critical_plane.c)
 
 # One set of objects gives the installed shared library (only fw_ symbols
 # visible) and a static archive the unit tests link to reach internal modules.

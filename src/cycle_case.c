@@ -306,3 +306,108 @@ int fw_cycle_get_stress_history(fw_case *c, size_t M, double nu, size_t n,
   if (!st) c->msg[0] = '\0';
   return st;
 }
+
+/* ------------------------------------------------------------ fatigue */
+
+/* E = 2 (1 - nu^2) E* in the case's stress unit (E* = 2 Lp / pi). */
+static double youngs_modulus(const fw_case *c, double nu) {
+  return 2 * (1 - nu * nu) * 2 * c->model.Lp / M_PI;
+}
+
+static int check_constants(fw_case *c, const fw_fatigue_constants *k) {
+  const unsigned all = FW_FATIGUE_SWT | FW_FATIGUE_FINDLEY |
+                       FW_FATIGUE_FATEMI_SOCIE;
+  if (!k) return fw_error(c->msg, FW_ERR_NULL, "constants pointer is NULL");
+  if (k->criteria == 0 || (k->criteria & ~all))
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "criteria = %u: no criterion or unknown bits", k->criteria);
+  if ((k->criteria & FW_FATIGUE_FINDLEY) && !isfinite(k->k_findley))
+    return fw_error(c->msg, FW_ERR_MISSING_PARAM,
+                    "Findley needs k_findley (given: %g)", k->k_findley);
+  if ((k->criteria & FW_FATIGUE_FATEMI_SOCIE) &&
+      (!isfinite(k->k_fs) || !(k->sigma_y > 0) || !isfinite(k->sigma_y)))
+    return fw_error(c->msg, FW_ERR_MISSING_PARAM,
+                    "Fatemi-Socie needs k_fs and sigma_y > 0 (given: k_fs = "
+                    "%g, sigma_y = %g)", k->k_fs, k->sigma_y);
+  return FW_OK;
+}
+
+/* The history of the points in blocks of at most BLOCK points. */
+#define BLOCK 256
+
+int fw_fatigue_parameters(fw_case *c, const fw_fatigue_constants *k,
+                          size_t M, size_t n, const double *x,
+                          const double *z, double *out) {
+  if (!c) return FW_ERR_NULL;
+  int st = check_constants(c, k);
+  if (st) return st;
+  if (M < 2 || M > 100000)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "M = %zu instants per branch: need 2 to 100000", M);
+  if ((st = check_stress_points(c, k->nu, n, x, z, out))) return st;
+  fw_cp_constants cp = {youngs_modulus(c, k->nu), k->nu, k->k_findley,
+                        k->k_fs, k->sigma_y, k->criteria};
+  double *r = malloc(M * sizeof *r), *h = malloc(BLOCK * 8 * M * sizeof *h);
+  if (!r || !h) st = fw_error(c->msg, FW_ERR_NOMEM, "out of memory (cycle)");
+  for (size_t j = 0; j < M && !st; j++)
+    r[j] = j + 1 == M ? -1.0 : 1.0 - 2.0 * (double)j / (double)(M - 1);
+  ctx kx;
+  memset(&kx, 0, sizeof kx);
+  fw_cycle_bounded *b = NULL;
+  double *v = NULL;
+  if (!st && !(st = ctx_open(c, &kx))) {
+    b = calloc(M, sizeof *b);
+    v = malloc(M * (size_t)kx.nt * sizeof *v);
+    if (!b || !v) st = fw_error(c->msg, FW_ERR_NOMEM, "out of memory (cycle)");
+    for (size_t j = 0; j < M && !st; j++) {
+      b[j].v = v + j * (size_t)kx.nt;
+      st = ctx_bounded(&kx, r[j], &b[j]);
+    }
+    for (size_t i0 = 0; i0 < n && !st; i0 += BLOCK) {
+      size_t m = n - i0 < BLOCK ? n - i0 : BLOCK;
+      st = stress_points(&kx, (int)M, b, r, k->nu, m, x + i0, z + i0, h);
+      for (size_t i = 0; i < m && !st; i++) /* both branches: 2 M instants */
+        fw_critical_plane(h + i * 8 * M, (int)(2 * M), &cp,
+                          out + 6 * (i0 + i));
+    }
+  }
+  ctx_close(&kx);
+  free(b);
+  free(v);
+  free(r);
+  free(h);
+  if (!st) c->msg[0] = '\0';
+  return st;
+}
+
+int fw_fatigue_ruiz(fw_case *c, size_t M, size_t n, const double *x,
+                    double *out) {
+  if (!c) return FW_ERR_NULL;
+  if (M < 2 || M > 100000)
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "M = %zu instants per branch: need 2 to 100000", M);
+  double *z = calloc(n + 1, sizeof *z), *s = malloc((8 * M * n + 1) * sizeof *s);
+  double *slip = malloc((n + 1) * sizeof *slip);
+  int st = (!z || !s || !slip)
+               ? fw_error(c->msg, FW_ERR_NOMEM, "out of memory (Ruiz)")
+               : check_stress_points(c, 0.0, n, x, z, out);
+  if (!st) st = fw_cycle_get_stress_history(c, M, 0.0, n, x, z, s);
+  if (!st && c->at_infinity)
+    for (size_t i = 0; i < n; i++) slip[i] = 0.0;
+  else if (!st)
+    st = fw_get_slip(c, n, x, slip);
+  for (size_t i = 0; i < n && !st; i++) {
+    double smax = 0, qmax = 0;
+    for (size_t t = 0; t < 2 * M; t++) {
+      const double *o = s + (i * 2 * M + t) * 4;
+      smax = fmax(smax, o[0]);
+      qmax = fmax(qmax, fabs(o[2])); /* tau_xz(x, 0) = -q */
+    }
+    out[i] = smax * qmax * fabs(slip[i]);
+  }
+  free(z);
+  free(s);
+  free(slip);
+  if (!st) c->msg[0] = '\0';
+  return st;
+}

@@ -98,4 +98,28 @@ void fw_sub_stress(double z, double complex Phi, double complex dPhi,
                    double complex Psi, double complex dPsi, double *sxx,
                    double *szz, double *sxz);
 
+
+
+/* ---- critical_plane.c: critical-plane fatigue parameters of a history */
+
+/* Which criteria (bits of fw_cp_constants.which). */
+#define FW_CP_SWT 1u
+#define FW_CP_FINDLEY 2u
+#define FW_CP_FS 4u
+typedef struct {
+  double E, nu;      /* plane-strain Hooke's law, E in the stress unit */
+  double k_findley;  /* Findley */
+  double k_fs, sigma_y; /* Fatemi-Socie */
+  unsigned which;
+} fw_cp_constants;
+/* The parameters of the T instants hist[4 t + 0..2] = sxx, szz, sxz (the
+ * plane x-z; planes normal to it, normal n = (cos theta, sin theta)) into
+ * out[0..5] = SWT, its angle, Findley, its angle, Fatemi-Socie, its angle
+ * (degrees in [0, 180)); criteria not in which are left as they are. */
+void fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
+                       double out[6]);
+/* The three criteria's values on the plane theta (radians) into v[0..2]. */
+void fw_critical_plane_at(const double *hist, int T, const fw_cp_constants *k,
+                          double theta, double v[3]);
+
 #endif

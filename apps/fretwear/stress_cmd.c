@@ -331,9 +331,71 @@ int cmd_stress(int argc, char **argv) {
   return rc;
 }
 
+/* The constants of [fatigue] the command needs; 0 or -1 (printed). */
+static int need_constants(const char *path, const fatigue_section *fs) {
+  const char *missing = isnan(fs->k_findley) ? "k_findley"
+                        : isnan(fs->k_fs)    ? "k_fs"
+                        : isnan(fs->sigma_y) ? "sigma_y"
+                                             : NULL;
+  if (missing == NULL) return 0;
+  fprintf(stderr, "fretwear: %s: [fatigue] %s is missing (fretwear fatigue "
+          "needs k_findley, k_fs and sigma_y)\n", path, missing);
+  return -1;
+}
+
 int cmd_fatigue(int argc, char **argv) {
-  (void)argc;
-  (void)argv;
-  fprintf(stderr, "fretwear fatigue: not available yet\n");
-  return EXIT_REFUSED;
+  cycle_options o;
+  cycle_run r;
+  int rc = parse_options(argc, argv, 0, &o);
+  if (rc != 0) return rc;
+  if ((rc = prepare(&o, &r)) != 0) return rc;
+  if (need_constants(o.path, &r.fs) != 0) {
+    cycle_run_free(&r);
+    return EXIT_REFUSED;
+  }
+  size_t M = DEFAULT_INSTANTS, ns = 0;
+  double *out = malloc(6 * r.n * sizeof *out);
+  double *xs = malloc(r.n * sizeof *xs), *ruiz = malloc(r.n * sizeof *ruiz);
+  if (out == NULL || xs == NULL || ruiz == NULL) {
+    fprintf(stderr, "fretwear: out of memory (%zu points)\n", r.n);
+    rc = EXIT_REFUSED;
+  }
+  fw_fatigue_constants k = {FW_FATIGUE_SWT | FW_FATIGUE_FINDLEY |
+                                FW_FATIGUE_FATEMI_SOCIE,
+                            r.fs.nu, r.fs.k_findley, r.fs.k_fs, r.fs.sigma_y};
+  for (size_t i = 0; rc == 0 && i < r.n; i++)
+    if (r.z[i] == 0) xs[ns++] = r.x[i]; /* Ruiz: surface points */
+  if (rc == 0 &&
+      (fw_fatigue_parameters(r.c, &k, M, r.n, r.x, r.z, out) != FW_OK ||
+       fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK)) {
+    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    rc = EXIT_REFUSED;
+  }
+  FILE *fp = rc == 0 ? fopen(o.out, "w") : NULL;
+  if (rc == 0 && fp == NULL) {
+    fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
+    rc = EXIT_REFUSED;
+  }
+  if (fp != NULL) {
+    fprintf(fp, "x,z,swt,swt_angle_deg,findley,findley_angle_deg,"
+                "fatemi_socie,fatemi_socie_angle_deg,ruiz\n");
+    for (size_t i = 0, is = 0; i < r.n; i++) {
+      const double *v = out + 6 * i;
+      fprintf(fp, "%.10g,%.10g,%.10g,%.6f,%.10g,%.6f,%.10g,%.6f,", r.x[i],
+              r.z[i], v[0] + 0.0, v[1], v[2] + 0.0, v[3], v[4] + 0.0, v[5]);
+      if (r.z[i] == 0)
+        fprintf(fp, "%.10g\n", ruiz[is++]);
+      else
+        fprintf(fp, "\n"); /* Ruiz's F2 is a surface quantity */
+    }
+    if (fclose(fp) != 0) {
+      fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
+      rc = EXIT_REFUSED;
+    }
+  }
+  free(out);
+  free(xs);
+  free(ruiz);
+  cycle_run_free(&r);
+  return rc;
 }

@@ -148,3 +148,16 @@ cli_expect(stress.negative_z 1
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "[fatigue] nu is missing")
+
+# fretwear fatigue: one row per point, the columns of the contract.
+set(FATIGUE_HEADER "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg")
+cli_cycle(fatigue.worn 4 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.worn.csv")
+cli_cycle(fatigue.si 3 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_si_fatigue.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.si.csv")
+cli_expect(fatigue.missing 1
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] k_findley is missing")
+cli_expect(fatigue.key 1
+  "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "unknown key 'k_findly' in [fatigue]")
