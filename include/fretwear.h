@@ -491,6 +491,35 @@ FW_API int fw_fatigue_parameters(fw_case *c, const fw_fatigue_constants *k,
 FW_API int fw_fatigue_ruiz(fw_case *c, size_t M, size_t n, const double *x,
                            double *out);
 
+/* Taylor's critical-distance averages of the three parameters at hot
+ * spots (x[i], z[i]) along the direction into the body at beta degrees
+ * from +x (d = (cos beta, sin beta), 0 <= beta <= 180; 90 is straight
+ * down): the point method takes each parameter at the point L/2 along d,
+ * the line method averages it over the segment of length 2L along d
+ * (32-point Gauss-Legendre in s = 2L u^2, so that a 1/sqrt(s) behaviour
+ * at the start is integrated exactly). L > 0 in the case's length unit.
+ * out[6 i + 0..2] = point-method SWT, Findley, Fatemi-Socie; out[6 i +
+ * 3..5] the line method's; entries of criteria not asked for are not
+ * written. Refusals as fw_fatigue_parameters (for the points along the
+ * lines too), and FW_ERR_BAD_ARGUMENT for L or beta out of range. */
+FW_API int fw_fatigue_critical_distance(fw_case *c,
+                                        const fw_fatigue_constants *k,
+                                        size_t M, double L, double beta,
+                                        size_t n, const double *x,
+                                        const double *z, double *out);
+
+/* The strengths of the singularities of the asymptotic state at x = +-c*
+ * (closed form, any N; what a crack-analogue assessment needs):
+ *   p_inf(x)     = pi(x, c*) + K_p / sqrt(c*^2 - x^2)        |x| < c*
+ *   q_inf(x)     = K_q / sqrt(c*^2 - x^2)                    |x| < c*
+ *   sigma_inf(x) = -K_sigma sign(x) / sqrt(x^2 - c*^2)      |x| > c*
+ * K_p = Q* / (pi mu) (in the case's pressure unit times its length unit), K_q = mu K_p in the units of
+ * fw_get_shear (dimensionless: q-bar, so K_q = K_p), K_sigma = 2 mu K_p in
+ * the stress unit times the length unit. Needs mu for K_sigma (NULL
+ * pointers are skipped). */
+FW_API int fw_get_singularity_strengths(fw_case *c, double *K_p, double *K_q,
+                                        double *K_sigma);
+
 #ifdef __cplusplus
 }
 #endif

@@ -20,6 +20,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_integration.h>
 #include "fw_cycle.h"
 #include "fw_internal.h"
 
@@ -410,4 +411,83 @@ int fw_fatigue_ruiz(fw_case *c, size_t M, size_t n, const double *x,
   free(slip);
   if (!st) c->msg[0] = '\0';
   return st;
+}
+
+/* ------------------------------------------------------------ critical distance */
+
+#define LINE_NODES 32
+
+int fw_fatigue_critical_distance(fw_case *c, const fw_fatigue_constants *k,
+                                 size_t M, double L, double beta, size_t n,
+                                 const double *x, const double *z,
+                                 double *out) {
+  if (!c) return FW_ERR_NULL;
+  if (!(L > 0) || !isfinite(L))
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "critical distance L = %g must be finite and > 0", L);
+  if (!(beta >= 0 && beta <= 180))
+    return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
+                    "direction beta = %g degrees is outside [0, 180]", beta);
+  if (n > 0 && (!x || !z || !out))
+    return fw_error(c->msg, FW_ERR_NULL, "x, z or out is NULL with n = %zu",
+                    n);
+  int st = check_constants(c, k);
+  if (st) return st;
+  gsl_integration_glfixed_table *gl =
+      gsl_integration_glfixed_table_alloc(LINE_NODES);
+  size_t per = 1 + LINE_NODES; /* the point, then the line's nodes */
+  double *px = malloc((n * per + 1) * sizeof *px);
+  double *pz = malloc((n * per + 1) * sizeof *pz);
+  double *v = malloc((6 * n * per + 1) * sizeof *v), w[LINE_NODES];
+  if (!gl || !px || !pz || !v)
+    st = fw_error(c->msg, FW_ERR_NOMEM, "out of memory (critical distance)");
+  double dx = cos(beta * M_PI / 180), dz = sin(beta * M_PI / 180);
+  if (beta == 180) dz = 0; /* along the surface, not an ulp above it */
+  if (beta == 0) dz = 0;
+  for (size_t i = 0; i < n && !st; i++) {
+    double *qx = px + i * per, *qz = pz + i * per;
+    qx[0] = x[i] + 0.5 * L * dx;
+    qz[0] = z[i] + 0.5 * L * dz;
+    for (int j = 0; j < LINE_NODES; j++) {
+      double u, wj; /* u in [0, 1], s = 2 L u^2, ds = 4 L u du */
+      gsl_integration_glfixed_point(0, 1, (size_t)j, &u, &wj, gl);
+      double s = 2 * L * u * u;
+      qx[1 + j] = x[i] + s * dx;
+      qz[1 + j] = z[i] + s * dz;
+      w[j] = wj * 2 * u; /* ds / (2 L) */
+    }
+  }
+  if (!st) st = fw_fatigue_parameters(c, k, M, n * per, px, pz, v);
+  for (size_t i = 0; i < n && !st; i++) {
+    const double *vi = v + 6 * i * per;
+    for (int q = 0; q < 3; q++) {
+      if (!(k->criteria & (1u << q))) continue;
+      double avg = 0;
+      for (int j = 0; j < LINE_NODES; j++) avg += w[j] * vi[6 * (1 + j) + 2 * q];
+      out[6 * i + q] = vi[2 * q];
+      out[6 * i + 3 + q] = avg;
+    }
+  }
+  if (gl) gsl_integration_glfixed_table_free(gl);
+  free(px);
+  free(pz);
+  free(v);
+  return st;
+}
+
+int fw_get_singularity_strengths(fw_case *c, double *K_p, double *K_q,
+                                 double *K_sigma) {
+  if (!c) return FW_ERR_NULL;
+  const fw_model *m = &c->model;
+  if (K_sigma && !m->has_mu)
+    return fw_error(c->msg, FW_ERR_MISSING_PARAM,
+                    "K_sigma needs the friction coefficient mu, which this "
+                    "case was not given");
+  /* (P-bar - Q-bar)/pi in the dimensionless units, times the scales */
+  double B = fw_case_no_slip(c) ? 0.0 : (m->P - m->Q) / M_PI;
+  if (K_p) *K_p = B * m->Lp * m->Lx;
+  if (K_q) *K_q = B * m->Lq * m->Lx;
+  if (K_sigma) *K_sigma = 2 * m->mu * B * m->Lp * m->Lx;
+  c->msg[0] = '\0';
+  return FW_OK;
 }
