@@ -4,6 +4,8 @@ target_link_libraries(bench_clock PUBLIC LAPACK::LAPACK)
 
 add_executable(bench_cycle bench_cycle.c)
 target_link_libraries(bench_cycle PRIVATE fretwear bench_clock m)
+add_executable(bench_fatigue bench_fatigue.c)
+target_link_libraries(bench_fatigue PRIVATE fretwear bench_clock m)
 add_executable(bench_profile bench_profile.c)
 target_link_libraries(bench_profile PRIVATE fretwear m)
 

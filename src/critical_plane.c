@@ -17,26 +17,45 @@
  * down to TOL degrees (the parameter is a max over instants of smooth
  * functions: piecewise smooth in theta, unimodal on so short a bracket). */
 #include <math.h>
+#include <stdlib.h>
 #include "fw_cycle.h"
 #include "fw_internal.h"
 
 #define GRID 360   /* 0.5 degree */
 #define TOL 1e-6   /* degrees */
 
-void fw_critical_plane_at(const double *hist, int T, const fw_cp_constants *k,
-                          double theta, double v[3]) {
-  double cp = cos(2 * theta), sp = sin(2 * theta), nu = k->nu, E = k->E;
-  double snmax = -HUGE_VAL, emax = -HUGE_VAL, emin = HUGE_VAL;
-  double tmax = -HUGE_VAL, tmin = HUGE_VAL, gmax = -HUGE_VAL, gmin = HUGE_VAL;
+/* Per instant, the coefficients of sigma_n = A + B cos phi + C sin phi and
+ * eps_n = Ae + Be cos phi + Ce sin phi (then tau = C cos phi - B sin phi,
+ * gamma = 2 (Ce cos phi - Be sin phi)). */
+typedef struct { double A, B, C, Ae, Be, Ce; } coef;
+
+static void coefficients(const double *hist, int T, const fw_cp_constants *k,
+                         coef *cf) {
+  double nu = k->nu, E = k->E;
   for (int t = 0; t < T; t++) {
     double sxx = hist[4 * t], szz = hist[4 * t + 1], sxz = hist[4 * t + 2];
     double exx = ((1 - nu * nu) * sxx - nu * (1 + nu) * szz) / E;
     double ezz = ((1 - nu * nu) * szz - nu * (1 + nu) * sxx) / E;
     double gxz = 2 * (1 + nu) * sxz / E;
-    double sn = 0.5 * (sxx + szz) + 0.5 * (sxx - szz) * cp + sxz * sp;
-    double tau = 0.5 * (szz - sxx) * sp + sxz * cp;
-    double en = 0.5 * (exx + ezz) + 0.5 * (exx - ezz) * cp + 0.5 * gxz * sp;
-    double g = (ezz - exx) * sp + gxz * cp;
+    cf[t].A = 0.5 * (sxx + szz);
+    cf[t].B = 0.5 * (sxx - szz);
+    cf[t].C = sxz;
+    cf[t].Ae = 0.5 * (exx + ezz);
+    cf[t].Be = 0.5 * (exx - ezz);
+    cf[t].Ce = 0.5 * gxz;
+  }
+}
+
+static void plane(const coef *cf, int T, const fw_cp_constants *k,
+                  double theta, double v[3]) {
+  double cp = cos(2 * theta), sp = sin(2 * theta);
+  double snmax = -HUGE_VAL, emax = -HUGE_VAL, emin = HUGE_VAL;
+  double tmax = -HUGE_VAL, tmin = HUGE_VAL, gmax = -HUGE_VAL, gmin = HUGE_VAL;
+  for (int t = 0; t < T; t++) {
+    const coef *c = cf + t;
+    double sn = c->A + c->B * cp + c->C * sp, tau = c->C * cp - c->B * sp;
+    double en = c->Ae + c->Be * cp + c->Ce * sp;
+    double g = 2 * (c->Ce * cp - c->Be * sp);
     snmax = fmax(snmax, sn);
     emax = fmax(emax, en);
     emin = fmin(emin, en);
@@ -50,15 +69,27 @@ void fw_critical_plane_at(const double *hist, int T, const fw_cp_constants *k,
   v[2] = 0.5 * (gmax - gmin) * (1 + k->k_fs * snmax / k->sigma_y);
 }
 
-static double value(const double *hist, int T, const fw_cp_constants *k,
+void fw_critical_plane_at(const double *hist, int T, const fw_cp_constants *k,
+                          double theta, double v[3]) {
+  coef *cf = malloc((size_t)T * sizeof *cf);
+  if (!cf) {
+    v[0] = v[1] = v[2] = NAN;
+    return;
+  }
+  coefficients(hist, T, k, cf);
+  plane(cf, T, k, theta, v);
+  free(cf);
+}
+
+static double value(const coef *cf, int T, const fw_cp_constants *k,
                     double deg, int which) {
   double v[3];
-  fw_critical_plane_at(hist, T, k, deg * (M_PI / 180), v);
+  plane(cf, T, k, deg * (M_PI / 180), v);
   return v[which];
 }
 
 /* Golden-section search for the maximum on [lo, hi] (degrees). */
-static double golden(const double *hist, int T, const fw_cp_constants *k,
+static double golden(const coef *hist, int T, const fw_cp_constants *k,
                      int which, double lo, double hi, double *best) {
   const double g = 0.5 * (sqrt(5.0) - 1);
   double a = lo, b = hi, x1 = b - g * (b - a), x2 = a + g * (b - a);
@@ -82,13 +113,16 @@ static double golden(const double *hist, int T, const fw_cp_constants *k,
   return f1 >= f2 ? x1 : x2;
 }
 
-void fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
-                       double out[6]) {
+int fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
+                      double out[6]) {
+  coef *cf = malloc((size_t)T * sizeof *cf);
+  if (!cf) return FW_ERR_NOMEM;
+  coefficients(hist, T, k, cf);
   double best[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   int ib[3] = {0, 0, 0};
   for (int i = 0; i < GRID; i++) {
     double v[3];
-    fw_critical_plane_at(hist, T, k, M_PI * i / GRID, v);
+    plane(cf, T, k, M_PI * i / GRID, v);
     for (int c = 0; c < 3; c++)
       if (v[c] > best[c]) {
         best[c] = v[c];
@@ -99,7 +133,7 @@ void fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
   for (int c = 0; c < 3; c++) {
     if (!(k->which & bits[c])) continue;
     double step = 180.0 / GRID, th0 = ib[c] * step, v;
-    double th = golden(hist, T, k, c, th0 - step, th0 + step, &v);
+    double th = golden(cf, T, k, c, th0 - step, th0 + step, &v);
     if (!(v >= best[c])) { /* the grid plane itself (a kink at it) */
       v = best[c];
       th = th0;
@@ -109,4 +143,6 @@ void fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
     out[2 * c] = v;
     out[2 * c + 1] = th;
   }
+  free(cf);
+  return FW_OK;
 }

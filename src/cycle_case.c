@@ -368,8 +368,9 @@ int fw_fatigue_parameters(fw_case *c, const fw_fatigue_constants *k,
       size_t m = n - i0 < BLOCK ? n - i0 : BLOCK;
       st = stress_points(&kx, (int)M, b, r, k->nu, m, x + i0, z + i0, h);
       for (size_t i = 0; i < m && !st; i++) /* both branches: 2 M instants */
-        fw_critical_plane(h + i * 8 * M, (int)(2 * M), &cp,
-                          out + 6 * (i0 + i));
+        if (fw_critical_plane(h + i * 8 * M, (int)(2 * M), &cp,
+                              out + 6 * (i0 + i)))
+          st = fw_error(c->msg, FW_ERR_NOMEM, "out of memory (planes)");
     }
   }
   ctx_close(&kx);

@@ -115,8 +115,9 @@ typedef struct {
 /* The parameters of the T instants hist[4 t + 0..2] = sxx, szz, sxz (the
  * plane x-z; planes normal to it, normal n = (cos theta, sin theta)) into
  * out[0..5] = SWT, its angle, Findley, its angle, Fatemi-Socie, its angle
- * (degrees in [0, 180)); criteria not in which are left as they are. */
-void fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
+ * (degrees in [0, 180)); criteria not in which are left as they are.
+ * FW_OK or FW_ERR_NOMEM. */
+int fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
                        double out[6]);
 /* The three criteria's values on the plane theta (radians) into v[0..2]. */
 void fw_critical_plane_at(const double *hist, int T, const fw_cp_constants *k,
