@@ -29,6 +29,9 @@ module fretwear
     FW_SCALAR_NEWTON_ITERS
   ! general profiles: the function type of set_profile_function
   public :: fw_profile_fn
+  ! the load cycle and the fatigue parameters
+  public :: fw_fatigue_constants, FW_BRANCH_UNLOAD, FW_BRANCH_RELOAD, &
+    FW_FATIGUE_SWT, FW_FATIGUE_FINDLEY, FW_FATIGUE_FATEMI_SOCIE
 
   ! what the private routine fields returns
   integer, parameter :: FIELD_NOW = 0, FIELD_ASYMPTOTIC = 1, FIELD_ERROR = 2
@@ -69,6 +72,14 @@ module fretwear
     procedure :: nodes => case_nodes
     procedure :: errmsg => case_errmsg
     procedure :: destroy => case_destroy
+    ! the load cycle, stresses below the surface, fatigue parameters
+    procedure :: cycle_shear => case_cycle_shear
+    procedure :: stress => case_stress
+    procedure :: stress_history => case_stress_history
+    procedure :: fatigue => case_fatigue
+    procedure :: critical_distance => case_critical_distance
+    procedure :: ruiz => case_ruiz
+    procedure :: singularity_strengths => case_singularity_strengths
   end type
 
 contains
@@ -399,5 +410,111 @@ contains
     class(fw_case_t), intent(inout) :: self
     call fw_case_destroy(self%ptr)
     self%ptr = c_null_ptr
+  end subroutine
+  ! ------------------------------------------------------------ load cycle
+
+  !> The arrays of a point call: z (if given) as long as x, out long enough.
+  function points_ok(nx, nz, nout, per, ierr) result(ok)
+    integer, intent(in) :: nx, nz, nout, per
+    integer, intent(out), optional :: ierr
+    logical :: ok
+    ok = nz == nx .and. nout >= per * nx
+    if (.not. ok) call report(FW_ERR_BAD_ARGUMENT, &
+      'z must be as long as x and out hold the results of every point', ierr)
+  end function
+
+  !> Shear q(x, Q) at Q = load_ratio Q* on a branch (FW_BRANCH_*).
+  subroutine case_cycle_shear(self, branch, load_ratio, x, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: branch
+    real(c_double), intent(in) :: load_ratio, x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(out), optional :: ierr
+    if (.not. points_ok(size(x), size(x), size(out), 1, ierr)) return
+    call report(fw_cycle_get_shear(self%ptr, int(branch, c_int), load_ratio, &
+      size(x, kind=c_size_t), x, out), self%errmsg(), ierr)
+  end subroutine
+
+  !> Stresses at (x(i), z(i)) at Q = load_ratio Q*: out(1:4, i) = sxx, szz,
+  !> sxz, syy.
+  subroutine case_stress(self, branch, load_ratio, nu, x, z, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: branch
+    real(c_double), intent(in) :: load_ratio, nu, x(:), z(:)
+    real(c_double), intent(out) :: out(:, :)
+    integer, intent(out), optional :: ierr
+    if (.not. points_ok(size(x), size(z), size(out), 4, ierr)) return
+    call report(fw_cycle_get_stress(self%ptr, int(branch, c_int), load_ratio, &
+      nu, size(x, kind=c_size_t), x, z, out), self%errmsg(), ierr)
+  end subroutine
+
+  !> The whole cycle, m instants per branch: out(1:4, j, branch + 1, i).
+  subroutine case_stress_history(self, m, nu, x, z, out, ierr)
+    class(fw_case_t), intent(inout) :: self
+    integer, intent(in) :: m
+    real(c_double), intent(in) :: nu, x(:), z(:)
+    real(c_double), intent(out) :: out(:, :, :, :)
+    integer, intent(out), optional :: ierr
+    if (.not. points_ok(size(x), size(z), size(out), 8 * m, ierr)) return
+    call report(fw_cycle_get_stress_history(self%ptr, int(m, c_size_t), nu, &
+      size(x, kind=c_size_t), x, z, out), self%errmsg(), ierr)
+  end subroutine
+
+  !> SWT, Findley, Fatemi-Socie and their planes over m instants per branch
+  !> (default 21): out(1:6, i).
+  subroutine case_fatigue(self, k, x, z, out, m, ierr)
+    class(fw_case_t), intent(inout) :: self
+    type(fw_fatigue_constants), intent(in) :: k
+    real(c_double), intent(in) :: x(:), z(:)
+    real(c_double), intent(out) :: out(:, :)
+    integer, intent(in), optional :: m
+    integer, intent(out), optional :: ierr
+    integer(c_size_t) :: mm
+    mm = 21
+    if (present(m)) mm = int(m, c_size_t)
+    if (.not. points_ok(size(x), size(z), size(out), 6, ierr)) return
+    call report(fw_fatigue_parameters(self%ptr, k, mm, size(x, kind=c_size_t), &
+      x, z, out), self%errmsg(), ierr)
+  end subroutine
+
+  !> Point (out(1:3, i)) and line (out(4:6, i)) method averages over the
+  !> critical distance L along beta degrees into the body.
+  subroutine case_critical_distance(self, k, L, beta, x, z, out, m, ierr)
+    class(fw_case_t), intent(inout) :: self
+    type(fw_fatigue_constants), intent(in) :: k
+    real(c_double), intent(in) :: L, beta, x(:), z(:)
+    real(c_double), intent(out) :: out(:, :)
+    integer, intent(in), optional :: m
+    integer, intent(out), optional :: ierr
+    integer(c_size_t) :: mm
+    mm = 21
+    if (present(m)) mm = int(m, c_size_t)
+    if (.not. points_ok(size(x), size(z), size(out), 6, ierr)) return
+    call report(fw_fatigue_critical_distance(self%ptr, k, mm, L, beta, &
+      size(x, kind=c_size_t), x, z, out), self%errmsg(), ierr)
+  end subroutine
+
+  !> Ruiz's F2 at surface points x over m instants per branch (default 21).
+  subroutine case_ruiz(self, x, out, m, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(in) :: x(:)
+    real(c_double), intent(out) :: out(:)
+    integer, intent(in), optional :: m
+    integer, intent(out), optional :: ierr
+    integer(c_size_t) :: mm
+    mm = 21
+    if (present(m)) mm = int(m, c_size_t)
+    if (.not. points_ok(size(x), size(x), size(out), 1, ierr)) return
+    call report(fw_fatigue_ruiz(self%ptr, mm, size(x, kind=c_size_t), x, out), &
+      self%errmsg(), ierr)
+  end subroutine
+
+  !> The strengths K_p, K_q, K_sigma of the singularities at +-c*.
+  subroutine case_singularity_strengths(self, K_p, K_q, K_sigma, ierr)
+    class(fw_case_t), intent(inout) :: self
+    real(c_double), intent(out) :: K_p, K_q, K_sigma
+    integer, intent(out), optional :: ierr
+    call report(fw_get_singularity_strengths(self%ptr, K_p, K_q, K_sigma), &
+      self%errmsg(), ierr)
   end subroutine
 end module fretwear

@@ -299,4 +299,85 @@ module fretwear_c
       integer(c_int) :: fw_profile_fn
     end function
   end interface
+  ! ---- the load cycle, stresses below the surface, fatigue parameters
+  integer(c_int), parameter :: FW_BRANCH_UNLOAD = 0, FW_BRANCH_RELOAD = 1
+  integer(c_int), parameter :: FW_FATIGUE_SWT = 1, FW_FATIGUE_FINDLEY = 2, &
+    FW_FATIGUE_FATEMI_SOCIE = 4
+  ! fw_fatigue_constants
+  type, bind(C) :: fw_fatigue_constants
+    integer(c_int) :: criteria = 0 ! unsigned in C: FW_FATIGUE_* bits
+    real(c_double) :: nu = 0, k_findley = 0, k_fs = 0, sigma_y = 0
+  end type
+  interface
+    function fw_cycle_get_shear(c, branch, load_ratio, n, x, out) &
+        bind(C, name="fw_cycle_get_shear")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_int), value :: branch
+      real(c_double), value :: load_ratio
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_cycle_get_shear
+    end function
+    function fw_cycle_get_stress(c, branch, load_ratio, nu, n, x, z, out) &
+        bind(C, name="fw_cycle_get_stress")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_int), value :: branch
+      real(c_double), value :: load_ratio, nu
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*), z(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_cycle_get_stress
+    end function
+    function fw_cycle_get_stress_history(c, m, nu, n, x, z, out) &
+        bind(C, name="fw_cycle_get_stress_history")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: m
+      real(c_double), value :: nu
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*), z(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_cycle_get_stress_history
+    end function
+    function fw_fatigue_parameters(c, k, m, n, x, z, out) &
+        bind(C, name="fw_fatigue_parameters")
+      import :: c_int, c_ptr, c_double, c_size_t, fw_fatigue_constants
+      type(c_ptr), value :: c
+      type(fw_fatigue_constants), intent(in) :: k
+      integer(c_size_t), value :: m, n
+      real(c_double), intent(in) :: x(*), z(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_fatigue_parameters
+    end function
+    function fw_fatigue_ruiz(c, m, n, x, out) bind(C, name="fw_fatigue_ruiz")
+      import :: c_int, c_ptr, c_double, c_size_t
+      type(c_ptr), value :: c
+      integer(c_size_t), value :: m, n
+      real(c_double), intent(in) :: x(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_fatigue_ruiz
+    end function
+    function fw_fatigue_critical_distance(c, k, m, L, beta, n, x, z, out) &
+        bind(C, name="fw_fatigue_critical_distance")
+      import :: c_int, c_ptr, c_double, c_size_t, fw_fatigue_constants
+      type(c_ptr), value :: c
+      type(fw_fatigue_constants), intent(in) :: k
+      integer(c_size_t), value :: m
+      real(c_double), value :: L, beta
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: x(*), z(*)
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: fw_fatigue_critical_distance
+    end function
+    function fw_get_singularity_strengths(c, K_p, K_q, K_sigma) &
+        bind(C, name="fw_get_singularity_strengths")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: c
+      real(c_double), intent(out) :: K_p, K_q, K_sigma
+      integer(c_int) :: fw_get_singularity_strengths
+    end function
+  end interface
 end module fretwear_c

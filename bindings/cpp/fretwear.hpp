@@ -6,6 +6,7 @@
 
 #include <fretwear.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -160,9 +161,78 @@ class contact_case {
   }
   fw_case *get_c() const noexcept { return c_; }
 
+  // The load cycle, stresses below the surface, fatigue parameters (the C
+  // calls fw_cycle_*, fw_fatigue_*; layouts as there). x and z of the same
+  // length (std::invalid_argument otherwise).
+  std::vector<double> cycle_shear(fw_branch b, double load_ratio,
+                                  const std::vector<double> &x) {
+    std::vector<double> out(x.size());
+    check(fw_cycle_get_shear(c_, b, load_ratio, x.size(), x.data(),
+                             out.data()));
+    return out;
+  }
+  // 4 values per point: sxx, szz, sxz, syy.
+  std::vector<double> stress(fw_branch b, double load_ratio, double nu,
+                             const std::vector<double> &x,
+                             const std::vector<double> &z) {
+    same_size(x, z);
+    std::vector<double> out(4 * x.size());
+    check(fw_cycle_get_stress(c_, b, load_ratio, nu, x.size(), x.data(),
+                              z.data(), out.data()));
+    return out;
+  }
+  // 8 M values per point: [((i * 2 + branch) * M + j) * 4 + k].
+  std::vector<double> stress_history(size_t M, double nu,
+                                     const std::vector<double> &x,
+                                     const std::vector<double> &z) {
+    same_size(x, z);
+    std::vector<double> out(8 * M * x.size());
+    check(fw_cycle_get_stress_history(c_, M, nu, x.size(), x.data(),
+                                      z.data(), out.data()));
+    return out;
+  }
+  // 6 values per point: SWT, angle, Findley, angle, Fatemi-Socie, angle.
+  std::vector<double> fatigue(const fw_fatigue_constants &k,
+                              const std::vector<double> &x,
+                              const std::vector<double> &z, size_t M = 21) {
+    same_size(x, z);
+    std::vector<double> out(6 * x.size());
+    check(fw_fatigue_parameters(c_, &k, M, x.size(), x.data(), z.data(),
+                                out.data()));
+    return out;
+  }
+  // 6 values per point: point-method SWT, Findley, FS; line-method ones.
+  std::vector<double> critical_distance(const fw_fatigue_constants &k,
+                                        double L, double beta,
+                                        const std::vector<double> &x,
+                                        const std::vector<double> &z,
+                                        size_t M = 21) {
+    same_size(x, z);
+    std::vector<double> out(6 * x.size());
+    check(fw_fatigue_critical_distance(c_, &k, M, L, beta, x.size(),
+                                       x.data(), z.data(), out.data()));
+    return out;
+  }
+  std::vector<double> ruiz(const std::vector<double> &x, size_t M = 21) {
+    std::vector<double> out(x.size());
+    check(fw_fatigue_ruiz(c_, M, x.size(), x.data(), out.data()));
+    return out;
+  }
+  // K_p, K_q, K_sigma.
+  std::array<double, 3> singularity_strengths() {
+    std::array<double, 3> K{};
+    check(fw_get_singularity_strengths(c_, &K[0], &K[1], &K[2]));
+    return K;
+  }
+
  private:
   void check(int st) {
     if (st != FW_OK) throw error(st, fw_case_errmsg(c_));
+  }
+  static void same_size(const std::vector<double> &x,
+                        const std::vector<double> &z) {
+    if (x.size() != z.size())
+      throw std::invalid_argument("fretwear: x and z differ in length");
   }
   fw_case *c_ = nullptr;
 };

@@ -7,3 +7,13 @@ if(BUILD_TESTING)
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
     PASS_REGULAR_EXPRESSION "1000000\\.")
 endif()
+
+# The SWT map of a fatigue code over the load cycle at each report N.
+add_executable(fortran_swt_map swt_map.f90)
+target_link_libraries(fortran_swt_map PRIVATE fretwear_fortran)
+if(BUILD_TESTING)
+  add_test(NAME fortran.swt_map_example COMMAND fortran_swt_map)
+  set_tests_properties(fortran.swt_map_example PROPERTIES LABELS fortran
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "1000000\\.")
+endif()

@@ -44,6 +44,27 @@ int main() {
   fw_get_sigma_xx(c, x.size(), x.data(), sc.data());
   EXPECT(p == pc);  // bit for bit: the wrapper adds no arithmetic
   EXPECT(s == sc);
+  // the load cycle and the fatigue parameters, bit for bit
+  std::vector<double> zs = {0.0, 1e-3, 2e-4, 0.0, 3e-3};
+  fw_fatigue_constants k = {FW_FATIGUE_SWT | FW_FATIGUE_FINDLEY, 0.3, 0.3, 0,
+                            0};
+  auto st = cs.stress(FW_BRANCH_RELOAD, 0.2, 0.3, x, zs);
+  auto fa = cs.fatigue(k, x, zs, 5);
+  std::vector<double> stc(4 * x.size()), fac(6 * x.size());
+  EXPECT(fw_cycle_get_stress(c, FW_BRANCH_RELOAD, 0.2, 0.3, x.size(), x.data(),
+                             zs.data(), stc.data()) == FW_OK);
+  EXPECT(fw_fatigue_parameters(c, &k, 5, x.size(), x.data(), zs.data(),
+                               fac.data()) == FW_OK);
+  EXPECT(st == stc);
+  for (size_t i = 0; i < x.size(); i++)
+    for (int q = 0; q < 4; q++) EXPECT(fa[6 * i + q] == fac[6 * i + q]);
+  bool threw = false;
+  try {
+    cs.stress(FW_BRANCH_UNLOAD, 0.0, 0.3, x, std::vector<double>(2, 0.0));
+  } catch (const std::invalid_argument &) {
+    threw = true;
+  }
+  EXPECT(threw);
   double a = 0;
   fw_get_half_width(c, &a);
   EXPECT(cs.scalar(FW_SCALAR_A) == a);
