@@ -140,6 +140,7 @@ int fw_critical_plane(const double *hist, int T, const fw_cp_constants *k,
     }
     th = fmod(th, 180.0);
     if (th < 0) th += 180.0;
+    if (th > 180.0 - TOL) th = 0.0; /* the same plane */
     out[2 * c] = v;
     out[2 * c + 1] = th;
   }

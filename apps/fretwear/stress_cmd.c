@@ -7,7 +7,9 @@
  *   k_findley  Findley's constant (fatigue)
  *   k_fs       Fatemi-Socie's constant, with sigma_y (fatigue)
  *   sigma_y    yield stress, in the case's stress unit (fatigue)
- *   L          critical distance, in the case's length unit (optional)
+ *   L          critical distance, in the case's length unit (optional:
+ *              then the point- and line-method averages straight down
+ *              from each point are further columns of fretwear fatigue)
  */
 #include <ctype.h>
 #include <errno.h>
@@ -356,7 +358,9 @@ int cmd_fatigue(int argc, char **argv) {
   size_t M = DEFAULT_INSTANTS, ns = 0;
   double *out = malloc(6 * r.n * sizeof *out);
   double *xs = malloc(r.n * sizeof *xs), *ruiz = malloc(r.n * sizeof *ruiz);
-  if (out == NULL || xs == NULL || ruiz == NULL) {
+  double *cd = malloc(6 * r.n * sizeof *cd);
+  int has_L = !isnan(r.fs.L);
+  if (out == NULL || xs == NULL || ruiz == NULL || cd == NULL) {
     fprintf(stderr, "fretwear: out of memory (%zu points)\n", r.n);
     rc = EXIT_REFUSED;
   }
@@ -367,7 +371,9 @@ int cmd_fatigue(int argc, char **argv) {
     if (r.z[i] == 0) xs[ns++] = r.x[i]; /* Ruiz: surface points */
   if (rc == 0 &&
       (fw_fatigue_parameters(r.c, &k, M, r.n, r.x, r.z, out) != FW_OK ||
-       fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK)) {
+       fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK ||
+       (has_L && fw_fatigue_critical_distance(r.c, &k, M, r.fs.L, 90.0, r.n,
+                                              r.x, r.z, cd) != FW_OK))) {
     fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
     rc = EXIT_REFUSED;
   }
@@ -378,15 +384,19 @@ int cmd_fatigue(int argc, char **argv) {
   }
   if (fp != NULL) {
     fprintf(fp, "x,z,swt,swt_angle_deg,findley,findley_angle_deg,"
-                "fatemi_socie,fatemi_socie_angle_deg,ruiz\n");
+                "fatemi_socie,fatemi_socie_angle_deg,ruiz%s\n",
+            has_L ? ",swt_point,findley_point,fatemi_socie_point,swt_line,"
+                    "findley_line,fatemi_socie_line"
+                  : "");
     for (size_t i = 0, is = 0; i < r.n; i++) {
       const double *v = out + 6 * i;
       fprintf(fp, "%.10g,%.10g,%.10g,%.6f,%.10g,%.6f,%.10g,%.6f,", r.x[i],
               r.z[i], v[0] + 0.0, v[1], v[2] + 0.0, v[3], v[4] + 0.0, v[5]);
-      if (r.z[i] == 0)
-        fprintf(fp, "%.10g\n", ruiz[is++]);
-      else
-        fprintf(fp, "\n"); /* Ruiz's F2 is a surface quantity */
+      if (r.z[i] == 0) /* Ruiz's F2 is a surface quantity */
+        fprintf(fp, "%.10g", ruiz[is++]);
+      for (int q = 0; has_L && q < 6; q++)
+        fprintf(fp, ",%.10g", cd[6 * i + q] + 0.0);
+      fprintf(fp, "\n");
     }
     if (fclose(fp) != 0) {
       fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
@@ -396,6 +406,7 @@ int cmd_fatigue(int argc, char **argv) {
   free(out);
   free(xs);
   free(ruiz);
+  free(cd);
   cycle_run_free(&r);
   return rc;
 }
