@@ -18,10 +18,12 @@
  * element degenerates (as the active node set of contact.c). The load of p' rises steeply with c' just outside
  * c* on a worn state (the wear grows like sqrt(x - c*) there): c' is
  * bracketed from c* outwards with geometrically growing steps, then found
- * by Brent's method. Between the load of p_c* and that of the discrete p'
- * at c* (they differ by the discretisation error of p_c*), p' is the
- * load-weighted blend of the two, so the branch ends are exact and the
- * loads hold on the whole branch. */
+ * by Brent's method. p_c* (exact, nodal) and the discrete p' at c* differ
+ * by the discretisation error of p_c*: between the load of p_c* and that of
+ * the discrete p' at c1 (c* if that carries more than p_c*, else the c'
+ * where it carries as much more as it fell short at c*), p' is the
+ * load-weighted blend of p_c* and p'(c1), so the branch ends are exact, the
+ * branch continuous and the loads hold on the whole branch. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -161,6 +163,33 @@ static void exact_end(const fw_cycle_input *in, const double *v, int k,
   memcpy(out->v, v, (size_t)k * sizeof *out->v);
 }
 
+/* The discrete p' whose load is target (> the load at c*): c' bracketed
+ * from c* outwards with geometrically growing steps, then Brent. */
+static int solve_load(const fw_cycle_input *in, fw_cycle_work *w,
+                      double target, fw_cycle_bounded *out, char *msg) {
+  double cs = in->t[in->ic], a = in->t[in->nt - 1];
+  w->in = in;
+  w->target = target;
+  w->status = FW_OK;
+  w->msg = msg;
+  double lo = cs, hi = cs, step = FIRST_STEP * (a - cs), f_hi;
+  do {
+    lo = hi;
+    hi = fmin(cs + step, a);
+    step *= 2;
+    f_hi = load_residual(hi, w);
+    if (w->status) return w->status;
+  } while (f_hi < 0 && hi < a);
+  double c = hi;
+  if (f_hi > 0) {
+    int st = fw_root_bracketed(load_residual, w, lo, hi, &c,
+                               "half-width c' of the cycle", msg);
+    if (w->status) return w->status;
+    if (st) return st;
+  }
+  return bounded_at(in, w, c, out, msg);
+}
+
 int fw_cycle_bounded_solve(const fw_cycle_input *in, fw_cycle_work *w,
                            double r, fw_cycle_bounded *out, char *msg) {
   int ic = in->ic, na = in->nt - 1;
@@ -175,37 +204,22 @@ int fw_cycle_bounded_solve(const fw_cycle_input *in, fw_cycle_work *w,
     exact_end(in, in->ps, ic, out);
     return FW_OK;
   }
-  double cs = in->t[ic], a = in->t[na], Lps = in->P - in->Qs;
-  double T = in->P - 0.5 * in->Qs * (1 - r);
-  int st = bounded_at(in, w, cs, out, msg);
+  double Lps = in->P - in->Qs, T = in->P - 0.5 * in->Qs * (1 - r);
+  /* the end of the blend: c* if the discrete p' there carries more than
+   * p_c*, else where it carries as much more as it fell short at c* */
+  int st = bounded_at(in, w, in->t[ic], out, msg);
   if (st) return st;
-  double L0 = fw_cycle_bounded_load(in, out);
-  if (T <= L0) { /* the blend of p_c* and the discrete p' at c* */
-    double s = L0 > Lps ? (T - Lps) / (L0 - Lps) : 0.0;
-    for (int j = 0; j < ic; j++)
-      out->v[j] = in->ps[j] + s * (out->v[j] - in->ps[j]);
-    return FW_OK;
+  double L1 = fw_cycle_bounded_load(in, out);
+  if (L1 <= Lps) {
+    if ((st = solve_load(in, w, 2 * Lps - L1, out, msg))) return st;
+    L1 = fw_cycle_bounded_load(in, out);
   }
-  w->in = in;
-  w->target = T;
-  w->status = FW_OK;
-  w->msg = msg;
-  double lo = cs, hi = cs, step = FIRST_STEP * (a - cs), f_hi;
-  do {
-    lo = hi;
-    hi = fmin(cs + step, a);
-    step *= 2;
-    f_hi = load_residual(hi, w);
-    if (w->status) return w->status;
-  } while (f_hi < 0 && hi < a);
-  double c = hi;
-  if (f_hi > 0) {
-    st = fw_root_bracketed(load_residual, w, lo, hi, &c,
-                           "half-width c' of the cycle", msg);
-    if (w->status) return w->status;
-    if (st) return st;
-  }
-  return bounded_at(in, w, c, out, msg);
+  if (T > L1) return solve_load(in, w, T, out, msg);
+  double s = L1 > Lps ? (T - Lps) / (L1 - Lps) : 0.0; /* p_c* .. p'(c1) */
+  for (int j = 0; j < out->k; j++)
+    out->v[j] = (j < ic ? in->ps[j] : 0.0) +
+                s * (out->v[j] - (j < ic ? in->ps[j] : 0.0));
+  return FW_OK;
 }
 
 double fw_cycle_shear_at(const fw_cycle_input *in, const fw_cycle_bounded *b,

@@ -25,6 +25,7 @@
 
 #define CAP 4096
 #define MU 0.5
+
 #define MD_MAX_200 0.049
 #define MD_MEAN_200 2.7e-4
 #define COULOMB_TOL (4 * FW_EPS) /* measured: 0 (|q| = p in the reversed slip zones) */
@@ -219,12 +220,50 @@ static void test_infinity(void **state) {
   fw_case_destroy(c);
 }
 
+/* gamma > 0 with k_t = 0: the normal third-body term kappa gamma w p is
+ * part of the gap and the superposition holds; near the branch ends
+ * (r = +-(1 - 1e-9)) the shear tends to +-q(x, N) (continuity, also of
+ * the blend next to c*, cycle.c), and Coulomb holds. */
+static void test_third_body_normal(void **state) {
+  (void)state;
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0.5, 200, FW_SCHEME_BDF2);
+  assert_non_null(p);
+  assert_int_equal(fw_params_set(p, FW_KT_BAR, 0.0), FW_OK);
+  assert_int_equal(fw_params_set(p, FW_MU, MU), FW_OK);
+  fw_case *c = fwt_case_of(p);
+  assert_non_null(c);
+  assert_int_equal(fw_advance(c, 3e3), FW_OK);
+  double a = fwt_scalar(c, FW_SCALAR_A), x[201], q0[201], q[201], pr[201];
+  double qmax = 0;
+  for (int i = 0; i <= 200; i++) x[i] = -a + 2 * a * i / 200;
+  assert_int_equal(fw_get_shear(c, 201, x, q0), FW_OK);
+  assert_int_equal(fw_get_pressure(c, 201, x, pr), FW_OK);
+  for (int i = 0; i <= 200; i++) qmax = fmax(qmax, fabs(q0[i]));
+  const double ends[2] = {1 - 1e-9, -(1 - 1e-9)};
+  for (int e = 0; e < 2; e++) {
+    assert_int_equal(fw_cycle_get_shear(c, FW_BRANCH_UNLOAD, ends[e], 201, x,
+                                        q), FW_OK);
+    /* 1e-9 of the load from the ends: the shear moves by up to 8.3e-8 of
+     * its maximum (measured; the branch is continuous at its ends) */
+    for (int i = 0; i <= 200; i++)
+      assert_close(q[i], (e == 0 ? 1 : -1) * q0[i], 0, 4e-7 * qmax);
+  }
+  for (double r = -0.8; r < 1; r += 0.4) {
+    assert_int_equal(fw_cycle_get_shear(c, FW_BRANCH_RELOAD, r, 201, x, q),
+                     FW_OK);
+    for (int i = 0; i <= 200; i++)
+      assert_true(fabs(q[i]) <= pr[i] + 16 * FW_EPS * qmax);
+  }
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mindlin_deresiewicz),
       cmocka_unit_test(test_worn_cycle),
       cmocka_unit_test(test_branch_ends),
       cmocka_unit_test(test_infinity),
+      cmocka_unit_test(test_third_body_normal),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
