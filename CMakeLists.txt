@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(fretwear VERSION 0.2.0 LANGUAGES C
+project(fretwear VERSION 0.3.0 LANGUAGES C
         DESCRIPTION "Fretting wear of a partial-slip contact, cycle by cycle and as N -> infinity")
 
 include(GNUInstallDirs)

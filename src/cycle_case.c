@@ -95,10 +95,9 @@ static int ctx_open(fw_case *c, ctx *k) {
 
 /* p' of the unloading branch at r into b (b->v has nt entries). */
 static int ctx_bounded(ctx *k, double r, fw_cycle_bounded *b) {
-  if (k->infinite) { /* the limit c' -> c*: p_c* + (1 + r)/2 (p_inf - p_c*) */
-    b->c = k->t[k->nt - 1];
-    b->k = k->nt - 1;
-    memcpy(b->v, k->ps, (size_t)b->k * sizeof *b->v);
+  if (k->infinite) { /* none: the shear is r q_inf (top of the file) */
+    b->c = 0.0;
+    b->k = 0;
     return FW_OK;
   }
   return fw_cycle_bounded_solve(&k->in, k->w, r, b, k->c->msg);
