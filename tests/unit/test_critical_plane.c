@@ -10,7 +10,9 @@
  *  - the plane search on the stress histories of a worn case against brute
  *    force over 180000 planes (0.001 degree);
  *  - the API's results against the module applied to the API's own
- *    stress histories, and its refusals. */
+ *    stress histories, and its refusals;
+ *  - Ruiz's F2 against its definition from the stress history and the
+ *    slip getter. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -143,11 +145,40 @@ static void test_refusals(void **state) {
   fw_case_destroy(c);
 }
 
+/* Ruiz's F2 from its definition: the largest tensile sigma_xx(x, 0) and
+ * |tau_xz(x, 0)| = |q| over the cycle, times the slip amplitude; 0 in the
+ * stick zone (no slip) and where sigma_xx stays compressive. */
+static void test_ruiz(void **state) {
+  (void)state;
+  fw_case *c = worn();
+  double a = fwt_scalar(c, FW_SCALAR_A), cs = fwt_scalar(c, FW_SCALAR_C_STAR);
+  double x[7] = {-1.1 * a, -0.99 * a, -0.5 * (a + cs), -cs, 0, 0.5 * (a + cs), 0.99 * a};
+  double z[7] = {0, 0, 0, 0, 0, 0, 0}, f2[7], s[7];
+  static double h[7 * 8 * M];
+  assert_int_equal(fw_fatigue_ruiz(c, M, 7, x, f2), FW_OK);
+  assert_int_equal(fw_cycle_get_stress_history(c, M, NU, 7, x, z, h), FW_OK);
+  assert_int_equal(fw_get_slip(c, 7, x, s), FW_OK);
+  double fmx = 0;
+  for (int i = 0; i < 7; i++) {
+    double smax = 0, qmax = 0;
+    for (int t = 0; t < 2 * M; t++) {
+      smax = fmax(smax, h[(i * 2 * M + t) * 4]);
+      qmax = fmax(qmax, fabs(h[(i * 2 * M + t) * 4 + 2]));
+    }
+    assert_close(f2[i], smax * qmax * s[i], 4 * FW_EPS, 0);
+    fmx = fmax(fmx, f2[i]);
+  }
+  assert_true(fmx > 0);
+  assert_true(f2[3] == 0 && f2[4] == 0 && f2[0] == 0); /* stick, outside */
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_uniaxial),
       cmocka_unit_test(test_search_against_brute_force),
       cmocka_unit_test(test_refusals),
+      cmocka_unit_test(test_ruiz),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
