@@ -407,6 +407,135 @@ FW_API int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
 FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
                               size_t n, const double *x, double *out);
 
+/* ---------------------------------------------------------------- load cycle and stresses below the surface */
+
+/* Over one load cycle at the case's current N the tangential load runs
+ * down from +Q* to -Q* (unloading) and back up (reloading); the pressure p
+ * does not change (identical bodies). The shear follows the
+ * Ciavarella-Jaeger superposition: unloading to Q,
+ *   q(x, Q) = q(x, Q*) - 2 mu (p - p'),
+ * p' the bounded solution of the contact equation with the current (worn)
+ * gap on |x| < c', whose load is P - (Q* - Q) / (2 mu); reloading from -Q*
+ * mirrors it. At Q = +Q* the shear is fw_get_shear's, at -Q* its negative;
+ * |q| <= mu p, with |q| = mu p where the slip has reversed. At N = infinity
+ * (fw_advance to +infinity) the whole contact |x| < c* sticks and the shear
+ * is proportional to the load: q(x, Q) = (Q/Q*) q_inf(x).
+ * The load is given as the ratio load_ratio = Q/Q* in [-1, 1].
+ * gamma > 0 with a tangential third-body stiffness (k_t) is refused
+ * (FW_ERR_DOMAIN): the layer's tangential compliance couples the stick
+ * condition to q itself and the superposition does not hold. */
+typedef enum {
+  FW_BRANCH_UNLOAD = 0, /* Q from +Q* down to -Q* */
+  FW_BRANCH_RELOAD = 1  /* Q from -Q* up to +Q* */
+} fw_branch;
+
+/* Shear q(x, Q) on a branch at x[0..n-1], in the units of fw_get_shear.
+ * FW_ERR_BAD_ARGUMENT: an unknown branch, load_ratio outside [-1, 1], a
+ * non-finite x (named). */
+FW_API int fw_cycle_get_shear(fw_case *c, fw_branch branch, double load_ratio,
+                              size_t n, const double *x, double *out);
+
+/* Stresses in the lower body at the points (x[i], z[i]), z >= 0 the depth
+ * (the case's length unit), at Q = load_ratio Q* on a branch, in the case's
+ * stress unit (dimensionless: sigma-bar = 2 sigma / (pi E*); needs mu, as
+ * sigma_xx does). out[4 i + 0..3] = sigma_xx, sigma_zz, tau_xz, sigma_yy.
+ * Conventions (Johnson, Contact Mechanics): tension positive; z into the
+ * lower body; the shear acts on the lower body's surface in +x at
+ * Q = +Q*; sigma_zz(x, 0) = -p, tau_xz(x, 0) = -q, and sigma_xx(x, 0) at
+ * Q = Q* is fw_get_sigma_xx. Plane strain: sigma_yy = nu (sigma_xx +
+ * sigma_zz), nu the Poisson's ratio of the bodies (-1 < nu < 0.5; in SI
+ * the FW_NU the case was made with). Closed form element by element for
+ * the piecewise-linear tractions; at N = infinity the 1/sqrt parts of
+ * p_inf and q_inf in closed form and the bounded part pi(x, c*) on the
+ * mesh nodes. Refusals name the value: a z < 0 or a non-finite x, z
+ * (FW_ERR_BAD_ARGUMENT), nu out of range (FW_ERR_BAD_PARAM), no mu
+ * (FW_ERR_MISSING_PARAM), at N = infinity a surface point at x = +-c*
+ * (FW_ERR_DOMAIN: unbounded). */
+FW_API int fw_cycle_get_stress(fw_case *c, fw_branch branch,
+                               double load_ratio, double nu, size_t n,
+                               const double *x, const double *z, double *out);
+
+/* The same over the whole cycle: M >= 2 instants equally spaced in Q on
+ * each branch, ends included (unloading Q_j = (1 - 2j/(M-1)) Q*, reloading
+ * Q_j = -(1 - 2j/(M-1)) Q*); out[((i * 2 + branch) * M + j) * 4 + k], k as
+ * in fw_cycle_get_stress (8 M n values). Faster than M calls (the bounded
+ * solutions and the logarithms of each point are shared). */
+FW_API int fw_cycle_get_stress_history(fw_case *c, size_t M, double nu,
+                                       size_t n, const double *x,
+                                       const double *z, double *out);
+
+/* ---------------------------------------------------------------- fatigue parameters */
+
+/* Critical-plane parameters over the load cycle (M instants per branch as
+ * fw_cycle_get_stress_history) at points (x, z), z >= 0, over the planes
+ * normal to the x-z plane; a plane is given by the angle theta of its
+ * normal n = (cos theta, sin theta) in (x, z), in degrees in [0, 180),
+ * searched on a 0.5 degree grid and refined to 1e-6 degree:
+ *   SWT          max sigma_n,max (eps_n,max - eps_n,min) / 2 (stress unit)
+ *   Findley      max (tau_max - tau_min) / 2 + k_findley sigma_n,max
+ *   Fatemi-Socie max (gamma_max - gamma_min) / 2
+ *                    (1 + k_fs sigma_n,max / sigma_y) (strain)
+ * Strains by plane-strain Hooke's law with E = 2 (1 - nu^2) E*; they are
+ * true strains in both unit systems (dimensionless: E = 4 (1 - nu^2) / pi in
+ * the stress unit sigma-bar). Stresses and sigma_y in the case's stress
+ * unit. */
+#define FW_FATIGUE_SWT 1u
+#define FW_FATIGUE_FINDLEY 2u
+#define FW_FATIGUE_FATEMI_SOCIE 4u
+typedef struct {
+  unsigned criteria; /* FW_FATIGUE_* bits: what to compute */
+  double nu;         /* Poisson's ratio (as in fw_cycle_get_stress) */
+  double k_findley;  /* Findley's constant (needed by FW_FATIGUE_FINDLEY) */
+  double k_fs;       /* Fatemi-Socie's constant and the yield stress */
+  double sigma_y;    /* (needed by FW_FATIGUE_FATEMI_SOCIE; sigma_y > 0) */
+} fw_fatigue_constants;
+
+/* out[6 i + 0..5] = SWT, its angle, Findley, its angle, Fatemi-Socie, its
+ * angle at point i; entries of criteria not asked for are not written.
+ * Refusals as fw_cycle_get_stress_history, and FW_ERR_MISSING_PARAM for a
+ * criterion asked for without its constants (not finite; named),
+ * FW_ERR_BAD_ARGUMENT for no criterion or unknown bits. */
+FW_API int fw_fatigue_parameters(fw_case *c, const fw_fatigue_constants *k,
+                                 size_t M, size_t n, const double *x,
+                                 const double *z, double *out);
+
+/* Ruiz's F2 at surface points x[0..n-1]: the largest tensile sigma_xx(x, 0)
+ * over the cycle (M instants per branch) times the largest shear traction
+ * |q(x)| over the cycle times the slip amplitude s(x, N) (fw_get_slip);
+ * in stress^2 length (SI: Pa^2 m). 0 in the stick zone and outside the
+ * contact. Needs mu. At N = infinity the slip is 0, so F2 = 0. */
+FW_API int fw_fatigue_ruiz(fw_case *c, size_t M, size_t n, const double *x,
+                           double *out);
+
+/* Taylor's critical-distance averages of the three parameters at hot
+ * spots (x[i], z[i]) along the direction into the body at beta degrees
+ * from +x (d = (cos beta, sin beta), 0 <= beta <= 180; 90 is straight
+ * down): the point method takes each parameter at the point L/2 along d,
+ * the line method averages it over the segment of length 2L along d
+ * (32-point Gauss-Legendre in s = 2L u^2, so that a 1/sqrt(s) behaviour
+ * at the start is integrated exactly). L > 0 in the case's length unit.
+ * out[6 i + 0..2] = point-method SWT, Findley, Fatemi-Socie; out[6 i +
+ * 3..5] the line method's; entries of criteria not asked for are not
+ * written. Refusals as fw_fatigue_parameters (for the points along the
+ * lines too), and FW_ERR_BAD_ARGUMENT for L or beta out of range. */
+FW_API int fw_fatigue_critical_distance(fw_case *c,
+                                        const fw_fatigue_constants *k,
+                                        size_t M, double L, double beta,
+                                        size_t n, const double *x,
+                                        const double *z, double *out);
+
+/* The strengths of the singularities of the asymptotic state at x = +-c*
+ * (closed form, any N; what a crack-analogue assessment needs):
+ *   p_inf(x)     = pi(x, c*) + K_p / sqrt(c*^2 - x^2)        |x| < c*
+ *   q_inf(x)     = K_q / sqrt(c*^2 - x^2)                    |x| < c*
+ *   sigma_inf(x) = -K_sigma sign(x) / sqrt(x^2 - c*^2)      |x| > c*
+ * K_p = Q* / (pi mu) (in the case's pressure unit times its length unit), K_q = mu K_p in the units of
+ * fw_get_shear (dimensionless: q-bar, so K_q = K_p), K_sigma = 2 mu K_p in
+ * the stress unit times the length unit. Needs mu for K_sigma (NULL
+ * pointers are skipped). */
+FW_API int fw_get_singularity_strengths(fw_case *c, double *K_p, double *K_q,
+                                        double *K_sigma);
+
 #ifdef __cplusplus
 }
 #endif

@@ -6,6 +6,8 @@
  *   fretwear table CASE.ini...
  *   fretwear init si|dimensionless
  *   fretwear plot FILE.csv... [--out PREFIX]
+ *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv [--instants M]
+ *   fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv
  *   fretwear --version | --help;  fretwear COMMAND --help
  *
  * Exit status: 0 success, 1 a case was refused or failed, 2 usage error.
@@ -23,6 +25,7 @@
 #include "output.h"
 #include "plot.h"
 #include "run.h"
+#include "stress_cmd.h"
 #include "summary.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
@@ -33,6 +36,9 @@ static const char USAGE[] =
     "       fretwear table CASE.ini...\n"
     "       fretwear init si|dimensionless\n"
     "       fretwear plot FILE.csv... [--out PREFIX]\n"
+    "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
+    "[--instants M]\n"
+    "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
 static const char HELP[] =
@@ -52,6 +58,11 @@ static const char HELP[] =
     "        (1-gamma)W_inf, the largest error estimates, the units.\n"
     "plot    PNG plots with gnuplot: a(N) and (1-gamma)W(N) from a history\n"
     "        CSV, p(x) and w(x) from profile CSVs.\n"
+    "stress  runs the case to N (0: unworn, inf: the asymptote) and writes the\n"
+    "        stresses at the points x,z of POINTS.csv over the load cycle, M\n"
+    "        instants (default 21) per branch: x,z,branch,Q,sxx,szz,sxz,syy.\n"
+    "fatigue the same to N, then SWT, Findley and Fatemi-Socie with their\n"
+    "        critical planes at each point (constants from [fatigue]).\n"
     "\n"
     "OPENBLAS_NUM_THREADS is set to 1 unless it is set already (small solves\n"
     "are much faster single-threaded).\n";
@@ -489,6 +500,7 @@ static const struct {
 } COMMANDS[] = {
     {"run", cmd_run},         {"table", cmd_table},
     {"init", cmd_init},       {"plot", cmd_plot},
+    {"stress", cmd_stress},   {"fatigue", cmd_fatigue},
     {"--version", cmd_version}, {"--help", cmd_help},
     {"-h", cmd_help},
 };

@@ -192,3 +192,54 @@ cli_refused(x_unit_word "line 15: x_unit = 'cm': expected m, mm or um")
 cli_refused(columns_missing "${DIR}/refused/table_line.txt, line 3: 2 columns, column 3 is needed (columns are separated by commas, tabs or blanks)")
 cli_expect(usage.plot_out 2 "plot|--out" STDERR "--out needs a prefix")
 cli_expect(usage.plot_option 2 "plot|--png" STDERR "unknown option --png")
+# fretwear stress: the CSV contract (header, one row per point and instant).
+function(cli_cycle name rows header args)
+  cmake_parse_arguments(X "CENTER" "" "" ${ARGN})
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}"
+            -DOUT=${WORK}/${name}.csv -DROWS=${rows} "-DHEADER=${header}"
+            -DCENTER=${X_CENTER} -P ${DIR}/check_cycle.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endfunction()
+set(STRESS_HEADER "x,z,branch,Q,sxx,szz,sxz,syy")
+cli_cycle(stress.n0 168 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.n0.csv"
+  CENTER)
+cli_cycle(stress.worn 40 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N=300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.worn.csv|--instants|5"
+  CENTER)
+cli_cycle(stress.inf 16 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|inf|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.inf.csv|--instants|2"
+  CENTER)
+cli_cycle(stress.si 18 ${STRESS_HEADER}
+  "stress|${DIR}/small_si.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/stress.si.csv|--instants|3"
+  CENTER)
+cli_expect(stress.no_N 2
+  "stress|${DIR}/small_fatigue.ini|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "--N is needed")
+cli_expect(stress.instants 2
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv|--instants|1"
+  STDERR "--instants: a whole number from 2")
+cli_expect(stress.header 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 1: the header must be x,z")
+cli_expect(stress.negative_z 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
+  STDERR "z[1] = -0.002 < 0")
+cli_expect(stress.no_nu 1
+  "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] nu is missing")
+
+# fretwear fatigue: one row per point, the columns of the contract.
+set(FATIGUE_HEADER "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg")
+cli_cycle(fatigue.worn 4 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.worn.csv")
+cli_cycle(fatigue.si 3 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_si_fatigue.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.si.csv")
+cli_expect(fatigue.missing 1
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] k_findley is missing")
+cli_expect(fatigue.key 1
+  "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "unknown key 'k_findly' in [fatigue]")

@@ -1,5 +1,6 @@
 # The Fortran module's constants against the C header: every enumerator of
-# include/fretwear.h (NAME = value, and the X(NAME, value, ...) status list)
+# include/fretwear.h (NAME = value, the X(NAME, value, ...) status list and
+# the integer macros #define NAME value)
 # must be a parameter of fortran/fretwear_c.f90 with the same value, and the
 # module must define no FW_ constant the header lacks.
 # Usage: cmake -DHEADER=... -DFORTRAN=... -P constants.cmake
@@ -7,10 +8,12 @@ file(READ "${HEADER}" h)
 file(READ "${FORTRAN}" f)
 string(REGEX MATCHALL "X\\((FW_[A-Z0-9_]+), ([0-9]+)," hx "${h}")
 string(REGEX MATCHALL "(FW_[A-Z0-9_]+) = ([0-9]+)" he "${h}")
+string(REGEX MATCHALL "#define (FW_[A-Z0-9_]+) ([0-9]+)u?\n" hd "${h}")
 string(REGEX MATCHALL "(FW_[A-Z0-9_]+) = ([0-9]+)" fe "${f}")
 set(cnames "")
-foreach(e IN LISTS hx he)
+foreach(e IN LISTS hx he hd)
   string(REGEX REPLACE "^X\\(" "" e "${e}")
+  string(REGEX REPLACE "^#define (FW_[A-Z0-9_]+) ([0-9]+)u?\n$" "\\1 = \\2" e "${e}")
   string(REGEX REPLACE "^(FW_[A-Z0-9_]+)(, | = )([0-9]+).*$" "\\1;\\3" kv "${e}")
   list(GET kv 0 k)
   list(GET kv 1 v)
