@@ -5,18 +5,6 @@
 #include <string.h>
 #include "fw_case.h"
 
-/* Linear interpolation of v on ascending nodes t[0..n-1] at |x|; 0 beyond. */
-static double interp(const double *t, const double *v, int n, double x) {
-  double ax = fabs(x);
-  if (ax >= t[n - 1]) return ax == t[n - 1] ? v[n - 1] : 0.0;
-  int lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
-    int mid = (lo + hi) / 2;
-    if (t[mid] <= ax) lo = mid; else hi = mid;
-  }
-  return v[lo] + (v[hi] - v[lo]) * (ax - t[lo]) / (t[hi] - t[lo]);
-}
-
 int fw_case_check_points(fw_case *c, size_t n, const double *x,
                          const double *out) {
   if (n > 0 && (!x || !out))
@@ -68,19 +56,19 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
                       x[i]);
     switch (field) {
     case FW_FIELD_PRESSURE:
-      out[i] = fmax(0.0, interp(t, v, nn, X)) * L * md->Lp;
+      out[i] = fmax(0.0, fw_fields_interp(nn, t, v, X)) * L * md->Lp;
       break;
-    case FW_FIELD_SHEAR: out[i] = interp(t, v, nn, X) * L * md->Lq; break;
+    case FW_FIELD_SHEAR: out[i] = fw_fields_interp(nn, t, v, X) * L * md->Lq; break;
     case FW_FIELD_SLIP:
       /* the stick zone by the c* the caller sees, so s(+-c*) = 0 exactly */
-      out[i] = fabs(x[i]) <= cs ? 0.0 : interp(t, v, nn, X) * L * L * md->Ls;
+      out[i] = fabs(x[i]) <= cs ? 0.0 : fw_fields_interp(nn, t, v, X) * L * L * md->Ls;
       break;
     case FW_FIELD_WEAR:
       /* the fixed mesh's interpolant, as W integrates it; nothing wore
        * beyond a(N), where the bodies never touched */
       out[i] = fabs(X) >= s->a ? 0.0
-                               : interp(c->disc.mesh.X, s->w,
-                                        c->disc.mesh.M + 1, X) *
+                               : fw_fields_interp(c->disc.mesh.M + 1,
+                                                c->disc.mesh.X, s->w, X) *
                                      L * L * md->Lw;
       break;
     default: /* FW_FIELD_SIGMA_XX */

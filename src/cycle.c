@@ -85,19 +85,8 @@ void fw_cycle_work_free(fw_cycle_work *w) {
   free(w);
 }
 
-double fw_cycle_interp(int n, const double *t, const double *v, double x) {
-  double ax = fabs(x);
-  if (ax >= t[n - 1]) return ax == t[n - 1] ? v[n - 1] : 0.0;
-  int lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
-    int mid = (lo + hi) / 2;
-    if (t[mid] <= ax) lo = mid; else hi = mid;
-  }
-  return v[lo] + (v[hi] - v[lo]) * (ax - t[lo]) / (t[hi] - t[lo]);
-}
-
 static double gap(const fw_cycle_input *in, double x) {
-  return in->f(fabs(x), in->user) + fw_cycle_interp(in->nt, in->t, in->e, x);
+  return in->f(fabs(x), in->user) + fw_fields_interp(in->nt, in->t, in->e, x);
 }
 
 double fw_cycle_bounded_load(const fw_cycle_input *in,
@@ -232,6 +221,6 @@ double fw_cycle_shear_at(const fw_cycle_input *in, const fw_cycle_bounded *b,
     double v1 = k + 1 < b->k ? b->v[k + 1] : 0.0;
     pv = b->v[k] + (v1 - b->v[k]) * (ax - in->t[k]) / (t1 - in->t[k]);
   }
-  return fw_cycle_interp(n, in->t, in->qs, x) -
-         2.0 * (fw_cycle_interp(n, in->t, in->p, x) - pv);
+  return fw_fields_interp(n, in->t, in->qs, x) -
+         2.0 * (fw_fields_interp(n, in->t, in->p, x) - pv);
 }

@@ -63,6 +63,17 @@ double fw_fields_volume(const fw_disc *d, const double *v, double a) {
   return W;
 }
 
+double fw_fields_interp(int n, const double *t, const double *v, double x) {
+  double ax = fabs(x);
+  if (ax >= t[n - 1]) return ax == t[n - 1] ? v[n - 1] : 0.0;
+  int lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (t[mid] <= ax) lo = mid; else hi = mid;
+  }
+  return v[lo] + (v[hi] - v[lo]) * (ax - t[lo]) / (t[hi] - t[lo]);
+}
+
 double fw_fields_rate(const fw_disc *d, const fw_fields *f, int i) {
   return 2.0 * d->Kw * fabs(f->s[i]) * f->p[i];
 }

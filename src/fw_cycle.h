@@ -59,8 +59,6 @@ double fw_cycle_bounded_load(const fw_cycle_input *in,
  * minus unloading at -r: the caller passes p' of -r and negates). */
 double fw_cycle_shear_at(const fw_cycle_input *in, const fw_cycle_bounded *b,
                          double x);
-/* Linear interpolation of nodal v on t[0..n-1] at |x| (0 beyond t[n-1]). */
-double fw_cycle_interp(int n, const double *t, const double *v, double x);
 
 /* ---- subsurface.c: stresses of the half-plane z >= 0 (Johnson 2.23) */
 

@@ -130,6 +130,9 @@ void fw_fields_values(const fw_fields *f, const double *fixed, double vb,
 /* W = int_{c*}^{a} v dx of the linear interpolant of nodal v on the fixed
  * mesh. */
 double fw_fields_volume(const fw_disc *d, const double *v, double a);
+/* Linear interpolation of nodal v on ascending nodes t[0..n-1] at |x|
+ * (the even extension; 0 beyond t[n-1]). */
+double fw_fields_interp(int n, const double *t, const double *v, double x);
 /* The wear rate dw/dN = 2 K_w |s| p of a state at fixed node i (2.3). */
 double fw_fields_rate(const fw_disc *d, const fw_fields *f, int i);
 /* Newton's first guess for the state at N + r (N - N_prev), from the state

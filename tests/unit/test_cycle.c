@@ -160,7 +160,7 @@ static void test_worn_cycle(void **state) {
      (measured; the short element next to c', cycle.c DROP) */
     assert_close(Q, r * g.in.Qs, 0, 2e-8 * g.in.P);
     for (int j = 0; j < m; j++) {
-      double p = fw_cycle_interp(nt, g.t, g.p, x[j]);
+      double p = fw_fields_interp(nt, g.t, g.p, x[j]);
       coul = fmax(coul, fabs(q[j]) - p);
       if (x[j] > b.c) rev = fmax(rev, fabs(q[j] + p));
     }
