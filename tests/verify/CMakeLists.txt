@@ -1,0 +1,12 @@
+# Verification through the public API (label verify): every term, estimate
+# and output of the model checked against something computed here
+# independently (tests/verify/fw_verify.h), so that the tests hold whatever
+# the internals become.
+foreach(name third_body)
+  add_executable(test_verify_${name} test_${name}.c)
+  target_include_directories(test_verify_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+  target_link_libraries(test_verify_${name} PRIVATE fretwear PkgConfig::CMOCKA m)
+  add_test(NAME verify.${name} COMMAND test_verify_${name})
+  set_tests_properties(verify.${name} PROPERTIES LABELS verify TIMEOUT 120
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endforeach()
