@@ -157,23 +157,24 @@ static void agree(int scheme, const terr *tol) {
 
 /* Trapezoid blocks dN = 10 agree with the paper's dN = 1 at N = 2000 (n = 60,
  * Q_bar = 0.31e-5, gamma = 0): relative errors of a and W, and of w, p on
- * [0, 0.95 a0] relative to their maxima. The error is first order in dN
- * here (see test_block_schemes_second_order_in_dN; a second-order scheme
- * would give 1/100 of the dN = 10 error at dN = 1), so the tolerance is the
- * measured dN = 10 error times 2: measured a 6.42e-5, W 1.63e-4,
- * w 2.47e-5, p 3.58e-5; at dN = 5 the errors are 2 to 5 times smaller. */
+ * [0, 0.95 a0] relative to their maxima. The error left is at the level
+ * of the moving edge's discrete events, where its dependence on dN is no
+ * longer visible (see the next tests; the orders in dN are measured in
+ * tests/verify/test_orders_exits.c), so the tolerance is the measured
+ * dN = 10 error times 3: measured a 7.1e-8, W 8.11e-7, w 1.4e-7,
+ * p 9.05e-8. */
 static void test_trapezoid_blocks_agree_with_cycles(void **state) {
   (void)state;
-  const terr tol = {2 * 6.42e-5, 2 * 1.63e-4, 2 * 2.47e-5, 2 * 3.58e-5};
+  const terr tol = {3 * 7.1e-8, 3 * 8.11e-7, 3 * 1.4e-7, 3 * 9.05e-8};
   agree(FW_SCHEME_TRAPEZOID, &tol);
 }
 
 /* BDF2 blocks dN = 10 likewise (first step a trapezoid step, then BDF2 with
- * ratio 1): measured a 8.38e-5, W 2.13e-4, w 3.84e-5, p 4.68e-5; tolerance 2x
+ * ratio 1): measured a 1.1e-7, W 1.29e-6, w 2.77e-7, p 1.26e-7; tolerance 3x
  * measured. */
 static void test_bdf2_blocks_agree_with_cycles(void **state) {
   (void)state;
-  const terr tol = {2 * 8.38e-5, 2 * 2.13e-4, 2 * 3.84e-5, 2 * 4.68e-5};
+  const terr tol = {3 * 1.1e-7, 3 * 1.29e-6, 3 * 2.77e-7, 3 * 1.26e-7};
   agree(FW_SCHEME_BDF2, &tol);
 }
 

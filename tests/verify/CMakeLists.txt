@@ -10,3 +10,8 @@ foreach(name third_body physics orders_exits)
   set_tests_properties(verify.${name} PROPERTIES LABELS verify TIMEOUT 120
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endforeach()
+
+# The estimate / true error table (a measurement of minutes, not a test):
+# build/tests/verify/estimate_table [max_n].
+add_executable(estimate_table estimate_table.c)
+target_link_libraries(estimate_table PRIVATE fretwear m)
