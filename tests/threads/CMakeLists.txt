@@ -1,9 +1,9 @@
-# Thread safety (label threads): two cases in two threads at once.
+# Thread safety (label threads): five cases in five threads at once.
 find_package(Threads REQUIRED)
 add_executable(test_threads test_threads.c)
 target_link_libraries(test_threads PRIVATE fretwear Threads::Threads)
-add_test(NAME threads.two_cases COMMAND test_threads)
-set_tests_properties(threads.two_cases PROPERTIES LABELS threads
+add_test(NAME threads.concurrent_cases COMMAND test_threads)
+set_tests_properties(threads.concurrent_cases PROPERTIES LABELS threads
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 find_program(OBJDUMP_PROGRAM NAMES objdump)
 if(OBJDUMP_PROGRAM)

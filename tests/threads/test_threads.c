@@ -1,6 +1,9 @@
-/* Two cases run at once in two threads give bit-identical results to the
- * same cases run one after the other: no global mutable state. A third
- * thread runs a case with a tabulated profile (its own quadrature state). */
+/* Cases run at once in several threads give bit-identical results to the
+ * same cases run one after the other: no global mutable state. Scenarios:
+ * two closed-form punches stepped in blocks, a tabulated profile (its own
+ * interpolation state), a caller's profile function (called from the
+ * thread that steps), and fw_advance with the mesh-error companion and the
+ * error estimates (a second case inside the first). */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 #include <stdio.h>
@@ -9,14 +12,26 @@
 
 #define NX 64
 
-#define NT 3 /* threads */
+#define NT 5 /* threads */
 
 typedef struct {
   double Q, gamma;
-  int table; /* the flat punch as a profile table instead of d */
+  int table;   /* the flat punch as a profile table instead of d */
+  int func;    /* ... or as a profile function */
+  int advance; /* fw_advance with the mesh-error companion */
   int status;
-  double a, W, p[NX], s[NX];
+  double a, W, p[NX], s[NX], err[3];
 } job;
+
+/* The flat punch with rounded edges (7.1), d = 0.002, as a function. */
+static int punch(double x, void *user, double *f, double *fp) {
+  const double *d = user;
+  double u = x - *d;
+  *f = u > 0 ? 0.5 * u * u : 0.0;
+  *fp = u > 0 ? u : 0.0;
+  return 0;
+}
+static const double PUNCH_D = 0.002;
 
 static void *run(void *arg) {
   job *j = arg;
@@ -32,7 +47,7 @@ static void *run(void *arg) {
       {FW_SCHEME, FW_SCHEME_BDF2}};
   j->status = FW_OK;
   for (size_t i = 0; i < sizeof set / sizeof set[0] && !j->status; i++)
-    if (!j->table || set[i].k != FW_D_BAR)
+    if (!(j->table || j->func) || set[i].k != FW_D_BAR)
       j->status = fw_params_set(prm, set[i].k, set[i].v);
   if (j->table && !j->status) {
     double tx[49], tf[49];
@@ -42,8 +57,16 @@ static void *run(void *arg) {
     }
     j->status = fw_params_set_profile_table(prm, 49, tx, tf);
   }
+  if (j->func && !j->status)
+    j->status = fw_params_set_profile_function(prm, punch, (void *)&PUNCH_D);
   if (!j->status) j->status = fw_case_create(prm, &c);
-  for (double N = 0; !j->status && N < 1e5;) {
+  if (j->advance && !j->status) {
+    j->status = fw_advance(c, 1e4);
+    if (!j->status) j->status = fw_estimate_mesh_error(c);
+    for (int k = 0; k < 3 && !j->status; k++)
+      j->status = fw_get_scalar_error(c, FW_SCALAR_W, (fw_error_kind)k, &j->err[k]);
+  }
+  for (double N = j->advance ? 1e5 : 0; !j->status && N < 1e5;) {
     double dN = N < 50 ? 1 : 0.02 * N;
     int st;
     while ((st = fw_step_block(c, dN)) == FW_ERR_STEP_REJECTED ||
@@ -61,9 +84,11 @@ static void *run(void *arg) {
 }
 
 int main(void) {
-  job seq[NT] = {{0.31e-5, 0.5, 0, 0, 0, 0, {0}, {0}},
-                 {0.788e-6, 0.0, 0, 0, 0, 0, {0}, {0}},
-                 {0.31e-5, 0.0, 1, 0, 0, 0, {0}, {0}}};
+  job seq[NT] = {{.Q = 0.31e-5, .gamma = 0.5},
+                 {.Q = 0.788e-6, .gamma = 0.0},
+                 {.Q = 0.31e-5, .gamma = 0.0, .table = 1},
+                 {.Q = 0.31e-5, .gamma = 0.5, .func = 1},
+                 {.Q = 0.31e-5, .gamma = 0.0, .advance = 1}};
   job par[NT];
   memcpy(par, seq, sizeof par);
   for (int k = 0; k < NT; k++) run(&seq[k]);
@@ -82,6 +107,6 @@ int main(void) {
       bad = 1;
     }
   }
-  puts(bad ? "FAILED" : "three threads: bit-identical to sequential runs");
+  puts(bad ? "FAILED" : "five threads: bit-identical to sequential runs");
   return bad;
 }
