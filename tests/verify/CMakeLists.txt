@@ -2,7 +2,7 @@
 # and output of the model checked against something computed here
 # independently (tests/verify/fw_verify.h), so that the tests hold whatever
 # the internals become.
-foreach(name third_body physics orders_exits running_in)
+foreach(name third_body physics orders_exits running_in estimates)
   add_executable(test_verify_${name} test_${name}.c)
   target_include_directories(test_verify_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
   target_link_libraries(test_verify_${name} PRIVATE fretwear PkgConfig::CMOCKA m)

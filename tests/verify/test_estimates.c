@@ -1,0 +1,206 @@
+/* The error estimates (fw_get_scalar_error, fw_get_field_error) against the
+ * true errors, on rows of the table that estimate_table.c measures over
+ * FW_RTOL = 1e-2 .. 1e-6, n = 50 .. 100 and six cases (the table and its
+ * exceptions: README, "Error estimates"). Rows here: the paper's case
+ * (gamma = 0, Q-bar = 0.31e-5) and the Hertz cylinder, n = 50, BDF2,
+ * FW_RTOL = 1e-3 and 1e-5, N = 1e3 and 1e4; and the trapezoid rule on the
+ * paper's case (time part only). True errors: time against the same n at
+ * FW_RTOL = 1e-8, mesh and total against the Richardson limit of n, 2n, 4n
+ * at FW_RTOL = 1e-8 (observed order clipped to [1, 2]). Fields: the maximum
+ * over 40 points of [0, 0.98 a(0)], 0.03 a(0) away from c*; max p only
+ * at N = 1e3 (it has no mesh limit once the peak at c* forms).
+ *
+ * Asserted: estimate / true in [1, 10] for the mesh and total parts of
+ * W, p, q, w (and max p on the Hertz case), [0.8, 10] where a ratio of the
+ * rows came within 10 % of 1; for the others the measured band of these
+ * rows, as the exceptions (all printed; the bands at the tests):
+ *   time part of w: 20 to 200 times too large here (up to 5e4 in the
+ *     table: the wear's local errors are carried with a decay slower than
+ *     the wear's own);
+ *   time part of p and q: down to 0.03 here (0.015 in the table: the
+ *     pressure's time estimate is low where the edge passes a point);
+ *   time part of a: 3 to 32 here, up to 210 in the table (Milne's estimate
+ *     of a sees the edge's jumps), and of max p 19 to 78;
+ *   mesh part of max p on the punch: 0.12 to 0.14 (max p is not
+ *     mesh-convergent once the peak at c* forms). */
+#include "fw_verify.h"
+
+#define NPT 40
+#define NQ 7
+enum { QA, QW, QWR, QPM, QP, QQ, QWF };
+static const char *QN[NQ] = {"a", "W", "W_rem", "p_max", "p", "q", "w"};
+static const char *KN[3] = {"time", "mesh", "total"};
+
+typedef struct { double v[NQ][NPT]; } vals;
+
+static fw_case *make(double d, int n, double rtol, int scheme) {
+  const fwv_kv kv[] = {{FW_P_BAR, 0.631e-5}, {FW_Q_BAR, 0.31e-5},
+                       {FW_KW_BAR, 0.0495},  {FW_D_BAR, d},
+                       {FW_GAMMA, 0},        {FW_NODES, n},
+                       {FW_RTOL, rtol},      {FW_SCHEME, scheme}};
+  return fwv_case(kv, sizeof kv / sizeof kv[0]);
+}
+
+static void points(fw_case *c, double *x, int *use) {
+  double a0 = fwt_scalar(c, FW_SCALAR_A0), cs = fwt_scalar(c, FW_SCALAR_C_STAR);
+  for (int k = 0; k < NPT; k++) {
+    x[k] = 0.98 * a0 * k / (NPT - 1);
+    use[k] = fabs(x[k] - cs) > 0.03 * a0;
+  }
+}
+
+static void values(fw_case *c, const double *x, vals *V) {
+  V->v[QA][0] = fwt_scalar(c, FW_SCALAR_A);
+  V->v[QW][0] = fwt_scalar(c, FW_SCALAR_W);
+  V->v[QWR][0] = fwt_scalar(c, FW_SCALAR_W_REMOVED);
+  V->v[QPM][0] = fwt_scalar(c, FW_SCALAR_P_MAX);
+  assert_int_equal(fw_get_pressure(c, NPT, x, V->v[QP]), FW_OK);
+  assert_int_equal(fw_get_shear(c, NPT, x, V->v[QQ]), FW_OK);
+  assert_int_equal(fw_get_wear(c, NPT, x, V->v[QWF]), FW_OK);
+}
+
+static void estimates(fw_case *c, const double *x, fw_error_kind k, vals *E) {
+  const fw_scalar sk[4] = {FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED,
+                           FW_SCALAR_P_MAX};
+  for (int q = 0; q < 4; q++)
+    assert_int_equal(fw_get_scalar_error(c, sk[q], k, &E->v[q][0]), FW_OK);
+  const fw_field fk[3] = {FW_FIELD_PRESSURE, FW_FIELD_SHEAR, FW_FIELD_WEAR};
+  for (int q = 0; q < 3; q++)
+    assert_int_equal(fw_get_field_error(c, fk[q], k, NPT, x, E->v[4 + q]), FW_OK);
+}
+
+static double qmax(int q, const double *v, const int *use) {
+  if (q < 4) return fabs(v[0]);
+  double m = 0;
+  for (int k = 0; k < NPT; k++)
+    if (use[k]) m = fmax(m, fabs(v[k]));
+  return m;
+}
+
+/* Accepted band [lo, hi] of estimate / true per quantity and kind; lo = 0:
+ * not asserted (a time part that is exactly 0, or a value not resolved). */
+typedef struct { double lo, hi; } band;
+
+#define NNS 2
+static const double NS[NNS] = {1e3, 1e4};
+static vals REF[3][NNS];
+
+/* Measure the rows of one case (d) and scheme; check against bands[q][k];
+ * kinds: 1 time only, 3 all. Returns the number of ratios outside. */
+static int rows(double d, int scheme, int kinds, const band bands[NQ][3]) {
+  double x[NPT];
+  int use[NPT], bad = 0;
+  for (int r = 0; r < 3; r++) {
+    if (kinds == 1 && r > 0) break;
+    fw_case *c = make(d, 50 << r, 1e-8, scheme);
+    if (r == 0) points(c, x, use);
+    for (int j = 0; j < NNS; j++) {
+      assert_int_equal(fw_advance(c, NS[j]), FW_OK);
+      values(c, x, &REF[r][j]);
+    }
+    fw_case_destroy(c);
+  }
+  const double rtols[2] = {1e-3, 1e-5};
+  for (int ir = 0; ir < 2; ir++) {
+    fw_case *c = make(d, 50, rtols[ir], scheme);
+    for (int j = 0; j < NNS; j++) {
+      assert_int_equal(fw_advance(c, NS[j]), FW_OK);
+      if (kinds == 3) assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
+      vals V, E[3];
+      values(c, x, &V);
+      for (int k = 0; k < kinds; k++) estimates(c, x, (fw_error_kind)k, &E[k]);
+      for (int q = 0; q < NQ; q++) {
+        if (q == QPM && NS[j] > 1e3) continue;
+        int np = q < 4 ? 1 : NPT;
+        double tt[NPT], tm[NPT], tl[NPT], spread = 0;
+        for (int k = 0; k < np; k++) {
+          double y1 = REF[0][j].v[q][k];
+          tt[k] = V.v[q][k] - y1;
+          if (kinds == 1) continue;
+          double y2 = REF[1][j].v[q][k], y4 = REF[2][j].v[q][k];
+          double d1 = y1 - y2, d2 = y2 - y4;
+          double pw = d1 != 0 && d2 != 0 && d1 / d2 > 0 ? log2(d1 / d2) : 1;
+          pw = fmin(2, fmax(1, pw));
+          double lim = y4 - d2 / (pow(2, pw) - 1);
+          tm[k] = y1 - lim;
+          tl[k] = V.v[q][k] - lim;
+          spread = fmax(spread, fabs(d2));
+        }
+        const double *tr[3] = {tt, tm, tl};
+        double resol[3] = {1e-7 * qmax(q, V.v[q], use), spread / 3, spread / 3};
+        for (int k = 0; k < kinds; k++) {
+          double t = qmax(q, tr[k], use), e = qmax(q, E[k].v[q], use);
+          const band *b = &bands[q][k];
+          if (!(t > resol[k]) || b->lo == 0) continue;
+          double ratio = e / t;
+          int out = !(ratio >= b->lo && ratio <= b->hi);
+          bad += out;
+          print_message("%s%s d %g rtol %g N %g %s %s: estimate %.3g true "
+                        "%.3g ratio %.3g%s\n", out ? "OUTSIDE " : "",
+                        scheme ? "BDF2" : "trapezoid", d, rtols[ir], NS[j],
+                        QN[q], KN[k], e, t, ratio,
+                        out ? " (band below)" : "");
+          if (out) print_message("  band [%g, %g]\n", b->lo, b->hi);
+        }
+      }
+    }
+    fw_case_destroy(c);
+  }
+  return bad;
+}
+
+/* The bands: IN = [1, 10] where every ratio of the rows measured 1.1 or
+ * more (and at most 10); NEAR = [0.8, 10] where the lowest was 0.9 to 1.1;
+ * else the measured range (in the comments, min - max) widened by 2 at
+ * each end, or as stated. */
+#define IN {1, 10}
+#define NEAR {0.8, 10}
+#define OFF {0, 0}
+
+static void test_paper_case(void **state) {
+  (void)state;
+  /* rows a, W, W_rem, p_max, p, q, w; columns time, mesh, total */
+  const band b[NQ][3] = {
+      {{4, 64} /* 8.4 - 32 */, NEAR /* 1.05 - 1.33 */, IN},
+      {{0.8, 60} /* 0.94 - 27 */, IN, IN},
+      {{0.8, 60}, IN, IN},
+      {{9, 40} /* 18.8 */, {0.05, 0.3} /* 0.12 - 0.14 */, {0.05, 0.6} /* 0.12 - 0.27 */},
+      {{0.02, 2.5} /* 0.046 - 1.21 */, IN, IN},
+      {{0.02, 2.5}, IN, IN},
+      {{13, 250} /* 27.5 - 121 */, IN, IN}};
+  assert_int_equal(rows(0.002, FW_SCHEME_BDF2, 3, b), 0);
+}
+
+static void test_hertz(void **state) {
+  (void)state;
+  const band b[NQ][3] = {
+      {{5, 60} /* 10.2 - 28.4 */, {0.45, 10} /* 0.95 - 1.46 */, NEAR /* 1.01 - 3.4 */},
+      {{2.5, 40} /* 5.0 - 18.1 */, NEAR /* 0.93 - 1.65 */, IN},
+      {{2.5, 40}, NEAR, IN},
+      {{39, 160} /* 78 */, IN, IN},
+      {{0.045, 2.5} /* 0.092 - 1.26 */, IN, IN},
+      {{0.045, 2.5}, IN, IN},
+      {{57, 360} /* 115 - 182 */, IN, {1, 28} /* 1.62 - 13.8 */}};
+  assert_int_equal(rows(0.0, FW_SCHEME_BDF2, 3, b), 0);
+}
+
+static void test_trapezoid_time(void **state) {
+  (void)state;
+  const band b[NQ][3] = {{{1.6, 40} /* 3.3 - 20.2 */, OFF, OFF},
+                         {{0.6, 10} /* 0.69 - 5.1 */, OFF, OFF},
+                         {{0.6, 10}, OFF, OFF},
+                         {OFF, OFF, OFF}, /* not resolved in these rows */
+                         {{0.016, 1.6} /* 0.033 - 0.81 */, OFF, OFF},
+                         {{0.016, 1.6}, OFF, OFF},
+                         {{10, 280} /* 20.6 - 138 */, OFF, OFF}};
+  assert_int_equal(rows(0.002, FW_SCHEME_TRAPEZOID, 1, b), 0);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_paper_case),
+      cmocka_unit_test(test_hertz),
+      cmocka_unit_test(test_trapezoid_time),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
