@@ -2,8 +2,8 @@
  * paper's scheme evaluated with this file's own quadrature of the getters'
  * values at the nodes fw_get_nodes gives, along evolutions where the layer
  * matters (soft, thick layers: kappa-bar and k_t-bar in the hundreds, gamma
- * 0.85 to 0.9, where the terms kappa gamma w p and gamma k_t p w are 10 to
- * 50 % of the terms they modify):
+ * 0.85 to 0.9: by N = 1e3 to 3e4, kappa gamma w p reaches 60 to 110 % of
+ * (1 - gamma) w, and gamma k_t p w 0.2 to 25 % of s, as printed):
  *   (6.2)  int_0^a ln|(a^2 - t^2)/(x^2 - t^2)| p dt + kappa gamma w p
  *          + (1 - gamma) w - f(a) + f(x) = 0 at the collocation nodes,
  *          and int_0^a p dx = P/2;
