@@ -148,7 +148,12 @@ static void test_exit_block_floor(void **state) {
   const char *p = strstr(msg, "last dN = ");
   assert_non_null(p);
   double N = fwt_scalar(c, FW_SCALAR_N), dN = atof(p + strlen("last dN = "));
-  assert_true(dN < 1e-12 * N);
+  /* the first block below the floor ended the call: a rejected block
+   * shrinks by 4x at most (5x by the error law), and fewer than 30 failed
+   * in a row (that exit's count) */
+  assert_true(dN < 1e-12 * N && dN >= 0.2e-12 * N);
+  assert_int_equal(strncmp(msg, "fw_advance: ", 12), 0);
+  assert_true(atoi(msg + 12) < 30);
   check_left_state(c, 1e3);
   /* a step refused there changes nothing */
   double W = fwt_scalar(c, FW_SCALAR_W);
