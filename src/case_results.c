@@ -66,7 +66,7 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
     case FW_FIELD_WEAR:
       /* the fixed mesh's interpolant, as W integrates it; nothing wore
        * beyond a(N), where the bodies never touched */
-      out[i] = fabs(X) >= s->a ? 0.0
+      out[i] = fabs(X) > s->a ? 0.0
                                : fw_fields_interp(c->disc.mesh.M + 1,
                                                 c->disc.mesh.X, s->w, X) *
                                      L * L * md->Lw;
