@@ -115,7 +115,9 @@ typedef enum {
   FW_P = 36,      /* normal load per unit length, N/m */
   FW_Q_STAR = 37, /* tangential load amplitude per unit length, N/m;
                      0 <= Q* < mu P (0: no slip, no wear, exact) */
-  FW_KW = 38,     /* Archard wear coefficient, 1/Pa */
+  FW_KW = 38,     /* wear coefficient K_w of dw/dN = 2 K_w |s| p, 1/Pa
+                     (twice an Archard coefficient k per metre slid:
+                     K_w = 2 k; not k itself) */
   FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
   FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
   /* solver */

@@ -186,11 +186,49 @@ static int option_value(int argc, char **argv, int *i, const char *name,
   return 1;
 }
 
+static const char STRESS_HELP[] =
+    "usage: fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
+    "[--instants M]\n"
+    "\n"
+    "Runs the case to N cycles (0: the unworn contact; inf: the closed-form\n"
+    "asymptote) and writes the stresses at the points of POINTS.csv (header\n"
+    "x,z; x along the surface, z >= 0 the depth into the lower body, in the\n"
+    "case's length unit) over the load cycle: M instants (default 21) equally\n"
+    "spaced in Q on each branch, ends included.\n"
+    "OUT.csv: x,z,branch,Q,sxx,szz,sxz,syy; branch unload (Q from +Q* to\n"
+    "-Q*) or reload (-Q* to +Q*); Q in the case's load unit (N/m in SI);\n"
+    "stresses in its stress unit (Pa in SI), tension positive, plane strain\n"
+    "(syy = nu (sxx + szz); nu is an SI case's nu, or [fatigue] nu in a\n"
+    "dimensionless case).\n";
+
+static const char FATIGUE_HELP[] =
+    "usage: fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
+    "\n"
+    "Runs the case to N cycles and evaluates, at each point of POINTS.csv\n"
+    "(header x,z), the critical-plane parameters over the load cycle (21\n"
+    "instants a branch): Smith-Watson-Topper, Findley and Fatemi-Socie with\n"
+    "the angle of their critical plane's normal in degrees [0, 180), and\n"
+    "Ruiz's F2 at surface points. Constants from the case file's [fatigue]\n"
+    "section: k_findley, k_fs, sigma_y (the stress unit), nu (dimensionless\n"
+    "cases), and L (the critical distance: point and line averages).\n"
+    "OUT.csv: x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,\n"
+    "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n";
+
+static int is_help_option(const char *arg) {
+  return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+/* 0: options read; -1: help printed (exit 0); > 0: a usage error. */
 static int parse_options(int argc, char **argv, int instants,
                          cycle_options *o) {
   const char *cmd = argv[1], *v;
   memset(o, 0, sizeof *o);
   o->instants = DEFAULT_INSTANTS;
+  for (int i = 2; i < argc; i++)
+    if (is_help_option(argv[i])) {
+      fputs(instants ? STRESS_HELP : FATIGUE_HELP, stdout);
+      return -1;
+    }
   for (int i = 2; i < argc; i++) {
     if (option_value(argc, argv, &i, "--N", &v)) {
       char *end;
@@ -294,7 +332,7 @@ int cmd_stress(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
   int rc = parse_options(argc, argv, 1, &o);
-  if (rc != 0) return rc;
+  if (rc != 0) return rc < 0 ? 0 : rc;
   if ((rc = prepare(&o, &r)) != 0) return rc;
   size_t M = (size_t)o.instants;
   double *out = malloc(8 * M * r.n * sizeof *out);
@@ -349,7 +387,7 @@ int cmd_fatigue(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
   int rc = parse_options(argc, argv, 0, &o);
-  if (rc != 0) return rc;
+  if (rc != 0) return rc < 0 ? 0 : rc;
   if ((rc = prepare(&o, &r)) != 0) return rc;
   if (need_constants(o.path, &r.fs) != 0) {
     cycle_run_free(&r);

@@ -243,3 +243,9 @@ cli_expect(fatigue.missing 1
 cli_expect(fatigue.key 1
   "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "unknown key 'k_findly' in [fatigue]")
+
+# Help of the fatigue commands.
+cli_expect(help_stress 0 "stress|--help"
+  STDOUT "usage: fretwear stress CASE.ini|x,z,branch,Q,sxx,szz,sxz,syy|tension positive")
+cli_expect(help_fatigue 0 "fatigue|--help"
+  STDOUT "usage: fretwear fatigue CASE.ini|k_findley, k_fs, sigma_y|swt_angle_deg")
