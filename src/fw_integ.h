@@ -128,11 +128,9 @@ int fw_control_give_up(int fails, double dN, double N);
 #define FW_CONTROL_MAX_BLOCKS 20000 /* per call */
 
 /* ---- driver.c: steps and runs */
-/* One step of dN with the integrator's scheme, Newton to tol from the
- * committed state (predict = 0) or from the last two states extrapolated;
- * *err_norm the local error norm; the trial is committed when commit is
- * set and the step succeeded (and, with err_limit > 0, err_norm <=
- * err_limit). */
+/* One step of dN with a scheme, Newton to tol from the committed state
+ * (predict = 0) or from the last two states extrapolated, committed when it
+ * succeeded, whatever its local error (the single steps of the API). */
 int fw_integ_step(fw_integ *ig, fw_disc *d, double dN, int scheme,
                   double tol, int predict, char *msg);
 /* Where nothing wears: a step of dN that changes nothing else. */

@@ -252,7 +252,7 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
                     "gross slip: no stick zone)", Qs, m->mu * P);
   double Es = E / (2.0 * (1.0 - nu * nu));
   m->P = 2.0 * P / (M_PI * R * Es);
-  /* Q* = 0 gives Q-bar = P-bar exactly: the no-slip case (case.c) */
+  /* Q* = 0 gives Q-bar = P-bar exactly: the no-slip case (case_create.c) */
   m->Q = Qs == 0 ? m->P : 2.0 * (m->mu * P - Qs) / (M_PI * m->mu * R * Es);
   m->Kw = M_PI * m->mu * Es * Kw / 2.0;
   m->d = d / R;

@@ -7,7 +7,7 @@
  * f'(0) = 0 (Steffen's one-sided end slope would not). Beyond the last
  * point f continues
  * linearly with the end slope (only root brackets look there; a case needs
- * the table to reach its mesh, case.c). GSL's interpolation functions are
+ * the table to reach its mesh, case_create.c). GSL's interpolation functions are
  * called only with validated data and x inside the table, where they
  * cannot fail (their error handler would abort). */
 #include <math.h>

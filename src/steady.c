@@ -24,12 +24,9 @@ void fw_steady_observe(fw_steady *sm, double N, double a, double W,
       for (int q = 0; q < 3; q++) lg[j - k][q] = lg[j][q];
     sm->nlog -= k;
   }
+  /* with the pruning, about ten entries a decade and one decade: the log
+   * never fills */
   if (sm->nlog > 0 && N < LOG_RATIO * lg[sm->nlog - 1][0]) return;
-  if (sm->nlog == FW_STEADY_LOG) { /* cannot happen with the pruning above */
-    for (int j = 1; j < sm->nlog; j++)
-      for (int q = 0; q < 3; q++) lg[j - 1][q] = lg[j][q];
-    sm->nlog--;
-  }
   lg[sm->nlog][0] = N;
   lg[sm->nlog][1] = a;
   lg[sm->nlog][2] = W;

@@ -1,4 +1,4 @@
-/* fw_advance and fw_advance_to_steady_state (adapt.c), with the time-error
+/* fw_advance and fw_advance_to_steady_state (driver.c, control.c, steady.c), with the time-error
  * estimates of step_error.c: adaptive runs against the paper's scheme (one
  * cycle at a time, the trapezoid rule), the K_w N invariance, the steady
  * state against the closed-form asymptote, N = infinity, bad arguments. The

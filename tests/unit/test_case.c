@@ -1,4 +1,4 @@
-/* Unit tests of case.c: the evolution of the paper's case towards the
+/* Unit tests of a case (case_create.c, case_step.c, case_results.c): the evolution of the paper's case towards the
  * asymptotic state, the asymptotic closed forms, the getters' contracts
  * (NULL handles, NULL arrays, non-finite x, clipping, sigma_xx and mu),
  * fw_strerror and the version.
@@ -189,7 +189,7 @@ static void test_asymptotic_independent_of_gamma(void **state) {
  * Q_bar are among the values where the round trip happens to be exact).
  * (Found: the side of c* used to be decided after scaling x, which can move
  * it by an ulp; 26 of the 75 cases returned FW_OK with p_inf = 0 or a huge
- * finite value. case.c now decides in the caller's units.) */
+ * finite value. case_results.c now decides in the caller's units.) */
 static void test_asymptotic_domain_at_c_star(void **state) {
   (void)state;
   int tried = 0, missed = 0;

@@ -7,7 +7,7 @@
  *
  * The geometry is taken from the paper's two cases (d = 0.002, P-bar =
  * 0.631e-5, Q-bar = 0.31e-5 or 0.788e-6) through the closed forms, scaled
- * by a(0) as case.c does (xmax = 1.05 a_inf / a(0)), plus the Hertz case
+ * by a(0) as case_create.c does (xmax = 1.05 a_inf / a(0)), plus the Hertz case
  * d = 0 and an O(1) one. */
 #include <gsl/gsl_errno.h>
 #include <stdlib.h>

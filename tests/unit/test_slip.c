@@ -109,7 +109,7 @@ static void test_slip_zero_inside_stick_zone(void **state) {
  * (slip.c: the kernel of (6.4) minus its row at c*, "so s(c*) = 0 exactly"),
  * at N = 0 for 40 loads Q_bar = k P_bar/41, d = 0.002 and d = 0.
  * (Found: the stick-zone test used to be made after scaling x, one ulp off
- * in 7 of the 75 cases, e.g. s = 8.8e-23 instead of 0; case.c now decides
+ * in 7 of the 75 cases, e.g. s = 8.8e-23 instead of 0; case_results.c decides
  * in the caller's units.) */
 static void test_slip_zero_at_c_star(void **state) {
   (void)state;

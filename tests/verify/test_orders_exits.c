@@ -17,7 +17,7 @@
  *    the wear at x1 measured 3.83, 3.77 and 4.20, 4.01; asserted in [3,
  *    5.5]. (The trapezoid rule is rejected there for every dN from 500 to
  *    16000: it rings, as documented.)
- * Exits (adapt.c): 20000 blocks in one call (reached with BDF2 at FW_RTOL
+ * Exits (driver.c, control.c): 20000 blocks in one call (reached with BDF2 at FW_RTOL
  * = 1e-12, whose blocks stay below a cycle), and blocks below 1e-12 N (a
  * third body so stiff, k_t-bar = 1e12, that the wear equation has no
  * solution beyond tiny blocks). Each returns FW_ERR_NO_CONVERGENCE, leaves
