@@ -65,7 +65,9 @@ static void commit(fw_integ *ig, const fw_disc *d, double dN) {
   if (hs->n < FW_HIST) hs->n++;
   ig->cur = ig->trial;
   ig->trial = oldest;
+  fw_estimates e = ig->est; /* swapped: the nodal arrays change hands */
   ig->est = ig->est_trial;
+  ig->est_trial = e;
   ig->work.steps++;
   const fw_fields *s = ig->cur;
   fw_steady_observe(&ig->steady, s->N, s->a, s->W, ig->rtol,

@@ -124,16 +124,19 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
   const fw_model *md = &c->model;
   double L = c->a0, Lx = L * md->Lx;
   double a = c->integ.cur->a * Lx, ea = s->err_a * Lx, cs = c->disc.cstar * Lx;
-  double et = field == FW_FIELD_WEAR    ? s->err_w * L * L * md->Lw
-              : field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
-                                        : s->err_p * L * md->Lp;
+  double et = field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
+                                      : s->err_p * L * md->Lp;
   for (size_t i = 0; i < n; i++) {
     double ax = fabs(x[i]), t = 0, m = 0;
     if (c->at_infinity) {
       out[i] = 0;
       continue;
     }
-    if (timed && field == FW_FIELD_WEAR) t = ax > cs && ax < a + ea ? et : 0;
+    if (timed && field == FW_FIELD_WEAR) /* the nodes' own estimates */
+      t = ax > cs && ax < a + ea
+              ? fw_fields_interp(c->disc.mesh.M + 1, c->disc.mesh.X, s->err_w,
+                                 ax / Lx) * L * L * md->Lw
+              : 0;
     else if (timed) t = ax <= a + ea ? et : 0;
     if (kind != FW_ERROR_TIME) {
       double v, vf;

@@ -50,8 +50,9 @@ typedef struct {
 } fw_history;
 
 typedef struct {
-  double vel_a, vel_W, vel_p, vel_w; /* |change| / dN over the last step */
-  double err_a, err_W, err_p, err_w; /* carried time-error estimates */
+  double vel_a, vel_W, vel_p; /* |change| / dN over the last step */
+  double err_a, err_W, err_p; /* carried time-error estimates */
+  double *vel_w, *err_w;      /* the same for the wear, at each fixed node */
 } fw_estimates;
 
 typedef struct {
@@ -101,7 +102,7 @@ void fw_integ_start(fw_integ *ig);
 double fw_step_error_tol(const fw_integ *ig, const fw_disc *d, double W,
                          double a);
 /* Local error of the trial fields tr from the committed state over dN
- * (weights k): the errors of w (max norm), W, a and p (max norm) into e;
+ * (weights k): the errors of w (at each node), W, a and p (max norm) into e;
  * returns the norm against the tolerances (1 = at tolerance). */
 double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
                            const fw_step_coef *k, const fw_fields *tr,

@@ -9,8 +9,10 @@ int fw_integ_alloc(fw_integ *ig, int M) {
   ig->M = M;
   for (int k = 0; k < 2 + FW_HIST; k++)
     if (fw_fields_alloc(&ig->pool[k], M)) return FW_ERR_NOMEM;
-  if (!(ig->lerr = calloc((size_t)M + 1, sizeof *ig->lerr)))
-    return FW_ERR_NOMEM;
+  double **arr[] = {&ig->lerr, &ig->est.vel_w, &ig->est.err_w,
+                    &ig->est_trial.vel_w, &ig->est_trial.err_w};
+  for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++)
+    if (!(*arr[k] = calloc((size_t)M + 1, sizeof **arr[k]))) return FW_ERR_NOMEM;
   ig->cur = &ig->pool[0];
   ig->trial = &ig->pool[1];
   for (int k = 0; k < FW_HIST; k++) ig->hist.past[k] = &ig->pool[2 + k];
@@ -19,8 +21,11 @@ int fw_integ_alloc(fw_integ *ig, int M) {
 
 void fw_integ_free(fw_integ *ig) {
   for (int k = 0; k < 2 + FW_HIST; k++) fw_fields_free(&ig->pool[k]);
-  free(ig->lerr);
-  ig->lerr = NULL;
+  double *arr[] = {ig->lerr, ig->est.vel_w, ig->est.err_w,
+                   ig->est_trial.vel_w, ig->est_trial.err_w};
+  for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) free(arr[k]);
+  ig->lerr = ig->est.vel_w = ig->est.err_w = NULL;
+  ig->est_trial.vel_w = ig->est_trial.err_w = NULL;
 }
 
 void fw_integ_start(fw_integ *ig) {

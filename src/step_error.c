@@ -38,7 +38,11 @@
  * step the carried error is multiplied by rho = (v(N + h) / v(N))^(2h / (h +
  * h1)) (capped at 1), v the mean rate of change of the quantity over a step
  * (the exponent turns the ratio over the distance of the steps' midpoints
- * into one over h), and the step's local error added. */
+ * into one over h), and the step's local error added. The wear's is carried
+ * at each fixed node, at that node's own rate: the largest local errors
+ * are at the moving edge, where the wear changes fastest, and one estimate
+ * for the whole field carried at the edge's rate was 20 to 200 times the
+ * true error inside the contact. */
 #include <math.h>
 #include "fw_integ.h"
 
@@ -92,7 +96,7 @@ double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
   const fw_history *hs = &ig->hist;
   int M = d->mesh.M;
   double C = k->C, *le = ig->lerr;
-  double h1 = hs->dN[0], f = 1, ew = 0, ew1 = 0, ew_all = 0;
+  double h1 = hs->dN[0], f = 1, ew1 = 0, ew_all = 0;
   if (k->Cp != 0) f = fabs(C / (k->Cp - C));
   /* The error test leaves out the fixed nodes whose wear is not solved
    * for but stepped after the solve from the interpolated pressure (passive:
@@ -109,12 +113,11 @@ double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
     double r = fw_fields_rate(d, cs, i), wp = cs->w[i] + r * h;
     if (hs->n >= 1) wp += (cp->w[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
     le[i] = f * (tr->w[i] - wp);
-    ew = fmax(ew, fabs(le[i]));
+    e->err_w[i] = fabs(le[i]);
     double e1 = fabs(le[i]) * fw_fields_node_width(d, i);
     ew_all += e1;
     if ((i < lo || i > hi) && i < passive) ew1 += e1;
   }
-  e->err_w = ew;
   e->err_W = fabs(fw_fields_volume(d, le, tr->a));
   /* the share of the step's change of W that is error, at most all of it
    * (near the steady state W hardly changes and a, p only jitter) */
@@ -138,14 +141,15 @@ void fw_step_error_carry(const fw_integ *ig, const fw_fields *tr, double h,
                          fw_estimates *e) {
   const fw_fields *cs = ig->cur;
   const fw_estimates *ce = &ig->est;
-  double h1 = ig->hist.dN[0], dw = 0;
-  for (int i = 0; i <= ig->M; i++) dw = fmax(dw, fabs(tr->w[i] - cs->w[i]));
+  double h1 = ig->hist.dN[0];
   e->vel_a = fabs(tr->a - cs->a) / h;
   e->vel_W = fabs(tr->W - cs->W) / h;
   e->vel_p = pressure_change(cs, tr) / h;
-  e->vel_w = dw / h;
   e->err_a += decay(e->vel_a, ce->vel_a, h, h1) * ce->err_a;
   e->err_W += decay(e->vel_W, ce->vel_W, h, h1) * ce->err_W;
   e->err_p += decay(e->vel_p, ce->vel_p, h, h1) * ce->err_p;
-  e->err_w += decay(e->vel_w, ce->vel_w, h, h1) * ce->err_w;
+  for (int i = 0; i <= ig->M; i++) { /* each node at its own rate */
+    e->vel_w[i] = fabs(tr->w[i] - cs->w[i]) / h;
+    e->err_w[i] += decay(e->vel_w[i], ce->vel_w[i], h, h1) * ce->err_w[i];
+  }
 }

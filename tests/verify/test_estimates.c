@@ -14,9 +14,10 @@
  * W, p, q, w (and max p on the Hertz case), [0.8, 10] where a ratio of the
  * rows came within 10 % of 1; for the others the measured band of these
  * rows, as the exceptions (all printed; the bands at the tests):
- *   time part of w: 20 to 200 times too large here (up to 5e4 in the
- *     table: the wear's local errors are carried with a decay slower than
- *     the wear's own);
+ *   time part of w (each node's own estimate, carried at the node's own
+ *     rate): in [1, 10] on the punch, 2.5 to 12.6 on the Hertz case; it was
+ *     20 to 200 times too large while the wear field had one estimate, the
+ *     largest over the nodes;
  *   time part of p and q: down to 0.03 here (0.015 in the table: the
  *     pressure's time estimate is low where the edge passes a point);
  *   time part of a: 3 to 32 here, up to 210 in the table (Milne's estimate
@@ -167,7 +168,7 @@ static void test_paper_case(void **state) {
       {{9, 40} /* 18.8 */, {0.05, 0.3} /* 0.12 - 0.14 */, {0.05, 0.6} /* 0.12 - 0.27 */},
       {{0.02, 2.5} /* 0.046 - 1.21 */, IN, IN},
       {{0.02, 2.5}, IN, IN},
-      {{13, 250} /* 27.5 - 121 */, IN, IN}};
+      {IN /* 1.71 - 6.31 */, IN, IN}};
   assert_int_equal(rows(0.002, FW_SCHEME_BDF2, 3, b), 0);
 }
 
@@ -180,7 +181,7 @@ static void test_hertz(void **state) {
       {{39, 160} /* 78 */, IN, IN},
       {{0.045, 2.5} /* 0.092 - 1.26 */, IN, IN},
       {{0.045, 2.5}, IN, IN},
-      {{57, 360} /* 115 - 182 */, IN, {1, 28} /* 1.62 - 13.8 */}};
+      {{1.25, 25} /* 2.5 - 12.6 */, IN, IN /* 1.41 - 2.16 */}};
   assert_int_equal(rows(0.0, FW_SCHEME_BDF2, 3, b), 0);
 }
 
@@ -192,7 +193,7 @@ static void test_trapezoid_time(void **state) {
                          {OFF, OFF, OFF}, /* not resolved in these rows */
                          {{0.016, 1.6} /* 0.033 - 0.81 */, OFF, OFF},
                          {{0.016, 1.6}, OFF, OFF},
-                         {{10, 280} /* 20.6 - 138 */, OFF, OFF}};
+                         {IN /* 1.99 - 2.8 */, OFF, OFF}};
   assert_int_equal(rows(0.002, FW_SCHEME_TRAPEZOID, 1, b), 0);
 }
 
