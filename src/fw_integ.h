@@ -20,14 +20,15 @@
 /* The weights of one step of dN after the steps hpast[0..nhist-1] (most
  * recent first): the stage's history term B = sum_k c[k] w(N_{-k}) + br dN
  * f(N) and the new rate's weight, w(N + dN) = B + b0 dN f(N + dN), f the
- * wear rate; the local error constant C (y(N + dN) - y_c = C dN^3 y''') and
- * Cp of the explicit predictor the error estimate compares with (Milne's
- * device; Cp = 0: a first-order predictor, the first step). */
+ * wear rate; the explicit predictor the error estimate compares with
+ * (Milne's device), w_p = sum_k pw[k] w(N_{-k}) + pr dN f(N); the local
+ * error constants of the scheme, C (y(N + dN) - y_c = C dN^3 y'''), and of
+ * the predictor, Cp (Cp = 0: a first-order predictor, the first step). */
 #define FW_SCHEME_PAST 3
 typedef struct {
-  int n;
-  double c[FW_SCHEME_PAST];
-  double br, b0;
+  int n, np;
+  double c[FW_SCHEME_PAST], pw[FW_SCHEME_PAST];
+  double br, b0, pr;
   double C, Cp;
 } fw_step_coef;
 

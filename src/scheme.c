@@ -1,7 +1,7 @@
 /* The time schemes of the wear (2.3), dw/dN = f = 2 K_w |s| p, one table
- * entry each (fw_integ.h): the weights of a step and the local error
- * constants of the scheme and of the explicit predictor the error estimate
- * compares it with (step_error.c).
+ * entry each (fw_integ.h): the weights of a step, those of the explicit
+ * predictor the error estimate compares it with (step_error.c), and the
+ * local error constants of both.
  *
  * Trapezoid rule, the paper's (6.3) with dN for 1:
  *   w(N + dN) = w(N) + dN [f(N) + f(N + dN)] / 2,     C = -1/12;
@@ -19,7 +19,20 @@
 
 static void predictor(const double *hpast, int nhist, double dN,
                       fw_step_coef *k) {
-  k->Cp = nhist >= 1 ? (1 + hpast[0] / dN) / 6.0 : 0.0;
+  if (nhist < 1) { /* w(N) + dN f(N) */
+    k->np = 1;
+    k->pw[0] = 1;
+    k->pr = 1;
+    k->Cp = 0;
+    return;
+  }
+  /* w(N) + dN f(N) + (w(N - h1) - w(N) + h1 f(N)) (dN / h1)^2 */
+  double r = dN / hpast[0];
+  k->np = 2;
+  k->pw[0] = 1 - r * r;
+  k->pw[1] = r * r;
+  k->pr = 1 + r;
+  k->Cp = (1 + hpast[0] / dN) / 6.0;
 }
 
 static void trapezoid(const double *hpast, int nhist, double dN,

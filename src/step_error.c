@@ -5,8 +5,9 @@
  *   y(N + h) - y_c = C h^3 y''' + O(h^4),
  *   C = -1/12 (trapezoid rule), C = -(1 + om)^2 / (6 om (1 + 2 om)) (BDF2 with
  *   om = h / h1, h1 the block before; -2/9 for om = 1).
- * The explicit predictor of the wear, the quadratic through w(N - h1), w(N)
- * with the slope w'(N) = 2 K_w |s| p of the committed state (Hermite), has
+ * The explicit predictor of the wear (scheme.c), the quadratic through
+ * w(N - h1), w(N) with the slope w'(N) = 2 K_w |s| p of the committed
+ * state (Hermite), has
  * y(N + h) - y_p = Cp h^3 y''', Cp = (1 + h1/h)/6, so y_c - y_p =
  * (Cp - C) h^3 y''' and the corrector's local error is
  *   le = C / (Cp - C) (w_c - w_p)
@@ -96,7 +97,7 @@ double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
   const fw_history *hs = &ig->hist;
   int M = d->mesh.M;
   double C = k->C, *le = ig->lerr;
-  double h1 = hs->dN[0], f = 1, ew1 = 0, ew_all = 0;
+  double f = 1, ew1 = 0, ew_all = 0;
   if (k->Cp != 0) f = fabs(C / (k->Cp - C));
   /* The error test leaves out the fixed nodes whose wear is not solved
    * for but stepped after the solve from the interpolated pressure (passive:
@@ -109,9 +110,10 @@ double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
   joined(cs->m, tr->m, &lo, &hi);
   if (hs->n >= 1) joined(cp->m, cs->m, &lo, &hi);
   int passive = tr->m < cs->m ? tr->m : cs->m;
+  const fw_fields *past[FW_SCHEME_PAST] = {cs, cp, hs->past[1]};
   for (int i = 0; i <= M; i++) {
-    double r = fw_fields_rate(d, cs, i), wp = cs->w[i] + r * h;
-    if (hs->n >= 1) wp += (cp->w[i] - cs->w[i] + r * h1) / (h1 * h1) * h * h;
+    double wp = k->pr * h * fw_fields_rate(d, cs, i);
+    for (int j = 0; j < k->np; j++) wp += k->pw[j] * past[j]->w[i];
     le[i] = f * (tr->w[i] - wp);
     e->err_w[i] = fabs(le[i]);
     double e1 = fabs(le[i]) * fw_fields_node_width(d, i);

@@ -89,8 +89,10 @@ static void test_error_constants(void **state) {
       sc->coef(hp, 2, h, &k);
       double exact = exp(-lambda * (N + h)), y3 = -lambda * lambda * lambda * y[0];
       double C = (exact - step(&k, y, h, lambda)) / (h * h * h * y3);
-      double slope = -lambda * y[0];
-      double yp = y[0] + slope * h + (y[1] - y[0] + slope * h1) / (h1 * h1) * h * h;
+      /* the table's predictor, the quadratic through y(N - h1), y(N) with
+       * the slope y'(N) */
+      double yp = k.pr * h * (-lambda * y[0]);
+      for (int i = 0; i < k.np; i++) yp += k.pw[i] * y[i];
       double Cp = (exact - yp) / (h * h * h * y3);
       print_message("%s, omega %.1f: C %.6f (table %.6f), Cp %.6f (table %.6f)\n",
                     sc->name, omegas[j], C, k.C, Cp, k.Cp);
@@ -131,12 +133,10 @@ static double adaptive(int scheme, double rtol, int *steps) {
     if (hp[0] > 0) dN = fmin(dN, fw_control_max_growth(hp[0]));
     fw_step_coef k;
     sc->coef(hp, nhist, dN, &k);
-    double yn = step(&k, y, dN, lambda), slope = -lambda * y[0];
-    double yp = y[0] + slope * dN, f = 1;
-    if (nhist >= 1) {
-      yp += (y[1] - y[0] + slope * hp[0]) / (hp[0] * hp[0]) * dN * dN;
-      f = fabs(k.C / (k.Cp - k.C));
-    }
+    double yn = step(&k, y, dN, lambda), f = 1;
+    double yp = k.pr * dN * (-lambda * y[0]);
+    for (int i = 0; i < k.np; i++) yp += k.pw[i] * y[i];
+    if (k.Cp != 0) f = fabs(k.C / (k.Cp - k.C));
     double err = f * fabs(yn - yp) / (rtol * fabs(yn) + atol);
     if (err <= 1.0) {
       y[2] = y[1];
