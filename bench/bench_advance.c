@@ -6,10 +6,14 @@
  *   - the stepping error of a(N) and (1 - gamma) W(N) at the report N
  *     against an rtol = 1e-7 run on the same mesh;
  *   - the same errors for rtol = 1e-2 .. 1e-6 over rtol (proportionality).
- * Usage: bench_advance [nodes] [rtol]. Run with OPENBLAS_NUM_THREADS=1. */
+ * Usage: bench_advance [nodes] [rtol] [once]. Run with
+ * OPENBLAS_NUM_THREADS=1. With "once" only the run at rtol is made (no
+ * reference, no sweep): for instruction counts,
+ *   valgrind --tool=callgrind build/bench/bench_advance 200 1e-4 once */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "dgesv_clock.h"
 #include "fretwear.h"
 
@@ -70,6 +74,12 @@ int main(int argc, char **argv) {
   int nodes = argc > 1 ? atoi(argv[1]) : 200;
   double rtol = argc > 2 ? atof(argv[2]) : 1e-4;
   run_result ref, def;
+  if (argc > 3 && strcmp(argv[3], "once") == 0) {
+    if (run(nodes, rtol, &def)) return 1;
+    printf("blocks %.0f, rejected %.0f, iterations %.0f, factorisations %.0f\n",
+           def.blocks, def.rejected, def.iterations, def.factorizations);
+    return 0;
+  }
   bench_dgesv_seconds(8, 1, 0); /* OpenBLAS's buffers: before the timing */
   if (run(nodes, 1e-7, &ref)) return 1;
   double unit = bench_dgesv_seconds(nodes, 200, 0.2);
