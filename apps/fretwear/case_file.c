@@ -5,6 +5,7 @@
  */
 #include "case_file.h"
 #include "keys.h"
+#include "profile_fix.h"
 #include "profile_input.h"
 
 #include <ctype.h>
@@ -25,8 +26,6 @@
 #define MAX_REPORT 9007199254740992.0
 /* Most entries logspace(...) may give. */
 #define MAX_LOGSPACE 10000
-/* A table reaching beyond this x (m) in an SI case looks like mm given as m. */
-#define REACH_HINT_M 0.05
 
 /* Keys that go into the fw_params, named by fw_param_name. Which unit system
  * a key belongs to, and its bounds, are checked by fw_params_set. */
@@ -82,6 +81,8 @@ struct parser {
   char table[1024];
   int table_line, x_line, f_line, last_list_line;
   int columns_line, x_unit_line, f_unit_line;
+  int symmetrize_line, monotone_line; /* and their values, yes: 1 */
+  int symmetrize, monotone;
   int col_x, col_f;       /* 1-based columns of the table file */
   double x_scale, f_scale; /* to metres (x_unit, f_unit) */
   number_list plines;     /* the file line of each point of the table */
@@ -158,7 +159,20 @@ static int set_columns(parser *ps, const char *value) {
   return 1;
 }
 
-/* The keys of [profile] given once each: columns, x_unit, f_unit. */
+/* symmetrize, monotone = yes or no. */
+static int set_yes_no(parser *ps, const char *name, const char *value,
+                      int *out) {
+  if (strcasecmp(value, "yes") == 0)
+    *out = 1;
+  else if (strcasecmp(value, "no") == 0)
+    *out = 0;
+  else
+    return fail(ps, "%s = '%s': expected yes or no", name, value);
+  return 1;
+}
+
+/* The keys of [profile] given once each: columns, x_unit, f_unit,
+ * symmetrize, monotone. */
 static int handle_profile_option(parser *ps, const char *name,
                                  const char *value, int *line) {
   if (*line != 0)
@@ -166,6 +180,10 @@ static int handle_profile_option(parser *ps, const char *name,
   *line = ps->line;
   if (strcmp(name, "columns") == 0)
     return set_columns(ps, value);
+  if (strcmp(name, "symmetrize") == 0)
+    return set_yes_no(ps, name, value, &ps->symmetrize);
+  if (strcmp(name, "monotone") == 0)
+    return set_yes_no(ps, name, value, &ps->monotone);
   return set_length_unit(ps, name, value,
                          name[0] == 'x' ? &ps->x_scale : &ps->f_scale);
 }
@@ -178,6 +196,10 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
     return handle_profile_option(ps, name, value, &ps->x_unit_line);
   if (strcmp(name, "f_unit") == 0)
     return handle_profile_option(ps, name, value, &ps->f_unit_line);
+  if (strcmp(name, "symmetrize") == 0)
+    return handle_profile_option(ps, name, value, &ps->symmetrize_line);
+  if (strcmp(name, "monotone") == 0)
+    return handle_profile_option(ps, name, value, &ps->monotone_line);
   int *line = strcmp(name, "table") == 0 ? &ps->table_line
               : strcmp(name, "x") == 0   ? &ps->x_line
               : strcmp(name, "f") == 0   ? &ps->f_line
@@ -572,7 +594,15 @@ static void scale(number_list *l, double factor) {
 static void profile_refused(parser *ps) {
   const char *msg = fw_params_errmsg(ps->cf->prm);
   const char *at = strstr(msg, "point ");
+  const char *way_out = "";
   unsigned long k = 0;
+  size_t n;
+  if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
+    way_out = "; a measured trace with noise: monotone = yes in [profile] "
+              "fits the nearest non-decreasing f";
+  else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)
+    way_out = "; a trace across the whole pad: symmetrize = yes in "
+              "[profile] folds it about its middle";
   if (ps->table_line && at != NULL && sscanf(at, "point %lu", &k) == 1 &&
       k >= 1 && k <= ps->plines.n)
     snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: %s",
@@ -581,6 +611,52 @@ static void profile_refused(parser *ps) {
     snprintf(ps->err, ps->errlen, "[profile]%s%s: %s",
              ps->table_line ? " table = " : "",
              ps->table_line ? ps->table : "", msg);
+  n = strlen(ps->err);
+  if (n + 1 < ps->errlen)
+    snprintf(ps->err + n, ps->errlen - n, "%s", way_out);
+}
+
+/* symmetrize and monotone = yes: the points made into a profile table. */
+static int fix_profile(parser *ps) {
+  if (ps->symmetrize) {
+    long bad = profile_symmetrize(&ps->px, &ps->pf, &ps->plines);
+    if (bad == -2) {
+      snprintf(ps->err, ps->errlen, "out of memory");
+      return -1;
+    }
+    if (bad > 0) {
+      if (ps->table_line && (size_t)bad <= ps->plines.n)
+        snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: "
+                 "point %ld has x = %.15g, not above x = %.15g of point %ld "
+                 "(symmetrize = yes needs x increasing across the trace)",
+                 ps->table, ps->plines.v[bad - 1], bad, ps->px.v[bad - 1],
+                 ps->px.v[bad - 2], bad - 1);
+      else
+        snprintf(ps->err, ps->errlen, "[profile]: point %ld has x = %.15g, "
+                 "not above x = %.15g of point %ld (symmetrize = yes needs x "
+                 "increasing across the trace)", bad, ps->px.v[bad - 1],
+                 ps->px.v[bad - 2], bad - 1);
+      return -1;
+    }
+  }
+  if (ps->monotone && isnan(profile_monotone(&ps->pf))) {
+    snprintf(ps->err, ps->errlen, "out of memory");
+    return -1;
+  }
+  return 0;
+}
+
+/* What the table spans, for messages. */
+static void set_table_span(parser *ps) {
+  case_table *t = &ps->cf->table;
+  size_t n = ps->px.n, k = 0;
+  while (k + 1 < n && ps->pf.v[k + 1] == ps->pf.v[0])
+    k++;
+  t->x_max = ps->px.v[n - 1];
+  t->f_rise = ps->pf.v[n - 1] - ps->pf.v[0];
+  t->x_flat = ps->px.v[k];
+  t->x_scale = ps->x_scale;
+  t->f_scale = ps->f_scale;
 }
 
 /* The table of [profile] into the parameter set: its points from the CSV
@@ -630,13 +706,15 @@ static int build_profile(parser *ps) {
   }
   scale(&ps->px, ps->x_scale);
   scale(&ps->pf, ps->f_scale);
+  if (fix_profile(ps) != 0)
+    return -1;
   if (fw_params_set_profile_table(ps->cf->prm, ps->px.n, ps->px.v,
                                   ps->pf.v) != FW_OK) {
     profile_refused(ps);
     return -1;
   }
   ps->cf->profile_table = 1;
-  ps->cf->profile_reach = ps->px.v[ps->px.n - 1];
+  set_table_span(ps);
   return 0;
 }
 
@@ -776,14 +854,6 @@ void case_file_free(case_file *cf) {
 
 size_t case_file_n_records(const case_file *cf) {
   return 1 + cf->n_report + (size_t)cf->report_steady + (size_t)cf->report_inf;
-}
-
-const char *case_file_hint(const case_file *cf) {
-  if (cf->units == FW_UNITS_SI && cf->profile_table &&
-      cf->profile_reach > REACH_HINT_M)
-    return " (the profile table reaches x = %g m: if its numbers are in mm, "
-           "add x_unit = mm and f_unit = mm to [profile])";
-  return NULL;
 }
 
 const char *case_file_units_name(fw_units units) {

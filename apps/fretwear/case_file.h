@@ -24,6 +24,15 @@ typedef struct {
 /* Most numbers a case file can give (every fw_param key). */
 #define CASE_MAX_INPUTS 32
 
+/* What a profile table spans, after x_unit, f_unit, symmetrize and
+ * monotone (the case's length unit), for messages. */
+typedef struct {
+  double x_max;   /* the last x */
+  double f_rise;  /* f(x_max) - f(0) */
+  double x_flat;  /* the last x with f = f(0) */
+  double x_scale, f_scale; /* x_unit, f_unit in m (1 if not given) */
+} case_table;
+
 typedef struct {
   char name[256];        /* file name without directory and extension */
   fw_units units;        /* from [case] units (default dimensionless) */
@@ -34,7 +43,7 @@ typedef struct {
   int report_steady;     /* report also the end of the running-in */
   int report_inf;        /* report also the asymptotic state N = infinity */
   int profile_table;     /* profile = table */
-  double profile_reach;  /* a table's last x (0 without a table) */
+  case_table table;      /* profile = table: what it spans */
   case_input inputs[CASE_MAX_INPUTS]; /* the numbers as read */
   size_t n_inputs;
   int adaptive;          /* stepping = adaptive (default): fw_advance */
@@ -58,11 +67,6 @@ void case_file_free(case_file *cf);
 
 /* How many records a run of cf makes: N = 0, every report entry. */
 size_t case_file_n_records(const case_file *cf);
-
-/* A printf format with one %g (the table's reach in m) that suggests a fix
- * when a refused SI case's profile table looks like mm given as m; NULL
- * otherwise. */
-const char *case_file_hint(const case_file *cf);
 
 /* "dimensionless" or "si". */
 const char *case_file_units_name(fw_units units);

@@ -27,6 +27,7 @@
 #include "run.h"
 #include "stress_cmd.h"
 #include "summary.h"
+#include "table_hint.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
@@ -232,17 +233,13 @@ static int print_table(const case_file *cf, const run_result *res,
 static int run_file(const char *path, const run_options *opt, case_file *cf,
                     run_result *res) {
   char err[CLI_ERR_LEN] = "";
-  const char *hint;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
-    fprintf(stderr, "fretwear: %s: %s", path, err);
-    hint = case_file_hint(cf);
-    if (hint != NULL)
-      fprintf(stderr, hint, cf->profile_reach);
-    fputc('\n', stderr);
+    table_hint(cf, err, sizeof err);
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
     case_file_free(cf);
     return EXIT_REFUSED;
   }

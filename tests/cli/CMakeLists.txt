@@ -122,8 +122,22 @@ cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
 cli_refused(report_word "line 15: report entry 'often': not a number (expected a cycle count, logspace(FROM, TO, COUNT), steady or inf)")
 # Profile files: the bad point by its file line, the columns, the units.
 cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002, not above x = 0.0025 of point 3")
+# A refused table case speaks of the table: its span, the end of its flat
+# centre (no d), and the likely unit of x and of f, each on its own.
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
-  STDERR "(the profile table reaches x = 3.2 m: if its numbers are in mm, add x_unit = mm and f_unit = mm to [profile])")
+  STDERR "the stretch from the end of the table's flat centre to a(0) is|(a larger P widens it)|the profile table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 m|for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
+cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
+  STDERR "the profile table spans x = 0 to 0.0032 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 0.002 m|for the size of a contact pad, f looks like um (write f_unit = um) in [profile]")
+# Measured traces: refused with the way out named, and with symmetrize or
+# monotone the numbers of the closed form (a full trace of the same pad;
+# noise on the flat whose isotonic fit is the true f = 0).
+cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -5e-08, below f = 5e-08 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 4: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_expect(table_traces 0 "table|${DIR}/small_si.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini"
+  STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
+|| small_si_full | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
+|| small_si_noisy | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
 cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
 cli_refused(columns "line 15: columns = '1': expected two different column numbers")
 cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")

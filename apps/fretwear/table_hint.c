@@ -1,0 +1,100 @@
+/*
+ * The refusal of a table case in the table's words (table_hint.h).
+ *
+ * Units are guessed from sizes: a contact pad's table reaches between
+ * PAD_X_MIN and PAD_X_MAX (m), and its f rises over it with a mean slope
+ * between SLOPE_MIN and SLOPE_MAX (the half-space theory needs small
+ * slopes). Of the units m, mm and um the one that puts the table nearest
+ * the middle of these ranges (on a log scale) is named when it is not the
+ * unit given.
+ */
+#include "table_hint.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define PAD_X_MIN 2e-5
+#define PAD_X_MAX 0.05
+#define SLOPE_MIN 1e-4
+#define SLOPE_MAX 0.3
+
+static const char *const UNIT_NAME[3] = {"m", "mm", "um"};
+static const double UNIT_SCALE[3] = {1.0, 1e-3, 1e-6};
+
+/* The unit (index) that puts raw * unit / base nearest the log middle of
+ * [lo, hi], among those inside it; -1 if none is. */
+static int likely_unit(double raw, double base, double lo, double hi) {
+  int best = -1;
+  double mid = 0.5 * (log10(lo) + log10(hi)), dist = HUGE_VAL;
+  for (int u = 0; u < 3; u++) {
+    double v = raw * UNIT_SCALE[u] / base;
+    if (v >= lo && v <= hi && fabs(log10(v) - mid) < dist) {
+      dist = fabs(log10(v) - mid);
+      best = u;
+    }
+  }
+  return best;
+}
+
+static int unit_of(double scale) {
+  for (int u = 0; u < 3; u++)
+    if (scale == UNIT_SCALE[u]) return u;
+  return 0;
+}
+
+/* Replace the first from in msg by to, if it fits. */
+static void replace(char *msg, size_t cap, const char *from, const char *to) {
+  char *at = strstr(msg, from);
+  size_t lf = strlen(from), lt = strlen(to), rest;
+  if (at == NULL || strlen(msg) - lf + lt + 1 > cap) return;
+  rest = strlen(at + lf) + 1;
+  memmove(at + lt, at + lf, rest);
+  memcpy(at, to, lt);
+}
+
+static void append(char *msg, size_t cap, const char *text) {
+  size_t n = strlen(msg);
+  if (n + 1 < cap) snprintf(msg + n, cap - n, "%s", text);
+}
+
+void table_hint(const case_file *cf, char *msg, size_t cap) {
+  const case_table *t = &cf->table;
+  int si = cf->units == FW_UNITS_SI;
+  const char *len = si ? " m" : " R";
+  char text[CLI_ERR_LEN];
+  if (!cf->profile_table) return;
+  replace(msg, cap, "the rounded edge a(0) - d", "the stretch from the end of "
+          "the table's flat centre to a(0) is");
+  replace(msg, cap, " (a larger P or a smaller d widens it)",
+          " (a larger P widens it)");
+  snprintf(text, sizeof text, "; the profile table spans x = 0 to %.4g%s "
+           "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
+           "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
+  append(msg, cap, text);
+  if (!si) return;
+  /* x: the size of a pad; f: a small mean slope over the x so found. */
+  int ux = unit_of(t->x_scale), uf = unit_of(t->f_scale);
+  int gx = likely_unit(t->x_max / t->x_scale, 1.0, PAD_X_MIN, PAD_X_MAX);
+  double x_m = gx >= 0 ? t->x_max / t->x_scale * UNIT_SCALE[gx] : t->x_max;
+  int gf = t->f_rise > 0 ? likely_unit(t->f_rise / t->f_scale, x_m,
+                                       SLOPE_MIN, SLOPE_MAX)
+                         : -1;
+  int fix_x = gx >= 0 && gx != ux, fix_f = gf >= 0 && gf != uf;
+  if (!fix_x && !fix_f) return;
+  append(msg, cap, "; for the size of a contact pad");
+  if (fix_x) {
+    snprintf(text, sizeof text, ", x looks like %s (%s%s)", UNIT_NAME[gx],
+             gx == 0 ? "remove x_unit" : "write x_unit = ",
+             gx == 0 ? "" : UNIT_NAME[gx]);
+    append(msg, cap, text);
+  }
+  if (fix_f) {
+    snprintf(text, sizeof text, "%s %s (%s%s)",
+             fix_x ? " and f like" : ", f looks like", UNIT_NAME[gf],
+             gf == 0 ? "remove f_unit" : "write f_unit = ",
+             gf == 0 ? "" : UNIT_NAME[gf]);
+    append(msg, cap, text);
+  }
+  append(msg, cap, " in [profile]");
+}
