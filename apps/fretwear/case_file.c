@@ -22,8 +22,6 @@
 /* Number of nodes when [solver] nodes is not given (the library's default). */
 #define DEFAULT_NODES 200
 
-/* Largest report cycle count: whole numbers stay exact up to 2^53. */
-#define MAX_REPORT 9007199254740992.0
 /* Most entries logspace(...) may give. */
 #define MAX_LOGSPACE 10000
 
@@ -298,7 +296,11 @@ static int push_report(parser *ps, double v, const char *tok) {
   if (cf->report_steady || cf->report_inf)
     return fail(ps, "report entry %s: steady and inf come last in the list",
                 tok);
-  if (v <= 0.0 || v != floor(v) || v > MAX_REPORT)
+  if (v > CASE_MAX_N)
+    return fail(ps, "report entry %s: beyond the largest cycle count, "
+                "1e15 (for the end of the running-in write steady, for the "
+                "asymptotic state inf)", tok);
+  if (v <= 0.0 || v != floor(v))
     return fail(ps, "report entry %s: must be a whole number of cycles > 0",
                 tok);
   if (cf->n_report > 0 && v <= cf->report[cf->n_report - 1])
@@ -489,6 +491,39 @@ static const param_spec *find_param(const char *section, const char *name) {
   return NULL;
 }
 
+/* The keys of [fatigue], read by fretwear stress and fatigue. */
+static int is_fatigue_key(const char *name) {
+  static const char *const keys[] = {"nu", "k_findley", "k_fs", "sigma_y",
+                                     "L"};
+  for (size_t i = 0; i < sizeof keys / sizeof *keys; i++)
+    if (strcmp(name, keys[i]) == 0)
+      return 1;
+  return 0;
+}
+
+/* A section header line "[name]" naming no section of a case file (also
+ * an empty one, of which inih says nothing): refused on its own line. */
+static void check_section(parser *ps, const char *line) {
+  static const char *const known[] = {"case", "solver", "profile",
+                                      "fatigue"};
+  char name[64];
+  int lower = 1;
+  while (*line == ' ' || *line == '\t')
+    line++;
+  if (sscanf(line, "[%63[^]]]", name) != 1)
+    return;
+  for (size_t i = 0; i < sizeof known / sizeof *known; i++) {
+    if (strcmp(name, known[i]) == 0)
+      return;
+    if (strcasecmp(name, known[i]) == 0)
+      lower = 0;
+  }
+  fail(ps, "unknown section [%s]%s", name,
+       lower ? " (the sections are [case], [solver], [profile] and "
+               "[fatigue])"
+             : " (section names are lower case)");
+}
+
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
@@ -499,8 +534,11 @@ static int on_entry(void *user, const char *section, const char *name,
   ps->entries++;
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
-  if (strcmp(section, "fatigue") == 0)
-    return 1; /* read by fretwear stress and fatigue (stress_cmd.c) */
+  if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
+    return is_fatigue_key(name)
+               ? 1
+               : fail(ps, "unknown key '%s' in [fatigue] (its keys: nu, "
+                      "k_findley, k_fs, sigma_y, L)", name);
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)
@@ -523,6 +561,7 @@ static char *read_line(char *str, int num, void *stream) {
     return NULL;
   ps->line++;
   ps->indented = str[0] == ' ' || str[0] == '\t';
+  check_section(ps, str);
   len = strlen(str);
   if (len + 1 == (size_t)num && str[len - 1] != '\n') {
     int ch = getc(ps->fp);

@@ -11,6 +11,10 @@
 
 #include "fretwear.h"
 
+/* The largest cycle count a run goes to (report entries, steady, the
+ * --N of stress and fatigue). */
+#define CASE_MAX_N 1e15
+
 /* Size of the error buffers the CLI passes around. */
 #define CLI_ERR_LEN 512
 

@@ -72,6 +72,14 @@ static const key_doc KEYS[] = {
      "or um"},
     {"profile", "f_unit", KEY_SI, "", "m", "unit of f in the table: m, mm "
      "or um"},
+    {"profile", "symmetrize", KEY_BOTH, "", "no", "yes: the table is a "
+     "trace across the whole pad (x increasing, any origin); it is folded "
+     "about the middle of its x range and f is the mean of the two halves "
+     "(linear interpolation)"},
+    {"profile", "monotone", KEY_BOTH, "", "no", "yes: f is replaced by its "
+     "least-squares non-decreasing fit from the centre outwards (isotonic "
+     "regression: each decreasing run of points gets the mean of its f), "
+     "after symmetrize"},
     {"profile", "x", KEY_BOTH, "m", "", "or the points inline: x, "
      "comma-separated (dimensionless: x/R)"},
     {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "

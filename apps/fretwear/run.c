@@ -12,6 +12,7 @@
  * asymptotic state.
  */
 #include "run.h"
+#include "number_format.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -32,7 +33,7 @@
 /* Stretches of stepping end on N = 10^(k / LADDER_PER_DECADE). */
 #define LADDER_PER_DECADE 2.0
 /* Report entry steady gives up beyond this N. */
-#define STEADY_MAX_N 1e15
+#define STEADY_MAX_N CASE_MAX_N
 
 typedef struct {
   fw_case *c;
@@ -120,13 +121,6 @@ static void progress_show(runner *r, double N) {
 }
 
 /* ------------------------------------------------------------ CSV */
-
-/* Shortest of %.15g and %.17g that reads back as v. */
-static void format_number(char *buf, size_t cap, double v) {
-  snprintf(buf, cap, "%.15g", v);
-  if (strtod(buf, NULL) != v)
-    snprintf(buf, cap, "%.17g", v);
-}
 
 static int out_of_memory(runner *r) {
   snprintf(r->err, r->errlen, "out of memory");
@@ -236,16 +230,16 @@ static void write_rows(runner *r, FILE *fp, size_t n, const double *x,
   size_t i, j;
   fputs("x,p,q,s,w,sigma_xx,p_err,w_err\n", fp);
   for (i = 0; i < n; i++) {
-    format_number(buf, sizeof buf, x[i]);
+    number_format(buf, sizeof buf, x[i]);
     fputs(buf, fp);
     for (j = 0; j < n_columns(r); j++) {
-      format_number(buf, sizeof buf, values[j * n + i]);
+      number_format(buf, sizeof buf, values[j * n + i]);
       fprintf(fp, ",%s", buf);
     }
     if (!r->cf->has_mu)
       fputc(',', fp);
     for (j = 0; j < N_ERROR_COLUMNS; j++) {
-      format_number(buf, sizeof buf, errors[j * n + i]);
+      number_format(buf, sizeof buf, errors[j * n + i]);
       fprintf(fp, ",%s", buf);
     }
     fputc('\n', fp);

@@ -22,6 +22,9 @@
 
 #include "case_file.h"
 #include "fretwear.h"
+#include "number_format.h"
+#include "output.h"
+#include "profile_input.h"
 #include "stress_cmd.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
@@ -91,69 +94,72 @@ static int read_fatigue(const char *path, const case_file *cf,
 
 /* ------------------------------------------------------------ points */
 
-/* The points of a CSV file with the header x,z; 0, or -1 with err. */
-static int read_points(const char *path, double **x, double **z, size_t *n,
-                       char *err, size_t errlen) {
+/* The first line of the points file that is not blank or a '#' comment
+ * must be the header: the names x and z, separated by a comma (blanks
+ * around it allowed) or by blanks or tabs. 0, or -1 with err. */
+static int check_header(const char *path, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[512];
-  size_t cap = 0, k = 0;
   int ln = 0;
-  *x = *z = NULL;
   if (fp == NULL) {
-    snprintf(err, errlen, "%s: cannot open", path);
+    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
   while (fgets(line, sizeof line, fp) != NULL) {
+    char *s = line, name[2][8];
+    int used = 0;
     ln++;
-    char *s = line;
     while (isspace((unsigned char)*s)) s++;
-    if (*s == '\0') continue;
-    if (ln == 1) {
-      if (strncmp(s, "x,z", 3) != 0 || (s[3] != '\0' && !isspace((unsigned char)s[3]))) {
-        snprintf(err, errlen, "%s: line 1: the header must be x,z", path);
-        break;
-      }
-      continue;
-    }
-    char *end, *e2;
-    double xv = strtod(s, &end), zv;
-    if (end == s || *end != ',') {
-      snprintf(err, errlen, "%s: line %d: expected x,z", path, ln);
-      break;
-    }
-    zv = strtod(end + 1, &e2);
-    while (isspace((unsigned char)*e2)) e2++;
-    if (e2 == end + 1 || *e2 != '\0' || !isfinite(xv) || !isfinite(zv)) {
-      snprintf(err, errlen, "%s: line %d: expected two finite numbers x,z",
-               path, ln);
-      break;
-    }
-    if (k == cap) {
-      cap = cap ? 2 * cap : 256;
-      double *nx = realloc(*x, cap * sizeof *nx), *nz;
-      if (nx) *x = nx;
-      nz = nx ? realloc(*z, cap * sizeof *nz) : NULL;
-      if (!nz) {
-        snprintf(err, errlen, "out of memory");
-        break;
-      }
-      *z = nz;
-    }
-    (*x)[k] = xv;
-    (*z)[k] = zv;
-    k++;
-  }
-  fclose(fp);
-  if (err[0] == '\0' && k == 0)
-    snprintf(err, errlen, "%s: no points", path);
-  if (err[0] != '\0') {
-    free(*x);
-    free(*z);
-    *x = *z = NULL;
+    if (*s == '\0' || *s == '#') continue;
+    fclose(fp);
+    if ((sscanf(s, "%7[^, \t\r\n] , %7[^, \t\r\n] %n", name[0], name[1],
+                &used) == 2 ||
+         sscanf(s, "%7[^, \t\r\n] %7[^, \t\r\n] %n", name[0], name[1],
+                &used) == 2) &&
+        s[used] == '\0' && strcmp(name[0], "x") == 0 &&
+        strcmp(name[1], "z") == 0)
+      return 0;
+    snprintf(err, errlen, "%s, line %d: the header must be x,z (x and z "
+             "separated by a comma, blanks or a tab)", path, ln);
     return -1;
   }
-  *n = k;
+  fclose(fp);
+  snprintf(err, errlen, "%s: no points (the header x,z, then one point a "
+           "line)", path);
+  return -1;
+}
+
+/* The points (x, z) of a points file: the header x,z, then one point a
+ * line, as a profile table (columns separated by commas, tabs or blanks;
+ * '#' comments); z >= 0. 0, or -1 with "FILE, line L: reason" in err. */
+static int read_points(const char *path, double **x, double **z, size_t *n,
+                       char *err, size_t errlen) {
+  number_list px = {0}, pz = {0}, lines = {0};
+  *x = *z = NULL;
+  if (check_header(path, err, errlen) != 0 ||
+      profile_file_read(path, 1, 2, &px, &pz, &lines, err, errlen) != 0)
+    goto fail;
+  if (px.n == 0) {
+    snprintf(err, errlen, "%s: no points after the header x,z", path);
+    goto fail;
+  }
+  for (size_t k = 0; k < pz.n; k++)
+    if (pz.v[k] < 0) {
+      snprintf(err, errlen, "%s, line %.0f: z = %g: the depth z must be "
+               ">= 0 (z is measured into the lower body)", path,
+               lines.v[k], pz.v[k]);
+      goto fail;
+    }
+  number_list_free(&lines);
+  *x = px.v;
+  *z = pz.v;
+  *n = px.n;
   return 0;
+fail:
+  number_list_free(&px);
+  number_list_free(&pz);
+  number_list_free(&lines);
+  return -1;
 }
 
 /* ------------------------------------------------------------ options */
@@ -209,8 +215,11 @@ static const char FATIGUE_HELP[] =
     "instants a branch): Smith-Watson-Topper, Findley and Fatemi-Socie with\n"
     "the angle of their critical plane's normal in degrees [0, 180), and\n"
     "Ruiz's F2 at surface points. Constants from the case file's [fatigue]\n"
-    "section: k_findley, k_fs, sigma_y (the stress unit), nu (dimensionless\n"
-    "cases), and L (the critical distance: point and line averages).\n"
+    "section: k_findley (Findley), k_fs and sigma_y (Fatemi-Socie; sigma_y\n"
+    "in the stress unit, Pa in SI), nu (dimensionless cases), and L (the\n"
+    "critical distance: point and line averages). SWT needs no constant; a\n"
+    "criterion whose constants are not given is left out: its cells are\n"
+    "empty (the columns stay).\n"
     "OUT.csv: x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,\n"
     "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n";
 
@@ -236,6 +245,9 @@ static int parse_options(int argc, char **argv, int instants,
       o->N = strtod(v, &end);
       if (end == v || *end != '\0' || !(o->N >= 0))
         return usage(cmd, "--N: a cycle count >= 0 (or inf) is expected");
+      if (isfinite(o->N) && o->N > CASE_MAX_N)
+        return usage(cmd, "--N: at most 1e15 cycles (or inf, the asymptotic "
+                     "state)");
       o->has_N = 1;
     } else if (option_value(argc, argv, &i, "--points", &o->points)) {
       if (o->points == NULL) return usage(cmd, "--points needs a file");
@@ -271,11 +283,13 @@ typedef struct {
   fw_case *c;
   double *x, *z;
   size_t n;
+  out_file out; /* --out, open from before the run */
   double Qstar; /* Q* in the case's force unit (dimensionless: P-bar -
                    Q-bar, the tangential load 2 Q / (pi mu R E*)) */
 } cycle_run;
 
 static void cycle_run_free(cycle_run *r) {
+  out_abort(&r->out);
   fw_case_destroy(r->c);
   case_file_free(&r->cf);
   free(r->x);
@@ -296,6 +310,11 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   }
   if (read_points(o->points, &r->x, &r->z, &r->n, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s\n", err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  if (out_open(&r->out, o->out, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s (nothing was run)\n", err);
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
@@ -322,6 +341,21 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   return 0;
 }
 
+/* v at full precision (as the other CSVs; -0 as 0). */
+static void put_number(FILE *fp, double v) {
+  char buf[32];
+  number_format(buf, sizeof buf, v + 0.0);
+  fputs(buf, fp);
+}
+
+/* Complete the output file; 0, or EXIT_REFUSED (printed). */
+static int commit(out_file *o) {
+  char err[CLI_ERR_LEN] = "";
+  if (out_commit(o, err, sizeof err) == 0) return 0;
+  fprintf(stderr, "fretwear: %s\n", err);
+  return EXIT_REFUSED;
+}
+
 /* Q / Q* of instant j of M on a branch (fretwear.h). */
 static double load_ratio(int branch, long j, long M) {
   double r = j + 1 == M ? -1.0 : 1.0 - 2.0 * (double)j / (double)(M - 1);
@@ -342,12 +376,9 @@ int cmd_stress(int argc, char **argv) {
     return EXIT_REFUSED;
   }
   int st = fw_cycle_get_stress_history(r.c, M, r.fs.nu, r.n, r.x, r.z, out);
-  FILE *fp = st == FW_OK ? fopen(o.out, "w") : NULL;
+  FILE *fp = r.out.fp;
   if (st != FW_OK) {
     fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
-    rc = EXIT_REFUSED;
-  } else if (fp == NULL) {
-    fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
     rc = EXIT_REFUSED;
   } else {
     static const char *const names[2] = {"unload", "reload"};
@@ -356,31 +387,54 @@ int cmd_stress(int argc, char **argv) {
       for (size_t j = 0; j < M; j++)
         for (size_t i = 0; i < r.n; i++) {
           const double *s = out + ((i * 2 + (size_t)b) * M + j) * 4;
-          fprintf(fp, "%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                  r.x[i], r.z[i], names[b],
-                  load_ratio(b, (long)j, (long)M) * r.Qstar + 0.0, s[0], s[1], s[2],
-                  s[3]);
+          put_number(fp, r.x[i]);
+          fputc(',', fp);
+          put_number(fp, r.z[i]);
+          fprintf(fp, ",%s", names[b]);
+          double row[5] = {load_ratio(b, (long)j, (long)M) * r.Qstar, s[0],
+                           s[1], s[2], s[3]};
+          for (int q = 0; q < 5; q++) {
+            fputc(',', fp);
+            put_number(fp, row[q]);
+          }
+          fputc('\n', fp);
         }
-    if (fclose(fp) != 0) {
-      fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
-      rc = EXIT_REFUSED;
-    }
+    rc = commit(&r.out);
   }
   free(out);
   cycle_run_free(&r);
   return rc;
 }
 
-/* The constants of [fatigue] the command needs; 0 or -1 (printed). */
-static int need_constants(const char *path, const fatigue_section *fs) {
-  const char *missing = isnan(fs->k_findley) ? "k_findley"
-                        : isnan(fs->k_fs)    ? "k_fs"
-                        : isnan(fs->sigma_y) ? "sigma_y"
-                                             : NULL;
-  if (missing == NULL) return 0;
-  fprintf(stderr, "fretwear: %s: [fatigue] %s is missing (fretwear fatigue "
-          "needs k_findley, k_fs and sigma_y)\n", path, missing);
-  return -1;
+/* The criteria whose constants [fatigue] gives (SWT needs none): their
+ * FW_FATIGUE_* bits, or 0 (printed) for k_fs without sigma_y or the other
+ * way round. A sigma_y below SIGMA_Y_MPA_HINT Pa in an SI case looks like
+ * MPa: a warning. */
+#define SIGMA_Y_MPA_HINT 1e5
+static unsigned fatigue_criteria(const char *path, const case_file *cf,
+                                 const fatigue_section *fs) {
+  unsigned which = FW_FATIGUE_SWT;
+  if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
+  if (isnan(fs->k_fs) != isnan(fs->sigma_y)) {
+    fprintf(stderr, "fretwear: %s: [fatigue] %s is given without %s "
+            "(Fatemi-Socie needs both; leave both out for SWT and Findley "
+            "only)\n", path, isnan(fs->k_fs) ? "sigma_y" : "k_fs",
+            isnan(fs->k_fs) ? "k_fs" : "sigma_y");
+    return 0;
+  }
+  if (!isnan(fs->k_fs)) which |= FW_FATIGUE_FATEMI_SOCIE;
+  if (cf->units == FW_UNITS_SI && !isnan(fs->sigma_y) &&
+      fs->sigma_y < SIGMA_Y_MPA_HINT)
+    fprintf(stderr, "fretwear: %s: warning: [fatigue] sigma_y = %g Pa is "
+            "below %g Pa: in an SI case sigma_y is in Pa (800 MPa is "
+            "sigma_y = 8e8)\n", path, fs->sigma_y, SIGMA_Y_MPA_HINT);
+  return which;
+}
+
+/* Value v of criterion bit in a fatigue CSV cell: empty if not computed. */
+static void cell(FILE *fp, unsigned which, unsigned bit, double v) {
+  fputc(',', fp);
+  if (which & bit) put_number(fp, v);
 }
 
 int cmd_fatigue(int argc, char **argv) {
@@ -389,7 +443,8 @@ int cmd_fatigue(int argc, char **argv) {
   int rc = parse_options(argc, argv, 0, &o);
   if (rc != 0) return rc < 0 ? 0 : rc;
   if ((rc = prepare(&o, &r)) != 0) return rc;
-  if (need_constants(o.path, &r.fs) != 0) {
+  unsigned which = fatigue_criteria(o.path, &r.cf, &r.fs);
+  if (which == 0) {
     cycle_run_free(&r);
     return EXIT_REFUSED;
   }
@@ -402,9 +457,8 @@ int cmd_fatigue(int argc, char **argv) {
     fprintf(stderr, "fretwear: out of memory (%zu points)\n", r.n);
     rc = EXIT_REFUSED;
   }
-  fw_fatigue_constants k = {FW_FATIGUE_SWT | FW_FATIGUE_FINDLEY |
-                                FW_FATIGUE_FATEMI_SOCIE,
-                            r.fs.nu, r.fs.k_findley, r.fs.k_fs, r.fs.sigma_y};
+  fw_fatigue_constants k = {which, r.fs.nu, r.fs.k_findley, r.fs.k_fs,
+                            r.fs.sigma_y};
   for (size_t i = 0; rc == 0 && i < r.n; i++)
     if (r.z[i] == 0) xs[ns++] = r.x[i]; /* Ruiz: surface points */
   if (rc == 0 &&
@@ -415,31 +469,30 @@ int cmd_fatigue(int argc, char **argv) {
     fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
     rc = EXIT_REFUSED;
   }
-  FILE *fp = rc == 0 ? fopen(o.out, "w") : NULL;
-  if (rc == 0 && fp == NULL) {
-    fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
-    rc = EXIT_REFUSED;
-  }
-  if (fp != NULL) {
+  FILE *fp = r.out.fp;
+  if (rc == 0) {
     fprintf(fp, "x,z,swt,swt_angle_deg,findley,findley_angle_deg,"
                 "fatemi_socie,fatemi_socie_angle_deg,ruiz%s\n",
             has_L ? ",swt_point,findley_point,fatemi_socie_point,swt_line,"
                     "findley_line,fatemi_socie_line"
                   : "");
+    static const unsigned bits[3] = {FW_FATIGUE_SWT, FW_FATIGUE_FINDLEY,
+                                     FW_FATIGUE_FATEMI_SOCIE};
     for (size_t i = 0, is = 0; i < r.n; i++) {
       const double *v = out + 6 * i;
-      fprintf(fp, "%.10g,%.10g,%.10g,%.6f,%.10g,%.6f,%.10g,%.6f,", r.x[i],
-              r.z[i], v[0] + 0.0, v[1], v[2] + 0.0, v[3], v[4] + 0.0, v[5]);
+      put_number(fp, r.x[i]);
+      fputc(',', fp);
+      put_number(fp, r.z[i]);
+      for (int q = 0; q < 6; q++)
+        cell(fp, which, bits[q / 2], v[q]);
+      fputc(',', fp);
       if (r.z[i] == 0) /* Ruiz's F2 is a surface quantity */
-        fprintf(fp, "%.10g", ruiz[is++]);
+        put_number(fp, ruiz[is++]);
       for (int q = 0; has_L && q < 6; q++)
-        fprintf(fp, ",%.10g", cd[6 * i + q] + 0.0);
+        cell(fp, which, bits[q % 3], cd[6 * i + q]);
       fprintf(fp, "\n");
     }
-    if (fclose(fp) != 0) {
-      fprintf(stderr, "fretwear: %s: cannot write\n", o.out);
-      rc = EXIT_REFUSED;
-    }
+    rc = commit(&r.out);
   }
   free(out);
   free(xs);

@@ -2,6 +2,7 @@
  * The JSON summary (cJSON) and the history CSV of a run (summary.h).
  */
 #include "summary.h"
+#include "number_format.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -138,9 +139,7 @@ static void cell(FILE *fp, double v, int first) {
     fputs(v > 0 ? "inf" : "-inf", fp);
     return;
   }
-  snprintf(buf, sizeof buf, "%.15g", v);
-  if (strtod(buf, NULL) != v)
-    snprintf(buf, sizeof buf, "%.17g", v);
+  number_format(buf, sizeof buf, v);
   fputs(buf, fp);
 }
 

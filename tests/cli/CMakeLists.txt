@@ -56,7 +56,12 @@ cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
 cli_refused(inf "line 7: d_bar = 'inf': not a finite number")
-cli_refused(section "line 11: unknown section [solvr]")
+cli_refused(section "line 10: unknown section [solvr] (the sections are [case], [solver], [profile] and [fatigue])")
+cli_refused(section_case "line 10: unknown section [Solver] (section names are lower case)")
+cli_refused(section_empty "line 14: unknown section [fatigue2]")
+cli_refused(report_limit "line 12: report entry 1e16: beyond the largest cycle count, 1e15 (for the end of the running-in write steady, for the asymptotic state inf)")
+cli_expect(refused.fatigue_in_run 1 "run|${DIR}/refused/fatigue_key.ini"
+  STDERR "fretwear: ${DIR}/refused/fatigue_key.ini: line 18: unknown key 'k_findly' in [fatigue] (its keys: nu, k_findley, k_fs, sigma_y, L)")
 cli_refused(outside "line 2: key 'nodes' outside a section")
 cli_refused(units_key "line 9: E is a key of SI cases, and this case is dimensionless: add units = si to [case]")
 cli_refused(units "line 3: units = 'imperial'")
@@ -240,7 +245,19 @@ cli_expect(stress.header 1
   STDERR "line 1: the header must be x,z")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
-  STDERR "z[1] = -0.002 < 0")
+  STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
+cli_cycle(stress.blanks 16 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points_blanks.csv|--out|${WORK}/stress.blanks.csv|--instants|2"
+  CENTER)
+cli_expect(stress.no_points 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
+  STDERR "no_such_points.csv: cannot open: No such file or directory")
+cli_expect(stress.out_dir 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/no_such_dir/x.csv"
+  STDERR "no_such_dir/x.csv: cannot write there: No such file or directory (nothing was run)")
+cli_expect(stress.N_limit 2
+  "stress|${DIR}/small_fatigue.ini|--N|1e20|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "--N: at most 1e15 cycles")
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "[fatigue] nu is missing")
@@ -251,9 +268,27 @@ cli_cycle(fatigue.worn 4 ${FATIGUE_HEADER}
   "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.worn.csv")
 cli_cycle(fatigue.si 3 ${FATIGUE_HEADER}
   "fatigue|${DIR}/small_si_fatigue.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.si.csv")
-cli_expect(fatigue.missing 1
-  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] k_findley is missing")
+# Only the criteria whose constants are given: SWT needs none; the
+# columns of the others stay, empty; the rest as with every constant.
+cli_cycle(fatigue.swt_only 3 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_si.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.swt_only.csv")
+add_test(NAME cli.fatigue.subset
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFULL=${DIR}/small_si_fatigue.ini
+          -DPART=${DIR}/small_si_findley.ini
+          -DPOINTS=${DIR}/cycle_points_si.csv -DWORKDIR=${WORK}/fatigue_subset
+          -DSAME=0,1,2,3,4,5,8,9,10,12,13 -DEMPTY=6,7,11,14
+          -P ${DIR}/check_fatigue_subset.cmake)
+set_tests_properties(cli.fatigue.subset PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+cli_expect(fatigue.swt_empty 0
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|-"
+  STDOUT "\n0,0,0,0,,,,,0\n")
+cli_expect(fatigue.sigma_y_mpa 0
+  "fatigue|${DIR}/small_si_mpa.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.mpa.csv"
+  STDERR "warning: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
+cli_expect(fatigue.half_fs 1
+  "fatigue|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] k_fs is given without sigma_y (Fatemi-Socie needs both")
 cli_expect(fatigue.key 1
   "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "unknown key 'k_findly' in [fatigue]")
@@ -262,4 +297,4 @@ cli_expect(fatigue.key 1
 cli_expect(help_stress 0 "stress|--help"
   STDOUT "usage: fretwear stress CASE.ini|x,z,branch,Q,sxx,szz,sxz,syy|tension positive")
 cli_expect(help_fatigue 0 "fatigue|--help"
-  STDOUT "usage: fretwear fatigue CASE.ini|k_findley, k_fs, sigma_y|swt_angle_deg")
+  STDOUT "usage: fretwear fatigue CASE.ini|k_findley (Findley), k_fs and sigma_y (Fatemi-Socie|its cells are|swt_angle_deg")
