@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "case_file.h"
@@ -36,7 +37,8 @@ static const char USAGE[] =
     "[--csv-dir DIR] [--progress]\n"
     "       fretwear table CASE.ini...\n"
     "       fretwear init si|dimensionless\n"
-    "       fretwear plot FILE.csv... [--out PREFIX]\n"
+    "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
+    "             [--p-max P]\n"
     "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
     "[--instants M]\n"
     "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
@@ -206,10 +208,13 @@ static void print_row(const case_file *cf, const run_result *res,
   } else if (steady) {
     printf(" | | |");
   }
-  printf(" %#.5g | %#.5g | %.1e | %.1e | %s |\n", res->a_inf,
+  printf(" %#.5g | %#.5g | %.1e | %.1e | %s, %s |\n", res->a_inf,
          res->W_removed_inf, max_error(cf, res, 0), max_error(cf, res, 2),
          cf->units == FW_UNITS_SI ? "lengths m, W m^2/m"
-                                  : "lengths R, W R^2");
+                                  : "lengths R, W R^2",
+         cf->mesh_error ? "err of stepping and mesh"
+                        : "err of the stepping only (mesh_error = yes adds "
+                          "the mesh)");
 }
 
 /* The Markdown table of the cases that ran; -1 if out of memory. */
@@ -435,7 +440,8 @@ static int cmd_init(int argc, char **argv) {
 
 static int cmd_plot(int argc, char **argv) {
   const char **files = calloc((size_t)argc, sizeof *files);
-  const char *prefix = NULL;
+  const char *v;
+  plot_options po = {NULL, -1, 0.0};
   char err[CLI_ERR_LEN] = "";
   size_t n = 0;
   int i, rc = 0;
@@ -445,17 +451,38 @@ static int cmd_plot(int argc, char **argv) {
   }
   for (i = 2; i < argc && rc == 0; i++) {
     if (is_help(argv[i])) {
-      printf("usage: fretwear plot FILE.csv... [--out PREFIX]\n\n"
+      printf("usage: fretwear plot FILE.csv... [--out PREFIX] "
+             "[--units si|dimensionless] [--p-max P]\n\n"
              "PNG plots with gnuplot of the CSV files of fretwear run:\n"
              "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
              "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
              "PREFIX-profiles.png, p(x) and w(x), one line per file.\n"
-             "PREFIX defaults to fretwear in the first file's directory.\n");
+             "PREFIX defaults to fretwear in the first file's directory.\n"
+             "--units: the case's unit system, for the units on the axes\n"
+             "  (si: m, Pa, m^2/m; dimensionless: R, pi E*/2, R^2); without\n"
+             "  it the axes say 'case units' (the CSV files do not say).\n"
+             "--p-max: the top of the pressure axis, in the case's stress\n"
+             "  unit; by default 1.2 x the 99th percentile of the pressures\n"
+             "  plotted, so that the singular peaks at sharp edges do not\n"
+             "  flatten the rest (they are cut off).\n");
       free(files);
       return 0;
-    } else if (option_value(argc, argv, &i, "--out", &prefix)) {
-      if (prefix == NULL || prefix[0] == '\0')
+    } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
+      if (po.prefix == NULL || po.prefix[0] == '\0')
         rc = usage_error("--out needs a prefix");
+    } else if (option_value(argc, argv, &i, "--units", &v)) {
+      if (v != NULL && strcasecmp(v, "si") == 0)
+        po.units = FW_UNITS_SI;
+      else if (v != NULL && strcasecmp(v, "dimensionless") == 0)
+        po.units = FW_UNITS_DIMENSIONLESS;
+      else
+        rc = usage_error("--units needs si or dimensionless");
+    } else if (option_value(argc, argv, &i, "--p-max", &v)) {
+      char *end = NULL;
+      po.p_max = v != NULL ? strtod(v, &end) : 0.0;
+      if (v == NULL || end == v || *end != '\0' || !(po.p_max > 0) ||
+          !isfinite(po.p_max))
+        rc = usage_error("--p-max needs a pressure > 0");
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       fprintf(stderr, "fretwear: unknown option %s\n%s", argv[i], USAGE);
       rc = EXIT_USAGE;
@@ -465,7 +492,7 @@ static int cmd_plot(int argc, char **argv) {
   }
   if (rc == 0 && n == 0)
     rc = usage_error("plot needs CSV files (from run --history, --csv-dir)");
-  if (rc == 0 && plot_files(files, n, prefix, err, sizeof err) != 0) {
+  if (rc == 0 && plot_files(files, n, &po, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: plot: %s\n", err);
     rc = EXIT_REFUSED;
   }

@@ -6,6 +6,7 @@
 #include "plot.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,71 @@ static int file_kind(const char *path, char *err, size_t errlen) {
   return kind;
 }
 
+/* Share of the pressures below the top of the pressure axis. */
+#define P_QUANTILE 0.99
+/* The top of the pressure axis over that quantile. */
+#define P_HEADROOM 1.2
+
+/* The axis labels' units: [0] SI, [1] dimensionless, [2] not known. */
+typedef struct {
+  const char *x, *p, *w, *a, *W;
+} axis_units;
+
+static const axis_units UNITS[3] = {
+    {"m", "Pa", "m", "m", "m^2/m"},
+    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2"},
+    {"case units", "case units", "case units", "case units", "case units"},
+};
+
+static const axis_units *units_of(int units) {
+  return units == FW_UNITS_SI ? &UNITS[0]
+         : units == FW_UNITS_DIMENSIONLESS ? &UNITS[1]
+                                           : &UNITS[2];
+}
+
+static int by_value(const void *a, const void *b) {
+  double u = *(const double *)a, v = *(const double *)b;
+  return (u > v) - (u < v);
+}
+
+/* The quantile q of the pressures p > 0 (column 2) of the profile files;
+ * 0 if there are none, NAN if out of memory. */
+static double pressure_quantile(const char *const *files, const int *kind,
+                                size_t n, double q) {
+  double *p = NULL, v, res;
+  size_t np = 0, cap = 0, i;
+  for (i = 0; i < n; i++) {
+    char line[1024];
+    FILE *fp = kind[i] == FILE_PROFILE ? fopen(files[i], "r") : NULL;
+    if (fp == NULL)
+      continue;
+    while (fgets(line, sizeof line, fp) != NULL) {
+      const char *comma = strchr(line, ',');
+      if (comma == NULL || sscanf(comma + 1, "%lf", &v) != 1 || !(v > 0))
+        continue;
+      if (np == cap) {
+        double *np_ = realloc(p, (cap = cap ? 2 * cap : 1024) * sizeof *p);
+        if (np_ == NULL) {
+          free(p);
+          fclose(fp);
+          return NAN;
+        }
+        p = np_;
+      }
+      p[np++] = v;
+    }
+    fclose(fp);
+  }
+  if (np == 0) {
+    free(p);
+    return 0.0;
+  }
+  qsort(p, np, sizeof *p, by_value);
+  res = p[(size_t)(q * (double)(np - 1))];
+  free(p);
+  return res;
+}
+
 /* A path as a gnuplot string literal (single quotes doubled). */
 static void quoted(FILE *gp, const char *s) {
   fputc('\'', gp);
@@ -53,17 +119,20 @@ static void quoted(FILE *gp, const char *s) {
   fputc('\'', gp);
 }
 
-static void history_script(FILE *gp, const char *png, const char *file) {
+static void history_script(FILE *gp, const char *png, const char *file,
+                           const axis_units *u) {
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
           "title 'fretwear %s'\n", fw_version_string());
-  fputs("set logscale x\nset xlabel 'N (cycles)'\nset grid\nunset key\n"
-        "finite(v) = (v > 0 && v < 1e300) ? v : NaN\n"
-        "set ylabel 'a(N): half-width of the contact'\nplot ", gp);
+  fputs("set logscale x\nset xlabel 'N [cycles]'\nset grid\nunset key\n"
+        "set rmargin 6\nset tmargin 3\nfinite(v) = (v > 0 && v < 1e300) ? v : NaN\n", gp);
+  fprintf(gp, "set ylabel 'a(N): half-width of the contact [%s]'\nplot ",
+          u->a);
   quoted(gp, file);
-  fputs(" skip 1 using (finite($1)):2 with linespoints pt 7\n"
-        "set ylabel '(1-gamma) W(N): worn area, one side'\nplot ", gp);
+  fprintf(gp, " skip 1 using (finite($1)):2 with linespoints pt 7\n"
+          "set ylabel '(1-gamma) W(N), worn area of one side [%s]'\nplot ",
+          u->W);
   quoted(gp, file);
   fputs(" skip 1 using (finite($1)):4 with linespoints pt 7\n"
         "unset multiplot\n", gp);
@@ -71,19 +140,24 @@ static void history_script(FILE *gp, const char *png, const char *file) {
 
 static void profile_script(FILE *gp, const char *png,
                            const char *const *files, const int *kind,
-                           size_t n) {
+                           size_t n, const axis_units *u, double p_top) {
   size_t i;
   int col, first;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
           "title 'fretwear %s'\n", fw_version_string());
-  fputs("set xlabel 'x'\nset xtics rotate by -30\nset grid\n"
-        "set key top left\n", gp);
+  fprintf(gp, "set xlabel 'x [%s]'\nset xtics rotate by -30\nset grid\n"
+          "set key top left\nset rmargin 8\nset tmargin 3\n", u->x);
   for (col = 2; col <= 5; col += 3) {
-    fputs(col == 2 ? "set ylabel 'p: contact pressure'\nplot "
-                   : "set ylabel 'w: wear depth'\nplot ",
-          gp);
+    if (col == 2 && p_top > 0)
+      fprintf(gp, "set yrange [0:%.17g]\n", p_top);
+    else
+      fputs("set autoscale y\n", gp);
+    fprintf(gp, col == 2 ? "set ylabel 'p: contact pressure [%s]%s'\nplot "
+                         : "set ylabel 'w: wear depth [%s]%s'\nplot ",
+            col == 2 ? u->p : u->w,
+            col == 2 && p_top > 0 ? ", peaks above cut off" : "");
     first = 1;
     for (i = 0; i < n; i++) {
       const char *base = strrchr(files[i], '/');
@@ -104,7 +178,8 @@ static void profile_script(FILE *gp, const char *png,
 /* Run one gnuplot script into png (through a temporary name). */
 static int run_gnuplot(const char *png, int is_history,
                        const char *const *files, const int *kind, size_t n,
-                       size_t history, char *err, size_t errlen) {
+                       size_t history, const plot_options *opt, char *err,
+                       size_t errlen) {
   char tmp[4096];
   FILE *gp;
   int fd, rc;
@@ -121,10 +196,14 @@ static int run_gnuplot(const char *png, int is_history,
     snprintf(err, errlen, "cannot start gnuplot: %s", strerror(errno));
     return -1;
   }
-  if (is_history)
-    history_script(gp, tmp, files[history]);
-  else
-    profile_script(gp, tmp, files, kind, n);
+  if (is_history) {
+    history_script(gp, tmp, files[history], units_of(opt->units));
+  } else {
+    double top = opt->p_max > 0 ? opt->p_max
+                 : P_HEADROOM * pressure_quantile(files, kind, n, P_QUANTILE);
+    profile_script(gp, tmp, files, kind, n, units_of(opt->units),
+                   isfinite(top) ? top : 0.0);
+  }
   rc = pclose(gp);
   if (rc != 0) {
     unlink(tmp);
@@ -141,8 +220,9 @@ static int run_gnuplot(const char *png, int is_history,
   return 0;
 }
 
-int plot_files(const char *const *files, size_t n, const char *prefix,
+int plot_files(const char *const *files, size_t n, const plot_options *opt,
                char *err, size_t errlen) {
+  const char *prefix = opt->prefix;
   char stem[4096], png[4200];
   int *kind = calloc(n, sizeof *kind);
   size_t i, history = n, profiles = 0;
@@ -173,11 +253,11 @@ int plot_files(const char *const *files, size_t n, const char *prefix,
   }
   if (rc == 0 && history < n) {
     snprintf(png, sizeof png, "%s-history.png", stem);
-    rc = run_gnuplot(png, 1, files, kind, n, history, err, errlen);
+    rc = run_gnuplot(png, 1, files, kind, n, history, opt, err, errlen);
   }
   if (rc == 0 && profiles > 0) {
     snprintf(png, sizeof png, "%s-profiles.png", stem);
-    rc = run_gnuplot(png, 0, files, kind, n, history, err, errlen);
+    rc = run_gnuplot(png, 0, files, kind, n, history, opt, err, errlen);
   }
   free(kind);
   return rc;

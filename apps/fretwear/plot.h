@@ -9,10 +9,18 @@
 
 #include <stddef.h>
 
-/* Plot the files; prefix NULL: "fretwear" in the first file's directory.
- * Writes the names of the PNGs made to stdout. 0, or -1 with the reason in
- * err. */
-int plot_files(const char *const *files, size_t n, const char *prefix,
+typedef struct {
+  const char *prefix; /* NULL: "fretwear" in the first file's directory */
+  int units;          /* the case's fw_units for the axis units; -1: not
+                         known (the axes say "case units") */
+  double p_max;       /* top of the pressure axis; 0: 1.2 x the 99th
+                         percentile of the p > 0 plotted (the singular
+                         edge peaks are cut off) */
+} plot_options;
+
+/* Plot the files. Writes the names of the PNGs made to stdout. 0, or -1
+ * with the reason in err. */
+int plot_files(const char *const *files, size_t n, const plot_options *opt,
                char *err, size_t errlen);
 
 #endif /* FRETWEAR_CLI_PLOT_H */

@@ -121,6 +121,20 @@ static int starts_numeric(const char *line) {
          *line == '.';
 }
 
+/* A comma between two digits in a line that also has blanks or tabs
+ * between its fields: decimal commas, as a spreadsheet in some languages
+ * writes them. */
+static int decimal_comma(const char *line) {
+  const char *p;
+  if (strpbrk(line, " \t") == NULL)
+    return 0;
+  for (p = strchr(line, ','); p != NULL; p = strchr(p + 1, ','))
+    if (p > line && isdigit((unsigned char)p[-1]) &&
+        isdigit((unsigned char)p[1]))
+      return 1;
+  return 0;
+}
+
 /* The numbers of columns col_x, col_f (from 1) of one point line; 0, or -1
  * with the reason in err. */
 static int point_of(const char *line, int col_x, int col_f, double *vx,
@@ -140,7 +154,10 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
     const char *why = number_of(start[col - 1], len[col - 1], tok,
                                 sizeof tok, j == 0 ? vx : vf);
     if (why != NULL) {
-      snprintf(err, errlen, "column %d ('%s'): %s", col, tok, why);
+      snprintf(err, errlen, "column %d ('%s'): %s%s", col, tok, why,
+               decimal_comma(line) ? " (the numbers seem to have decimal "
+               "commas, as 3,217: write decimal points, 3.217; columns are "
+               "separated by commas, tabs or blanks)" : "");
       return -1;
     }
   }

@@ -153,9 +153,12 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
   STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
 || small_si_table | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
 # The table's added columns: the largest error estimates and the units.
-cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini"
+cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2/m ||| lengths R, W R^2 |")
+| lengths m, W m^2/m, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths R, W R^2, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths R, W R^2, err of stepping and mesh |")
+cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
@@ -163,7 +166,9 @@ cli_expect(help_commands 0 "--help"
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
-cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
+cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
+cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
 cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
 cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"

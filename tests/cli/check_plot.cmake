@@ -14,6 +14,7 @@ endif()
 execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv
                         ${WORKDIR}/csv/${name}_N0.csv
                         ${WORKDIR}/csv/${name}_N1000.csv --out ${WORKDIR}/p
+                        --units si
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "plot: status ${rc}\n${out}\n${err}")
