@@ -136,13 +136,22 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # Measured traces: refused with the way out named, and with symmetrize or
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
-cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -5e-08, below f = 5e-08 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
-cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 4: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -3e-07, below f = 3e-07 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 5: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
-cli_expect(table_traces 0 "table|${DIR}/small_si.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini"
-  STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
-|| small_si_full | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
-|| small_si_noisy | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
+add_test(NAME cli.table_traces
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -P ${DIR}/check_same_rows.cmake)
+# The same contact as the closed form, an inline table, a profilometer
+# export, a full tilted trace, a noisy one: each row equal to the first
+# (cli_expect's substrings could match in another row).
+add_test(NAME cli.table_same_inline
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
+          -DCASES=${DIR}/small_g0.ini,${DIR}/small_table.ini
+          -P ${DIR}/check_same_rows.cmake)
+set_tests_properties(cli.table_traces cli.table_same_inline PROPERTIES
+  LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
 cli_refused(columns "line 15: columns = '1': expected two different column numbers")
 cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
