@@ -237,7 +237,7 @@ static int print_table(const case_file *cf, const run_result *res,
 /* Read and run one case file; on failure print why and return nonzero. */
 static int run_file(const char *path, const run_options *opt, case_file *cf,
                     run_result *res) {
-  char err[CLI_ERR_LEN] = "";
+  char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;

@@ -26,6 +26,7 @@
 #include "output.h"
 #include "profile_input.h"
 #include "stress_cmd.h"
+#include "table_hint.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
@@ -319,8 +320,10 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     return EXIT_REFUSED;
   }
   if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
-    fprintf(stderr, "fretwear: %s: %s\n", o->path,
-            fw_params_errmsg(r->cf.prm));
+    char msg[2 * CLI_ERR_LEN];
+    snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));
+    table_hint(&r->cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
   }

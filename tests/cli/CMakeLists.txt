@@ -312,3 +312,7 @@ cli_expect(help_stress 0 "stress|--help"
   STDOUT "usage: fretwear stress CASE.ini|x,z,branch,Q,sxx,szz,sxz,syy|tension positive")
 cli_expect(help_fatigue 0 "fatigue|--help"
   STDOUT "usage: fretwear fatigue CASE.ini|k_findley (Findley), k_fs and sigma_y (Fatemi-Socie|its cells are|swt_angle_deg")
+# stress and fatigue refuse a table case in the table's words too.
+cli_expect(stress.table_hint 1
+  "stress|${DIR}/refused/table_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
