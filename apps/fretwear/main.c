@@ -5,7 +5,7 @@
  *                         [--progress]
  *   fretwear table CASE.ini...
  *   fretwear init si|dimensionless
- *   fretwear plot FILE.csv... [--out PREFIX]
+ *   fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless] [--p-max P]
  *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv [--instants M]
  *   fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv
  *   fretwear --version | --help;  fretwear COMMAND --help
