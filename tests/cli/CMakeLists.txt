@@ -56,7 +56,12 @@ cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
 cli_refused(inf "line 7: d_bar = 'inf': not a finite number")
-cli_refused(section "line 11: unknown section [solvr]")
+cli_refused(section "line 10: unknown section [solvr] (the sections are [case], [solver], [profile] and [fatigue])")
+cli_refused(section_case "line 10: unknown section [Solver] (section names are lower case)")
+cli_refused(section_empty "line 14: unknown section [fatigue2]")
+cli_refused(report_limit "line 12: report entry 1e16: beyond the largest cycle count, 1e15 (for the end of the running-in write steady, for the asymptotic state inf)")
+cli_expect(refused.fatigue_in_run 1 "run|${DIR}/refused/fatigue_key.ini"
+  STDERR "fretwear: ${DIR}/refused/fatigue_key.ini: line 18: unknown key 'k_findly' in [fatigue] (its keys: nu, k_findley, k_fs, sigma_y, L)")
 cli_refused(outside "line 2: key 'nodes' outside a section")
 cli_refused(units_key "line 9: E is a key of SI cases, and this case is dimensionless: add units = si to [case]")
 cli_refused(units "line 3: units = 'imperial'")
@@ -122,8 +127,31 @@ cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
 cli_refused(report_word "line 15: report entry 'often': not a number (expected a cycle count, logspace(FROM, TO, COUNT), steady or inf)")
 # Profile files: the bad point by its file line, the columns, the units.
 cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002, not above x = 0.0025 of point 3")
+# A refused table case speaks of the table: its span, the end of its flat
+# centre (no d), and the likely unit of x and of f, each on its own.
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
-  STDERR "(the profile table reaches x = 3.2 m: if its numbers are in mm, add x_unit = mm and f_unit = mm to [profile])")
+  STDERR "the stretch from the end of the table's flat centre to a(0) is|(a larger P widens it)|the profile table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 m|for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
+cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
+  STDERR "the profile table spans x = 0 to 0.0032 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 0.002 m|for the size of a contact pad, f looks like um (write f_unit = um) in [profile]")
+# Measured traces: refused with the way out named, and with symmetrize or
+# monotone the numbers of the closed form (a full trace of the same pad;
+# noise on the flat whose isotonic fit is the true f = 0).
+cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -3e-07, below f = 3e-07 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 5: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
+add_test(NAME cli.table_traces
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -P ${DIR}/check_same_rows.cmake)
+# The same contact as the closed form, an inline table, a profilometer
+# export, a full tilted trace, a noisy one: each row equal to the first
+# (cli_expect's substrings could match in another row).
+add_test(NAME cli.table_same_inline
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
+          -DCASES=${DIR}/small_g0.ini,${DIR}/small_table.ini
+          -P ${DIR}/check_same_rows.cmake)
+set_tests_properties(cli.table_traces cli.table_same_inline PROPERTIES
+  LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
 cli_refused(columns "line 15: columns = '1': expected two different column numbers")
 cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
@@ -134,17 +162,22 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
   STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
 || small_si_table | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
 # The table's added columns: the largest error estimates and the units.
-cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini"
+cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2/m ||| lengths R, W R^2 |")
+| lengths m, W m^2/m, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths R, W R^2, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths R, W R^2, err of stepping and mesh |")
+cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
   STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
-  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit")
+  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
-cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
+cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
+cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
 cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
 cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"
@@ -226,7 +259,19 @@ cli_expect(stress.header 1
   STDERR "line 1: the header must be x,z")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
-  STDERR "z[1] = -0.002 < 0")
+  STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
+cli_cycle(stress.blanks 16 ${STRESS_HEADER}
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points_blanks.csv|--out|${WORK}/stress.blanks.csv|--instants|2"
+  CENTER)
+cli_expect(stress.no_points 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
+  STDERR "no_such_points.csv: cannot open: No such file or directory")
+cli_expect(stress.out_dir 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/no_such_dir/x.csv"
+  STDERR "no_such_dir/x.csv: cannot write there: No such file or directory (nothing was run)")
+cli_expect(stress.N_limit 2
+  "stress|${DIR}/small_fatigue.ini|--N|1e20|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "--N: at most 1e15 cycles")
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "[fatigue] nu is missing")
@@ -237,9 +282,27 @@ cli_cycle(fatigue.worn 4 ${FATIGUE_HEADER}
   "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.worn.csv")
 cli_cycle(fatigue.si 3 ${FATIGUE_HEADER}
   "fatigue|${DIR}/small_si_fatigue.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.si.csv")
-cli_expect(fatigue.missing 1
-  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] k_findley is missing")
+# Only the criteria whose constants are given: SWT needs none; the
+# columns of the others stay, empty; the rest as with every constant.
+cli_cycle(fatigue.swt_only 3 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_si.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.swt_only.csv")
+add_test(NAME cli.fatigue.subset
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFULL=${DIR}/small_si_fatigue.ini
+          -DPART=${DIR}/small_si_findley.ini
+          -DPOINTS=${DIR}/cycle_points_si.csv -DWORKDIR=${WORK}/fatigue_subset
+          -DSAME=0,1,2,3,4,5,8,9,10,12,13 -DEMPTY=6,7,11,14
+          -P ${DIR}/check_fatigue_subset.cmake)
+set_tests_properties(cli.fatigue.subset PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+cli_expect(fatigue.swt_empty 0
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|-"
+  STDOUT "\n0,0,0,0,,,,,0\n")
+cli_expect(fatigue.sigma_y_mpa 0
+  "fatigue|${DIR}/small_si_mpa.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.mpa.csv"
+  STDERR "warning: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
+cli_expect(fatigue.half_fs 1
+  "fatigue|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "[fatigue] k_fs is given without sigma_y (Fatemi-Socie needs both")
 cli_expect(fatigue.key 1
   "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "unknown key 'k_findly' in [fatigue]")
@@ -248,4 +311,8 @@ cli_expect(fatigue.key 1
 cli_expect(help_stress 0 "stress|--help"
   STDOUT "usage: fretwear stress CASE.ini|x,z,branch,Q,sxx,szz,sxz,syy|tension positive")
 cli_expect(help_fatigue 0 "fatigue|--help"
-  STDOUT "usage: fretwear fatigue CASE.ini|k_findley, k_fs, sigma_y|swt_angle_deg")
+  STDOUT "usage: fretwear fatigue CASE.ini|k_findley (Findley), k_fs and sigma_y (Fatemi-Socie|its cells are|swt_angle_deg")
+# stress and fatigue refuse a table case in the table's words too.
+cli_expect(stress.table_hint 1
+  "stress|${DIR}/refused/table_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
