@@ -125,10 +125,14 @@ int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
     if (blocks == FW_CONTROL_MAX_BLOCKS)
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
                       "fw_advance: %d blocks did not reach N = %.6g (the "
-                      "case is at N = %.6g, blocks of %.3g); the trapezoid "
-                      "rule rings near the steady state: use FW_SCHEME_BDF2",
+                      "case is at N = %.6g, blocks of %.3g)%s",
                       FW_CONTROL_MAX_BLOCKS, N_target, ig->cur->N,
-                      ig->hist.dN[0]);
+                      ig->hist.dN[0],
+                      ig->scheme == FW_SCHEME_BDF2
+                          ? ": a looser FW_RTOL takes fewer blocks; call "
+                            "fw_advance again to go on"
+                          : "; the trapezoid rule rings near the steady "
+                            "state: use FW_SCHEME_BDF2");
     double left = N_target - ig->cur->N, dN = h;
     if (ig->hist.dN[0] > 0) dN = fmin(dN, fw_control_max_growth(ig->hist.dN[0]));
     int clipped = dN >= 0.5 * left; /* end on the target, without a sliver */
@@ -146,13 +150,20 @@ int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
         st != FW_ERR_SINGULAR)
       return st;
     ig->work.rejected++;
-    if (fw_control_give_up(++fails, dN, ig->cur->N))
+    if (fw_control_give_up(++fails, dN, ig->cur->N)) {
+      const char *why = st ? ", did not converge" : ", error too large";
+      if (fails > FW_CONTROL_MAX_FAILS)
+        return fw_error(msg, FW_ERR_NO_CONVERGENCE,
+                        "fw_advance: %d blocks in a row rejected at N = %.6g "
+                        "(last dN = %.3g%s); the case is at N = %.6g",
+                        fails, ig->cur->N, dN, why, ig->cur->N);
       return fw_error(msg, FW_ERR_NO_CONVERGENCE,
-                      "fw_advance: %d blocks in a row rejected at N = %.6g "
-                      "(last dN = %.3g%s); the case is at N = %.6g",
-                      fails, ig->cur->N, dN,
-                      st ? ", did not converge" : ", error too large",
+                      "fw_advance: blocks shrank below %g of N at N = %.6g "
+                      "(%d rejected in a row, last dN = %.3g%s); the case "
+                      "is at N = %.6g",
+                      FW_CONTROL_DN_FLOOR, ig->cur->N, fails, dN, why,
                       ig->cur->N);
+    }
     h = fw_control_rejected(dN, err, order, st != FW_OK);
   }
   ig->h_next = h;

@@ -130,6 +130,9 @@ static void test_exit_block_limit(void **state) {
   const char *msg = fw_case_errmsg(c);
   print_message("block limit: %s\n", msg);
   assert_non_null(strstr(msg, "20000 blocks"));
+  /* the advice fits the scheme: BDF2 does not ring */
+  assert_non_null(strstr(msg, "looser FW_RTOL"));
+  assert_null(strstr(msg, "trapezoid"));
   double steps = fwt_scalar(c, FW_SCALAR_STEPS), rej = fwt_scalar(c, FW_SCALAR_REJECTED);
   assert_true(steps - steps0 + rej == 20000);
   check_left_state(c, 1e5);
