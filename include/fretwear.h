@@ -270,8 +270,9 @@ FW_API int fw_step_block(fw_case *c, double dN);
  * where nothing wears (Q* = 0, or K_w = 0) goes to N_target at once, exactly.
  * On a failure (FW_ERR_NO_CONVERGENCE after 30 rejections in a row, blocks
  * below 1e-12 N, or 20000 blocks in one call: the trapezoid rule rings near
- * the steady state) the case holds the last accepted state, consistent, at
- * the N fw_get_cycles reports. */
+ * the steady state, a very tight FW_RTOL takes many blocks; the message
+ * says which) the case holds the last accepted state, consistent, at the N
+ * fw_get_cycles reports, and a further call goes on from there. */
 FW_API int fw_advance(fw_case *c, double N_target);
 /* Advance as fw_advance until the running-in has ended: a(N) and W(N) have
  * changed by less than FW_RTOL of themselves over the last decade of N.
