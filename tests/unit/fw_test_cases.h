@@ -53,6 +53,24 @@ static inline fw_case *fwt_paper_case(double Q_bar, double gamma, int nodes,
   return fwt_case_of(fwt_paper_params(Q_bar, gamma, nodes, scheme));
 }
 
+/* The paper's case with gamma = 0, Q-bar = FWT_Q_BAR_HI, flat half-width
+ * d_bar, mu, n elements and BDF2, advanced to N (N = 0: the initial
+ * contact); NULL on any failure. */
+static inline fw_case *fwt_paper_case_at(double d, double mu, int nodes,
+                                         double N) {
+  fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0.0, nodes, FW_SCHEME_BDF2);
+  if (p && (fw_params_set(p, FW_D_BAR, d) || fw_params_set(p, FW_MU, mu))) {
+    fw_params_destroy(p);
+    return NULL;
+  }
+  fw_case *c = fwt_case_of(p);
+  if (c && N > 0 && fw_advance(c, N)) {
+    fw_case_destroy(c);
+    c = NULL;
+  }
+  return c;
+}
+
 /* int_0^a p dx by the trapezoid rule on the case's own nodes (exact for the
  * piecewise-linear pressure the getter interpolates). x and p need cap
  * entries. Returns NAN on a getter failure or too small a cap. */

@@ -38,13 +38,8 @@
 #define EQ_TOL FW_NEWTON_FLOOR
 
 static fw_case *make(double d, int n, double N) {
-  fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0.0, n, FW_SCHEME_BDF2);
-  assert_non_null(p);
-  assert_int_equal(fw_params_set(p, FW_D_BAR, d), FW_OK);
-  assert_int_equal(fw_params_set(p, FW_MU, MU), FW_OK);
-  fw_case *c = fwt_case_of(p);
+  fw_case *c = fwt_paper_case_at(d, MU, n, N);
   assert_non_null(c);
-  if (N > 0) assert_int_equal(fw_advance(c, N), FW_OK);
   return c;
 }
 
