@@ -34,8 +34,7 @@ static int step(fw_case *c, double dN, int scheme) {
     fw_integ_idle(&c->integ, dN);
     return outcome(c, FW_OK);
   }
-  return outcome(c, fw_integ_step(&c->integ, &c->disc, dN, scheme,
-                                  FW_NEWTON_TOL, 0, c->msg));
+  return outcome(c, fw_integ_step(&c->integ, &c->disc, dN, scheme, c->msg));
 }
 
 int fw_step_block(fw_case *c, double dN) {

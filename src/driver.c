@@ -75,9 +75,9 @@ static void commit(fw_integ *ig, const fw_disc *d, double dN) {
 }
 
 int fw_integ_step(fw_integ *ig, fw_disc *d, double dN, int scheme,
-                  double tol, int predict, char *msg) {
+                  char *msg) {
   double err;
-  int st = trial_step(ig, d, dN, scheme, tol, predict, &err, msg);
+  int st = trial_step(ig, d, dN, scheme, FW_NEWTON_TOL, 0, &err, msg);
   if (!st) commit(ig, d, dN);
   return st;
 }

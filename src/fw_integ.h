@@ -130,11 +130,11 @@ int fw_control_give_up(int fails, double dN, double N);
 #define FW_CONTROL_MAX_BLOCKS 20000 /* per call */
 
 /* ---- driver.c: steps and runs */
-/* One step of dN with a scheme, Newton to tol from the committed state
- * (predict = 0) or from the last two states extrapolated, committed when it
- * succeeded, whatever its local error (the single steps of the API). */
+/* One step of dN with a scheme, Newton to FW_NEWTON_TOL from the committed
+ * state, committed when it succeeded, whatever its local error (the single
+ * steps of the API). */
 int fw_integ_step(fw_integ *ig, fw_disc *d, double dN, int scheme,
-                  double tol, int predict, char *msg);
+                  char *msg);
 /* Where nothing wears: a step of dN that changes nothing else. */
 void fw_integ_idle(fw_integ *ig, double dN);
 /* fw_advance (to_steady = 0) and fw_advance_to_steady_state. */
