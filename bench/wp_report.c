@@ -386,8 +386,8 @@ static void reference_section(FILE *f, const wp_study *s, const wp_ref *refs) {
           "(y = y_%d + (y_%d - y_%d)/3). The orders the runs at n = %d, %d, "
           "%d show, log2 |y_%d - y_%d| / |y_%d - y_%d| (max over the points "
           "for p), and how much the reference would move had order 1 been "
-          "assumed (a(0) converges at first order, a(N) near steady state and"
-          " W at second). The errors of the runs at n = %d and %d are against "
+          "assumed (a(0), a(N) near steady state and W converge at second "
+          "order). The errors of the runs at n = %d and %d are against "
           "an extrapolation of themselves: they show the extrapolation step, "
           "not an independent check (the closed forms below are one).\n\n",
           cf->ref_nodes[2], cf->rtol_ref, cf->ref_nodes[1],

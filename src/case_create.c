@@ -63,10 +63,12 @@ static int initial_contact(fw_case *c, char *msg) {
   fw_fields *tr = ig->trial;
   int st;
   d->edge = FW_EDGE_FRACTION * d->mesh.h_travel;
+  d->edge0 = fmin(d->edge, FW_EDGE0_FRACTION * d->mesh.h_a0);
+  double b = fw_disc_b(d, 1.0);
   tr->a = 1.0;
   tr->m = 0;
-  while (X[tr->m] < 1.0 - d->edge) tr->m++;
-  if (tr->m < 1)
+  while (X[tr->m] < b) tr->m++;
+  if (tr->m < 1 || d->edge >= 1.0)
     return fw_error(msg, FW_ERR_MESH,
                     "the edge element (%.3g of a(0)) is as long as the "
                     "contact at nodes = %d: raise nodes", d->edge,
@@ -75,7 +77,7 @@ static int initial_contact(fw_case *c, char *msg) {
     if ((st = d->prof.ops->pressure(d->prof.data, X[i], 1.0, &tr->p[i],
                                     msg)))
       return st;
-  if ((st = d->prof.ops->pressure(d->prof.data, 1.0 - d->edge, 1.0, &tr->pb,
+  if ((st = d->prof.ops->pressure(d->prof.data, b, 1.0, &tr->pb,
                                   msg)))
     return st;
   fw_stage none = {1, {0}, {ig->cur}, 0, 0}; /* w = 0 */

@@ -173,7 +173,7 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
  * pressure of a joining node is read off the element it splits. */
 static int update_active(const fw_disc *c, fw_fields *tr) {
   const double *X = c->mesh.X;
-  double *p = c->wk.pc, b = tr->a - c->edge;
+  double *p = c->wk.pc, b = fw_disc_b(c, tr->a);
   int M = c->mesh.M;
   if (tr->m < 1) return -1; /* no fixed node before b: no element */
   while (tr->m < M && b - X[tr->m] > JOIN * (X[tr->m] - X[tr->m - 1])) {

@@ -2,8 +2,10 @@
  * carried by the step control (step_error.c), the mesh part by Richardson
  * extrapolation against a companion case on 2n elements brought to the same
  * N. With y(n) - y = C h^k, the error of y(n) is (y(n) - y(2n)) / (1 - 2^-k):
- * 2 |y(n) - y(2n)| for k = 1 (a(0), set by the edge element), 4/3 of it for
- * k = 2 (a(N), W(N) later in the run); the first-order factor bounds both. */
+ * 2 |y(n) - y(2n)| for k = 1, 4/3 of it for k = 2 (a(0), W(N), a(N) near
+ * steady state); the first-order factor bounds both, and a(N) during the
+ * running-in, whose mesh error converges irregularly while the edge
+ * travels (README, "How good the error estimates are"). */
 #include <math.h>
 #include "fw_case.h"
 

@@ -39,9 +39,15 @@ void fw_fields_copy(fw_fields *dst, const fw_fields *src, int M) {
   }
 }
 
+double fw_disc_b(const fw_disc *d, double a) {
+  double r = (a - 1.0) / (FW_EDGE_RAMP * d->edge);
+  double s = r <= 0 ? 0 : r >= 1 ? 1 : r * r * (3.0 - 2.0 * r);
+  return a - (d->edge0 + (d->edge - d->edge0) * s);
+}
+
 void fw_fields_nodes(const fw_disc *d, const fw_fields *f, double *t) {
   memcpy(t, d->mesh.X, (size_t)f->m * sizeof *t);
-  t[f->m] = f->a - d->edge;
+  t[f->m] = fw_disc_b(d, f->a);
   t[f->m + 1] = f->a;
 }
 
@@ -90,7 +96,7 @@ void fw_fields_predict(const fw_disc *d, const fw_fields *f,
                        const fw_fields *f_prev, double r, fw_fields *guess) {
   const double *X = d->mesh.X;
   double a = f->a + r * (f->a - f_prev->a);
-  if (!(a - d->edge > X[f->m - 1]) || !(a < X[d->mesh.M])) return;
+  if (!(fw_disc_b(d, a) > X[f->m - 1]) || !(a < X[d->mesh.M])) return;
   guess->a = a;
   for (int i = 0; i < f->m; i++)
     guess->p[i] = f->p[i] + r * (f->p[i] - f_prev->p[i]);

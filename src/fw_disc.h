@@ -16,6 +16,7 @@ typedef struct {
   int ic;     /* index of c* */
   int id;     /* index of d (0 when d = 0) */
   double h_travel; /* spacing of the uniform segment the edge travels in */
+  double h_a0;     /* the element just inside a(0) */
   double h_min;    /* the smallest element */
 } fw_mesh;
 /* Elements the mesh always gives the slip zone [c*, a(0)] and the edge's
@@ -109,7 +110,8 @@ typedef struct {
   double cstar;
   double a_inf, W_inf_removed; /* (1-gamma) W_inf one side */
   double xmax;   /* end of the fixed mesh */
-  double edge;   /* delta = a - b */
+  double edge;   /* delta = a - b once the edge has travelled ... */
+  double edge0;  /* ... and up to a(0) (fw_disc_b) */
   double Lx;     /* the caller's length of one scaled length (messages) */
   int no_slip;   /* Q* = 0: no slip, no wear, ever */
   double *qstar; /* nodal q*(X_i), 0 beyond c* */
@@ -122,6 +124,17 @@ int fw_fields_alloc(fw_fields *f, int M);
 void fw_fields_free(fw_fields *f);
 /* Copy everything but the arrays' identities. */
 void fw_fields_copy(fw_fields *dst, const fw_fields *src, int M);
+/* The moving node b = a - delta(a) of the edge at a. Up to a(0), delta is
+ * edge0, a fraction FW_EDGE0_FRACTION of the graded mesh's last element
+ * inside a(0): the initial contact's square-root edge, which the short
+ * element resolves at second order in n; beyond a(0) it rises smoothly
+ * (a cubic in a) over FW_EDGE_RAMP travel edge lengths to edge, a fraction
+ * FW_EDGE_FRACTION of the travel spacing: the advancing edge, where the
+ * pressure rises almost like a step and a shorter element lets the pressure
+ * at b undershoot. delta is continuous in a, so the residual is, and
+ * db/da >= 1 - 1.5 / FW_EDGE_RAMP > 0. */
+#define FW_EDGE_RAMP 4.0
+double fw_disc_b(const fw_disc *d, double a);
 /* Nodes t[0..m+1] of a state: X[0..m-1], b, a. */
 void fw_fields_nodes(const fw_disc *d, const fw_fields *f, double *t);
 /* Values on those nodes: fixed[0..m-1], vb at b, v_edge at a. */
@@ -208,6 +221,7 @@ int fw_contact_solve(fw_disc *d, const fw_fields *cs, fw_fields *trial,
                      char *msg);
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
+#define FW_EDGE0_FRACTION 0.5
 
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,

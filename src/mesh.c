@@ -134,6 +134,7 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
     if (cnt[s] > 0) mesh->X[k - 1] = seg[s].x1; /* exact segment ends */
     if (s == 0) mesh->id = k - 1;
     if (s == 1) mesh->ic = k - 1;
+    if (s == 2) mesh->h_a0 = mesh->X[k - 1] - mesh->X[k - 2];
   }
   mesh->h_min = HUGE_VAL;
   for (int i = 0; i < mesh->M; i++)

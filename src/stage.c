@@ -21,12 +21,12 @@ static void history_term(fw_disc *c, const fw_stage *stg) {
     for (int j = 0; j < stg->n; j++) B += stg->coef[j] * stg->past[j]->w[k];
     wk->bhist[k] = B + stg->hr * fabs(cs->s[k]) * cs->p[k];
   }
-  wk->b_hist = cs->a - c->edge;
+  wk->b_hist = fw_disc_b(c, cs->a);
   double Bb = stg->coef[0] * cs->wb + stg->hr * fabs(cs->sb) * cs->pb;
   for (int j = 1; j < stg->n; j++) {
     const fw_fields *f = stg->past[j];
     if (stg->coef[j] != 0)
-      Bb += stg->coef[j] * fw_mesh_interp(&c->mesh, f->w, f->a - c->edge,
+      Bb += stg->coef[j] * fw_mesh_interp(&c->mesh, f->w, fw_disc_b(c, f->a),
                                           f->wb, wk->b_hist);
   }
   wk->Bb = Bb;

@@ -108,8 +108,8 @@ cli_expect(table 0 "table|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
 || small_g0 | || small_g05 | ")
 # An inline table with d on a knot gives the closed form's numbers.
 cli_expect(table_profile 0 "table|${DIR}/small_g0.ini|${DIR}/small_table.ini"
-  STDOUT "| small_g0 | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |\
-|| small_table | 0.0050006 | 0.0028710 | 0.0050181 | 1.3052e-11 |")
+  STDOUT "| small_g0 | 0.0050006 | 0.0028710 | 0.0050175 | 1.3062e-11 |\
+|| small_table | 0.0050006 | 0.0028710 | 0.0050175 | 1.3062e-11 |")
 # A refused case among others: the others are still tabulated, status 1.
 cli_expect(table_refused 1
   "table|${DIR}/small_g0.ini|${DIR}/refused/typo_key.ini"
@@ -159,8 +159,8 @@ cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
 # the numbers of the closed form (d is a knot); units and profile words in
 # capitals.
 cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table.ini"
-  STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |\
-|| small_si_table | 0.0023244 | 0.0021789 | 0.0023267 | 2.1391e-13 | 0.0023350 | 2.1775e-12 | 0.0023948 | 5.4396e-11 |")
+  STDOUT "| small_si | 0.0023244 | 0.0021789 | 0.0023264 | 2.1419e-13 | 0.0023348 | 2.1767e-12 | 0.0023948 | 5.4396e-11 |\
+|| small_si_table | 0.0023244 | 0.0021789 | 0.0023264 | 2.1419e-13 | 0.0023348 | 2.1767e-12 | 0.0023948 | 5.4396e-11 |")
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
@@ -188,7 +188,7 @@ cli_expect(usage.plot_none 2 "plot" STDERR "plot needs CSV files")
 cli_expect(plot_not_csv 1 "plot|${DIR}/small_g0.ini"
   STDERR "small_g0.ini: not a fretwear history CSV (--history) or profile CSV (--csv-dir)")
 cli_expect(progress 0 "run|${DIR}/small_si.ini|--progress"
-  STDERR "fretwear: small_si: N = 3 of 1000, a = |fretwear: small_si: N = 1000 of 1000, a = 0.002335 m, ")
+  STDERR "fretwear: small_si: N = 3 of 1000, a = |fretwear: small_si: N = 1000 of 1000, a = 0.0023348 m, ")
 cli_refused(unit_in_value "line 11: Kw = '5.5e-13 1/Pa': not a number (write the number alone, in 1/Pa; a comment after it starts with ' ;')")
 cli_expect(history_stdout 0 "run|${DIR}/small_nomu.ini|--history|-"
   STDOUT "N,a,W,W_removed,p_max,wear_depth,scar_width,a_err,W_err,W_removed_err,p_max_err,err_kind,state|,time,report")

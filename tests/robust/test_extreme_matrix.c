@@ -358,18 +358,19 @@ static int closed_ok(fw_case *c, const row *r) {
     ok &= within("c*/a(0) vs sqrt(1 - Q*/(mu P))", cs / a0,
                  sqrt(Qb / Pb), 1, 8 * EPS);
   }
-  /* the discrete a(0) within its first-order error, set by the edge
-   * element [b, a] (README; its length is that of the last two nodes):
-   * measured over the matrix at most 0.156 of it; asserted 0.3. And within
-   * 2 % of the slip zone's width (the paper's case: 1.4e-3 at n = 100,
-   * 1.1e-2 at n = 16; the thin zone of Q* / (mu P) = 1e-3: 3.0e-3 at
-   * n = 200) */
-  static double x[FWT_NODES_CAP];
-  size_t nn = 0;
-  fw_get_nodes(c, FWT_NODES_CAP, x, &nn);
-  double edge = (x[nn - 1] - x[nn - 2]) / L;
-  ok &= nn <= FWT_NODES_CAP &&
-        within("discrete a(0) vs closed form / edge", a0d, a0, edge, 0.3);
+  /* the discrete a(0) within its second-order error (README, accuracy):
+   * relative error times n^2 measured over the matrix at most 0.754 (from
+   * n = 16 to 2000), 4.53 for the Hertz cylinder with c* -> 0, whose
+   * graded slip zone spends half its nodes at x = 0; asserted 6 (the
+   * first-order edge element of before gave 2.7 at n = 100, 5.6 at n = 200
+   * and 11 at n = 400; the order itself is measured in test_contact). And within 2 % of the slip zone's width (the
+   * paper's case: 1.4e-3 at n = 100, 1.1e-2 at n = 16; the thin zone of
+   * Q* / (mu P) = 1e-3: 3.0e-3 at n = 200) */
+  double n = 100; /* the base set's (base_params) */
+  for (int i = 0; i < MAX_KV; i++)
+    if (r->over[i].used && r->over[i].key == FW_NODES) n = r->over[i].value;
+  ok &= within("discrete a(0) vs closed form x n^2", a0d, a0, a0 / (n * n),
+               6.0);
   if (Qb < Pb) ok &= within("... of the slip width", a0d, a0, a0 - cs, 2e-2);
   return ok;
 }

@@ -142,14 +142,13 @@ static void orders_within(const double *e, double lo, double hi) {
  * against FW_SCALAR_A0, and p(x, 0) against pi-bar(x, a0) at interior points
  * x <= 0.9 a0, for n = 50, 100, 200, 400.
  *
- * Measured a(0) errors (edge element delta = half the travel spacing):
- * 5.67e-4, 2.74e-4, 1.36e-4, 6.70e-5 (orders 1.05, 1.02, 1.02). The error is set by the edge element [a - delta, a] with
- * delta = FW_EDGE_FRACTION h_travel proportional to 1/n (shrinking only delta
- * at fixed n cuts it, measured), so first order is what this discretisation
- * gives; linear elements cannot give more than second order. Asserted:
- * orders in [0.8, 2.5] and each error below 1.5 x the measured one. (A mesh
- * with a as a graded node reaches second order, about 6e-6 at n = 200; this
- * solver's moving edge element is first order, 1.4e-4 at n = 200.)
+ * Measured a(0) errors: 2.32e-4, 6.47e-5, 1.71e-5, 4.51e-6 (orders 1.84,
+ * 1.92, 1.93). The edge element [b, a] of the initial contact is half the
+ * graded mesh's last element inside a(0) (fw_disc_b), which shrinks like
+ * 1/n^2, so a(0) converges at second order, the most linear elements give
+ * (the edge element of half the travel spacing it had before gave first
+ * order: 5.67e-4, 2.74e-4, 1.36e-4, 6.70e-5). Asserted: orders in
+ * [1.7, 2.5] and each error below 1.5 x the measured one.
  *
  * Measured p errors (of p(0)): 1.52e-2, 7.59e-3, 3.72e-3, 1.84e-3 (order
  * 1.0), largest just beside x = d, where dp/dx has a log singularity the
@@ -157,7 +156,7 @@ static void orders_within(const double *e, double lo, double hi) {
  * [0.8, 2.5] and each error below 1.5 x the measured one. */
 static void test_initial_contact_converges(void **state) {
   (void)state;
-  const double ea_meas[NMESH] = {5.67e-4, 2.74e-4, 1.36e-4, 6.70e-5};
+  const double ea_meas[NMESH] = {2.32e-4, 6.47e-5, 1.71e-5, 4.51e-6};
   const double ep_meas[NMESH] = {1.52e-2, 7.59e-3, 3.72e-3, 1.84e-3};
   double ea[NMESH], ep[NMESH];
   for (int k = 0; k < NMESH; k++)
@@ -168,21 +167,22 @@ static void test_initial_contact_converges(void **state) {
     assert_true(ea[k] <= 1.5 * ea_meas[k]);
     assert_true(ep[k] <= 1.5 * ep_meas[k]);
   }
-  orders_within(ea, 0.8, 2.5);
+  orders_within(ea, 1.7, 2.5);
   orders_within(ep, 0.8, 2.5);
 }
 
 /* The Hertz limit d = 0: p(x, 0) against sqrt(a0^2 - x^2)/pi (a0^2 = 2 P-bar
  * in closed form) and the discrete a(0) against a0.
- * Measured a(0) errors: 7.58e-4, 3.65e-4, 1.79e-4, 8.90e-5 (first order, the
- * edge element as above): orders in [0.8, 2.5], errors below 1.5 x measured.
+ * Measured a(0) errors: 2.55e-4, 7.54e-5, 2.06e-5, 5.28e-6 (orders 1.76,
+ * 1.87, 1.96; second order, the edge element as above): orders in
+ * [1.7, 2.5], errors below 1.5 x measured.
  * The Hertz pressure is analytic inside the contact, so the interior error
  * is second order: measured 8.68e-4, 2.60e-4, 6.48e-5, 1.60e-5 (orders 1.74,
  * 2.00, 2.02; pre-asymptotic at n = 50): orders in [1.5, 2.5], errors below
  * 1.5 x measured. */
 static void test_hertz_initial_contact(void **state) {
   (void)state;
-  const double ea_meas[NMESH] = {7.58e-4, 3.65e-4, 1.79e-4, 8.90e-5};
+  const double ea_meas[NMESH] = {2.55e-4, 7.54e-5, 2.06e-5, 5.28e-6};
   const double ep_meas[NMESH] = {8.68e-4, 2.60e-4, 6.48e-5, 1.60e-5};
   double ea[NMESH], ep[NMESH];
   for (int k = 0; k < NMESH; k++) {
@@ -204,7 +204,7 @@ static void test_hertz_initial_contact(void **state) {
     assert_true(ea[k] <= 1.5 * ea_meas[k]);
     assert_true(ep[k] <= 1.5 * ep_meas[k]);
   }
-  orders_within(ea, 0.8, 2.5);
+  orders_within(ea, 1.7, 2.5);
   orders_within(ep, 1.5, 2.5);
 }
 

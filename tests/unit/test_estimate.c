@@ -29,8 +29,8 @@ static double mesh_error(fw_case *c, fw_scalar key) {
 }
 
 /* At N = 0 the true error of a(0) is known (closed form): the estimate
- * 2 |a(n) - a(2n)| bounds it within 3x (first order: about 1x; measured
- * 1.01). FW_SCALAR_A0_DISCRETE reports that true error itself. Later the
+ * 2 |a(n) - a(2n)| bounds it within 3x (second order: 1.5x; measured
+ * 1.45). FW_SCALAR_A0_DISCRETE reports that true error itself. Later the
  * estimate matches the error against a run on 4n elements (whose own error
  * is 1/4 to 1/16 of it) within 3x at N = 1e3 and 1e4 (measured 1.1 to 2.5). */
 static void test_mesh_error_bounds(void **state) {

@@ -20,9 +20,13 @@
  *     largest over the nodes;
  *   time part of p and q: down to 0.03 here (0.015 in the table: the
  *     pressure's time estimate is low where the edge passes a point);
- *   time part of a: 3 to 32 here, up to 210 in the table (Milne's estimate
- *     of a sees the edge's jumps), and of max p 19 to 78;
- *   mesh part of max p on the punch: 0.12 to 0.14 (max p is not
+ *   time part of a: 3 to 25 here, up to 210 in the table (Milne's estimate
+ *     of a sees the edge's jumps), and of max p 21 to 133; of W up to 56
+ *     (the trapezoid rule: 34) at N = 1e3, where the true time error is
+ *     10^-3 to 10^-4 of the mesh error;
+ *   mesh part of a at N = 1e3: 0.75 to 1.5 (the mesh error of a converges
+ *     irregularly while the edge travels its first spacings at n = 50);
+ *   mesh part of max p on the punch: 0.165 to 0.18 (max p is not
  *     mesh-convergent once the peak at c* forms). */
 #include "fw_verify.h"
 
@@ -162,10 +166,11 @@ static void test_paper_case(void **state) {
   (void)state;
   /* rows a, W, W_rem, p_max, p, q, w; columns time, mesh, total */
   const band b[NQ][3] = {
-      {{4, 64} /* 8.4 - 32 */, NEAR /* 1.05 - 1.33 */, IN},
-      {{0.8, 60} /* 0.94 - 27 */, IN, IN},
-      {{0.8, 60}, IN, IN},
-      {{9, 40} /* 18.8 */, {0.05, 0.3} /* 0.12 - 0.14 */, {0.05, 0.6} /* 0.12 - 0.27 */},
+      {{3.2, 51} /* 6.5 - 25.4 */, {0.37, 10} /* 0.75 - 1.52 */,
+       {0.41, 10} /* 0.82 - 2.91 */},
+      {{2, 111} /* 4.04 - 55.5 */, NEAR /* 0.99 - 1.58 */, IN},
+      {{2, 111}, NEAR, IN},
+      {{66, 266} /* 133 */, {0.05, 0.3} /* 0.165 - 0.178 */, {0.05, 0.6} /* 0.168 - 0.325 */},
       {{0.02, 2.5} /* 0.046 - 1.21 */, IN, IN},
       {{0.02, 2.5}, IN, IN},
       {IN /* 1.71 - 6.31 */, IN, IN}};
@@ -175,10 +180,10 @@ static void test_paper_case(void **state) {
 static void test_hertz(void **state) {
   (void)state;
   const band b[NQ][3] = {
-      {{5, 60} /* 10.2 - 28.4 */, {0.45, 10} /* 0.95 - 1.46 */, NEAR /* 1.01 - 3.4 */},
-      {{2.5, 40} /* 5.0 - 18.1 */, NEAR /* 0.93 - 1.65 */, IN},
-      {{2.5, 40}, NEAR, IN},
-      {{39, 160} /* 78 */, IN, IN},
+      {{1.5, 60} /* 3.15 - 23.2 */, {0.38, 10} /* 0.76 - 1.52 */, {0.38, 10} /* 0.78 - 3.31 */},
+      {{0.8, 40} /* 1.61 - 6.69 */, {0.41, 10} /* 0.82 - 1.66 */, IN},
+      {{0.8, 40}, {0.41, 10}, IN},
+      {{10, 42} /* 20.8 */, IN, IN},
       {{0.045, 2.5} /* 0.092 - 1.26 */, IN, IN},
       {{0.045, 2.5}, IN, IN},
       {{1.25, 25} /* 2.5 - 12.6 */, IN, IN /* 1.41 - 2.16 */}};
@@ -188,8 +193,8 @@ static void test_hertz(void **state) {
 static void test_trapezoid_time(void **state) {
   (void)state;
   const band b[NQ][3] = {{{1.6, 40} /* 3.3 - 20.2 */, OFF, OFF},
-                         {{0.6, 10} /* 0.69 - 5.1 */, OFF, OFF},
-                         {{0.6, 10}, OFF, OFF},
+                         {{0.86, 70} /* 1.72 - 34.1 */, OFF, OFF},
+                         {{0.86, 70}, OFF, OFF},
                          {OFF, OFF, OFF}, /* not resolved in these rows */
                          {{0.016, 1.6} /* 0.033 - 0.81 */, OFF, OFF},
                          {{0.016, 1.6}, OFF, OFF},

@@ -75,9 +75,9 @@ static void test_hertz_closed_forms(void **state) {
   double a_d = fwt_scalar(c, FW_SCALAR_A0_DISCRETE);
   print_message("Hertz n = 200: a0 discrete %.3g, max p %.3g (of p0)\n",
                 a_d / a - 1, fwt_scalar(c, FW_SCALAR_P_MAX) / p0 - 1);
-  /* measured 1.97e-4 and 2.15e-5 (a(0) converges at first order here:
-   * test_mesh_convergence) */
-  assert_close(a_d, a, 6e-4, 0);
+  /* measured 2.09e-5 and 2.14e-5 (a(0) converges at second order:
+   * test_contact; it was 1.97e-4 with the first-order edge element) */
+  assert_close(a_d, a, 6e-5, 0);
   assert_close(fwt_scalar(c, FW_SCALAR_P_MAX), p0, 6e-5, 0);
   for (int k = 0; k <= K; k++) X[k] = -2 * a + 4 * a * k / K;
   double ep = 0, eq = 0, es = 0, eso = 0;

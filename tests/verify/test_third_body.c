@@ -26,8 +26,11 @@
  * test_equations_hold (printed by it). Single cycles solve Newton to 1e-12;
  * fw_advance (default FW_RTOL = 1e-4) to a fraction of its tolerance, which
  * leaves larger residuals. */
-#define TOL_62_CYCLE 1e-12 /* (6.2), of f(a); measured 5.9e-13 */
-#define TOL_62_ADV 4e-9    /* (6.2), of f(a); measured 1.2e-9 */
+#define TOL_62_CYCLE 4e-12 /* (6.2), of f(a); measured 1.2e-12 (the punch
+                             at n = 120, whose initial edge element is a
+                             fraction of the mesh's finest) */
+#define TOL_62_ADV 1.2e-8  /* (6.2), of f(a); measured 4.1e-9 (Hertz; fw_advance
+                              stops Newton at 1e-3 of FW_RTOL) */
 #define TOL_64 1.5e-10     /* (6.4), of max |s|; measured 4.7e-11 */
 #define TOL_63 3e-14       /* (6.3), of the cycle's largest increment of w;
                               measured 1.1e-14 */
