@@ -48,12 +48,17 @@ static void ctx_close(ctx *k) {
 static int ctx_open(fw_case *c, ctx *k) {
   memset(k, 0, sizeof *k);
   k->c = c;
-  if (c->disc.gamma > 0 && c->disc.kt > 0)
+  if (c->disc.gamma > 0 && c->disc.kt > 0) {
+    /* the key in the caller's units: in SI kt = Lp / kt_bar (Lp = pi E* / 2) */
+    int si = c->model.units == FW_UNITS_SI;
     return fw_error(c->msg, FW_ERR_DOMAIN,
                     "the load cycle with gamma = %g and a tangential "
-                    "third-body stiffness (kt_bar = %g) is not computed: the "
+                    "third-body stiffness (%s = %g%s) is not computed: the "
                     "layer's shear compliance breaks the superposition",
-                    c->disc.gamma, c->model.kt);
+                    c->disc.gamma, si ? "kt" : "kt_bar",
+                    si ? c->model.Lp / c->model.kt : c->model.kt,
+                    si ? " Pa" : "");
+  }
   const fw_fields *s = c->integ.cur;
   int ic = c->disc.mesh.ic;
   k->infinite = c->at_infinity;

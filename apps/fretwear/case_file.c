@@ -5,6 +5,7 @@
  */
 #include "case_file.h"
 #include "keys.h"
+#include "number_format.h"
 #include "profile_fix.h"
 #include "profile_input.h"
 
@@ -524,6 +525,18 @@ static void check_section(parser *ps, const char *line) {
              : " (section names are lower case)");
 }
 
+/* The first line of every key, for messages after the file is read. */
+static void note_key_line(parser *ps, const char *section, const char *name) {
+  case_file *cf = ps->cf;
+  if (case_file_key_line(cf, section, name) != 0 ||
+      cf->n_key_lines == CASE_MAX_KEYS)
+    return;
+  case_key_line *k = &cf->key_lines[cf->n_key_lines++];
+  snprintf(k->section, sizeof k->section, "%s", section);
+  snprintf(k->name, sizeof k->name, "%s", name);
+  k->line = ps->line;
+}
+
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
@@ -532,6 +545,7 @@ static int on_entry(void *user, const char *section, const char *name,
   if (ps->fail_line != 0)
     return 1; /* only the first problem is reported */
   ps->entries++;
+  note_key_line(ps, section, name);
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
   if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
@@ -605,19 +619,21 @@ static int build_params(parser *ps) {
       other_system(ps, fw_param_name(pv->spec->key));
       return -1;
     }
-    if (st != FW_OK) {
-      const char *msg = fw_params_errmsg(cf->prm);
-      if (msg[0] != '\0') /* the library's message names key and value */
-        fail(ps, "%s", msg);
-      else
-        fail(ps, "%s = %s: %s", fw_param_name(pv->spec->key), pv->text,
-             fw_strerror(st));
-      return -1;
-    }
     cf->inputs[cf->n_inputs].name = fw_param_name(pv->spec->key);
     cf->inputs[cf->n_inputs].value = pv->value;
     cf->inputs[cf->n_inputs].line = pv->line;
     cf->n_inputs++;
+    if (st != FW_OK) {
+      const char *msg = fw_params_errmsg(cf->prm);
+      if (msg[0] != '\0') { /* the library's message names key and value */
+        snprintf(ps->err, ps->errlen, "%s", msg);
+        case_file_locate(cf, ps->err, ps->errlen);
+      } else {
+        fail(ps, "%s = %s: %s", fw_param_name(pv->spec->key), pv->text,
+             fw_strerror(st));
+      }
+      return -1;
+    }
   }
   return 0;
 }
@@ -889,6 +905,90 @@ void case_file_free(case_file *cf) {
   fw_params_destroy(cf->prm);
   free(cf->report);
   memset(cf, 0, sizeof *cf);
+}
+
+int case_file_key_line(const case_file *cf, const char *section,
+                       const char *name) {
+  for (size_t i = 0; i < cf->n_key_lines; i++)
+    if ((section == NULL || strcmp(cf->key_lines[i].section, section) == 0) &&
+        strcmp(cf->key_lines[i].name, name) == 0)
+      return cf->key_lines[i].line;
+  return 0;
+}
+
+/* The value of key name as read from [case] or [solver], or NULL. */
+static const case_input *input_of(const case_file *cf, const char *name) {
+  for (size_t i = 0; i < cf->n_inputs; i++)
+    if (strcmp(cf->inputs[i].name, name) == 0)
+      return &cf->inputs[i];
+  return NULL;
+}
+
+/* Every "name = <number>" in msg whose number is a value of the file,
+ * written as the shortest form that reads back (0.59999999999999998 as
+ * 0.6), into out. */
+static void short_values(const case_file *cf, const char *msg, char *out,
+                         size_t cap) {
+  const char *p = msg;
+  size_t n = 0;
+  out[0] = '\0';
+  while (*p != '\0' && n + 1 < cap) {
+    const char *eq = strstr(p, " = ");
+    const char *name = eq;
+    if (eq == NULL)
+      break;
+    while (name > msg && (isalnum((unsigned char)name[-1]) || name[-1] == '_'))
+      name--;
+    char key[32], *end, buf[32];
+    size_t len = (size_t)(eq - name);
+    double v = strtod(eq + 3, &end);
+    const case_input *in = NULL;
+    if (len > 0 && len < sizeof key && end != eq + 3) {
+      memcpy(key, name, len);
+      key[len] = '\0';
+      in = input_of(cf, key);
+    }
+    if (in != NULL && v == in->value) {
+      snprintf(buf, sizeof buf, "%.15g", v);
+      if (strtod(buf, NULL) != v)
+        number_format(buf, sizeof buf, v);
+      n += (size_t)snprintf(out + n, cap - n, "%.*s%s", (int)(eq + 3 - p), p,
+                            buf);
+      p = end;
+    } else {
+      n += (size_t)snprintf(out + n, cap - n, "%.*s", (int)(eq + 3 - p), p);
+      p = eq + 3;
+    }
+  }
+  if (n + 1 < cap)
+    snprintf(out + n, cap - n, "%s", p);
+}
+
+void case_file_locate(const case_file *cf, char *msg, size_t cap) {
+  const char *section = NULL, *p = msg;
+  char name[32], out[2 * CLI_ERR_LEN];
+  size_t len;
+  int line;
+  if (strncmp(msg, "line ", 5) == 0)
+    return;
+  if (strncmp(p, "[fatigue] ", 10) == 0) {
+    section = "fatigue";
+    p += 10;
+  } else if (strncmp(p, "[profile] ", 10) == 0) {
+    section = "profile";
+    p += 10;
+  }
+  len = strspn(p, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                  "0123456789_");
+  if (len == 0 || len >= sizeof name || strncmp(p + len, " = ", 3) != 0)
+    return;
+  memcpy(name, p, len);
+  name[len] = '\0';
+  line = case_file_key_line(cf, section, name);
+  if (line == 0)
+    return;
+  short_values(cf, msg, out, sizeof out);
+  snprintf(msg, cap, "line %d: %s", line, out);
 }
 
 size_t case_file_n_records(const case_file *cf) {

@@ -37,6 +37,15 @@ typedef struct {
   double x_scale, f_scale; /* x_unit, f_unit in m (1 if not given) */
 } case_table;
 
+/* Most distinct keys a case file can give (every section). */
+#define CASE_MAX_KEYS 64
+
+/* Where a key of the case file is: its section, name and first line. */
+typedef struct {
+  char section[16], name[32];
+  int line;
+} case_key_line;
+
 typedef struct {
   char name[256];        /* file name without directory and extension */
   fw_units units;        /* from [case] units (default dimensionless) */
@@ -50,6 +59,8 @@ typedef struct {
   case_table table;      /* profile = table: what it spans */
   case_input inputs[CASE_MAX_INPUTS]; /* the numbers as read */
   size_t n_inputs;
+  case_key_line key_lines[CASE_MAX_KEYS]; /* every key given, for messages */
+  size_t n_key_lines;
   int adaptive;          /* stepping = adaptive (default): fw_advance */
   int mesh_error;        /* mesh_error = yes: estimate it at every report */
   double dN_ratio;       /* stepping = growing: dN = max(1, dN_ratio * N) */
@@ -71,6 +82,21 @@ void case_file_free(case_file *cf);
 
 /* How many records a run of cf makes: N = 0, every report entry. */
 size_t case_file_n_records(const case_file *cf);
+
+/* The line of key name in section ("case", "solver", "profile",
+ * "fatigue"; NULL: any section) where the file gives it; 0 if it does
+ * not. */
+int case_file_key_line(const case_file *cf, const char *section,
+                       const char *name);
+
+/* A message about the keys of the file, as the library or a check words it
+ * ("Q_star = 300000 must be < mu P = ...", "[fatigue] L = ...", "nodes =
+ * 20 is too few ..."), made to name the file's line of the key it starts
+ * with: "line 14: Q_star = ...". A value the library wrote at full
+ * precision is written as in the file (0.59999999999999998 as 0.6). A
+ * message that starts with no key of the file, or already with "line ",
+ * is left as it is. */
+void case_file_locate(const case_file *cf, char *msg, size_t cap);
 
 /* "dimensionless" or "si". */
 const char *case_file_units_name(fw_units units);

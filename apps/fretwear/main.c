@@ -243,6 +243,7 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     return EXIT_REFUSED;
   }
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
+    case_file_locate(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     case_file_free(cf);

@@ -74,15 +74,23 @@ static int read_fatigue(const char *path, const case_file *cf,
     snprintf(err, errlen, "cannot read the file");
     return -1;
   }
+  if (fs->err[0] == '\0' && fs->L <= 0)
+    snprintf(fs->err, sizeof fs->err, "[fatigue] L = %g: L must be > 0 (the "
+             "critical distance, in the case's length unit%s)", fs->L,
+             cf->units == FW_UNITS_SI ? ": m" : "");
+  if (fs->err[0] == '\0' && fs->sigma_y <= 0)
+    snprintf(fs->err, sizeof fs->err, "[fatigue] sigma_y = %g: sigma_y must "
+             "be > 0 (the yield stress, in the case's stress unit%s)",
+             fs->sigma_y, cf->units == FW_UNITS_SI ? ": Pa" : "");
+  if (fs->err[0] == '\0' && cf->units == FW_UNITS_SI && !isnan(fs->nu))
+    snprintf(fs->err, sizeof fs->err, "[fatigue] nu = %g: an SI case's nu "
+             "is [case] nu (remove nu from [fatigue])", fs->nu);
   if (fs->err[0] != '\0') {
     snprintf(err, errlen, "%s", fs->err);
+    case_file_locate(cf, err, errlen);
     return -1;
   }
   if (cf->units == FW_UNITS_SI) {
-    if (!isnan(fs->nu)) {
-      snprintf(err, errlen, "[fatigue] nu: an SI case's nu is [case] nu");
-      return -1;
-    }
     fw_params_get(cf->prm, FW_NU, &fs->nu);
   } else if (isnan(fs->nu)) {
     snprintf(err, errlen,
@@ -322,6 +330,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));
+    case_file_locate(&r->cf, msg, sizeof msg);
     table_hint(&r->cf, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
@@ -418,19 +427,26 @@ static unsigned fatigue_criteria(const char *path, const case_file *cf,
                                  const fatigue_section *fs) {
   unsigned which = FW_FATIGUE_SWT;
   if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
+  char msg[2 * CLI_ERR_LEN];
   if (isnan(fs->k_fs) != isnan(fs->sigma_y)) {
-    fprintf(stderr, "fretwear: %s: [fatigue] %s is given without %s "
-            "(Fatemi-Socie needs both; leave both out for SWT and Findley "
-            "only)\n", path, isnan(fs->k_fs) ? "sigma_y" : "k_fs",
-            isnan(fs->k_fs) ? "k_fs" : "sigma_y");
+    snprintf(msg, sizeof msg, "[fatigue] %s = %g is given without %s "
+             "(Fatemi-Socie needs both; leave both out for SWT and Findley "
+             "only)", isnan(fs->k_fs) ? "sigma_y" : "k_fs",
+             isnan(fs->k_fs) ? fs->sigma_y : fs->k_fs,
+             isnan(fs->k_fs) ? "k_fs" : "sigma_y");
+    case_file_locate(cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", path, msg);
     return 0;
   }
   if (!isnan(fs->k_fs)) which |= FW_FATIGUE_FATEMI_SOCIE;
   if (cf->units == FW_UNITS_SI && !isnan(fs->sigma_y) &&
-      fs->sigma_y < SIGMA_Y_MPA_HINT)
-    fprintf(stderr, "fretwear: %s: warning: [fatigue] sigma_y = %g Pa is "
-            "below %g Pa: in an SI case sigma_y is in Pa (800 MPa is "
-            "sigma_y = 8e8)\n", path, fs->sigma_y, SIGMA_Y_MPA_HINT);
+      fs->sigma_y < SIGMA_Y_MPA_HINT) {
+    snprintf(msg, sizeof msg, "[fatigue] sigma_y = %g Pa is below %g Pa: in "
+             "an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)",
+             fs->sigma_y, SIGMA_Y_MPA_HINT);
+    case_file_locate(cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: warning: %s\n", path, msg);
+  }
   return which;
 }
 

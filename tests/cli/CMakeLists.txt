@@ -32,14 +32,15 @@ cli_run(small_table dimensionless ON)
 set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
 
-# cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]):
-# args and substrings are '|'-separated.
+# cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]
+#            [NOT_STDERR <substrings>]): args and substrings are
+# '|'-separated; NOT_STDERR's must not be on stderr.
 function(cli_expect name rc args)
-  cmake_parse_arguments(X "" "STDOUT;STDERR" "" ${ARGN})
+  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR" "" ${ARGN})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}" -DRC=${rc}
             "-DSTDOUT_HAS=${X_STDOUT}" "-DSTDERR_HAS=${X_STDERR}"
-            -P ${DIR}/expect.cmake)
+            "-DSTDERR_LACKS=${X_NOT_STDERR}" -P ${DIR}/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endfunction()
@@ -50,7 +51,7 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
-cli_refused(q_gt_p "Q_bar = ")
+cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
@@ -80,7 +81,7 @@ cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
 cli_refused(table_no_section "profile = table needs [profile] table = FILE")
-cli_refused(table_with_d "d_bar = 0.002")
+cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
 cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
 cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
 cli_refused(profile_section "[profile] needs profile = table")
@@ -299,10 +300,10 @@ cli_expect(fatigue.swt_empty 0
   STDOUT "\n0,0,0,0,,,,,0\n")
 cli_expect(fatigue.sigma_y_mpa 0
   "fatigue|${DIR}/small_si_mpa.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.mpa.csv"
-  STDERR "warning: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
+  STDERR "warning: line 21: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
 cli_expect(fatigue.half_fs 1
   "fatigue|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] k_fs is given without sigma_y (Fatemi-Socie needs both")
+  STDERR "line 20: [fatigue] k_fs = 0.5 is given without sigma_y (Fatemi-Socie needs both")
 cli_expect(fatigue.key 1
   "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "unknown key 'k_findly' in [fatigue]")
@@ -316,3 +317,21 @@ cli_expect(help_fatigue 0 "fatigue|--help"
 cli_expect(stress.table_hint 1
   "stress|${DIR}/refused/table_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
   STDERR "for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
+
+# Messages in the keys of the user's unit system: an SI case's third body
+# is named by kt (Pa), not by the dimensionless kt_bar.
+cli_expect(fatigue.third_body_si 1
+  "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "tangential third-body stiffness (kt = 3.18e+11 Pa) is not computed" NOT_STDERR "kt_bar")
+
+# Every message about a key of the file names its line: the checks across
+# keys (Q_star against mu P), the mesh's (nodes), those of [fatigue]; a
+# value the library writes at full precision is written as in the file.
+cli_refused(q_star_mu_p "line 8: Q_star = 300000 must be < mu P = 300000 (Q_star >= mu P is gross slip: no stick zone)")
+cli_refused(nu_written "line 4: nu = 0.6: nu must be > -1 and < 0.5")
+cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
+foreach(key L sigma_y k_findley)
+  cli_expect(fatigue.line_${key} 1
+    "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+    STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = ")
+endforeach()
