@@ -873,14 +873,6 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   return rc;
 }
 
-/* A NUL byte in the first kilobytes: not a text file. */
-static int looks_binary(FILE *fp) {
-  char buf[4096];
-  size_t n = fread(buf, 1, sizeof buf, fp);
-  rewind(fp);
-  return memchr(buf, '\0', n) != NULL;
-}
-
 int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   int rc;
@@ -889,7 +881,7 @@ int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
     snprintf(err, errlen, "cannot open: %s", strerror(errno));
     return -1;
   }
-  if (looks_binary(fp)) {
+  if (file_looks_binary(fp)) {
     memset(cf, 0, sizeof *cf);
     fclose(fp);
     snprintf(err, errlen, "not a text file: a case file is an INI text "

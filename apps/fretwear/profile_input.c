@@ -174,6 +174,14 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
+  if (file_looks_binary(fp)) {
+    snprintf(err, errlen, "%s: not a text file (a table of points is text: "
+             "x and f in columns separated by commas, tabs or blanks, one "
+             "point a line; export the profilometer's trace as text or CSV)",
+             path);
+    fclose(fp);
+    return -1;
+  }
   while (rc == 0 && fgets(line, sizeof line, fp) != NULL) {
     const char *p = line;
     double vx = 0, vf = 0;
@@ -204,6 +212,13 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
   }
   fclose(fp);
   return rc;
+}
+
+int file_looks_binary(FILE *fp) {
+  char buf[4096];
+  size_t n = fread(buf, 1, sizeof buf, fp);
+  rewind(fp);
+  return memchr(buf, '\0', n) != NULL;
 }
 
 void number_list_free(number_list *l) {

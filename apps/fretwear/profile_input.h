@@ -7,6 +7,7 @@
 #define FRETWEAR_CLI_PROFILE_INPUT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* A growing list of numbers. */
 typedef struct {
@@ -25,11 +26,16 @@ int number_list_append(number_list *l, const char *text, char *err,
  * around it allowed), or by blanks or tabs; '#' starts a comment line;
  * blank lines and the lines before the first point that do not start with
  * a number (headers) are skipped. lines gets the file line of each point.
- * 0, or -1 with "FILE, line L: reason" in err. */
+ * 0, or -1 with "FILE, line L: reason" in err ("FILE: not a text file"
+ * for a binary file). */
 int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
                       number_list *f, number_list *lines, char *err,
                       size_t errlen);
 
 void number_list_free(number_list *l);
+
+/* Whether the open file has a NUL byte in its first kilobytes: not a text
+ * file. The file is rewound. */
+int file_looks_binary(FILE *fp);
 
 #endif /* FRETWEAR_CLI_PROFILE_INPUT_H */

@@ -335,3 +335,5 @@ foreach(key L sigma_y k_findley)
     "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
     STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = ")
 endforeach()
+# A binary file as the profile table: not a text file, not "no points".
+cli_refused(table_binary "${DIR}/refused/table_binary.png: not a text file (a table of points is text")
