@@ -203,7 +203,9 @@ static void print_row(const case_file *cf, const run_result *res,
       printf(" | |");
   }
   if (steady && cf->report_steady) {
-    const run_record *h = &res->history[cf->n_report + 1];
+    const run_record *h = res->history;
+    while (h->kind != RECORD_STEADY) /* the last report's, or after it */
+      h++;
     printf(" %.3g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
   } else if (steady) {
     printf(" | | |");

@@ -542,8 +542,12 @@ static int run_created(runner *r) {
   for (k = 0; k < r->cf->n_report; k++)
     if (step_to(r, r->cf->report[k], 0) != 0 || record(r, RECORD_REPORT) != 0)
       return -1;
-  if (r->cf->report_steady &&
-      (step_to(r, STEADY_MAX_N, 1) != 0 || record(r, RECORD_STEADY) != 0))
+  if (r->cf->report_steady && r->cf->n_report > 0 && steady(r))
+    /* the running-in had ended by the last report N: that state is the
+     * steady one, reported once */
+    r->res->history[r->res->n_history - 1].kind = RECORD_STEADY;
+  else if (r->cf->report_steady &&
+           (step_to(r, STEADY_MAX_N, 1) != 0 || record(r, RECORD_STEADY) != 0))
     return -1;
   /* the steady state, if the run got to where it shows */
   if (fw_get_scalar(r->c, FW_SCALAR_N_STEADY, &r->res->N_steady) != FW_OK)

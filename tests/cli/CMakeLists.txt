@@ -337,3 +337,9 @@ foreach(key L sigma_y k_findley)
 endforeach()
 # A binary file as the profile table: not a text file, not "no points".
 cli_refused(table_binary "${DIR}/refused/table_binary.png: not a text file (a table of points is text")
+# steady reached by the last report N: one row, state steady.
+add_test(NAME cli.steady_once
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_steady_once.ini
+          -DN=1000000 -P ${DIR}/check_steady_once.cmake)
+set_tests_properties(cli.steady_once PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
