@@ -1,6 +1,7 @@
 # The fretwear command-line tool: case files (INI, libinih) in; profiles
 # and a history (CSV), a summary (JSON, cJSON) and plots (gnuplot, run as
-# a program) out.
+# a program) out; GSL's weighted line fit for the smoothing of measured
+# profiles.
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 
@@ -12,6 +13,6 @@ set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear
 # POSIX: clock_gettime, isatty, setenv, execv, mkdir, mkstemp, popen, strcasecmp.
 target_compile_definitions(fretwear_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(fretwear_cli PRIVATE
-  fretwear PkgConfig::INIH PkgConfig::CJSON m)
+  fretwear PkgConfig::INIH PkgConfig::CJSON GSL::gsl m)
 
 install(TARGETS fretwear_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

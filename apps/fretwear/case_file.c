@@ -82,6 +82,8 @@ struct parser {
   int columns_line, x_unit_line, f_unit_line;
   int symmetrize_line, monotone_line; /* and their values, yes: 1 */
   int symmetrize, monotone;
+  int smooth_line;
+  double smooth; /* the filter's cutoff in the unit of x (0: none) */
   int col_x, col_f;       /* 1-based columns of the table file */
   double x_scale, f_scale; /* to metres (x_unit, f_unit) */
   number_list plines;     /* the file line of each point of the table */
@@ -170,8 +172,11 @@ static int set_yes_no(parser *ps, const char *name, const char *value,
   return 1;
 }
 
+static int set_positive(parser *ps, const char *name, const char *value,
+                        double *out);
+
 /* The keys of [profile] given once each: columns, x_unit, f_unit,
- * symmetrize, monotone. */
+ * symmetrize, smooth, monotone. */
 static int handle_profile_option(parser *ps, const char *name,
                                  const char *value, int *line) {
   if (*line != 0)
@@ -183,6 +188,8 @@ static int handle_profile_option(parser *ps, const char *name,
     return set_yes_no(ps, name, value, &ps->symmetrize);
   if (strcmp(name, "monotone") == 0)
     return set_yes_no(ps, name, value, &ps->monotone);
+  if (strcmp(name, "smooth") == 0)
+    return set_positive(ps, name, value, &ps->smooth);
   return set_length_unit(ps, name, value,
                          name[0] == 'x' ? &ps->x_scale : &ps->f_scale);
 }
@@ -199,6 +206,8 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
     return handle_profile_option(ps, name, value, &ps->symmetrize_line);
   if (strcmp(name, "monotone") == 0)
     return handle_profile_option(ps, name, value, &ps->monotone_line);
+  if (strcmp(name, "smooth") == 0)
+    return handle_profile_option(ps, name, value, &ps->smooth_line);
   int *line = strcmp(name, "table") == 0 ? &ps->table_line
               : strcmp(name, "x") == 0   ? &ps->x_line
               : strcmp(name, "f") == 0   ? &ps->f_line
@@ -671,8 +680,46 @@ static void profile_refused(parser *ps) {
     snprintf(ps->err + n, ps->errlen - n, "%s", way_out);
 }
 
-/* symmetrize and monotone = yes: the points made into a profile table. */
+/* A trace across the whole pad without symmetrize = yes: refused with the
+ * key that folds it. */
+static int full_trace(parser *ps) {
+  size_t lo, n = ps->px.n;
+  const char *len = ps->cf->units == FW_UNITS_SI ? " m" : " R";
+  char where[1100] = "[profile]";
+  if (ps->symmetrize || !profile_looks_full(&ps->px, &ps->pf, &lo))
+    return 0;
+  if (ps->table_line && lo < ps->plines.n)
+    snprintf(where, sizeof where, "[profile] table = %s, lines %.0f to "
+             "%.0f", ps->table, ps->plines.v[0], ps->plines.v[n - 1]);
+  snprintf(ps->err, ps->errlen, "%s: f falls from %.4g%s at x = %.4g%s to "
+           "%.4g%s at x = %.4g%s and rises again to %.4g%s at x = %.4g%s: "
+           "a trace across the whole pad; symmetrize = yes in [profile] "
+           "folds it about its middle%s", where, ps->pf.v[0], len,
+           ps->px.v[0], len, ps->pf.v[lo], len, ps->px.v[lo], len,
+           ps->pf.v[n - 1], len, ps->px.v[n - 1], len,
+           ps->monotone ? " (monotone = yes alone would flatten its falling "
+                          "half)" : "");
+  return -1;
+}
+
+/* smooth = cutoff: the filter, or why not. */
+static int smooth_profile(parser *ps) {
+  int rc = profile_smooth(&ps->px, &ps->pf, ps->smooth * ps->x_scale);
+  if (rc == -2)
+    snprintf(ps->err, ps->errlen, "out of memory");
+  else if (rc != 0)
+    snprintf(ps->err, ps->errlen, "line %d: [profile] smooth = %g: too "
+             "short for the spacing of the points (%.3g on average; each "
+             "point needs 2 others within the cutoff): give a cutoff of 10 "
+             "to 30 times the spacing", ps->smooth_line, ps->smooth,
+             ps->cf->table.spacing);
+  return rc == 0 ? 0 : -1;
+}
+
+/* symmetrize, smooth and monotone: the points made into a profile table. */
 static int fix_profile(parser *ps) {
+  if (full_trace(ps) != 0)
+    return -1;
   if (ps->symmetrize) {
     long bad = profile_symmetrize(&ps->px, &ps->pf, &ps->plines);
     if (bad == -2) {
@@ -694,10 +741,20 @@ static int fix_profile(parser *ps) {
       return -1;
     }
   }
-  if (ps->monotone && isnan(profile_monotone(&ps->pf))) {
+  /* with smooth, the isotonic fit first, its steps then rounded by the
+   * filter, and the fit again where the filter left a dip */
+  double step = 0.0;
+  if (ps->monotone && ps->smooth > 0)
+    step = profile_monotone(&ps->pf);
+  if (!isnan(step) && ps->smooth > 0 && smooth_profile(ps) != 0)
+    return -1;
+  if (!isnan(step) && ps->monotone)
+    step = fmax(step, profile_monotone(&ps->pf));
+  if (isnan(step)) {
     snprintf(ps->err, ps->errlen, "out of memory");
     return -1;
   }
+  ps->cf->table.monotone_step = step;
   return 0;
 }
 
@@ -712,6 +769,8 @@ static void set_table_span(parser *ps) {
   t->x_flat = ps->px.v[k];
   t->x_scale = ps->x_scale;
   t->f_scale = ps->f_scale;
+  t->monotone = ps->monotone;
+  t->smooth = ps->smooth;
 }
 
 /* The table of [profile] into the parameter set: its points from the CSV
@@ -759,6 +818,10 @@ static int build_profile(parser *ps) {
              "units = si (dimensionless tables are in x/R, f/R)");
     return -1;
   }
+  ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
+                                              ps->px.v[0]) /
+                                             (double)(ps->px.n - 1)
+                                       : 0.0;
   scale(&ps->px, ps->x_scale);
   scale(&ps->pf, ps->f_scale);
   if (fix_profile(ps) != 0)

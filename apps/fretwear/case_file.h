@@ -28,13 +28,18 @@ typedef struct {
 /* Most numbers a case file can give (every fw_param key). */
 #define CASE_MAX_INPUTS 32
 
-/* What a profile table spans, after x_unit, f_unit, symmetrize and
- * monotone (the case's length unit), for messages. */
+/* What a profile table spans, after x_unit, f_unit, symmetrize, smooth
+ * and monotone (the case's length unit), and how it was made, for
+ * messages. */
 typedef struct {
   double x_max;   /* the last x */
   double f_rise;  /* f(x_max) - f(0) */
   double x_flat;  /* the last x with f = f(0) */
   double x_scale, f_scale; /* x_unit, f_unit in m (1 if not given) */
+  int monotone;   /* monotone = yes */
+  double monotone_step; /* the largest change monotone made to f */
+  double smooth;  /* smooth = cutoff, in the unit of x (0: none) */
+  double spacing; /* mean spacing of the points as read, unit of x */
 } case_table;
 
 /* Most distinct keys a case file can give (every section). */

@@ -6,6 +6,12 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_fit.h>
+
+/* The reach of the filter's weights, in cutoffs: beyond it they are below
+ * exp(-pi (1.5 / alpha)^2) = 1e-14 of the centre's. */
+#define SMOOTH_REACH 1.5
+
 /* f at xq by linear interpolation of the ascending x (x[0] <= xq <=
  * x[n-1]). */
 static double interp(const double *x, const double *f, size_t n, double xq) {
@@ -62,6 +68,68 @@ long profile_symmetrize(number_list *x, number_list *f, number_list *lines) {
     free(nl);
   }
   return 0;
+}
+
+int profile_looks_full(const number_list *x, const number_list *f,
+                       size_t *lowest) {
+  size_t n = f->n, lo = 0, k;
+  double hi = -HUGE_VAL;
+  if (n < 5)
+    return 0;
+  for (k = 0; k < n; k++) {
+    if (f->v[k] < f->v[lo]) lo = k;
+    if (f->v[k] > hi) hi = f->v[k];
+  }
+  double span = x->v[n - 1] - x->v[0], range = hi - f->v[lo];
+  double at = (x->v[lo] - x->v[0]) / span;
+  *lowest = lo;
+  return range > 0 && at > 0.05 && at < 0.95 &&
+         f->v[0] - f->v[lo] > 0.25 * range &&
+         f->v[n - 1] - f->v[lo] > 0.25 * range;
+}
+
+int profile_smooth(const number_list *x, number_list *f, double cutoff) {
+  size_t n = x->n, lo = 0, i, j;
+  double s = sqrt(log(2.0) / M_PI) * cutoff, reach = SMOOTH_REACH * cutoff;
+  /* the points within reach of one point, its mirror images included */
+  double *px = malloc(2 * n * sizeof *px), *pf = malloc(2 * n * sizeof *pf);
+  double *pw = malloc(2 * n * sizeof *pw), *out = malloc(n * sizeof *out);
+  int rc = 0;
+  if (px == NULL || pf == NULL || pw == NULL || out == NULL)
+    rc = -2;
+  for (i = 0; rc == 0 && i < n; i++) {
+    size_t m = 0, near = 0;
+    double c0, c1, c00, c01, c11, chisq;
+    while (x->v[lo] < x->v[i] - reach)
+      lo++;
+    for (j = 0; j < n && x->v[j] + x->v[i] <= reach; j++)
+      if (x->v[j] > 0) { /* (-x_j, f_j) of the even profile */
+        px[m] = -x->v[j];
+        pf[m] = f->v[j];
+        pw[m++] = exp(-M_PI * pow((x->v[j] + x->v[i]) / s, 2));
+      }
+    for (j = lo; j < n && x->v[j] <= x->v[i] + reach; j++) {
+      double t = x->v[j] - x->v[i];
+      px[m] = x->v[j];
+      pf[m] = f->v[j];
+      pw[m++] = exp(-M_PI * (t / s) * (t / s));
+      near += fabs(t) <= cutoff;
+    }
+    if (near < 3) {
+      rc = -1;
+      break;
+    }
+    gsl_fit_wlinear(px, 1, pw, 1, pf, 1, m, &c0, &c1, &c00, &c01, &c11,
+                    &chisq);
+    out[i] = c0 + c1 * x->v[i];
+  }
+  for (i = 0; rc == 0 && i < n; i++)
+    f->v[i] = out[i];
+  free(px);
+  free(pf);
+  free(pw);
+  free(out);
+  return rc;
 }
 
 double profile_monotone(number_list *f) {

@@ -1,7 +1,8 @@
 /*
- * Measured traces made into profile tables ([profile] symmetrize and
- * monotone): a trace across the whole pad folded about its middle, and a
- * noisy f made non-decreasing from the centre outwards.
+ * Measured traces made into profile tables ([profile] symmetrize, smooth
+ * and monotone): a trace across the whole pad folded about its middle (and
+ * told when it is given without symmetrize), its noise filtered out, and
+ * f made non-decreasing from the centre outwards.
  */
 #ifndef FRETWEAR_CLI_PROFILE_FIX_H
 #define FRETWEAR_CLI_PROFILE_FIX_H
@@ -16,6 +17,28 @@
  * line of the point nearest xc). Returns 0, -2 out of memory, or k + 1 > 0
  * when point k + 1 (counted from 1) has an x not above the one before. */
 long profile_symmetrize(number_list *x, number_list *f, number_list *lines);
+
+/* Whether the trace x, f (x increasing) looks like one across the whole
+ * pad: f falls from its first point to a minimum inside the x range (not
+ * in its first or last 5 %) and rises again, both ends more than a quarter of f's range
+ * above that minimum (a trace from the centre starts at its minimum, up to
+ * the noise). *lowest gets the index of the minimum. */
+int profile_looks_full(const number_list *x, const number_list *f,
+                       size_t *lowest);
+
+/* smooth = cutoff: f replaced by the Gaussian regression filter of the
+ * trace (ISO 16610-21's weights s(t) = exp(-pi (t / (alpha cutoff))^2),
+ * alpha = sqrt(ln 2 / pi), which pass half the amplitude of a wavelength
+ * equal to the cutoff), as a local straight-line fit: at each point the
+ * weighted least-squares line through the points within 1.5 cutoff
+ * (GSL gsl_fit_wlinear), so that the ends keep their slope; the points
+ * at x < 0 of the even profile, (-x, f), take part near the centre. A
+ * parabola f = x^2 / (2 R) comes out higher by cutoff^2 alpha^2 /
+ * (4 pi R), the same at every x (removed with f(0)) except within about
+ * a cutoff of the end of a flat part and of the last point. Returns 0, -2 out of memory, or -1
+ * if some point has fewer than 3 points within a cutoff (the cutoff is too
+ * short for the spacing of the points). */
+int profile_smooth(const number_list *x, number_list *f, double cutoff);
 
 /* monotone = yes: f replaced by its least-squares non-decreasing fit (the
  * isotonic regression, by pooling adjacent violators: each run of points

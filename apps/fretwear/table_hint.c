@@ -68,6 +68,26 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
           "the table's flat centre to a(0) is");
   replace(msg, cap, " (a larger P or a smaller d widens it)",
           " (a larger P widens it)");
+  if (strncmp(msg, "stepping", 8) == 0 && t->monotone) {
+    /* the stepping gave up on the staircase of an isotonic fit */
+    if (t->smooth > 0)
+      snprintf(text, sizeof text, "; the trace was filtered with smooth = "
+               "%g and made non-decreasing (steps up to %.3g%s): a longer "
+               "cutoff (smooth in [profile]) rounds the steps more",
+               t->smooth, t->monotone_step, len);
+    else
+      snprintf(text, sizeof text, "; monotone = yes made the noise of the "
+               "trace into steps (up to %.3g%s), which the stepping cannot "
+               "follow: filter the trace with smooth = CUTOFF in [profile], "
+               "the cutoff wavelength in the unit of x, e.g. 10 to 30 times "
+               "the spacing of the points (here %.3g%s: smooth = %.2g)",
+               t->monotone_step, len, t->spacing,
+               si ? (t->x_scale == 1.0 ? " m" : t->x_scale == 1e-3 ? " mm"
+                                                                  : " um")
+                  : " R",
+               25 * t->spacing);
+    append(msg, cap, text);
+  }
   snprintf(text, sizeof text, "; the profile table spans x = 0 to %.4g%s "
            "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
            "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);

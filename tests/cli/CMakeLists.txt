@@ -138,7 +138,7 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -3e-07, below f = 3e-07 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
-cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 5: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
@@ -342,4 +342,23 @@ add_test(NAME cli.steady_once
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_steady_once.ini
           -DN=1000000 -P ${DIR}/check_steady_once.cmake)
 set_tests_properties(cli.steady_once PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# Measured traces: a full one without symmetrize is told so (also with
+# monotone = yes, which alone would flatten its falling half).
+cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from 1.12e-05 m at x = 0 m to -2e-06 m at x = 0.0011 m and rises again to 1.76e-05 m at x = 0.0064 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
+# A noisy trace: without smooth the isotonic fit is a staircase the
+# stepping gives up on, and the message names the cause and the key...
+cli_refused(table_staircase "stepping: fw_advance: |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
+# ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
+# within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
+# 6.9e-4 (c*) and 3.7e-2 (W(100)); the noise itself, 0.05 um on a rise of
+# 1 um at a(0), is what is left; unfiltered, at n = 60, W(1e4) is 56 % off,
+# and with smooth = 0.8 the filter's own error makes W 26 % too large).
+add_test(NAME cli.table_smooth
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DREF=${DIR}/small_si.ini
+          -DCASE=${DIR}/small_si_smooth.ini -DA_PPM=1000 -DW_PPM=50000
+          -P ${DIR}/check_close_rows.cmake)
+set_tests_properties(cli.table_smooth PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
