@@ -24,6 +24,7 @@
 #include "init.h"
 #include "keys.h"
 #include "output.h"
+#include "plausibility.h"
 #include "plot.h"
 #include "run.h"
 #include "stress_cmd.h"
@@ -244,13 +245,16 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
+  plausibility_warn_inputs(path, cf, stderr);
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
     case_file_locate(cf, err, sizeof err);
+    plausibility_mesh_hint(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     case_file_free(cf);
     return EXIT_REFUSED;
   }
+  plausibility_warn_contact(path, cf, res->a0, stderr);
   return 0;
 }
 

@@ -24,6 +24,7 @@
 #include "fretwear.h"
 #include "number_format.h"
 #include "output.h"
+#include "plausibility.h"
 #include "profile_input.h"
 #include "stress_cmd.h"
 #include "table_hint.h"
@@ -322,6 +323,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  plausibility_warn_inputs(o->path, &r->cf, stderr);
   if (out_open(&r->out, o->out, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s (nothing was run)\n", err);
     cycle_run_free(r);
@@ -331,6 +333,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));
     case_file_locate(&r->cf, msg, sizeof msg);
+    plausibility_mesh_hint(&r->cf, msg, sizeof msg);
     table_hint(&r->cf, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);

@@ -92,7 +92,17 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
            "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
            "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
   append(msg, cap, text);
-  if (!si) return;
+  if (table_unit_fix(cf, 0, text, sizeof text)) {
+    append(msg, cap, "; ");
+    append(msg, cap, text);
+  }
+}
+
+int table_unit_fix(const case_file *cf, int outside_only, char *text,
+                   size_t cap) {
+  const case_table *t = &cf->table;
+  char part[128];
+  if (!cf->profile_table || cf->units != FW_UNITS_SI) return 0;
   /* x: the size of a pad; f: a small mean slope over the x so found. */
   int ux = unit_of(t->x_scale), uf = unit_of(t->f_scale);
   int gx = likely_unit(t->x_max / t->x_scale, 1.0, PAD_X_MIN, PAD_X_MAX);
@@ -101,20 +111,27 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
                                        SLOPE_MIN, SLOPE_MAX)
                          : -1;
   int fix_x = gx >= 0 && gx != ux, fix_f = gf >= 0 && gf != uf;
-  if (!fix_x && !fix_f) return;
-  append(msg, cap, "; for the size of a contact pad");
+  if (outside_only) {
+    /* only a unit whose table is no pad at all */
+    fix_x = fix_x && !(t->x_max >= PAD_X_MIN && t->x_max <= PAD_X_MAX);
+    fix_f = fix_f && !(t->f_rise / x_m >= SLOPE_MIN &&
+                       t->f_rise / x_m <= SLOPE_MAX);
+  }
+  if (!fix_x && !fix_f) return 0;
+  snprintf(text, cap, "for the size of a contact pad");
   if (fix_x) {
-    snprintf(text, sizeof text, ", x looks like %s (%s%s)", UNIT_NAME[gx],
+    snprintf(part, sizeof part, ", x looks like %s (%s%s)", UNIT_NAME[gx],
              gx == 0 ? "remove x_unit" : "write x_unit = ",
              gx == 0 ? "" : UNIT_NAME[gx]);
-    append(msg, cap, text);
+    append(text, cap, part);
   }
   if (fix_f) {
-    snprintf(text, sizeof text, "%s %s (%s%s)",
+    snprintf(part, sizeof part, "%s %s (%s%s)",
              fix_x ? " and f like" : ", f looks like", UNIT_NAME[gf],
              gf == 0 ? "remove f_unit" : "write f_unit = ",
              gf == 0 ? "" : UNIT_NAME[gf]);
-    append(msg, cap, text);
+    append(text, cap, part);
   }
-  append(msg, cap, " in [profile]");
+  append(text, cap, " in [profile]");
+  return 1;
 }

@@ -16,4 +16,12 @@
  * any unit fix are appended. Nothing happens for a case without a table. */
 void table_hint(const case_file *cf, char *msg, size_t cap);
 
+/* In an SI table case, the unit fix as "for the size of a contact pad, x
+ * looks like mm (write x_unit = mm) ... in [profile]" into text; 1 if
+ * there is one. outside_only: only for a table that in its given units is
+ * no contact pad at all (x beyond 0.02 to 50 mm, or a mean slope beyond
+ * 1e-4 to 0.3), for a warning before the run. */
+int table_unit_fix(const case_file *cf, int outside_only, char *text,
+                   size_t cap);
+
 #endif /* FRETWEAR_CLI_TABLE_HINT_H */

@@ -362,3 +362,27 @@ add_test(NAME cli.table_smooth
           -P ${DIR}/check_close_rows.cmake)
 set_tests_properties(cli.table_smooth PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# Unit slips: a warning on stderr with the value in the unit it looks like
+# (the run goes on), and the unit of P named when the mesh cannot resolve
+# a very narrow contact.
+function(cli_slip name rc what)
+  set(file ${DIR}/slips/${name}.ini)
+  cli_expect(slip.${name} ${rc} "run|${file}" STDERR "fretwear: ${file}: ${what}")
+endfunction()
+cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)")
+cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 1 m, more than any contact pad's flat half-width; if d is in mm, it is d = 0.002 (m)")
+cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
+cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
+cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
+cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
+cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
+cli_slip(P_Nmm 1 "line 16: nodes = 60 is too few for this case: |raise nodes to 1588 or more; the contact is very narrow for its mesh: if it should not be, check the unit of P (line 7), N per metre of contact length: P = 600 N/m (600 N/mm would be P = 600000)")
+# The R that looks like mm is named, not P.
+cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
+cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
+  STDERR "warning: line 14: [profile] the table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre: for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]"
+  NOT_STDERR "unit of P")
+# Conservative: no hint on the shipped examples nor on the SI test cases.
+cli_expect(slip.none 0
+  "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"
+  STDOUT "| si_steel |" NOT_STDERR "warning")

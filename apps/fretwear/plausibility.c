@@ -1,0 +1,143 @@
+/*
+ * Unit slips in SI case files (plausibility.h). The ranges, in SI units:
+ * radii of contact pads and cylinders from 0.1 mm to 10 m, flat
+ * half-widths up to 1 m, Young's moduli from 1e8 Pa (soft polymers) to
+ * 1.2e12 Pa (diamond), wear coefficients Kw from 1e-20 to 1e-10 1/Pa
+ * (Kw = 2 k: specific wear rates k of metals, ceramics and polymers, 1e-9
+ * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
+ * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
+ * half-space theory needs small slopes).
+ */
+#include "plausibility.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "table_hint.h"
+
+#define R_MIN 1e-4
+#define R_MAX 10.0
+#define D_MAX 1.0
+#define E_MIN 1e8
+#define E_MAX 1.2e12
+#define KW_MIN 1e-20
+#define KW_MAX 1e-10
+#define EDGE_REACH 0.3
+
+/* The value of [case] key name as read, or NAN. */
+static double input(const case_file *cf, const char *name, int *line) {
+  for (size_t i = 0; i < cf->n_inputs; i++)
+    if (strcmp(cf->inputs[i].name, name) == 0) {
+      *line = cf->inputs[i].line;
+      return cf->inputs[i].value;
+    }
+  return NAN;
+}
+
+static void warn(FILE *fp, const char *path, int line, const char *what) {
+  if (line > 0)
+    fprintf(fp, "fretwear: %s: warning: line %d: %s\n", path, line, what);
+  else
+    fprintf(fp, "fretwear: %s: warning: %s\n", path, what);
+}
+
+/* A length key (R, d) above hi m: it looks like mm. */
+static void warn_mm(FILE *fp, const char *path, const case_file *cf,
+                    const char *name, double hi, const char *what_has) {
+  char what[CLI_ERR_LEN];
+  int line = 0;
+  double v = input(cf, name, &line);
+  if (!(v > hi))
+    return;
+  snprintf(what, sizeof what, "%s = %g m is above %g m, more than %s; if %s "
+           "is in mm, it is %s = %g (m)", name, v, hi, what_has, name, name,
+           v * 1e-3);
+  warn(fp, path, line, what);
+}
+
+void plausibility_warn_inputs(const char *path, const case_file *cf,
+                              FILE *fp) {
+  char what[CLI_ERR_LEN];
+  int line = 0;
+  double v;
+  if (cf->units != FW_UNITS_SI)
+    return;
+  if (!cf->profile_table) {
+    v = input(cf, "R", &line);
+    if (v < R_MIN) {
+      snprintf(what, sizeof what, "R = %g m is below 0.1 mm, the smallest "
+               "radius of a contact pad (R is in m: 5 mm is R = 0.005)", v);
+      warn(fp, path, line, what);
+    }
+    warn_mm(fp, path, cf, "R", R_MAX, "any contact pad's radius");
+    warn_mm(fp, path, cf, "d", D_MAX, "any contact pad's flat half-width");
+  }
+  v = input(cf, "E", &line);
+  if (v < E_MIN || v > E_MAX) {
+    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa%s)", v,
+             v < E_MIN ? "below 1e8 Pa, the modulus of soft polymers"
+                       : "above 1.2e12 Pa, the modulus of diamond",
+             v < E_MIN ? ": 210 GPa is E = 210e9" : "");
+    warn(fp, path, line, what);
+  }
+  v = input(cf, "Kw", &line);
+  if (v > 0 && (v < KW_MIN || v > KW_MAX)) {
+    size_t n = (size_t)snprintf(what, sizeof what, "Kw = %g 1/Pa is %s the "
+             "wear coefficients of metals, ceramics and polymers (1e-20 to "
+             "1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) "
+             "= 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k", v,
+             v > KW_MAX ? "above" : "below");
+    if (v > KW_MAX && 2e-9 * v <= KW_MAX && n < sizeof what)
+      snprintf(what + n, sizeof what - n, ": if %g is k in mm^3/(N m), it "
+               "is Kw = %g", v, 2e-9 * v);
+    warn(fp, path, line, what);
+  }
+  if (table_unit_fix(cf, 1, what, sizeof what)) {
+    char text[2 * CLI_ERR_LEN];
+    snprintf(text, sizeof text, "[profile] the table spans x = 0 to %g m "
+             "and f = 0 to %g m above its centre: %s", cf->table.x_max,
+             cf->table.f_rise, what);
+    warn(fp, path, case_file_key_line(cf, "profile", "table"), text);
+  }
+}
+
+void plausibility_warn_contact(const char *path, const case_file *cf,
+                               double a0, FILE *fp) {
+  char what[CLI_ERR_LEN];
+  int line = 0;
+  double R, d;
+  if (cf->units != FW_UNITS_SI || cf->profile_table)
+    return;
+  d = input(cf, "d", &line);
+  R = input(cf, "R", &line);
+  if (!(a0 - d > EDGE_REACH * R))
+    return;
+  snprintf(what, sizeof what, "the contact reaches a(0) - d = %g m over "
+           "the rounded edge, more than 0.3 R = %g m: slopes of the edge "
+           "above 0.3 are beyond the half-space theory of the model; check "
+           "the units of R (m), P (N per metre of contact length) and E "
+           "(Pa)", a0 - d, EDGE_REACH * R);
+  warn(fp, path, line, what);
+}
+
+void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+  int line = 0;
+  double P;
+  size_t n = strlen(msg);
+  if (cf->units != FW_UNITS_SI ||
+      (strstr(msg, "raise nodes") == NULL &&
+       strstr(msg, "no mesh up to nodes") == NULL))
+    return;
+  double R = input(cf, "R", &line), d = input(cf, "d", &line);
+  char fix[CLI_ERR_LEN];
+  if (R < R_MIN || R > R_MAX || d > D_MAX || table_unit_fix(cf, 0, fix,
+                                                            sizeof fix))
+    return; /* R, d or the table's unit is the likelier slip, named */
+  P = input(cf, "P", &line);
+  if (isnan(P) || n + 1 >= cap)
+    return;
+  snprintf(msg + n, cap - n, "; the contact is very narrow for its mesh: "
+           "if it should not be, check the unit of P (line %d), N per metre "
+           "of contact length: P = %g N/m (%g N/mm would be P = %g)", line,
+           P, P, P * 1e3);
+}
