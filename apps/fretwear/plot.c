@@ -119,14 +119,44 @@ static void quoted(FILE *gp, const char *s) {
   fputc('\'', gp);
 }
 
+/* Most intervals between the labelled tics of the N axis: each label
+ * ("1e12") then has room. */
+#define N_TIC_INTERVALS 6
+
+/* The decades lo, hi (10^lo <= N <= 10^hi) of the cycle counts N > 0 of a
+ * history CSV (N = 0 and inf left out); 0, 1 if there are none. */
+static void cycle_decades(const char *file, int *lo, int *hi) {
+  char line[1024];
+  double nmin = HUGE_VAL, nmax = 0.0, N;
+  FILE *fp = fopen(file, "r");
+  while (fp != NULL && fgets(line, sizeof line, fp) != NULL)
+    if (sscanf(line, "%lf", &N) == 1 && N > 0 && isfinite(N)) {
+      nmin = fmin(nmin, N);
+      nmax = fmax(nmax, N);
+    }
+  if (fp != NULL)
+    fclose(fp);
+  *lo = nmax > 0 ? (int)floor(log10(nmin) + 1e-9) : 0;
+  *hi = nmax > 0 ? (int)ceil(log10(nmax) - 1e-9) : 1;
+  if (*hi <= *lo)
+    *hi = *lo + 1;
+}
+
 static void history_script(FILE *gp, const char *png, const char *file,
                            const axis_units *u) {
+  int lo, hi, step;
+  cycle_decades(file, &lo, &hi);
+  step = (hi - lo + N_TIC_INTERVALS - 1) / N_TIC_INTERVALS;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
           "title 'fretwear %s'\n", fw_version_string());
   fputs("set logscale x\nset xlabel 'N [cycles]'\nset grid\nunset key\n"
         "set rmargin 6\nset tmargin 3\nfinite(v) = (v > 0 && v < 1e300) ? v : NaN\n", gp);
+  /* labels 1e0, 1e3, ... every step decades over whole decades */
+  fprintf(gp, "set xrange [1e%d:1e%d]\nset xtics 1e%d, 1e%d\n"
+          "set mxtics %d\nset format x '1e%%T'\n", lo, hi, lo, step,
+          step == 1 ? 10 : step);
   fprintf(gp, "set ylabel 'a(N): half-width of the contact [%s]'\nplot ",
           u->a);
   quoted(gp, file);

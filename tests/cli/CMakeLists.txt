@@ -386,3 +386,9 @@ cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
 cli_expect(slip.none 0
   "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"
   STDOUT "| si_steel |" NOT_STDERR "warning")
+# The history plot's N axis: labels that do not collide.
+add_test(NAME cli.plot_tics
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DHISTORY=${DIR}/history_wide.csv
+          -DFAKE=${DIR}/fake_gnuplot -DWORKDIR=${WORK}/plot_tics
+          -P ${DIR}/check_plot_tics.cmake)
+set_tests_properties(cli.plot_tics PROPERTIES LABELS cli)
