@@ -44,6 +44,7 @@ typedef struct {
   double dN_accepted; /* the last accepted block (HUGE_VAL before any) */
   double t_progress;  /* when the progress line was last drawn */
   int progress_width; /* its length, 0 while none is shown */
+  double of;          /* the N the line counts to (NAN: not said) */
   char *err;
   size_t errlen;
 } runner;
@@ -81,11 +82,11 @@ static void progress_clear(runner *r) {
   r->progress_width = 0;
 }
 
-/* The largest N the run steps to before the asymptote (for the progress
- * line): the last report N, or the steady state's limit. */
+/* The N the progress line of a run counts to: the last report N (NAN
+ * with steady: not known). */
 static double last_target(const case_file *cf) {
   if (cf->report_steady)
-    return STEADY_MAX_N;
+    return NAN;
   return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
 }
 
@@ -103,9 +104,8 @@ static void progress_show(runner *r, double N) {
   r->t_progress = t;
   if (fw_get_scalar(r->c, FW_SCALAR_A, &a) != FW_OK)
     a = NAN; /* only for the line */
-  if (!r->cf->report_steady)
-    snprintf(of, sizeof of, " of %.*g", last_target(r->cf) < 1e9 ? 9 : 3,
-             last_target(r->cf));
+  if (isfinite(r->of))
+    snprintf(of, sizeof of, " of %.*g", r->of < 1e9 ? 9 : 3, r->of);
   n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.0f s",
               forced ? "" : "\r", r->cf->name, N < 1e9 ? 9 : 3, N, of, a,
               r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0);
@@ -582,6 +582,7 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
   r.err = err;
   r.errlen = errlen;
   r.dN_accepted = HUGE_VAL;
+  r.of = last_target(cf);
   st = fw_case_create(cf->prm, &r.c);
   if (st != FW_OK) {
     const char *msg = fw_params_errmsg(cf->prm);
@@ -594,6 +595,35 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
   fw_case_destroy(r.c);
   if (rc != 0)
     run_result_free(res);
+  return rc;
+}
+
+int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
+                double N, char *err, size_t errlen) {
+  runner r;
+  run_result res;
+  int rc;
+  if (!isfinite(N)) { /* the closed-form asymptote: no stepping */
+    int st = fw_advance(c, N);
+    if (st == FW_OK)
+      return 0;
+    snprintf(err, errlen, "fw_advance to N = inf: %s", fw_case_errmsg(c));
+    return -1;
+  }
+  memset(&r, 0, sizeof r);
+  memset(&res, 0, sizeof res);
+  r.c = c;
+  r.cf = cf;
+  r.opt = opt;
+  r.res = &res;
+  r.err = err;
+  r.errlen = errlen;
+  r.dN_accepted = HUGE_VAL;
+  r.of = N;
+  r.t0 = now_s();
+  r.t_progress = -HUGE_VAL;
+  rc = step_to(&r, N, 0);
+  progress_clear(&r);
   return rc;
 }
 

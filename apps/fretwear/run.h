@@ -55,6 +55,12 @@ typedef struct {
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen);
 
+/* Step the created case c of cf from its N to N (inf: the closed-form
+ * asymptote) as run does: the same stretches and stepping, and the
+ * progress line of opt (counting to N). 0, or -1 with the reason in err. */
+int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
+                double N, char *err, size_t errlen);
+
 void run_result_free(run_result *res);
 
 /* "start", "report", "steady" or "inf". */

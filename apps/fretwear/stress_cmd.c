@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <ini.h>
 
@@ -26,6 +27,7 @@
 #include "output.h"
 #include "plausibility.h"
 #include "profile_input.h"
+#include "run.h"
 #include "stress_cmd.h"
 #include "table_hint.h"
 
@@ -178,13 +180,14 @@ typedef struct {
   const char *path, *points, *out;
   double N;
   int has_N;
+  int progress; /* --progress: the progress line also off a terminal */
   long instants;
 } cycle_options;
 
 static int usage(const char *cmd, const char *what) {
   fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
-          "--points POINTS.csv --out OUT.csv%s\n", cmd, what, cmd,
-          strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
+          "--points POINTS.csv --out OUT.csv%s [--progress]\n", cmd, what,
+          cmd, strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
   return EXIT_USAGE;
 }
 
@@ -205,6 +208,7 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 static const char STRESS_HELP[] =
     "usage: fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
     "[--instants M]\n"
+    "       [--progress]\n"
     "\n"
     "Runs the case to N cycles (0: the unworn contact; inf: the closed-form\n"
     "asymptote) and writes the stresses at the points of POINTS.csv (header\n"
@@ -215,10 +219,13 @@ static const char STRESS_HELP[] =
     "-Q*) or reload (-Q* to +Q*); Q in the case's load unit (N/m in SI);\n"
     "stresses in its stress unit (Pa in SI), tension positive, plane strain\n"
     "(syy = nu (sxx + szz); nu is an SI case's nu, or [fatigue] nu in a\n"
-    "dimensionless case).\n";
+    "dimensionless case).\n"
+    "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
 
 static const char FATIGUE_HELP[] =
     "usage: fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
+    "       [--progress]\n"
     "\n"
     "Runs the case to N cycles and evaluates, at each point of POINTS.csv\n"
     "(header x,z), the critical-plane parameters over the load cycle (21\n"
@@ -231,7 +238,9 @@ static const char FATIGUE_HELP[] =
     "criterion whose constants are not given is left out: its cells are\n"
     "empty (the columns stay).\n"
     "OUT.csv: x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,\n"
-    "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n";
+    "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n"
+    "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
 
 static int is_help_option(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
@@ -269,6 +278,8 @@ static int parse_options(int argc, char **argv, int instants,
       o->instants = strtol(v, &end, 10);
       if (end == v || *end != '\0' || o->instants < 2 || o->instants > 100000)
         return usage(cmd, "--instants: a whole number from 2 to 100000");
+    } else if (strcmp(argv[i], "--progress") == 0) {
+      o->progress = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       fprintf(stderr, "fretwear %s: unknown option %s\n", cmd, argv[i]);
       return usage(cmd, "see the usage");
@@ -339,9 +350,12 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
-  if (o->N > 0 && (st = fw_advance(r->c, o->N)) != FW_OK) {
-    fprintf(stderr, "fretwear: %s: fw_advance to N = %g: %s\n", o->path,
-            o->N, fw_case_errmsg(r->c));
+  run_options ro = {NULL, o->progress ? 2 : isatty(2)};
+  if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
+    char msg[2 * CLI_ERR_LEN];
+    snprintf(msg, sizeof msg, "%s", err);
+    table_hint(&r->cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
   }

@@ -392,3 +392,11 @@ add_test(NAME cli.plot_tics
           -DFAKE=${DIR}/fake_gnuplot -DWORKDIR=${WORK}/plot_tics
           -P ${DIR}/check_plot_tics.cmake)
 set_tests_properties(cli.plot_tics PROPERTIES LABELS cli)
+# stress and fatigue show run's progress line (here forced off a terminal).
+cli_expect(fatigue.progress 0
+  "fatigue|${DIR}/small_si_fatigue.ini|--N|1000|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.progress.csv|--progress"
+  STDERR "fretwear: small_si_fatigue: N = 3 of 1000, a = |fretwear: small_si_fatigue: N = 1000 of 1000, a = 0.002335 m, ")
+cli_expect(stress.progress 0
+  "stress|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.progress.csv|--instants|2|--progress"
+  STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
+cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal")
