@@ -76,10 +76,16 @@ static const key_doc KEYS[] = {
      "trace across the whole pad (x increasing, any origin); it is folded "
      "about the middle of its x range and f is the mean of the two halves "
      "(linear interpolation)"},
+    {"profile", "smooth", KEY_BOTH, "unit of x", "none", "the cutoff "
+     "wavelength of a Gaussian filter of the trace (ISO 16610-21: half the "
+     "amplitude passes at the cutoff), for noisy measured traces, e.g. 10 "
+     "to 30 times the spacing of the points, in the unit of x (x_unit; "
+     "dimensionless: R)"},
     {"profile", "monotone", KEY_BOTH, "", "no", "yes: f is replaced by its "
      "least-squares non-decreasing fit from the centre outwards (isotonic "
      "regression: each decreasing run of points gets the mean of its f), "
-     "after symmetrize"},
+     "after symmetrize; with smooth, the fit is filtered and fitted "
+     "again"},
     {"profile", "x", KEY_BOTH, "m", "", "or the points inline: x, "
      "comma-separated (dimensionless: x/R)"},
     {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "

@@ -174,7 +174,7 @@ cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|
 cli_expect(help_commands 0 "--help"
   STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
-  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression")
+  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
 cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
