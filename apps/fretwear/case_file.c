@@ -778,14 +778,17 @@ static void set_table_span(parser *ps) {
 static int build_profile(parser *ps) {
   int given = ps->table_line || ps->x_line || ps->f_line;
   if (!ps->profile_table) {
-    if (given)
-      snprintf(ps->err, ps->errlen,
-               "[profile] needs profile = table in [case]");
+    if (given) {
+      ps->line = ps->table_line ? ps->table_line
+                 : ps->x_line   ? ps->x_line
+                                : ps->f_line;
+      fail(ps, "[profile] needs profile = table in [case]");
+    }
     return given ? -1 : 0;
   }
   if (ps->table_line && (ps->x_line || ps->f_line)) {
-    snprintf(ps->err, ps->errlen,
-             "[profile]: give table = FILE or the lists x, f, not both");
+    ps->line = ps->x_line ? ps->x_line : ps->f_line;
+    fail(ps, "[profile]: give table = FILE or the lists x, f, not both");
     return -1;
   }
   if (ps->table_line) {
@@ -800,22 +803,23 @@ static int build_profile(parser *ps) {
                           &ps->plines, ps->err, ps->errlen) != 0)
       return -1;
     if (ps->px.n == 0) {
-      snprintf(ps->err, ps->errlen, "[profile] table = %s: the file has no "
-               "points", ps->table);
+      ps->line = ps->table_line;
+      fail(ps, "[profile] table = %s: the file has no points", ps->table);
       return -1;
     }
   } else if (!ps->x_line || !ps->f_line) {
-    snprintf(ps->err, ps->errlen,
-             "profile = table needs [profile] table = FILE, or x and f");
+    ps->line = case_file_key_line(ps->cf, "case", "profile");
+    fail(ps, "profile = table needs [profile] table = FILE, or x and f");
     return -1;
   } else if (ps->px.n != ps->pf.n) {
-    snprintf(ps->err, ps->errlen, "[profile]: x has %zu entries, f has %zu",
-             ps->px.n, ps->pf.n);
+    ps->line = ps->f_line;
+    fail(ps, "[profile]: x has %zu entries, f has %zu", ps->px.n, ps->pf.n);
     return -1;
   }
   if ((ps->x_unit_line || ps->f_unit_line) && ps->cf->units != FW_UNITS_SI) {
-    snprintf(ps->err, ps->errlen, "[profile] x_unit and f_unit need "
-             "units = si (dimensionless tables are in x/R, f/R)");
+    ps->line = ps->x_unit_line ? ps->x_unit_line : ps->f_unit_line;
+    fail(ps, "[profile] x_unit and f_unit need units = si (dimensionless "
+         "tables are in x/R, f/R)");
     return -1;
   }
   ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
@@ -1026,6 +1030,12 @@ void case_file_locate(const case_file *cf, char *msg, size_t cap) {
   int line;
   if (strncmp(msg, "line ", 5) == 0)
     return;
+  if (strncmp(msg, "report entry ", 13) == 0 &&
+      (line = case_file_key_line(cf, "solver", "report")) != 0) {
+    snprintf(out, sizeof out, "line %d: %s", line, msg);
+    snprintf(msg, cap, "%s", out);
+    return;
+  }
   if (strncmp(p, "[fatigue] ", 10) == 0) {
     section = "fatigue";
     p += 10;

@@ -391,6 +391,15 @@ static double load_ratio(int branch, long j, long M) {
   return branch == FW_BRANCH_UNLOAD ? r : -r;
 }
 
+/* The library refused the fatigue or stress request: its message, at the
+ * line of the key it is about ([fatigue] nu, ...). */
+static void cycle_refused(const cycle_options *o, const cycle_run *r) {
+  char msg[2 * CLI_ERR_LEN];
+  snprintf(msg, sizeof msg, "%s", fw_case_errmsg(r->c));
+  case_file_locate(&r->cf, msg, sizeof msg);
+  fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
+}
+
 int cmd_stress(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
@@ -407,7 +416,7 @@ int cmd_stress(int argc, char **argv) {
   int st = fw_cycle_get_stress_history(r.c, M, r.fs.nu, r.n, r.x, r.z, out);
   FILE *fp = r.out.fp;
   if (st != FW_OK) {
-    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    cycle_refused(&o, &r);
     rc = EXIT_REFUSED;
   } else {
     static const char *const names[2] = {"unload", "reload"};
@@ -502,7 +511,7 @@ int cmd_fatigue(int argc, char **argv) {
        fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK ||
        (has_L && fw_fatigue_critical_distance(r.c, &k, M, r.fs.L, 90.0, r.n,
                                               r.x, r.z, cd) != FW_OK))) {
-    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    cycle_refused(&o, &r);
     rc = EXIT_REFUSED;
   }
   FILE *fp = r.out.fp;

@@ -80,11 +80,11 @@ cli_refused(rtol "line 12: rtol = 0: rtol must be >= 1e-12 and <= 0.5")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
-cli_refused(table_no_section "profile = table needs [profile] table = FILE")
+cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
 cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
 cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
-cli_refused(profile_section "[profile] needs profile = table")
+cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
 
@@ -153,9 +153,9 @@ add_test(NAME cli.table_same_inline
           -P ${DIR}/check_same_rows.cmake)
 set_tests_properties(cli.table_traces cli.table_same_inline PROPERTIES
   LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
-cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
+cli_refused(table_empty "line 14: [profile] table = table_empty.txt: the file has no points")
 cli_refused(columns "line 15: columns = '1': expected two different column numbers")
-cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
+cli_refused(x_unit_dimless "line 12: [profile] x_unit and f_unit need units = si")
 # A profilometer export (tabs, three columns, mm and um, a header) gives
 # the numbers of the closed form (d is a knot); units and profile words in
 # capitals.
@@ -400,3 +400,5 @@ cli_expect(stress.progress 0
   "stress|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.progress.csv|--instants|2|--progress"
   STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
 cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal")
+# A report entry the run cannot reach names the line of report.
+cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
