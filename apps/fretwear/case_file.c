@@ -637,6 +637,8 @@ static int build_params(parser *ps) {
       if (msg[0] != '\0') { /* the library's message names key and value */
         snprintf(ps->err, ps->errlen, "%s", msg);
         case_file_locate(cf, ps->err, ps->errlen);
+        if (strncmp(ps->err, "line ", 5) != 0) /* the key's own line */
+          fail(ps, "%s", msg);
       } else {
         fail(ps, "%s = %s: %s", fw_param_name(pv->spec->key), pv->text,
              fw_strerror(st));
