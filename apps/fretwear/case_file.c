@@ -5,6 +5,7 @@
  */
 #include "case_file.h"
 #include "keys.h"
+#include "number_format.h"
 #include "profile_fix.h"
 #include "profile_input.h"
 
@@ -81,6 +82,8 @@ struct parser {
   int columns_line, x_unit_line, f_unit_line;
   int symmetrize_line, monotone_line; /* and their values, yes: 1 */
   int symmetrize, monotone;
+  int smooth_line;
+  double smooth; /* the filter's cutoff in the unit of x (0: none) */
   int col_x, col_f;       /* 1-based columns of the table file */
   double x_scale, f_scale; /* to metres (x_unit, f_unit) */
   number_list plines;     /* the file line of each point of the table */
@@ -169,8 +172,11 @@ static int set_yes_no(parser *ps, const char *name, const char *value,
   return 1;
 }
 
+static int set_positive(parser *ps, const char *name, const char *value,
+                        double *out);
+
 /* The keys of [profile] given once each: columns, x_unit, f_unit,
- * symmetrize, monotone. */
+ * symmetrize, smooth, monotone. */
 static int handle_profile_option(parser *ps, const char *name,
                                  const char *value, int *line) {
   if (*line != 0)
@@ -182,6 +188,8 @@ static int handle_profile_option(parser *ps, const char *name,
     return set_yes_no(ps, name, value, &ps->symmetrize);
   if (strcmp(name, "monotone") == 0)
     return set_yes_no(ps, name, value, &ps->monotone);
+  if (strcmp(name, "smooth") == 0)
+    return set_positive(ps, name, value, &ps->smooth);
   return set_length_unit(ps, name, value,
                          name[0] == 'x' ? &ps->x_scale : &ps->f_scale);
 }
@@ -198,6 +206,8 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
     return handle_profile_option(ps, name, value, &ps->symmetrize_line);
   if (strcmp(name, "monotone") == 0)
     return handle_profile_option(ps, name, value, &ps->monotone_line);
+  if (strcmp(name, "smooth") == 0)
+    return handle_profile_option(ps, name, value, &ps->smooth_line);
   int *line = strcmp(name, "table") == 0 ? &ps->table_line
               : strcmp(name, "x") == 0   ? &ps->x_line
               : strcmp(name, "f") == 0   ? &ps->f_line
@@ -524,6 +534,18 @@ static void check_section(parser *ps, const char *line) {
              : " (section names are lower case)");
 }
 
+/* The first line of every key, for messages after the file is read. */
+static void note_key_line(parser *ps, const char *section, const char *name) {
+  case_file *cf = ps->cf;
+  if (case_file_key_line(cf, section, name) != 0 ||
+      cf->n_key_lines == CASE_MAX_KEYS)
+    return;
+  case_key_line *k = &cf->key_lines[cf->n_key_lines++];
+  snprintf(k->section, sizeof k->section, "%s", section);
+  snprintf(k->name, sizeof k->name, "%s", name);
+  k->line = ps->line;
+}
+
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
@@ -532,6 +554,7 @@ static int on_entry(void *user, const char *section, const char *name,
   if (ps->fail_line != 0)
     return 1; /* only the first problem is reported */
   ps->entries++;
+  note_key_line(ps, section, name);
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
   if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
@@ -605,19 +628,23 @@ static int build_params(parser *ps) {
       other_system(ps, fw_param_name(pv->spec->key));
       return -1;
     }
-    if (st != FW_OK) {
-      const char *msg = fw_params_errmsg(cf->prm);
-      if (msg[0] != '\0') /* the library's message names key and value */
-        fail(ps, "%s", msg);
-      else
-        fail(ps, "%s = %s: %s", fw_param_name(pv->spec->key), pv->text,
-             fw_strerror(st));
-      return -1;
-    }
     cf->inputs[cf->n_inputs].name = fw_param_name(pv->spec->key);
     cf->inputs[cf->n_inputs].value = pv->value;
     cf->inputs[cf->n_inputs].line = pv->line;
     cf->n_inputs++;
+    if (st != FW_OK) {
+      const char *msg = fw_params_errmsg(cf->prm);
+      if (msg[0] != '\0') { /* the library's message names key and value */
+        snprintf(ps->err, ps->errlen, "%s", msg);
+        case_file_locate(cf, ps->err, ps->errlen);
+        if (strncmp(ps->err, "line ", 5) != 0) /* the key's own line */
+          fail(ps, "%s", msg);
+      } else {
+        fail(ps, "%s = %s: %s", fw_param_name(pv->spec->key), pv->text,
+             fw_strerror(st));
+      }
+      return -1;
+    }
   }
   return 0;
 }
@@ -655,8 +682,46 @@ static void profile_refused(parser *ps) {
     snprintf(ps->err + n, ps->errlen - n, "%s", way_out);
 }
 
-/* symmetrize and monotone = yes: the points made into a profile table. */
+/* A trace across the whole pad without symmetrize = yes: refused with the
+ * key that folds it. */
+static int full_trace(parser *ps) {
+  size_t lo, n = ps->px.n;
+  const char *len = ps->cf->units == FW_UNITS_SI ? " m" : " R";
+  char where[1100] = "[profile]";
+  if (ps->symmetrize || !profile_looks_full(&ps->px, &ps->pf, &lo))
+    return 0;
+  if (ps->table_line && lo < ps->plines.n)
+    snprintf(where, sizeof where, "[profile] table = %s, lines %.0f to "
+             "%.0f", ps->table, ps->plines.v[0], ps->plines.v[n - 1]);
+  snprintf(ps->err, ps->errlen, "%s: f falls from %.4g%s at x = %.4g%s to "
+           "%.4g%s at x = %.4g%s and rises again to %.4g%s at x = %.4g%s: "
+           "a trace across the whole pad; symmetrize = yes in [profile] "
+           "folds it about its middle%s", where, ps->pf.v[0], len,
+           ps->px.v[0], len, ps->pf.v[lo], len, ps->px.v[lo], len,
+           ps->pf.v[n - 1], len, ps->px.v[n - 1], len,
+           ps->monotone ? " (monotone = yes alone would flatten its falling "
+                          "half)" : "");
+  return -1;
+}
+
+/* smooth = cutoff: the filter, or why not. */
+static int smooth_profile(parser *ps) {
+  int rc = profile_smooth(&ps->px, &ps->pf, ps->smooth * ps->x_scale);
+  if (rc == -2)
+    snprintf(ps->err, ps->errlen, "out of memory");
+  else if (rc != 0)
+    snprintf(ps->err, ps->errlen, "line %d: [profile] smooth = %g: too "
+             "short for the spacing of the points (%.3g on average; each "
+             "point needs 2 others within the cutoff): give a cutoff of 10 "
+             "to 30 times the spacing", ps->smooth_line, ps->smooth,
+             ps->cf->table.spacing);
+  return rc == 0 ? 0 : -1;
+}
+
+/* symmetrize, smooth and monotone: the points made into a profile table. */
 static int fix_profile(parser *ps) {
+  if (full_trace(ps) != 0)
+    return -1;
   if (ps->symmetrize) {
     long bad = profile_symmetrize(&ps->px, &ps->pf, &ps->plines);
     if (bad == -2) {
@@ -678,10 +743,20 @@ static int fix_profile(parser *ps) {
       return -1;
     }
   }
-  if (ps->monotone && isnan(profile_monotone(&ps->pf))) {
+  /* with smooth, the isotonic fit first, its steps then rounded by the
+   * filter, and the fit again where the filter left a dip */
+  double step = 0.0;
+  if (ps->monotone && ps->smooth > 0)
+    step = profile_monotone(&ps->pf);
+  if (!isnan(step) && ps->smooth > 0 && smooth_profile(ps) != 0)
+    return -1;
+  if (!isnan(step) && ps->monotone)
+    step = fmax(step, profile_monotone(&ps->pf));
+  if (isnan(step)) {
     snprintf(ps->err, ps->errlen, "out of memory");
     return -1;
   }
+  ps->cf->table.monotone_step = step;
   return 0;
 }
 
@@ -696,6 +771,8 @@ static void set_table_span(parser *ps) {
   t->x_flat = ps->px.v[k];
   t->x_scale = ps->x_scale;
   t->f_scale = ps->f_scale;
+  t->monotone = ps->monotone;
+  t->smooth = ps->smooth;
 }
 
 /* The table of [profile] into the parameter set: its points from the CSV
@@ -703,14 +780,17 @@ static void set_table_span(parser *ps) {
 static int build_profile(parser *ps) {
   int given = ps->table_line || ps->x_line || ps->f_line;
   if (!ps->profile_table) {
-    if (given)
-      snprintf(ps->err, ps->errlen,
-               "[profile] needs profile = table in [case]");
+    if (given) {
+      ps->line = ps->table_line ? ps->table_line
+                 : ps->x_line   ? ps->x_line
+                                : ps->f_line;
+      fail(ps, "[profile] needs profile = table in [case]");
+    }
     return given ? -1 : 0;
   }
   if (ps->table_line && (ps->x_line || ps->f_line)) {
-    snprintf(ps->err, ps->errlen,
-             "[profile]: give table = FILE or the lists x, f, not both");
+    ps->line = ps->x_line ? ps->x_line : ps->f_line;
+    fail(ps, "[profile]: give table = FILE or the lists x, f, not both");
     return -1;
   }
   if (ps->table_line) {
@@ -725,24 +805,29 @@ static int build_profile(parser *ps) {
                           &ps->plines, ps->err, ps->errlen) != 0)
       return -1;
     if (ps->px.n == 0) {
-      snprintf(ps->err, ps->errlen, "[profile] table = %s: the file has no "
-               "points", ps->table);
+      ps->line = ps->table_line;
+      fail(ps, "[profile] table = %s: the file has no points", ps->table);
       return -1;
     }
   } else if (!ps->x_line || !ps->f_line) {
-    snprintf(ps->err, ps->errlen,
-             "profile = table needs [profile] table = FILE, or x and f");
+    ps->line = case_file_key_line(ps->cf, "case", "profile");
+    fail(ps, "profile = table needs [profile] table = FILE, or x and f");
     return -1;
   } else if (ps->px.n != ps->pf.n) {
-    snprintf(ps->err, ps->errlen, "[profile]: x has %zu entries, f has %zu",
-             ps->px.n, ps->pf.n);
+    ps->line = ps->f_line;
+    fail(ps, "[profile]: x has %zu entries, f has %zu", ps->px.n, ps->pf.n);
     return -1;
   }
   if ((ps->x_unit_line || ps->f_unit_line) && ps->cf->units != FW_UNITS_SI) {
-    snprintf(ps->err, ps->errlen, "[profile] x_unit and f_unit need "
-             "units = si (dimensionless tables are in x/R, f/R)");
+    ps->line = ps->x_unit_line ? ps->x_unit_line : ps->f_unit_line;
+    fail(ps, "[profile] x_unit and f_unit need units = si (dimensionless "
+         "tables are in x/R, f/R)");
     return -1;
   }
+  ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
+                                              ps->px.v[0]) /
+                                             (double)(ps->px.n - 1)
+                                       : 0.0;
   scale(&ps->px, ps->x_scale);
   scale(&ps->pf, ps->f_scale);
   if (fix_profile(ps) != 0)
@@ -857,14 +942,6 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   return rc;
 }
 
-/* A NUL byte in the first kilobytes: not a text file. */
-static int looks_binary(FILE *fp) {
-  char buf[4096];
-  size_t n = fread(buf, 1, sizeof buf, fp);
-  rewind(fp);
-  return memchr(buf, '\0', n) != NULL;
-}
-
 int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   int rc;
@@ -873,7 +950,7 @@ int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
     snprintf(err, errlen, "cannot open: %s", strerror(errno));
     return -1;
   }
-  if (looks_binary(fp)) {
+  if (file_looks_binary(fp)) {
     memset(cf, 0, sizeof *cf);
     fclose(fp);
     snprintf(err, errlen, "not a text file: a case file is an INI text "
@@ -889,6 +966,96 @@ void case_file_free(case_file *cf) {
   fw_params_destroy(cf->prm);
   free(cf->report);
   memset(cf, 0, sizeof *cf);
+}
+
+int case_file_key_line(const case_file *cf, const char *section,
+                       const char *name) {
+  for (size_t i = 0; i < cf->n_key_lines; i++)
+    if ((section == NULL || strcmp(cf->key_lines[i].section, section) == 0) &&
+        strcmp(cf->key_lines[i].name, name) == 0)
+      return cf->key_lines[i].line;
+  return 0;
+}
+
+/* The value of key name as read from [case] or [solver], or NULL. */
+static const case_input *input_of(const case_file *cf, const char *name) {
+  for (size_t i = 0; i < cf->n_inputs; i++)
+    if (strcmp(cf->inputs[i].name, name) == 0)
+      return &cf->inputs[i];
+  return NULL;
+}
+
+/* Every "name = <number>" in msg whose number is a value of the file,
+ * written as the shortest form that reads back (0.59999999999999998 as
+ * 0.6), into out. */
+static void short_values(const case_file *cf, const char *msg, char *out,
+                         size_t cap) {
+  const char *p = msg;
+  size_t n = 0;
+  out[0] = '\0';
+  while (*p != '\0' && n + 1 < cap) {
+    const char *eq = strstr(p, " = ");
+    const char *name = eq;
+    if (eq == NULL)
+      break;
+    while (name > msg && (isalnum((unsigned char)name[-1]) || name[-1] == '_'))
+      name--;
+    char key[32], *end, buf[32];
+    size_t len = (size_t)(eq - name);
+    double v = strtod(eq + 3, &end);
+    const case_input *in = NULL;
+    if (len > 0 && len < sizeof key && end != eq + 3) {
+      memcpy(key, name, len);
+      key[len] = '\0';
+      in = input_of(cf, key);
+    }
+    if (in != NULL && v == in->value) {
+      snprintf(buf, sizeof buf, "%.15g", v);
+      if (strtod(buf, NULL) != v)
+        number_format(buf, sizeof buf, v);
+      n += (size_t)snprintf(out + n, cap - n, "%.*s%s", (int)(eq + 3 - p), p,
+                            buf);
+      p = end;
+    } else {
+      n += (size_t)snprintf(out + n, cap - n, "%.*s", (int)(eq + 3 - p), p);
+      p = eq + 3;
+    }
+  }
+  if (n + 1 < cap)
+    snprintf(out + n, cap - n, "%s", p);
+}
+
+void case_file_locate(const case_file *cf, char *msg, size_t cap) {
+  const char *section = NULL, *p = msg;
+  char name[32], out[2 * CLI_ERR_LEN];
+  size_t len;
+  int line;
+  if (strncmp(msg, "line ", 5) == 0)
+    return;
+  if (strncmp(msg, "report entry ", 13) == 0 &&
+      (line = case_file_key_line(cf, "solver", "report")) != 0) {
+    snprintf(out, sizeof out, "line %d: %s", line, msg);
+    snprintf(msg, cap, "%s", out);
+    return;
+  }
+  if (strncmp(p, "[fatigue] ", 10) == 0) {
+    section = "fatigue";
+    p += 10;
+  } else if (strncmp(p, "[profile] ", 10) == 0) {
+    section = "profile";
+    p += 10;
+  }
+  len = strspn(p, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                  "0123456789_");
+  if (len == 0 || len >= sizeof name || strncmp(p + len, " = ", 3) != 0)
+    return;
+  memcpy(name, p, len);
+  name[len] = '\0';
+  line = case_file_key_line(cf, section, name);
+  if (line == 0)
+    return;
+  short_values(cf, msg, out, sizeof out);
+  snprintf(msg, cap, "line %d: %s", line, out);
 }
 
 size_t case_file_n_records(const case_file *cf) {

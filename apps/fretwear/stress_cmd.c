@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <ini.h>
 
@@ -24,7 +25,9 @@
 #include "fretwear.h"
 #include "number_format.h"
 #include "output.h"
+#include "plausibility.h"
 #include "profile_input.h"
+#include "run.h"
 #include "stress_cmd.h"
 #include "table_hint.h"
 
@@ -74,15 +77,23 @@ static int read_fatigue(const char *path, const case_file *cf,
     snprintf(err, errlen, "cannot read the file");
     return -1;
   }
+  if (fs->err[0] == '\0' && fs->L <= 0)
+    snprintf(fs->err, sizeof fs->err, "[fatigue] L = %g: L must be > 0 (the "
+             "critical distance, in the case's length unit%s)", fs->L,
+             cf->units == FW_UNITS_SI ? ": m" : "");
+  if (fs->err[0] == '\0' && fs->sigma_y <= 0)
+    snprintf(fs->err, sizeof fs->err, "[fatigue] sigma_y = %g: sigma_y must "
+             "be > 0 (the yield stress, in the case's stress unit%s)",
+             fs->sigma_y, cf->units == FW_UNITS_SI ? ": Pa" : "");
+  if (fs->err[0] == '\0' && cf->units == FW_UNITS_SI && !isnan(fs->nu))
+    snprintf(fs->err, sizeof fs->err, "[fatigue] nu = %g: an SI case's nu "
+             "is [case] nu (remove nu from [fatigue])", fs->nu);
   if (fs->err[0] != '\0') {
     snprintf(err, errlen, "%s", fs->err);
+    case_file_locate(cf, err, errlen);
     return -1;
   }
   if (cf->units == FW_UNITS_SI) {
-    if (!isnan(fs->nu)) {
-      snprintf(err, errlen, "[fatigue] nu: an SI case's nu is [case] nu");
-      return -1;
-    }
     fw_params_get(cf->prm, FW_NU, &fs->nu);
   } else if (isnan(fs->nu)) {
     snprintf(err, errlen,
@@ -169,13 +180,14 @@ typedef struct {
   const char *path, *points, *out;
   double N;
   int has_N;
+  int progress; /* --progress: the progress line also off a terminal */
   long instants;
 } cycle_options;
 
 static int usage(const char *cmd, const char *what) {
   fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
-          "--points POINTS.csv --out OUT.csv%s\n", cmd, what, cmd,
-          strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
+          "--points POINTS.csv --out OUT.csv%s [--progress]\n", cmd, what,
+          cmd, strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
   return EXIT_USAGE;
 }
 
@@ -196,6 +208,7 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 static const char STRESS_HELP[] =
     "usage: fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
     "[--instants M]\n"
+    "       [--progress]\n"
     "\n"
     "Runs the case to N cycles (0: the unworn contact; inf: the closed-form\n"
     "asymptote) and writes the stresses at the points of POINTS.csv (header\n"
@@ -206,10 +219,13 @@ static const char STRESS_HELP[] =
     "-Q*) or reload (-Q* to +Q*); Q in the case's load unit (N/m in SI);\n"
     "stresses in its stress unit (Pa in SI), tension positive, plane strain\n"
     "(syy = nu (sxx + szz); nu is an SI case's nu, or [fatigue] nu in a\n"
-    "dimensionless case).\n";
+    "dimensionless case).\n"
+    "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
 
 static const char FATIGUE_HELP[] =
     "usage: fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
+    "       [--progress]\n"
     "\n"
     "Runs the case to N cycles and evaluates, at each point of POINTS.csv\n"
     "(header x,z), the critical-plane parameters over the load cycle (21\n"
@@ -222,7 +238,9 @@ static const char FATIGUE_HELP[] =
     "criterion whose constants are not given is left out: its cells are\n"
     "empty (the columns stay).\n"
     "OUT.csv: x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,\n"
-    "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n";
+    "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n"
+    "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
 
 static int is_help_option(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
@@ -260,6 +278,8 @@ static int parse_options(int argc, char **argv, int instants,
       o->instants = strtol(v, &end, 10);
       if (end == v || *end != '\0' || o->instants < 2 || o->instants > 100000)
         return usage(cmd, "--instants: a whole number from 2 to 100000");
+    } else if (strcmp(argv[i], "--progress") == 0) {
+      o->progress = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       fprintf(stderr, "fretwear %s: unknown option %s\n", cmd, argv[i]);
       return usage(cmd, "see the usage");
@@ -314,6 +334,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  plausibility_warn_inputs(o->path, &r->cf, stderr);
   if (out_open(&r->out, o->out, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s (nothing was run)\n", err);
     cycle_run_free(r);
@@ -322,14 +343,19 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));
+    case_file_locate(&r->cf, msg, sizeof msg);
+    plausibility_mesh_hint(&r->cf, msg, sizeof msg);
     table_hint(&r->cf, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
-  if (o->N > 0 && (st = fw_advance(r->c, o->N)) != FW_OK) {
-    fprintf(stderr, "fretwear: %s: fw_advance to N = %g: %s\n", o->path,
-            o->N, fw_case_errmsg(r->c));
+  run_options ro = {NULL, o->progress ? 2 : isatty(2)};
+  if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
+    char msg[2 * CLI_ERR_LEN];
+    snprintf(msg, sizeof msg, "%s", err);
+    table_hint(&r->cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
@@ -365,6 +391,15 @@ static double load_ratio(int branch, long j, long M) {
   return branch == FW_BRANCH_UNLOAD ? r : -r;
 }
 
+/* The library refused the fatigue or stress request: its message, at the
+ * line of the key it is about ([fatigue] nu, ...). */
+static void cycle_refused(const cycle_options *o, const cycle_run *r) {
+  char msg[2 * CLI_ERR_LEN];
+  snprintf(msg, sizeof msg, "%s", fw_case_errmsg(r->c));
+  case_file_locate(&r->cf, msg, sizeof msg);
+  fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
+}
+
 int cmd_stress(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
@@ -381,7 +416,7 @@ int cmd_stress(int argc, char **argv) {
   int st = fw_cycle_get_stress_history(r.c, M, r.fs.nu, r.n, r.x, r.z, out);
   FILE *fp = r.out.fp;
   if (st != FW_OK) {
-    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    cycle_refused(&o, &r);
     rc = EXIT_REFUSED;
   } else {
     static const char *const names[2] = {"unload", "reload"};
@@ -418,19 +453,26 @@ static unsigned fatigue_criteria(const char *path, const case_file *cf,
                                  const fatigue_section *fs) {
   unsigned which = FW_FATIGUE_SWT;
   if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
+  char msg[2 * CLI_ERR_LEN];
   if (isnan(fs->k_fs) != isnan(fs->sigma_y)) {
-    fprintf(stderr, "fretwear: %s: [fatigue] %s is given without %s "
-            "(Fatemi-Socie needs both; leave both out for SWT and Findley "
-            "only)\n", path, isnan(fs->k_fs) ? "sigma_y" : "k_fs",
-            isnan(fs->k_fs) ? "k_fs" : "sigma_y");
+    snprintf(msg, sizeof msg, "[fatigue] %s = %g is given without %s "
+             "(Fatemi-Socie needs both; leave both out for SWT and Findley "
+             "only)", isnan(fs->k_fs) ? "sigma_y" : "k_fs",
+             isnan(fs->k_fs) ? fs->sigma_y : fs->k_fs,
+             isnan(fs->k_fs) ? "k_fs" : "sigma_y");
+    case_file_locate(cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", path, msg);
     return 0;
   }
   if (!isnan(fs->k_fs)) which |= FW_FATIGUE_FATEMI_SOCIE;
   if (cf->units == FW_UNITS_SI && !isnan(fs->sigma_y) &&
-      fs->sigma_y < SIGMA_Y_MPA_HINT)
-    fprintf(stderr, "fretwear: %s: warning: [fatigue] sigma_y = %g Pa is "
-            "below %g Pa: in an SI case sigma_y is in Pa (800 MPa is "
-            "sigma_y = 8e8)\n", path, fs->sigma_y, SIGMA_Y_MPA_HINT);
+      fs->sigma_y < SIGMA_Y_MPA_HINT) {
+    snprintf(msg, sizeof msg, "[fatigue] sigma_y = %g Pa is below %g Pa: in "
+             "an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)",
+             fs->sigma_y, SIGMA_Y_MPA_HINT);
+    case_file_locate(cf, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: warning: %s\n", path, msg);
+  }
   return which;
 }
 
@@ -469,7 +511,7 @@ int cmd_fatigue(int argc, char **argv) {
        fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK ||
        (has_L && fw_fatigue_critical_distance(r.c, &k, M, r.fs.L, 90.0, r.n,
                                               r.x, r.z, cd) != FW_OK))) {
-    fprintf(stderr, "fretwear: %s: %s\n", o.path, fw_case_errmsg(r.c));
+    cycle_refused(&o, &r);
     rc = EXIT_REFUSED;
   }
   FILE *fp = r.out.fp;

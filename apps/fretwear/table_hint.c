@@ -68,11 +68,42 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
           "the table's flat centre to a(0) is");
   replace(msg, cap, " (a larger P or a smaller d widens it)",
           " (a larger P widens it)");
+  if (t->monotone && (strncmp(msg, "stepping", 8) == 0 ||
+                      strstr(msg, "even blocks of") != NULL)) {
+    /* the stepping gave up on the staircase of an isotonic fit */
+    if (t->smooth > 0)
+      snprintf(text, sizeof text, "; the trace was filtered with smooth = "
+               "%g and made non-decreasing (steps up to %.3g%s): a longer "
+               "cutoff (smooth in [profile]) rounds the steps more",
+               t->smooth, t->monotone_step, len);
+    else
+      snprintf(text, sizeof text, "; monotone = yes made the noise of the "
+               "trace into steps (up to %.3g%s), which the stepping cannot "
+               "follow: filter the trace with smooth = CUTOFF in [profile], "
+               "the cutoff wavelength in the unit of x, e.g. 10 to 30 times "
+               "the spacing of the points (here %.3g%s: smooth = %.2g)",
+               t->monotone_step, len, t->spacing,
+               si ? (t->x_scale == 1.0 ? " m" : t->x_scale == 1e-3 ? " mm"
+                                                                  : " um")
+                  : " R",
+               25 * t->spacing);
+    append(msg, cap, text);
+  }
   snprintf(text, sizeof text, "; the profile table spans x = 0 to %.4g%s "
            "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
            "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
   append(msg, cap, text);
-  if (!si) return;
+  if (table_unit_fix(cf, 0, text, sizeof text)) {
+    append(msg, cap, "; ");
+    append(msg, cap, text);
+  }
+}
+
+int table_unit_fix(const case_file *cf, int outside_only, char *text,
+                   size_t cap) {
+  const case_table *t = &cf->table;
+  char part[128];
+  if (!cf->profile_table || cf->units != FW_UNITS_SI) return 0;
   /* x: the size of a pad; f: a small mean slope over the x so found. */
   int ux = unit_of(t->x_scale), uf = unit_of(t->f_scale);
   int gx = likely_unit(t->x_max / t->x_scale, 1.0, PAD_X_MIN, PAD_X_MAX);
@@ -81,20 +112,27 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
                                        SLOPE_MIN, SLOPE_MAX)
                          : -1;
   int fix_x = gx >= 0 && gx != ux, fix_f = gf >= 0 && gf != uf;
-  if (!fix_x && !fix_f) return;
-  append(msg, cap, "; for the size of a contact pad");
+  if (outside_only) {
+    /* only a unit whose table is no pad at all */
+    fix_x = fix_x && !(t->x_max >= PAD_X_MIN && t->x_max <= PAD_X_MAX);
+    fix_f = fix_f && !(t->f_rise / x_m >= SLOPE_MIN &&
+                       t->f_rise / x_m <= SLOPE_MAX);
+  }
+  if (!fix_x && !fix_f) return 0;
+  snprintf(text, cap, "for the size of a contact pad");
   if (fix_x) {
-    snprintf(text, sizeof text, ", x looks like %s (%s%s)", UNIT_NAME[gx],
+    snprintf(part, sizeof part, ", x looks like %s (%s%s)", UNIT_NAME[gx],
              gx == 0 ? "remove x_unit" : "write x_unit = ",
              gx == 0 ? "" : UNIT_NAME[gx]);
-    append(msg, cap, text);
+    append(text, cap, part);
   }
   if (fix_f) {
-    snprintf(text, sizeof text, "%s %s (%s%s)",
+    snprintf(part, sizeof part, "%s %s (%s%s)",
              fix_x ? " and f like" : ", f looks like", UNIT_NAME[gf],
              gf == 0 ? "remove f_unit" : "write f_unit = ",
              gf == 0 ? "" : UNIT_NAME[gf]);
-    append(msg, cap, text);
+    append(text, cap, part);
   }
-  append(msg, cap, " in [profile]");
+  append(text, cap, " in [profile]");
+  return 1;
 }

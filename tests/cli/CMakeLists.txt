@@ -32,14 +32,15 @@ cli_run(small_table dimensionless ON)
 set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
 
-# cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]):
-# args and substrings are '|'-separated.
+# cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]
+#            [NOT_STDERR <substrings>]): args and substrings are
+# '|'-separated; NOT_STDERR's must not be on stderr.
 function(cli_expect name rc args)
-  cmake_parse_arguments(X "" "STDOUT;STDERR" "" ${ARGN})
+  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR" "" ${ARGN})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}" -DRC=${rc}
             "-DSTDOUT_HAS=${X_STDOUT}" "-DSTDERR_HAS=${X_STDERR}"
-            -P ${DIR}/expect.cmake)
+            "-DSTDERR_LACKS=${X_NOT_STDERR}" -P ${DIR}/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endfunction()
@@ -50,7 +51,7 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
-cli_refused(q_gt_p "Q_bar = ")
+cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
@@ -79,11 +80,11 @@ cli_refused(rtol "line 12: rtol = 0: rtol must be >= 1e-12 and <= 0.5")
 cli_refused(dn_ratio "line 13: dN_ratio = -0.1: must be > 0")
 cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
-cli_refused(table_no_section "profile = table needs [profile] table = FILE")
-cli_refused(table_with_d "d_bar = 0.002")
+cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
+cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
 cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
 cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
-cli_refused(profile_section "[profile] needs profile = table")
+cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
 
@@ -137,7 +138,7 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -3e-07, below f = 3e-07 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
-cli_refused(table_full "[profile] table = ../small_pad_full.txt, line 5: profile table: point 1 has x = -0.0032|the table must start at the centre, x = 0 (the profile is symmetric)|a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
@@ -152,9 +153,9 @@ add_test(NAME cli.table_same_inline
           -P ${DIR}/check_same_rows.cmake)
 set_tests_properties(cli.table_traces cli.table_same_inline PROPERTIES
   LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
-cli_refused(table_empty "[profile] table = table_empty.txt: the file has no points")
+cli_refused(table_empty "line 14: [profile] table = table_empty.txt: the file has no points")
 cli_refused(columns "line 15: columns = '1': expected two different column numbers")
-cli_refused(x_unit_dimless "[profile] x_unit and f_unit need units = si")
+cli_refused(x_unit_dimless "line 12: [profile] x_unit and f_unit need units = si")
 # A profilometer export (tabs, three columns, mm and um, a header) gives
 # the numbers of the closed form (d is a knot); units and profile words in
 # capitals.
@@ -173,7 +174,7 @@ cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|
 cli_expect(help_commands 0 "--help"
   STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
-  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression")
+  STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
 cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
@@ -299,10 +300,10 @@ cli_expect(fatigue.swt_empty 0
   STDOUT "\n0,0,0,0,,,,,0\n")
 cli_expect(fatigue.sigma_y_mpa 0
   "fatigue|${DIR}/small_si_mpa.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.mpa.csv"
-  STDERR "warning: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
+  STDERR "warning: line 21: [fatigue] sigma_y = 800 Pa is below 100000 Pa: in an SI case sigma_y is in Pa (800 MPa is sigma_y = 8e8)")
 cli_expect(fatigue.half_fs 1
   "fatigue|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] k_fs is given without sigma_y (Fatemi-Socie needs both")
+  STDERR "line 20: [fatigue] k_fs = 0.5 is given without sigma_y (Fatemi-Socie needs both")
 cli_expect(fatigue.key 1
   "fatigue|${DIR}/refused/fatigue_key.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "unknown key 'k_findly' in [fatigue]")
@@ -316,3 +317,88 @@ cli_expect(help_fatigue 0 "fatigue|--help"
 cli_expect(stress.table_hint 1
   "stress|${DIR}/refused/table_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
   STDERR "for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
+
+# Messages in the keys of the user's unit system: an SI case's third body
+# is named by kt (Pa), not by the dimensionless kt_bar.
+cli_expect(fatigue.third_body_si 1
+  "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "tangential third-body stiffness (kt = 3.18e+11 Pa) is not computed" NOT_STDERR "kt_bar")
+
+# Every message about a key of the file names its line: the checks across
+# keys (Q_star against mu P), the mesh's (nodes), those of [fatigue]; a
+# value the library writes at full precision is written as in the file.
+cli_refused(q_star_mu_p "line 8: Q_star = 300000 must be < mu P = 300000 (Q_star >= mu P is gross slip: no stick zone)")
+cli_refused(nu_written "line 4: nu = 0.6: nu must be > -1 and < 0.5")
+cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
+foreach(key L sigma_y k_findley)
+  cli_expect(fatigue.line_${key} 1
+    "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+    STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = ")
+endforeach()
+# A binary file as the profile table: not a text file, not "no points".
+cli_refused(table_binary "${DIR}/refused/table_binary.png: not a text file (a table of points is text")
+# steady reached by the last report N: one row, state steady.
+add_test(NAME cli.steady_once
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_steady_once.ini
+          -DN=1000000 -P ${DIR}/check_steady_once.cmake)
+set_tests_properties(cli.steady_once PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# Measured traces: a full one without symmetrize is told so (also with
+# monotone = yes, which alone would flatten its falling half).
+cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from 1.12e-05 m at x = 0 m to -2e-06 m at x = 0.0011 m and rises again to 1.76e-05 m at x = 0.0064 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
+# A noisy trace: without smooth the isotonic fit is a staircase the
+# stepping gives up on, and the message names the cause and the key...
+cli_refused(table_staircase "stepping: fw_advance: |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
+# ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
+# within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
+# 6.9e-4 (c*) and 3.7e-2 (W(100)); the noise itself, 0.05 um on a rise of
+# 1 um at a(0), is what is left; unfiltered, at n = 60, W(1e4) is 56 % off,
+# and with smooth = 0.8 the filter's own error makes W 26 % too large).
+add_test(NAME cli.table_smooth
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DREF=${DIR}/small_si.ini
+          -DCASE=${DIR}/small_si_smooth.ini -DA_PPM=1000 -DW_PPM=50000
+          -P ${DIR}/check_close_rows.cmake)
+set_tests_properties(cli.table_smooth PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# Unit slips: a warning on stderr with the value in the unit it looks like
+# (the run goes on), and the unit of P named when the mesh cannot resolve
+# a very narrow contact.
+function(cli_slip name rc what)
+  set(file ${DIR}/slips/${name}.ini)
+  cli_expect(slip.${name} ${rc} "run|${file}" STDERR "fretwear: ${file}: ${what}")
+endfunction()
+cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)")
+cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 1 m, more than any contact pad's flat half-width; if d is in mm, it is d = 0.002 (m)")
+cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
+cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
+cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
+cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
+cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
+cli_slip(P_Nmm 1 "line 16: nodes = 60 is too few for this case: |raise nodes to 1588 or more; the contact is very narrow for its mesh: if it should not be, check the unit of P (line 7), N per metre of contact length: P = 600 N/m (600 N/mm would be P = 600000)")
+# The R that looks like mm is named, not P.
+cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
+cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
+  STDERR "warning: line 14: [profile] the table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre: for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]"
+  NOT_STDERR "unit of P")
+# Conservative: no hint on the shipped examples nor on the SI test cases.
+cli_expect(slip.none 0
+  "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"
+  STDOUT "| si_steel |" NOT_STDERR "warning")
+# The history plot's N axis: labels that do not collide.
+add_test(NAME cli.plot_tics
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DHISTORY=${DIR}/history_wide.csv
+          -DFAKE=${DIR}/fake_gnuplot -DWORKDIR=${WORK}/plot_tics
+          -P ${DIR}/check_plot_tics.cmake)
+set_tests_properties(cli.plot_tics PROPERTIES LABELS cli)
+# stress and fatigue show run's progress line (here forced off a terminal).
+cli_expect(fatigue.progress 0
+  "fatigue|${DIR}/small_si_fatigue.ini|--N|1000|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.progress.csv|--progress"
+  STDERR "fretwear: small_si_fatigue: N = 3 of 1000, a = |fretwear: small_si_fatigue: N = 1000 of 1000, a = 0.002335 m, ")
+cli_expect(stress.progress 0
+  "stress|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.progress.csv|--instants|2|--progress"
+  STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
+cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal")
+# A report entry the run cannot reach names the line of report.
+cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
