@@ -395,7 +395,7 @@ set_tests_properties(cli.plot_tics PROPERTIES LABELS cli)
 # stress and fatigue show run's progress line (here forced off a terminal).
 cli_expect(fatigue.progress 0
   "fatigue|${DIR}/small_si_fatigue.ini|--N|1000|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.progress.csv|--progress"
-  STDERR "fretwear: small_si_fatigue: N = 3 of 1000, a = |fretwear: small_si_fatigue: N = 1000 of 1000, a = 0.002335 m, ")
+  STDERR "fretwear: small_si_fatigue: N = 3 of 1000, a = |fretwear: small_si_fatigue: N = 1000 of 1000, a = 0.0023348 m, ")
 cli_expect(stress.progress 0
   "stress|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.progress.csv|--instants|2|--progress"
   STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
