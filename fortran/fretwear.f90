@@ -19,7 +19,7 @@ module fretwear
     FW_KW_BAR, FW_D_BAR, FW_KAPPA_BAR, FW_KT_BAR, FW_GAMMA, FW_MU, FW_E, FW_NU, &
     FW_R, FW_D, FW_P, FW_Q_STAR, FW_KW, FW_KAPPA, FW_KT, FW_NODES, FW_SCHEME, &
     FW_RTOL, FW_ATOL, FW_SCALAR_N_STEADY, FW_SCALAR_STEPS, FW_SCALAR_REJECTED, &
-    FW_SCALAR_ITERATIONS, FW_SCALAR_FACTORIZATIONS, &
+    FW_SCALAR_ITERATIONS, FW_SCALAR_FACTORIZATIONS, FW_SCALAR_NODES, &
     FW_ERROR_TIME, FW_ERROR_MESH, FW_ERROR_TOTAL, &
     FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, FW_FIELD_PRESSURE, FW_FIELD_SHEAR, &
     FW_FIELD_SLIP, FW_FIELD_WEAR, FW_FIELD_SIGMA_XX, FW_SCALAR_N, FW_SCALAR_A, &
@@ -53,6 +53,7 @@ module fretwear
     type(c_ptr) :: ptr = c_null_ptr
   contains
     procedure :: create => case_create
+    procedure :: create_for_mesh_tol => case_create_for_mesh_tol
     procedure :: step_cycle => case_step_cycle
     procedure :: step_block => case_step_block
     procedure :: advance => case_advance
@@ -210,6 +211,19 @@ contains
     integer(c_int) :: st
     call self%destroy()
     st = fw_case_create(prm%ptr, self%ptr)
+    call report(st, prm%errmsg(), ierr)
+  end subroutine
+
+  ! The case at N on a mesh chosen for a relative mesh error mesh_tol of
+  ! a(N) and W(N) (fw_case_create_for_mesh_tol).
+  subroutine case_create_for_mesh_tol(self, prm, N, mesh_tol, ierr)
+    class(fw_case_t), intent(inout) :: self
+    type(fw_params_t), intent(inout) :: prm
+    real(c_double), intent(in) :: N, mesh_tol
+    integer, intent(out), optional :: ierr
+    integer(c_int) :: st
+    call self%destroy()
+    st = fw_case_create_for_mesh_tol(prm%ptr, N, mesh_tol, self%ptr)
     call report(st, prm%errmsg(), ierr)
   end subroutine
 

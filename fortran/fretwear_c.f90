@@ -33,7 +33,7 @@ module fretwear_c
     FW_SCALAR_A0_DISCRETE = 11, FW_SCALAR_DN_LAST = 12, &
     FW_SCALAR_NEWTON_ITERS = 13, FW_SCALAR_N_STEADY = 14, FW_SCALAR_STEPS = 15, &
     FW_SCALAR_REJECTED = 16, FW_SCALAR_ITERATIONS = 17, &
-    FW_SCALAR_FACTORIZATIONS = 18
+    FW_SCALAR_FACTORIZATIONS = 18, FW_SCALAR_NODES = 19
   ! kinds of error estimate (fw_error_kind)
   integer(c_int), parameter :: FW_ERROR_TIME = 0, FW_ERROR_MESH = 1, &
     FW_ERROR_TOTAL = 2
@@ -99,6 +99,14 @@ module fretwear_c
       type(c_ptr), value :: prm
       type(c_ptr) :: out
       integer(c_int) :: fw_case_create
+    end function
+    function fw_case_create_for_mesh_tol(prm, N, mesh_tol, out) &
+        bind(C, name="fw_case_create_for_mesh_tol")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: prm
+      real(c_double), value :: N, mesh_tol
+      type(c_ptr) :: out
+      integer(c_int) :: fw_case_create_for_mesh_tol
     end function
     subroutine fw_case_destroy(c) bind(C, name="fw_case_destroy")
       import :: c_ptr

@@ -230,6 +230,24 @@ typedef struct fw_case fw_case;
  *                         failed (extreme P-bar, Q-bar near their bounds);
  *   FW_ERR_NOMEM. */
 FW_API int fw_case_create(fw_params *prm, fw_case **out);
+/* A case of prm on a mesh chosen for a tolerance on its mesh error at N:
+ * the case is run to N on meshes of n = 50, ... elements, each with its
+ * mesh-error companion (fw_estimate_mesh_error), until the mesh-error
+ * estimates of a(N) and of W(N), each relative to its value (W's once
+ * there is wear), are at most mesh_tol. The results converge at second
+ * order in n, so each next n is the last times sqrt(estimate / mesh_tol)
+ * (times 1.2, and at least 1.5 times the last); a mesh refused as too
+ * coarse for the case is doubled. Returns that case at N with its
+ * companion, so FW_ERROR_MESH and FW_ERROR_TOTAL can be read at once;
+ * FW_SCALAR_NODES tells the n. The whole search costs about 2 to 3 runs
+ * to N on the n it chooses (with the companions). prm's FW_NODES is not
+ * used, and prm is unchanged. Statuses: those of fw_case_create and
+ * fw_advance (the message names the n); FW_ERR_BAD_ARGUMENT (N not finite
+ * or < 0, mesh_tol not in (0, 1)); FW_ERR_MESH when even n = 2000 (the
+ * largest with a companion) does not meet mesh_tol (the message gives the
+ * least estimate reached and its n). Messages in fw_params_errmsg(prm). */
+FW_API int fw_case_create_for_mesh_tol(fw_params *prm, double N,
+                                       double mesh_tol, fw_case **out);
 /* Free; NULL is allowed. */
 FW_API void fw_case_destroy(fw_case *c);
 /* Last error of this case; owned by the case, "" when none. */
@@ -344,6 +362,8 @@ typedef enum {
                                   until it has been detected */
   FW_SCALAR_STEPS = 15,        /* accepted steps (cycles or blocks) so far */
   FW_SCALAR_REJECTED = 16,     /* blocks fw_advance rejected so far */
+  FW_SCALAR_NODES = 19,        /* mesh elements n (FW_NODES, or the n
+                                  fw_case_create_for_mesh_tol chose) */
   /* ---- diagnostic keys: values fixed, meaning may change */
   FW_SCALAR_P_MIN_RAW = 10,    /* min(0, min nodal p before clipping) over the
                                   unknown nodes (< 0 shows the

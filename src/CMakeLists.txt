@@ -11,7 +11,7 @@ set(FW_SOURCES
   # integrator: schemes, step control, error estimate, steady state, driver
   scheme.c control.c step_error.c steady.c integ.c driver.c
   # case: creation, stepping, results, error estimates
-  case_create.c case_step.c case_results.c estimate.c
+  case_create.c case_step.c case_results.c estimate.c mesh_tol.c
   # fatigue: tractions over the load cycle, stresses below the surface,
   # critical-plane parameters, and their case glue
   cycle.c subsurface.c critical_plane.c cycle_case.c)

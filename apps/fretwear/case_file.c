@@ -263,6 +263,17 @@ static int set_dN_max(parser *ps, const char *value) {
   return set_positive(ps, "dN_max", value, &ps->cf->dN_max);
 }
 
+/* nodes = auto: the relative mesh error of a(N) and W(N) to choose n for;
+ * the check that nodes = auto goes with it is in finish. */
+static int set_mesh_tol(parser *ps, const char *value) {
+  if (!set_positive(ps, "mesh_tol", value, &ps->cf->mesh_tol))
+    return 0;
+  if (ps->cf->mesh_tol >= 1.0)
+    return fail(ps, "mesh_tol = %s: must be < 1 (a relative error; 1e-3 is "
+                "0.1 %%)", value);
+  return 1;
+}
+
 /* The time scheme of the blocks: bdf2 (the default here: L-stable, so the
  * growing blocks never ring) or trapezoid (the paper's rule (6.3)). */
 static int set_scheme(parser *ps, const char *value) {
@@ -441,6 +452,7 @@ static const option_spec OPTIONS[] = {
     {"solver", "dN_max", set_dN_max},   {"solver", "scheme", set_scheme},
     {"solver", "stepping", set_stepping},
     {"solver", "mesh_error", set_mesh_error},
+    {"solver", "mesh_tol", set_mesh_tol},
 };
 #define N_OPTIONS (sizeof OPTIONS / sizeof OPTIONS[0])
 
@@ -570,6 +582,11 @@ static int on_entry(void *user, const char *section, const char *name,
     if (strcmp(section, OPTIONS[i].section) == 0 &&
         strcmp(name, OPTIONS[i].name) == 0)
       return handle_option(ps, i, value);
+  if (strcmp(section, "solver") == 0 && strcmp(name, "nodes") == 0 &&
+      strcasecmp(value, "auto") == 0) {
+    ps->cf->nodes_auto = 1;
+    return 1;
+  }
   spec = find_param(section, name);
   if (spec != NULL)
     return handle_param(ps, spec, value);
@@ -857,6 +874,20 @@ static int finish(parser *ps) {
              "example report = 1e3, 1e4, 1e5, 1e6");
     return -1;
   }
+  if (case_file_key_line(cf, "solver", "mesh_tol") != 0 && !cf->nodes_auto) {
+    snprintf(ps->err, ps->errlen, "line %d: mesh_tol is the tolerance of "
+             "nodes = auto: add nodes = auto, or leave mesh_tol out",
+             case_file_key_line(cf, "solver", "mesh_tol"));
+    return -1;
+  }
+  if (cf->nodes_auto && cf->n_report == 0) {
+    snprintf(ps->err, ps->errlen, "line %d: nodes = auto chooses the mesh "
+             "at the last report N: report needs a number of cycles (steady "
+             "and inf alone give none)",
+             case_file_key_line(cf, "solver", "nodes"));
+    return -1;
+  }
+  cf->mesh_error |= cf->nodes_auto; /* its estimates are reported */
   if (build_params(ps) != 0 || build_profile(ps) != 0)
     return -1;
   if (fw_params_get(cf->prm, FW_NODES, &v) == FW_ERR_MISSING_PARAM) {
@@ -920,6 +951,7 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   cf->units = FW_UNITS_DIMENSIONLESS;
   cf->dN_ratio = 0.02;
   cf->dN_max = HUGE_VAL;
+  cf->mesh_tol = 1e-3;
   cf->scheme = FW_SCHEME_BDF2;
   cf->adaptive = 1;
   set_name(cf, path);

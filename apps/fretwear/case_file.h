@@ -68,6 +68,10 @@ typedef struct {
   size_t n_key_lines;
   int adaptive;          /* stepping = adaptive (default): fw_advance */
   int mesh_error;        /* mesh_error = yes: estimate it at every report */
+  int nodes_auto;        /* nodes = auto: n chosen for mesh_tol (run.c);
+                            implies mesh_error */
+  double mesh_tol;       /* relative mesh error of a(N), W(N) (default
+                            1e-3; given: > 0, < 1, only with nodes = auto) */
   double dN_ratio;       /* stepping = growing: dN = max(1, dN_ratio * N) */
   double dN_max;         /* upper bound of dN (HUGE_VAL: none) */
   int scheme;            /* fw_scheme of the blocks (default BDF2) */

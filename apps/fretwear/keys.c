@@ -48,7 +48,10 @@ static const key_doc KEYS[] = {
      "on indented lines; logspace(FROM, TO, COUNT); then optionally steady "
      "(the end of the running-in) and inf (the asymptotic state)"},
     {"solver", "nodes", KEY_BOTH, "-", "200", "mesh elements n, a whole "
-     "number from 16 to 4000"},
+     "number from 16 to 4000, or auto: the least n found whose mesh-error "
+     "estimates of a(N) and W(N) at the last report N meet mesh_tol"},
+    {"solver", "mesh_tol", KEY_BOTH, "-", "1e-3", "nodes = auto: the "
+     "relative mesh error of a(N) and W(N) to meet, > 0 and < 1"},
     {"solver", "stepping", KEY_BOTH, "", "adaptive",
      "adaptive (blocks under error control) or growing (dN = dN_ratio N)"},
     {"solver", "rtol", KEY_BOTH, "-", "1e-4", "relative tolerance of a "

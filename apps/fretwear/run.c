@@ -570,10 +570,33 @@ static int run_created(runner *r) {
   return 0;
 }
 
+int run_choose_nodes(const case_file *cf, double N, char *err,
+                     size_t errlen) {
+  fw_case *c = NULL;
+  double n = 0;
+  if (!cf->nodes_auto)
+    return 0;
+  int st = fw_case_create_for_mesh_tol(cf->prm, N, cf->mesh_tol, &c);
+  if (st == FW_OK)
+    st = fw_get_scalar(c, FW_SCALAR_NODES, &n);
+  if (st == FW_OK)
+    st = fw_params_set(cf->prm, FW_NODES, n);
+  if (st != FW_OK) {
+    const char *msg = fw_params_errmsg(cf->prm);
+    snprintf(err, errlen, "nodes = auto: %s",
+             msg[0] != '\0' ? msg : fw_strerror(st));
+  }
+  fw_case_destroy(c);
+  return st == FW_OK ? 0 : -1;
+}
+
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen) {
   runner r;
   int st, rc;
+  if (run_choose_nodes(cf, cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0,
+                       err, errlen) != 0)
+    return -1;
   memset(res, 0, sizeof *res);
   memset(&r, 0, sizeof r);
   r.cf = cf;

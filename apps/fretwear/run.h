@@ -61,6 +61,11 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
 int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
                 double N, char *err, size_t errlen);
 
+/* nodes = auto: set cf's nodes to the n fw_case_create_for_mesh_tol
+ * chooses for cf's mesh_tol at N (nothing without nodes = auto). 0, or -1
+ * with the reason in err. */
+int run_choose_nodes(const case_file *cf, double N, char *err, size_t errlen);
+
 void run_result_free(run_result *res);
 
 /* "start", "report", "steady" or "inf". */

@@ -340,6 +340,11 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  if (run_choose_nodes(&r->cf, isfinite(o->N) ? o->N : 0, err, sizeof err)) {
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
   if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));

@@ -105,6 +105,8 @@ static cJSON *summary_json(const case_file *cf, const run_result *res) {
           NULL ||
       add_inputs(root, cf) != 0 || add_derived(root, cf) != 0 ||
       add_numbers(root, names, values, sizeof values / sizeof values[0]) ||
+      (cf->nodes_auto &&
+       cJSON_AddNumberToObject(root, "mesh_tol", cf->mesh_tol) == NULL) ||
       add_history(root, res) != 0) {
     cJSON_Delete(root);
     return NULL;

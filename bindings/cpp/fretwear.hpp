@@ -82,6 +82,14 @@ class contact_case {
     int st = fw_case_create(prm.get_c(), &c_);
     if (st != FW_OK) throw error(st, fw_params_errmsg(prm.get_c()));
   }
+  // The case at N on a mesh chosen for a relative mesh error mesh_tol of
+  // a(N) and W(N) (fw_case_create_for_mesh_tol).
+  static contact_case for_mesh_tol(params &prm, double N, double mesh_tol) {
+    fw_case *c = nullptr;
+    int st = fw_case_create_for_mesh_tol(prm.get_c(), N, mesh_tol, &c);
+    if (st != FW_OK) throw error(st, fw_params_errmsg(prm.get_c()));
+    return contact_case(c);
+  }
   contact_case(contact_case &&o) noexcept : c_(std::exchange(o.c_, nullptr)) {}
   contact_case &operator=(contact_case &&o) noexcept {
     std::swap(c_, o.c_);
@@ -226,6 +234,7 @@ class contact_case {
   }
 
  private:
+  explicit contact_case(fw_case *c) : c_(c) {}
   void check(int st) {
     if (st != FW_OK) throw error(st, fw_case_errmsg(c_));
   }

@@ -330,6 +330,13 @@ cli_expect(fatigue.third_body_si 1
 cli_refused(q_star_mu_p "line 8: Q_star = 300000 must be < mu P = 300000 (Q_star >= mu P is gross slip: no stick zone)")
 cli_refused(nu_written "line 4: nu = 0.6: nu must be > -1 and < 0.5")
 cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
+# nodes = auto: n chosen for mesh_tol at the last report N (75 for 1 % at
+# N = 1e3), with the mesh error in every estimate; its refusals.
+cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
+  STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|75,")
+cli_refused(mesh_tol_alone "line 12: mesh_tol is the tolerance of nodes = auto: add nodes = auto, or leave mesh_tol out")
+cli_refused(auto_steady "line 11: nodes = auto chooses the mesh at the last report N")
+cli_refused(mesh_tol_range "line 12: mesh_tol = 2: must be < 1")
 foreach(key L sigma_y k_findley)
   cli_expect(fatigue.line_${key} 1
     "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"

@@ -69,6 +69,26 @@ int main() {
   fw_get_half_width(c, &a);
   EXPECT(cs.scalar(FW_SCALAR_A) == a);
   EXPECT(cs.nodes().size() > 2 && cs.nodes().back() == a);
+  // the mesh chosen for a tolerance, the same n and a(N) through both
+  {
+    fretwear::contact_case ct = fretwear::contact_case::for_mesh_tol(prm, 1e3, 1e-2);
+    fw_case *cc = nullptr;
+    EXPECT(fw_case_create_for_mesh_tol(prm.get_c(), 1e3, 1e-2, &cc) == FW_OK);
+    double n = 0, ac = 0;
+    fw_get_scalar(cc, FW_SCALAR_NODES, &n);
+    fw_get_half_width(cc, &ac);
+    EXPECT(ct.scalar(FW_SCALAR_NODES) == n && n >= 50);
+    EXPECT(ct.scalar(FW_SCALAR_A) == ac);
+    fw_case_destroy(cc);
+    bool refused = false;
+    try {
+      fretwear::contact_case::for_mesh_tol(prm, 1e3, 2.0);
+    } catch (const fretwear::error &e) {
+      refused = e.status() == FW_ERR_BAD_ARGUMENT &&
+                std::strstr(e.what(), "mesh_tol") != nullptr;
+    }
+    EXPECT(refused);
+  }
   // adaptive blocks and the error estimates, the same through both
   cs.advance(5e3);
   EXPECT(fw_advance(c, 5e3) == FW_OK);

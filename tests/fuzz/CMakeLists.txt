@@ -9,7 +9,7 @@ add_executable(fuzz_case_file fuzz_case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/profile_input.c)
 target_include_directories(fuzz_case_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/fretwear)
 target_compile_definitions(fuzz_case_file PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(fuzz_case_file PRIVATE fretwear PkgConfig::INIH m)
+target_link_libraries(fuzz_case_file PRIVATE fretwear PkgConfig::INIH GSL::gsl m)
 add_executable(fuzz_params fuzz_params.c)
 target_link_libraries(fuzz_params PRIVATE fretwear m)
 foreach(t fuzz_case_file fuzz_params)

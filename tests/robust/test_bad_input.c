@@ -383,7 +383,7 @@ static void test_scalar_nodes_step(void **state) {
   snap(c, &before);
   double v = NAN;
   size_t n = 0;
-  const int badk[] = {-1, 19, 99, 1 << 30};
+  const int badk[] = {-1, 20, 99, 1 << 30};
   quiet q = quiet_begin();
   for (size_t i = 0; i < sizeof badk / sizeof badk[0]; i++) {
     char num[40];

@@ -657,7 +657,7 @@ static void test_getter_arguments(void **state) {
   assert_int_equal(fw_get_field(c, (fw_field)-1, 3, x, v), FW_ERR_BAD_ARGUMENT);
   assert_int_equal(fw_get_asymptotic_field(c, (fw_field)9, 3, x, v), FW_ERR_BAD_ARGUMENT);
   double s;
-  assert_int_equal(fw_get_scalar(c, (fw_scalar)19, &s), FW_ERR_BAD_ARGUMENT);
+  assert_int_equal(fw_get_scalar(c, (fw_scalar)20, &s), FW_ERR_BAD_ARGUMENT);
   assert_int_equal(fw_get_scalar(c, (fw_scalar)-1, &s), FW_ERR_BAD_ARGUMENT);
   assert_int_equal(fw_get_scalar(c, FW_SCALAR_A, NULL), FW_ERR_NULL);
   assert_int_equal(fw_get_half_width(c, NULL), FW_ERR_NULL);
