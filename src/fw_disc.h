@@ -222,6 +222,13 @@ int fw_contact_solve(fw_disc *d, const fw_fields *cs, fw_fields *trial,
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
 #define FW_EDGE0_FRACTION 0.5
+/* ... but not below FW_EDGE0_MIN of a(0): a shorter element loses digits
+ * in the kernel's divided differences (fw_newton_floor), and measured on a
+ * nearly flat pad at n = 1600 (last element 5.6e-8 of a(0)), Newton's
+ * solutions of N = 0 and of the first step then differ by 4e-7 of a, which
+ * the step control reads as a time error no block is short enough to
+ * pass */
+#define FW_EDGE0_MIN 1e-5
 
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,

@@ -137,11 +137,41 @@ static void test_ends_exactly(void **state) {
   fw_case_destroy(c);
 }
 
+/* A nearly flat steel pad (R = 50 mm, d = 2 mm, P = 600 N/m: a(0) - d =
+ * 1.7e-3 a(0)) on the 1600 elements its mesh needs: the first block starts
+ * where the initial contact ended (a(dN) - a(0) -> 0 with dN; measured
+ * 9e-14 m at dN = 1e-3, 4e-11 of a) and the run goes on. An initial edge
+ * element of half the mesh's last element (5.6e-8 of a(0) here, below
+ * FW_EDGE0_MIN) made Newton's N = 0 and first-step solutions differ by
+ * 4.4e-7 of a, and fw_advance gave up at N = 0 with 31 blocks rejected. */
+static void test_first_block_continuous(void **state) {
+  (void)state;
+  fw_params *p = NULL;
+  assert_int_equal(fw_params_create(FW_UNITS_SI, &p), FW_OK);
+  const fw_param k[] = {FW_E, FW_NU, FW_R, FW_D, FW_P, FW_Q_STAR, FW_MU,
+                        FW_KW, FW_GAMMA, FW_NODES, FW_SCHEME};
+  const double v[] = {210e9, 0.3, 0.05, 0.002, 600, 180, 0.5, 5.5e-13, 0,
+                      1600, FW_SCHEME_BDF2};
+  for (size_t i = 0; i < sizeof k / sizeof k[0]; i++)
+    assert_int_equal(fw_params_set(p, k[i], v[i]), FW_OK);
+  fw_case *c = NULL;
+  assert_int_equal(fw_case_create(p, &c), FW_OK);
+  double a0 = fwt_scalar(c, FW_SCALAR_A);
+  assert_int_equal(fw_step_block(c, 1e-3), FW_OK);
+  double jump = fabs(fwt_scalar(c, FW_SCALAR_A) - a0) / a0;
+  print_message("first block dN = 1e-3: a moved %.2e of a(0)\n", jump);
+  assert_true(jump <= 1e-9);
+  assert_int_equal(fw_advance(c, 1e3), FW_OK);
+  fw_case_destroy(c);
+  fw_params_destroy(p);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rows),
       cmocka_unit_test(test_no_slip),
       cmocka_unit_test(test_ends_exactly),
+      cmocka_unit_test(test_first_block_continuous),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
