@@ -15,15 +15,19 @@
  *                     = [x^3/3 - d x^2/2 - M(x) - A sqrt(x^2 - c*^2)].
  * Phi' < 0 just outside c* and increases, so the root is unique. Nothing of
  * the third body (gamma, kappa, k_t) enters, as section 5 states. */
+#include <float.h>
 #include <math.h>
 #include "fw_profile.h"
 
 #define ASYM_MIN_RATIO 1e-4 /* Q* / (mu P): W_inf still good to 1e-4 there */
+/* A = P - Q-bar carries the rounding of that difference, 2 eps P: the bound
+ * itself, given as Q-bar = (1 - 1e-4) P-bar, is accepted */
+#define ASYM_RATIO_SLACK (4 * DBL_EPSILON / ASYM_MIN_RATIO)
 
 int fw_asym_check_ratio(double P, double A, char *msg) {
   /* Phi and the volume are differences of O(c^2), O(c^3) terms taken at
    * a_inf and c*: below this Q* / (mu P) = A / P they lose all digits */
-  if (!(A >= ASYM_MIN_RATIO * P))
+  if (!(A >= ASYM_MIN_RATIO * P * (1 - ASYM_RATIO_SLACK)))
     return fw_error(msg, FW_ERR_DOMAIN,
                     "Q*/(mu P) = %.3g is below %.0e: the asymptotic state "
                     "loses its accuracy there (Q* = 0, no slip, is exact: "

@@ -98,6 +98,11 @@ static const row ROWS[] = {
     {"Q*/(mu P) = 1e-3, n = 200", 0,
      {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 200)}, RUNS, 0, 0,
      CK_FINER, 1e3, 0.05, 0, 1e-2, 0.1},
+    /* the bound itself, Q_bar = (1 - 1e-4) P_bar, whose P_bar - Q_bar
+     * rounds to 0.99999999999e-4 P_bar: accepted */
+    {"Q*/(mu P) = 1e-4, n = 400", 0,
+     {KV(FW_Q_BAR, (1 - 1e-4) * P_BAR), KV(FW_NODES, 400)}, RUNS, 0, 0,
+     CK_CLOSED, 30, 1.0, 0, 0, 0},
     {"Q*/(mu P) = 1e-5", 0, {KV(FW_Q_BAR, (1 - 1e-5) * P_BAR)},
      CREATE_REFUSED, FW_ERR_DOMAIN, "is below 1e-04", CK_CLOSED, 0, 0, 0, 0, 0},
     /* ---- Q* >= mu P: gross slip */
