@@ -66,6 +66,7 @@ struct parser {
   int line;     /* line just read */
   int indented; /* it starts with a blank: it may continue a list */
   int entries;  /* key = value lines seen */
+  int sections; /* [section] lines seen */
   int report_line; /* last line of the report list (0: none yet) */
   case_file *cf;
   pending_value values[N_PARAMS];
@@ -122,7 +123,27 @@ static const char *parse_number(const char *text, double *out) {
   return NULL;
 }
 
+/* An unknown key of section, with the known key it is nearest to (a typo,
+ * or a key in the wrong case) and the list of the keys (more: "" or
+ * "its keys: ..."). */
+static int unknown_key(parser *ps, const char *section, const char *name,
+                       const char *more) {
+  int case_only;
+  const char *near = key_nearest(section, name, &case_only);
+  if (near == NULL)
+    return more[0] != '\0'
+               ? fail(ps, "unknown key '%s' in [%s] (%s)", name, section, more)
+               : fail(ps, "unknown key '%s' in [%s]", name, section);
+  return fail(ps, "unknown key '%s' in [%s] (%s %s?%s%s)", name, section,
+              case_only ? "keys are case-sensitive: did you mean"
+                        : "did you mean",
+              near, more[0] != '\0' ? " " : "", more);
+}
+
 /* ------------------------------------------------------------ options */
+
+static const char *number_hint(const parser *ps, const char *name,
+                               const char *value, char *hint, size_t cap);
 
 static int set_profile(parser *ps, const char *value) {
   if (strcasecmp(value, "table") == 0)
@@ -213,7 +234,7 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
               : strcmp(name, "f") == 0   ? &ps->f_line
                                          : NULL;
   if (line == NULL)
-    return fail(ps, "unknown key '%s' in [profile]", name);
+    return unknown_key(ps, "profile", name, "");
   int continued = ps->last_list != NULL && strcmp(name, ps->last_list) == 0 &&
                   ps->line == ps->last_list_line + 1;
   if (*line != 0 && !continued)
@@ -248,8 +269,10 @@ static int set_units(parser *ps, const char *value) {
 static int set_positive(parser *ps, const char *name, const char *value,
                         double *out) {
   const char *why = parse_number(value, out);
+  char hint[128];
   if (why != NULL)
-    return fail(ps, "%s = '%s': %s", name, value, why);
+    return fail(ps, "%s = '%s': %s%s", name, value, why,
+                number_hint(ps, name, value, hint, sizeof hint));
   if (*out <= 0.0)
     return fail(ps, "%s = %s: must be > 0", name, value);
   return 1;
@@ -477,9 +500,29 @@ static const char *unit_hint(const parser *ps, const char *name) {
   return unit;
 }
 
+/* The hint after a value that is not a number: the unit to leave out
+ * (keys with a unit), and how a comment starts (every key whose value
+ * has text after a number). */
+static const char *number_hint(const parser *ps, const char *name,
+                               const char *value, char *hint, size_t cap) {
+  const char *unit = unit_hint(ps, name);
+  char *end;
+  (void)strtod(value, &end);
+  if (unit[0] != '\0')
+    snprintf(hint, cap, " (write the number alone, in %s; a comment "
+             "after it starts with ' ;')", unit);
+  else if (end != value && strpbrk(end, "#;") != NULL)
+    snprintf(hint, cap, " (write the number alone; a comment after "
+             "it starts with ' ;', a blank and a semicolon)");
+  else
+    hint[0] = '\0';
+  return hint;
+}
+
 static int handle_param(parser *ps, const param_spec *spec,
                         const char *value) {
   const char *name = fw_param_name(spec->key);
+  char hint[128];
   pending_value *pv;
   const char *why;
   size_t i;
@@ -490,10 +533,8 @@ static int handle_param(parser *ps, const param_spec *spec,
   pv = &ps->values[ps->n_values];
   why = parse_number(value, &pv->value);
   if (why != NULL)
-    return fail(ps, "%s = '%s': %s%s%s%s", name, value, why,
-                unit_hint(ps, name)[0] != '\0' ? " (write the number alone, in " : "",
-                unit_hint(ps, name),
-                unit_hint(ps, name)[0] != '\0' ? "; a comment after it starts with ' ;')" : "");
+    return fail(ps, "%s = '%s': %s%s", name, value, why,
+                number_hint(ps, name, value, hint, sizeof hint));
   pv->spec = spec;
   pv->line = ps->line;
   snprintf(pv->text, sizeof pv->text, "%s", value);
@@ -534,6 +575,7 @@ static void check_section(parser *ps, const char *line) {
     line++;
   if (sscanf(line, "[%63[^]]]", name) != 1)
     return;
+  ps->sections++;
   for (size_t i = 0; i < sizeof known / sizeof *known; i++) {
     if (strcmp(name, known[i]) == 0)
       return;
@@ -572,8 +614,8 @@ static int on_entry(void *user, const char *section, const char *name,
   if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
     return is_fatigue_key(name)
                ? 1
-               : fail(ps, "unknown key '%s' in [fatigue] (its keys: nu, "
-                      "k_findley, k_fs, sigma_y, L)", name);
+               : unknown_key(ps, "fatigue", name,
+                             "its keys: nu, k_findley, k_fs, sigma_y, L");
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)
@@ -590,7 +632,7 @@ static int on_entry(void *user, const char *section, const char *name,
   spec = find_param(section, name);
   if (spec != NULL)
     return handle_param(ps, spec, value);
-  return fail(ps, "unknown key '%s' in [%s]", name, section);
+  return unknown_key(ps, section, name, "");
 }
 
 /* fgets that counts lines and refuses lines longer than inih's buffer. */
@@ -930,6 +972,13 @@ static int parse_file(parser *ps) {
   }
   if (ps->fail_line != 0 && (ret <= 0 || ret >= ps->fail_line))
     return -1; /* the message is in ps->err */
+  if (ret > 0 && ps->entries == 0 && ps->sections == 0) {
+    snprintf(ps->err, ps->errlen, "line %d: no [section] or key = value "
+             "before it: this is not a fretwear case file (a table of "
+             "points? it is named by [profile] table = FILE in a case file; "
+             "fretwear init si > case.ini writes one)", ret);
+    return -1;
+  }
   if (ret > 0) {
     snprintf(ps->err, ps->errlen,
              "line %d: expected [section] or key = value", ret);

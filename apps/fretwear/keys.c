@@ -5,6 +5,7 @@
 #include "keys.h"
 
 #include <string.h>
+#include <strings.h>
 
 static const key_doc KEYS[] = {
     {"case", "units", KEY_BOTH, "", "dimensionless",
@@ -93,6 +94,16 @@ static const key_doc KEYS[] = {
      "comma-separated (dimensionless: x/R)"},
     {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "
      "centre (dimensionless: f/R)"},
+    {"fatigue", "nu", KEY_DIMLESS, "-", "", "Poisson's ratio for stress "
+     "and fatigue (SI cases use [case] nu)"},
+    {"fatigue", "k_findley", KEY_BOTH, "-", "none", "Findley's constant "
+     "(fatigue: without it the Findley cells are empty)"},
+    {"fatigue", "k_fs", KEY_BOTH, "-", "none", "Fatemi-Socie's constant, "
+     "given with sigma_y (without both the Fatemi-Socie cells are empty)"},
+    {"fatigue", "sigma_y", KEY_BOTH, "Pa", "none", "yield stress for "
+     "Fatemi-Socie (dimensionless cases: in pi E*/2)"},
+    {"fatigue", "L", KEY_BOTH, "m", "none", "critical distance of the point "
+     "and line methods, > 0 (dimensionless cases: in R)"},
 };
 #define N_KEYS (sizeof KEYS / sizeof KEYS[0])
 
@@ -105,10 +116,56 @@ const key_doc *key_find(const char *section, const char *name) {
   return NULL;
 }
 
+/* Edit distance of a and b (insertions, deletions, substitutions), up to
+ * the keys' length. */
+static size_t distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b), i, j, row[64];
+  if (la >= 64 || lb >= 64)
+    return (size_t)-1;
+  for (j = 0; j <= lb; j++)
+    row[j] = j;
+  for (i = 1; i <= la; i++) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (j = 1; j <= lb; j++) {
+      size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
+      if (up + 1 < best)
+        best = up + 1;
+      if (row[j - 1] + 1 < best)
+        best = row[j - 1] + 1;
+      diag = up;
+      row[j] = best;
+    }
+  }
+  return row[lb];
+}
+
+const char *key_nearest(const char *section, const char *name,
+                        int *case_only) {
+  const char *best = NULL;
+  size_t i, d_best = 3; /* at most 2 edits, and fewer than the key has */
+  *case_only = 0;
+  for (i = 0; i < N_KEYS; i++) {
+    if (strcmp(KEYS[i].section, section) != 0)
+      continue;
+    if (strcasecmp(KEYS[i].name, name) == 0) {
+      *case_only = 1;
+      return KEYS[i].name;
+    }
+    size_t d = distance(KEYS[i].name, name);
+    if (d < d_best && d < strlen(KEYS[i].name)) {
+      d_best = d;
+      best = KEYS[i].name;
+    }
+  }
+  return best;
+}
+
 const char *key_unit(const char *name, int system) {
   size_t i;
   for (i = 0; i < N_KEYS; i++)
-    if (strcmp(KEYS[i].section, "profile") != 0 &&
+    if ((strcmp(KEYS[i].section, "case") == 0 ||
+         strcmp(KEYS[i].section, "solver") == 0) &&
         strcmp(KEYS[i].name, name) == 0 && (KEYS[i].systems & system))
       return system == KEY_DIMLESS && strcmp(KEYS[i].unit, "m") == 0
                  ? "-"

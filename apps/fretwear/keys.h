@@ -13,7 +13,7 @@
 enum { KEY_DIMLESS = 1, KEY_SI = 2, KEY_BOTH = 3 };
 
 typedef struct {
-  const char *section; /* "case", "solver" or "profile" */
+  const char *section; /* "case", "solver", "profile" or "fatigue" */
   const char *name;
   int systems;         /* KEY_DIMLESS, KEY_SI or KEY_BOTH */
   const char *unit;    /* SI unit, "-" for a pure number, "" for words */
@@ -27,6 +27,11 @@ const key_doc *key_find(const char *section, const char *name);
 /* The unit of a [case] or [solver] key in a case of the given systems
  * (KEY_DIMLESS or KEY_SI): "" if unknown, "-" for dimensionless numbers. */
 const char *key_unit(const char *name, int system);
+
+/* The key of section nearest to a name it does not know (a typo: at most
+ * 2 edits), or NULL; *case_only is 1 when they differ only in case. */
+const char *key_nearest(const char *section, const char *name,
+                        int *case_only);
 
 /* The key reference of `fretwear run --help`. */
 void keys_print_help(FILE *fp);

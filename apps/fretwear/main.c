@@ -6,8 +6,10 @@
  *   fretwear table CASE.ini...
  *   fretwear init si|dimensionless
  *   fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless] [--p-max P]
- *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv [--instants M]
+ *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv
+ *                   [--instants M] [--progress]
  *   fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv
+ *                   [--instants M] [--progress]
  *   fretwear --version | --help;  fretwear COMMAND --help
  *
  * Exit status: 0 success, 1 a case was refused or failed, 2 usage error.
@@ -40,9 +42,10 @@ static const char USAGE[] =
     "       fretwear init si|dimensionless\n"
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
     "             [--p-max P]\n"
-    "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
-    "[--instants M]\n"
+    "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
+    "             [--instants M] [--progress]\n"
     "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
+    "             [--instants M] [--progress]\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
 static const char HELP[] =

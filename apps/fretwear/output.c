@@ -92,6 +92,12 @@ int out_make_dir(const char *dir, char *err, size_t errlen) {
              strerror(errno));
     return -1;
   }
+  struct stat st;
+  if (stat(dir, &st) == 0 && !S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "%s: not a directory, an existing file (--csv-dir "
+             "needs a directory: a new name makes one)", dir);
+    return -1;
+  }
   if (access(dir, W_OK | X_OK) != 0) {
     snprintf(err, errlen, "%s: cannot write there: %s", dir, strerror(errno));
     return -1;

@@ -527,6 +527,10 @@ static int case_scalars(runner *r) {
   for (i = 0; i < sizeof want / sizeof want[0]; i++)
     if (get_scalar(r, want[i].key, want[i].name, want[i].out) != 0)
       return -1;
+  if (run_no_wear(r->cf)) { /* the library's limit assumes wear */
+    res->a_inf = res->a0;
+    res->W_inf = res->W_removed_inf = 0.0;
+  }
   return 0;
 }
 
@@ -590,10 +594,33 @@ int run_choose_nodes(const case_file *cf, double N, char *err,
   return st == FW_OK ? 0 : -1;
 }
 
+int run_no_wear(const case_file *cf) {
+  double kw = NAN;
+  return fw_params_get(cf->prm, cf->units == FW_UNITS_SI ? FW_KW : FW_KW_BAR,
+                       &kw) == FW_OK && kw == 0.0;
+}
+
+void run_no_wear_inf(const case_file *cf, const char *what, char *err,
+                     size_t errlen) {
+  snprintf(err, errlen, "%s: %s = 0, nothing wears: the state at every N, "
+           "also as N -> infinity, is the unworn one of N = 0 (a_inf = a(0), "
+           "W_inf = 0); %s", what,
+           cf->units == FW_UNITS_SI ? "Kw" : "Kw_bar",
+           strcmp(what, "report entry inf") == 0 ? "leave inf out of report"
+                                                 : "give --N 0");
+}
+
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen) {
   runner r;
   int st, rc;
+  if (cf->report_inf && run_no_wear(cf)) {
+    char what[CLI_ERR_LEN];
+    run_no_wear_inf(cf, "report entry inf", what, sizeof what);
+    snprintf(err, errlen, "line %d: %s",
+             case_file_key_line(cf, "solver", "report"), what);
+    return -1;
+  }
   if (run_choose_nodes(cf, cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0,
                        err, errlen) != 0)
     return -1;
@@ -626,6 +653,10 @@ int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
   runner r;
   run_result res;
   int rc;
+  if (!isfinite(N) && run_no_wear(cf)) {
+    run_no_wear_inf(cf, "--N inf", err, errlen);
+    return -1;
+  }
   if (!isfinite(N)) { /* the closed-form asymptote: no stepping */
     int st = fw_advance(c, N);
     if (st == FW_OK)

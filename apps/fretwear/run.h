@@ -66,6 +66,15 @@ int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
  * with the reason in err. */
 int run_choose_nodes(const case_file *cf, double N, char *err, size_t errlen);
 
+/* Whether nothing wears: Kw (Kw_bar) = 0. The library's a_inf and W_inf
+ * are then those of the worn limit; run reports a_inf = a(0), W_inf = 0. */
+int run_no_wear(const case_file *cf);
+
+/* The refusal of N = infinity (what: "report entry inf" or "--N inf") in a
+ * case where nothing wears, to err. */
+void run_no_wear_inf(const case_file *cf, const char *what, char *err,
+                     size_t errlen);
+
 void run_result_free(run_result *res);
 
 /* "start", "report", "steady" or "inf". */

@@ -186,8 +186,8 @@ typedef struct {
 
 static int usage(const char *cmd, const char *what) {
   fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
-          "--points POINTS.csv --out OUT.csv%s [--progress]\n", cmd, what,
-          cmd, strcmp(cmd, "stress") == 0 ? " [--instants M]" : "");
+          "--points POINTS.csv --out OUT.csv [--instants M] [--progress]\n",
+          cmd, what, cmd);
   return EXIT_USAGE;
 }
 
@@ -210,8 +210,8 @@ static const char STRESS_HELP[] =
     "[--instants M]\n"
     "       [--progress]\n"
     "\n"
-    "Runs the case to N cycles (0: the unworn contact; inf: the closed-form\n"
-    "asymptote) and writes the stresses at the points of POINTS.csv (header\n"
+    "Runs the case to N cycles (a whole number; 0: the unworn contact; inf:\n"
+    "the closed-form asymptote) and writes the stresses at the points of POINTS.csv (header\n"
     "x,z; x along the surface, z >= 0 the depth into the lower body, in the\n"
     "case's length unit) over the load cycle: M instants (default 21) equally\n"
     "spaced in Q on each branch, ends included.\n"
@@ -225,13 +225,14 @@ static const char STRESS_HELP[] =
 
 static const char FATIGUE_HELP[] =
     "usage: fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "       [--progress]\n"
+    "       [--instants M] [--progress]\n"
     "\n"
-    "Runs the case to N cycles and evaluates, at each point of POINTS.csv\n"
-    "(header x,z), the critical-plane parameters over the load cycle (21\n"
-    "instants a branch): Smith-Watson-Topper, Findley and Fatemi-Socie with\n"
-    "the angle of their critical plane's normal in degrees [0, 180), and\n"
-    "Ruiz's F2 at surface points. Constants from the case file's [fatigue]\n"
+    "Runs the case to N cycles (a whole number; 0: the unworn contact; inf:\n"
+    "the closed-form asymptote) and evaluates, at each point of POINTS.csv\n"
+    "(header x,z), the critical-plane parameters over the load cycle (M\n"
+    "instants a branch, default 21, as in stress): Smith-Watson-Topper,\n"
+    "Findley and Fatemi-Socie with the angle of their critical plane's\n"
+    "normal in degrees [0, 180), and Ruiz's F2 at surface points. Constants from the case file's [fatigue]\n"
     "section: k_findley (Findley), k_fs and sigma_y (Fatemi-Socie; sigma_y\n"
     "in the stress unit, Pa in SI), nu (dimensionless cases), and L (the\n"
     "critical distance: point and line averages). SWT needs no constant; a\n"
@@ -247,14 +248,14 @@ static int is_help_option(const char *arg) {
 }
 
 /* 0: options read; -1: help printed (exit 0); > 0: a usage error. */
-static int parse_options(int argc, char **argv, int instants,
+static int parse_options(int argc, char **argv, int stress,
                          cycle_options *o) {
   const char *cmd = argv[1], *v;
   memset(o, 0, sizeof *o);
   o->instants = DEFAULT_INSTANTS;
   for (int i = 2; i < argc; i++)
     if (is_help_option(argv[i])) {
-      fputs(instants ? STRESS_HELP : FATIGUE_HELP, stdout);
+      fputs(stress ? STRESS_HELP : FATIGUE_HELP, stdout);
       return -1;
     }
   for (int i = 2; i < argc; i++) {
@@ -262,8 +263,13 @@ static int parse_options(int argc, char **argv, int instants,
       char *end;
       if (v == NULL) return usage(cmd, "--N needs a cycle count");
       o->N = strtod(v, &end);
-      if (end == v || *end != '\0' || !(o->N >= 0))
-        return usage(cmd, "--N: a cycle count >= 0 (or inf) is expected");
+      if (end == v || *end != '\0' || !(o->N >= 0) ||
+          (isfinite(o->N) && o->N != floor(o->N))) {
+        char what[CLI_ERR_LEN];
+        snprintf(what, sizeof what, "--N %s: must be a whole number of "
+                 "cycles >= 0 (or inf, the asymptotic state)", v);
+        return usage(cmd, what);
+      }
       if (isfinite(o->N) && o->N > CASE_MAX_N)
         return usage(cmd, "--N: at most 1e15 cycles (or inf, the asymptotic "
                      "state)");
@@ -272,7 +278,7 @@ static int parse_options(int argc, char **argv, int instants,
       if (o->points == NULL) return usage(cmd, "--points needs a file");
     } else if (option_value(argc, argv, &i, "--out", &o->out)) {
       if (o->out == NULL) return usage(cmd, "--out needs a file");
-    } else if (instants && option_value(argc, argv, &i, "--instants", &v)) {
+    } else if (option_value(argc, argv, &i, "--instants", &v)) {
       char *end;
       if (v == NULL) return usage(cmd, "--instants needs a number");
       o->instants = strtol(v, &end, 10);
@@ -498,7 +504,7 @@ int cmd_fatigue(int argc, char **argv) {
     cycle_run_free(&r);
     return EXIT_REFUSED;
   }
-  size_t M = DEFAULT_INSTANTS, ns = 0;
+  size_t M = (size_t)o.instants, ns = 0;
   double *out = malloc(6 * r.n * sizeof *out);
   double *xs = malloc(r.n * sizeof *xs), *ruiz = malloc(r.n * sizeof *ruiz);
   double *cd = malloc(6 * r.n * sizeof *cd);
