@@ -720,9 +720,16 @@ static void profile_refused(parser *ps) {
   const char *msg = fw_params_errmsg(ps->cf->prm);
   const char *at = strstr(msg, "point ");
   const char *way_out = "";
+  char constant[160];
   unsigned long k = 0;
   size_t n;
-  if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
+  if (strstr(msg, "f is constant") != NULL) {
+    snprintf(constant, sizeof constant, "; f does not vary: check columns "
+             "in [profile] (column %d of the file was read as f%s)",
+             ps->col_f > 0 ? ps->col_f : 2,
+             ps->columns_line ? "" : ", columns = 1, 2 by default");
+    way_out = ps->table_line ? constant : "";
+  } else if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
     way_out = "; a measured trace with noise: monotone = yes in [profile] "
               "fits the nearest non-decreasing f";
   else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)

@@ -257,7 +257,7 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     case_file_free(cf);
     return EXIT_REFUSED;
   }
-  plausibility_warn_contact(path, cf, res->a0, stderr);
+  plausibility_warn_contact(path, cf, res->a0, res->c_star, stderr);
   return 0;
 }
 

@@ -6,7 +6,12 @@
  * (Kw = 2 k: specific wear rates k of metals, ceramics and polymers, 1e-9
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
  * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
- * half-space theory needs small slopes).
+ * half-space theory needs small slopes), a contact at least 20 um wide
+ * whose mean pressure P/(2 a(0)) is below E/20. In both unit systems: a
+ * smoothing cutoff at most 3 times the slip zone's width a(0) - c* (the
+ * filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5 times), a
+ * critical distance L at most 5 a(0), fatigue points not all farther than
+ * 10 a(0) from the contact.
  */
 #include "plausibility.h"
 
@@ -23,6 +28,11 @@
 #define KW_MIN 1e-20
 #define KW_MAX 1e-10
 #define EDGE_REACH 0.3
+#define A0_MIN 20e-6
+#define PRESSURE_OVER_E 20.0
+#define SMOOTH_SLIP 3.0
+#define L_OVER_A0 5.0
+#define POINTS_OVER_A0 10.0
 
 /* The value of [case] key name as read, or NAN. */
 static double input(const case_file *cf, const char *name, int *line) {
@@ -55,11 +65,31 @@ static void warn_mm(FILE *fp, const char *path, const case_file *cf,
   warn(fp, path, line, what);
 }
 
+/* kappa, kt (kappa_bar, kt_bar) given with gamma = 0: ignored. */
+static void warn_third_body(const char *path, const case_file *cf, FILE *fp) {
+  int si = cf->units == FW_UNITS_SI, line = 0, l_kappa = 0, l_kt = 0;
+  const char *kappa = si ? "kappa" : "kappa_bar", *kt = si ? "kt" : "kt_bar";
+  char what[CLI_ERR_LEN];
+  if (input(cf, "gamma", &line) != 0.0)
+    return;
+  int has_kappa = !isnan(input(cf, kappa, &l_kappa));
+  int has_kt = !isnan(input(cf, kt, &l_kt));
+  if (!has_kappa && !has_kt)
+    return;
+  snprintf(what, sizeof what, "%s%s%s %s given with gamma = 0 (line %d): "
+           "ignored, the third body's moduli act only with gamma > 0 (the "
+           "share of the wear kept in the contact)",
+           has_kappa ? kappa : "", has_kappa && has_kt ? " and " : "",
+           has_kt ? kt : "", has_kappa && has_kt ? "are" : "is", line);
+  warn(fp, path, has_kappa ? l_kappa : l_kt, what);
+}
+
 void plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp) {
   char what[CLI_ERR_LEN];
   int line = 0;
   double v;
+  warn_third_body(path, cf, fp);
   if (cf->units != FW_UNITS_SI)
     return;
   if (!cf->profile_table) {
@@ -101,11 +131,56 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
   }
 }
 
+/* The contact that P makes, in SI cases: narrower than 20 um, or a mean
+ * pressure above E/20 (no elastic contact carries that): P's unit. */
+static void warn_load(const char *path, const case_file *cf, double a0,
+                      FILE *fp) {
+  char what[CLI_ERR_LEN];
+  int line = 0, e_line = 0;
+  double E = input(cf, "E", &e_line), P = input(cf, "P", &line);
+  if (cf->units != FW_UNITS_SI || isnan(P))
+    return;
+  if (a0 < A0_MIN) {
+    snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
+             "below 20 um: check the unit of P (N per metre of contact "
+             "length): P = %g N/m (%g N/mm would be P = %g)", a0, P, P,
+             P * 1e3);
+    warn(fp, path, line, what);
+  } else if (P / (2.0 * a0) > E / PRESSURE_OVER_E) {
+    snprintf(what, sizeof what, "the mean contact pressure P/(2 a(0)) = %g "
+             "Pa is above E/20 = %g Pa, more than an elastic contact "
+             "carries: check the unit of P (N per metre of contact length, "
+             "P = %g N/m) and of E (Pa, line %d)", P / (2.0 * a0),
+             E / PRESSURE_OVER_E, P, e_line);
+    warn(fp, path, line, what);
+  }
+}
+
+/* A smoothing cutoff of a measured trace much wider than the slip zone:
+ * the filter changes the contact. */
+static void warn_smooth(const char *path, const case_file *cf, double a0,
+                        double c_star, FILE *fp) {
+  char what[CLI_ERR_LEN];
+  const case_table *t = &cf->table;
+  int si = cf->units == FW_UNITS_SI;
+  double cutoff = t->smooth * (si ? t->x_scale : 1.0), slip = a0 - c_star;
+  if (!cf->profile_table || !(t->smooth > 0) || !(cutoff > SMOOTH_SLIP * slip))
+    return;
+  snprintf(what, sizeof what, "[profile] smooth = %g is %.2g times the slip "
+           "zone's width a(0) - c* = %.3g%s: a cutoff that wide changes the "
+           "contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 %% "
+           "too large, 1.7 times 1.7 %%); a shorter one, as short as the "
+           "noise allows", t->smooth, cutoff / slip, slip, si ? " m" : " R");
+  warn(fp, path, case_file_key_line(cf, "profile", "smooth"), what);
+}
+
 void plausibility_warn_contact(const char *path, const case_file *cf,
-                               double a0, FILE *fp) {
+                               double a0, double c_star, FILE *fp) {
   char what[CLI_ERR_LEN];
   int line = 0;
   double R, d;
+  warn_load(path, cf, a0, fp);
+  warn_smooth(path, cf, a0, c_star, fp);
   if (cf->units != FW_UNITS_SI || cf->profile_table)
     return;
   d = input(cf, "d", &line);
@@ -118,6 +193,38 @@ void plausibility_warn_contact(const char *path, const case_file *cf,
            "the units of R (m), P (N per metre of contact length) and E "
            "(Pa)", a0 - d, EDGE_REACH * R);
   warn(fp, path, line, what);
+}
+
+void plausibility_warn_fatigue(const char *path, const case_file *cf,
+                               double L, double a0, const char *points,
+                               size_t n, const double *x, const double *z,
+                               FILE *fp) {
+  char what[CLI_ERR_LEN];
+  int si = cf->units == FW_UNITS_SI;
+  const char *unit = si ? " m" : " R";
+  double nearest = HUGE_VAL;
+  if (L > L_OVER_A0 * a0) {
+    size_t k = (size_t)snprintf(what, sizeof what, "[fatigue] L = %g%s is "
+             "%.3g times the contact half-width a(0) = %.3g%s: a critical "
+             "distance is a fraction of the contact", L, unit, L / a0, a0,
+             unit);
+    if (si && L * 1e-3 <= L_OVER_A0 * a0 && k < sizeof what)
+      snprintf(what + k, sizeof what - k, "; if L is in mm, it is L = %g "
+               "(m)", L * 1e-3);
+    warn(fp, path, case_file_key_line(cf, "fatigue", "L"), what);
+  }
+  for (size_t i = 0; i < n; i++) {
+    double dx = fmax(fabs(x[i]) - a0, 0.0);
+    nearest = fmin(nearest, hypot(dx, z[i]));
+  }
+  if (n > 0 && nearest > POINTS_OVER_A0 * a0) {
+    snprintf(what, sizeof what, "%s: every point is farther than %g a(0) "
+             "from the contact (the nearest %.3g%s, a(0) = %.3g%s): points "
+             "far from the contact: check their unit (x and z in%s, the "
+             "case's length unit)", points, POINTS_OVER_A0, nearest, unit,
+             a0, unit, si ? " m" : " R");
+    warn(fp, path, 0, what);
+  }
 }
 
 void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {

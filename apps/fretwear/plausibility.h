@@ -20,10 +20,20 @@
 void plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp);
 
-/* The warning on the contact's reach over the rounded edge, a(0) - d,
- * once a(0) is known (flat_rounded SI cases). */
+/* The warnings once a(0) and c* are known: the contact's reach over the
+ * rounded edge, a(0) - d (flat_rounded SI cases); a contact narrower than
+ * 20 um or a mean pressure above E/20 (the unit of P; SI cases); a
+ * smoothing cutoff wider than 3 times the slip zone (table cases). */
 void plausibility_warn_contact(const char *path, const case_file *cf,
-                               double a0, FILE *fp);
+                               double a0, double c_star, FILE *fp);
+
+/* The warnings of fretwear stress and fatigue: [fatigue] L (NAN: not
+ * given) above 5 a(0); every point of the file points (x, z, n of them)
+ * farther than 10 a(0) from the contact. */
+void plausibility_warn_fatigue(const char *path, const case_file *cf,
+                               double L, double a0, const char *points,
+                               size_t n, const double *x, const double *z,
+                               FILE *fp);
 
 /* A refusal of the mesh (msg: "... raise nodes to ..." or "no mesh up to
  * nodes ...") in an SI case: the unit of P named as a cause (not when R,

@@ -142,9 +142,53 @@ static void cycle_decades(const char *file, int *lo, int *hi) {
     *hi = *lo + 1;
 }
 
+/* The reference values of a history CSV: a(0) (its row of state start)
+ * and, with a row of state inf, a_inf and (1-gamma)W_inf; NAN if absent. */
+static void history_references(const char *file, double *a0, double *a_inf,
+                               double *W_inf) {
+  char line[1024];
+  FILE *fp = fopen(file, "r");
+  *a0 = *a_inf = *W_inf = NAN;
+  while (fp != NULL && fgets(line, sizeof line, fp) != NULL) {
+    const char *state = strrchr(line, ',');
+    double a, W;
+    char N[32];
+    if (state == NULL ||
+        sscanf(line, "%31[^,],%lf,%*[^,],%lf", N, &a, &W) != 3)
+      continue;
+    if (strncmp(state + 1, "start", 5) == 0)
+      *a0 = a;
+    else if (strncmp(state + 1, "inf", 3) == 0) {
+      *a_inf = a;
+      *W_inf = W;
+    }
+  }
+  if (fp != NULL)
+    fclose(fp);
+}
+
+/* A dashed horizontal line at v (nothing if v is NAN), a function of the
+ * plot command, so that the y range holds it... */
+static void reference(FILE *gp, double v) {
+  if (isnan(v))
+    return;
+  fprintf(gp, ", %.17g with lines dt 2 lc rgb 'gray40' notitle", v);
+}
+
+/* ...and its name at the left end (where a(N) is near a(0), far from
+ * a_inf), above (top) or below it. */
+static void reference_label(FILE *gp, double v, const char *name, int top) {
+  if (isnan(v))
+    return;
+  fprintf(gp, "set label '%s' at graph 0.03, first %.17g left offset 0,%s "
+          "front\n", name, v, top ? "0.7" : "-0.7");
+}
+
 static void history_script(FILE *gp, const char *png, const char *file,
                            const axis_units *u) {
   int lo, hi, step;
+  double a0, a_inf, W_inf;
+  history_references(file, &a0, &a_inf, &W_inf);
   cycle_decades(file, &lo, &hi);
   step = (hi - lo + N_TIC_INTERVALS - 1) / N_TIC_INTERVALS;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
@@ -157,15 +201,22 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fprintf(gp, "set xrange [1e%d:1e%d]\nset xtics 1e%d, 1e%d\n"
           "set mxtics %d\nset format x '1e%%T'\n", lo, hi, lo, step,
           step == 1 ? 10 : step);
-  fprintf(gp, "set ylabel 'a(N): half-width of the contact [%s]'\nplot ",
-          u->a);
+  fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n", u->a);
+  reference_label(gp, a0, "a(0)", 0);
+  reference_label(gp, a_inf, "a_inf", 1);
+  fputs("plot ", gp);
   quoted(gp, file);
-  fprintf(gp, " skip 1 using (finite($1)):2 with linespoints pt 7\n"
-          "set ylabel '(1-gamma) W(N), worn area of one side [%s]'\nplot ",
+  fputs(" skip 1 using (finite($1)):2 with linespoints pt 7", gp);
+  reference(gp, a0);
+  reference(gp, a_inf);
+  fprintf(gp, "\nunset label\nset ylabel '(1-gamma)W(N), one side [%s]'\n",
           u->W);
+  reference_label(gp, W_inf, "(1-gamma)W_inf", 1);
+  fputs("plot ", gp);
   quoted(gp, file);
-  fputs(" skip 1 using (finite($1)):4 with linespoints pt 7\n"
-        "unset multiplot\n", gp);
+  fputs(" skip 1 using (finite($1)):4 with linespoints pt 7", gp);
+  reference(gp, W_inf);
+  fputs("\nunset multiplot\n", gp);
 }
 
 static void profile_script(FILE *gp, const char *png,
@@ -173,19 +224,19 @@ static void profile_script(FILE *gp, const char *png,
                            size_t n, const axis_units *u, double p_top) {
   size_t i;
   int col, first;
-  fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
+  fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
   quoted(gp, png);
   fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
           "title 'fretwear %s'\n", fw_version_string());
   fprintf(gp, "set xlabel 'x [%s]'\nset xtics rotate by -30\nset grid\n"
-          "set key top left\nset rmargin 8\nset tmargin 3\n", u->x);
+          "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n", u->x);
   for (col = 2; col <= 5; col += 3) {
     if (col == 2 && p_top > 0)
       fprintf(gp, "set yrange [0:%.17g]\n", p_top);
     else
       fputs("set autoscale y\n", gp);
-    fprintf(gp, col == 2 ? "set ylabel 'p: contact pressure [%s]%s'\nplot "
-                         : "set ylabel 'w: wear depth [%s]%s'\nplot ",
+    fprintf(gp, col == 2 ? "set ylabel 'p, contact pressure [%s]%s'\nplot "
+                         : "set ylabel 'w, wear depth [%s]%s'\nplot ",
             col == 2 ? u->p : u->w,
             col == 2 && p_top > 0 ? ", peaks above cut off" : "");
     first = 1;
@@ -203,6 +254,21 @@ static void profile_script(FILE *gp, const char *png,
     fputc('\n', gp);
   }
   fputs("unset multiplot\n", gp);
+}
+
+/* --p-max far above the largest pressure of the files (a unit slip: Pa
+ * for a dimensionless case, ...): a warning on stderr. */
+#define P_MAX_FAR 10.0
+static void warn_p_max(const plot_options *opt, const char *const *files,
+                       const int *kind, size_t n) {
+  double p_top = pressure_quantile(files, kind, n, 1.0);
+  if (!(opt->p_max > P_MAX_FAR * p_top) || !(p_top > 0))
+    return;
+  fprintf(stderr, "fretwear: plot: warning: --p-max %g is %.3g times the "
+          "largest pressure of the files plotted, %g: the pressures will be "
+          "a flat line at the bottom; check its unit, the case's stress unit "
+          "(Pa in SI cases, p/(pi E*/2) in dimensionless ones)\n",
+          opt->p_max, opt->p_max / p_top, p_top);
 }
 
 /* Run one gnuplot script into png (through a temporary name). */
@@ -231,6 +297,7 @@ static int run_gnuplot(const char *png, int is_history,
   } else {
     double top = opt->p_max > 0 ? opt->p_max
                  : P_HEADROOM * pressure_quantile(files, kind, n, P_QUANTILE);
+    warn_p_max(opt, files, kind, n);
     profile_script(gp, tmp, files, kind, n, units_of(opt->units),
                    isfinite(top) ? top : 0.0);
   }

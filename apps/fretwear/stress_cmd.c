@@ -361,6 +361,13 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  double a0 = NAN, c_star = NAN;
+  if (fw_get_scalar(r->c, FW_SCALAR_A0, &a0) == FW_OK &&
+      fw_get_scalar(r->c, FW_SCALAR_C_STAR, &c_star) == FW_OK) {
+    plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr);
+    plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, o->points, r->n,
+                              r->x, r->z, stderr);
+  }
   run_options ro = {NULL, o->progress ? 2 : isatty(2)};
   if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
     char msg[2 * CLI_ERR_LEN];
@@ -408,6 +415,21 @@ static void cycle_refused(const cycle_options *o, const cycle_run *r) {
   char msg[2 * CLI_ERR_LEN];
   snprintf(msg, sizeof msg, "%s", fw_case_errmsg(r->c));
   case_file_locate(&r->cf, msg, sizeof msg);
+  if (strstr(msg, "breaks the superposition") != NULL) {
+    size_t n = strlen(msg);
+    snprintf(msg + n, sizeof msg - n, "%s",
+             r->cf.units == FW_UNITS_SI
+                 ? "; what can be computed: the case with gamma = 0 (at --N "
+                   "inf the same state: the asymptote does not depend on "
+                   "gamma, kappa or kt), or the case in dimensionless keys "
+                   "with kt_bar = 0, a layer rigid in shear (SI cases need "
+                   "kt > 0; fretwear run CASE.ini --json - gives its P_bar, "
+                   "Q_bar, Kw_bar, d_bar and kappa_bar under \"derived\")"
+                 : "; what can be computed: kt_bar = 0 (a layer rigid in "
+                   "shear), or gamma = 0 (at --N inf the same state: the "
+                   "asymptote does not depend on gamma, kappa_bar or "
+                   "kt_bar)");
+  }
   fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
 }
 

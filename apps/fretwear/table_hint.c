@@ -58,6 +58,14 @@ static void append(char *msg, size_t cap, const char *text) {
   if (n + 1 < cap) snprintf(msg + n, cap - n, "%s", text);
 }
 
+/* text before msg, if it fits. */
+static void prepend(char *msg, size_t cap, const char *text) {
+  size_t lm = strlen(msg), lt = strlen(text);
+  if (lm + lt + 1 > cap) return;
+  memmove(msg + lt, msg, lm + 1);
+  memcpy(msg, text, lt);
+}
+
 void table_hint(const case_file *cf, char *msg, size_t cap) {
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
@@ -94,8 +102,10 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
            "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
   append(msg, cap, text);
   if (table_unit_fix(cf, 0, text, sizeof text)) {
-    append(msg, cap, "; ");
-    append(msg, cap, text);
+    /* the likelier cause: said first, before the advice of the refusal
+     * (more nodes, ...) */
+    append(text, sizeof text, ", which would explain this: ");
+    prepend(msg, cap, text);
   }
 }
 
