@@ -62,7 +62,7 @@ cli_refused(section_case "line 10: unknown section [Solver] (section names are l
 cli_refused(section_empty "line 14: unknown section [fatigue2]")
 cli_refused(report_limit "line 12: report entry 1e16: beyond the largest cycle count, 1e15 (for the end of the running-in write steady, for the asymptotic state inf)")
 cli_expect(refused.fatigue_in_run 1 "run|${DIR}/refused/fatigue_key.ini"
-  STDERR "fretwear: ${DIR}/refused/fatigue_key.ini: line 18: unknown key 'k_findly' in [fatigue] (its keys: nu, k_findley, k_fs, sigma_y, L)")
+  STDERR "fretwear: ${DIR}/refused/fatigue_key.ini: line 18: unknown key 'k_findly' in [fatigue] (did you mean k_findley? its keys: nu, k_findley, k_fs, sigma_y, L)")
 cli_refused(outside "line 2: key 'nodes' outside a section")
 cli_refused(units_key "line 9: E is a key of SI cases, and this case is dimensionless: add units = si to [case]")
 cli_refused(units "line 3: units = 'imperial'")
@@ -319,10 +319,11 @@ cli_expect(stress.table_hint 1
   STDERR "for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
 
 # Messages in the keys of the user's unit system: an SI case's third body
-# is named by kt (Pa), not by the dimensionless kt_bar.
+# is named by kt (Pa), not by the dimensionless kt_bar (which is named
+# only as the way out: a dimensionless case with kt_bar = 0).
 cli_expect(fatigue.third_body_si 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "tangential third-body stiffness (kt = 3.18e+11 Pa) is not computed" NOT_STDERR "kt_bar")
+  STDERR "tangential third-body stiffness (kt = 3.18e+11 Pa) is not computed" NOT_STDERR "stiffness (kt_bar")
 
 # Every message about a key of the file names its line: the checks across
 # keys (Q_star against mu P), the mesh's (nodes), those of [fatigue]; a
@@ -409,3 +410,81 @@ cli_expect(stress.progress 0
 cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal")
 # A report entry the run cannot reach names the line of report.
 cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
+
+# A first hour with the README: what a newcomer hit.
+# Kw = 0: nothing wears, so the limit is the unworn state: a_inf = a(0),
+# W_inf = 0 in the table and the JSON; inf (run) and --N inf (stress,
+# fatigue) are refused with the way out.
+cli_expect(no_wear.table 0 "run|${DIR}/small_kw0.ini"
+  STDOUT "| small_kw0 | 0.0023244 | 0.0021789 || 0.0023244 | 0.0000 | 0.0e+00 | 0.0e+00 | lengths m")
+cli_expect(no_wear.json 0 "run|${DIR}/small_kw0.ini|--json|-"
+  STDOUT "\"W_inf\":\t0,|\"W_removed_inf\":\t0,")
+cli_refused(kw0_inf "line 15: report entry inf: Kw = 0, nothing wears: the state at every N, also as N -> infinity, is the unworn one of N = 0 (a_inf = a(0), W_inf = 0); leave inf out of report")
+cli_expect(no_wear.stress_inf 1
+  "stress|${DIR}/small_kw0.ini|--N|inf|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "--N inf: Kw = 0, nothing wears: |give --N 0")
+# Unit slips found by the contact a run makes, by [fatigue] L and by the
+# fatigue points; the smoothing cutoff against the slip zone.
+cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m is below 20 um: check the unit of P (N per metre of contact length): P = 600 N/m (600 N/mm would be P = 600000)")
+cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
+cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
+  STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
+cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 is 4.8 times the slip zone's width a(0) - c* = 0.000168 m: a cutoff that wide changes the contact")
+cli_slip(third_body_g0 0 "warning: line 12: kappa and kt are given with gamma = 0 (line 11): ignored, the third body's moduli act only with gamma > 0")
+cli_expect(slip.fatigue_L_mm 0
+  "fatigue|${DIR}/slips/fatigue_L_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.L_mm.csv|--instants|2"
+  STDERR "warning: line 19: [fatigue] L = 0.1 m is 43 times the contact half-width a(0) = 0.00232 m: a critical distance is a fraction of the contact; if L is in mm, it is L = 0.0001 (m)")
+cli_expect(slip.far_points 0
+  "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/far_points.csv|--out|${WORK}/stress.far.csv|--instants|2"
+  STDERR "warning: ${DIR}/far_points.csv: every point is farther than 10 a(0) from the contact (the nearest 0.5 m, a(0) = 0.00232 m): points far from the contact: check their unit (x and z in m")
+# ...never on the examples' fatigue grids.
+cli_expect(slip.none_fatigue 0
+  "fatigue|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|--N|0|--points|${PROJECT_SOURCE_DIR}/examples/fatigue_grid_hertz.csv|--out|${WORK}/fatigue.none.csv|--instants|2"
+  NOT_STDERR "warning")
+# --csv-dir naming an existing file.
+cli_expect(csv_dir_file 1 "run|${DIR}/small_g0.ini|--csv-dir|${DIR}/small_g0.ini"
+  STDERR "small_g0.ini: not a directory, an existing file (--csv-dir needs a directory: a new name makes one) (nothing was run)"
+  NOT_STDERR "Permission denied")
+# Profile tables: f constant (the wrong column), the unit fix first.
+cli_refused(table_constant "[profile] table = ../small_pad_um.txt: profile table: f is constant (1e-06): a flat punch with sharp edges has no bounded contact; f does not vary: check columns in [profile] (column 2 of the file was read as f)")
+cli_expect(refused.table_f_unit_first 1 "run|${DIR}/refused/table_f_unit.ini"
+  STDERR "table_f_unit.ini: for the size of a contact pad, f looks like um (write f_unit = um) in [profile], which would explain this: no mesh up to nodes = 4000")
+# Key typos: the nearest key, case, comments after any value.
+cli_refused(typo_near "line 8: unknown key 'Qstar' in [case] (did you mean Q_star?)")
+cli_refused(key_case "line 9: unknown key 'Mu' in [case] (keys are case-sensitive: did you mean mu?)")
+cli_refused(comment_hash "line 4: nu = '0.3 # comment': not a number (write the number alone; a comment after it starts with ' ;', a blank and a semicolon)")
+cli_refused(comment_semicolon "line 4: nu = '0.3;comment': not a number (write the number alone; a comment after it starts with ' ;', a blank and a semicolon)")
+# stress and fatigue: --N a whole number; fatigue --instants.
+foreach(cmd stress fatigue)
+  cli_expect(${cmd}.N_whole 2
+    "${cmd}|${DIR}/small_fatigue.ini|--N|2.5|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+    STDERR "--N 2.5: must be a whole number of cycles >= 0 (or inf, the asymptotic state)")
+endforeach()
+cli_cycle(fatigue.instants 4 ${FATIGUE_HEADER}
+  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.instants.csv|--instants|3")
+cli_expect(fatigue.instants_bad 2
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv|--instants|1"
+  STDERR "--instants: a whole number from 2")
+# The third-body refusal names what can be computed, and that works.
+cli_expect(fatigue.third_body_way_out 1
+  "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "breaks the superposition; what can be computed: the case with gamma = 0 (at --N inf the same state|with kt_bar = 0, a layer rigid in shear")
+cli_cycle(stress.rigid_layer 16 ${STRESS_HEADER}
+  "stress|${DIR}/small_g05_rigid.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.rigid_layer.csv|--instants|2")
+# Help: [fatigue] keys in run --help, --progress and --instants in the usage.
+cli_expect(run_help_fatigue 0 "run|--help" STDOUT "[fatigue]|k_findley|sigma_y|critical distance")
+cli_expect(help_usage_cycle 0 "--help"
+  STDOUT "fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]\n       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]")
+# A profile data file given as the case file.
+cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.csv"
+  STDERR "no [section] or key = value before it: this is not a fretwear case file")
+# The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, the key
+# below the plots; a --p-max far above the pressures.
+add_test(NAME cli.plot_references
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
+          -DWORKDIR=${WORK}/plot_references
+          "-DSCRIPT_HAS=set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
+          "-DSTDERR_HAS=warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08"
+          -P ${DIR}/check_plot_script.cmake)
+set_tests_properties(cli.plot_references PROPERTIES LABELS cli)
