@@ -29,10 +29,11 @@ static const key_doc KEYS[] = {
      "1/Pa) is Kw = 2 k"},
     {"case", "gamma", KEY_BOTH, "-", "", "share of the worn material kept "
      "in the contact as a third body, >= 0 and < 1 (0: all removed)"},
-    {"case", "kappa", KEY_SI, "Pa", "", "Winkler modulus of the third body, "
-     "> 0; only if gamma > 0"},
-    {"case", "kt", KEY_SI, "Pa", "", "tangential stiffness of the third "
-     "body, > 0; only if gamma > 0"},
+    {"case", "kappa", KEY_SI, "Pa", "", "modulus of the third body in "
+     "compression: the layer (thickness gamma w) is compressed by "
+     "gamma w p / kappa, > 0; only if gamma > 0"},
+    {"case", "kt", KEY_SI, "Pa", "", "modulus of the third body in shear: "
+     "the layer shears by gamma w q / kt along x, > 0; only if gamma > 0"},
     {"case", "P_bar", KEY_DIMLESS, "-", "", "normal load 2P/(pi R E*), > 0 "
      "and <= 1; E* = E/(2(1 - nu^2))"},
     {"case", "Q_bar", KEY_DIMLESS, "-", "", "stick-zone load "
@@ -40,10 +41,10 @@ static const key_doc KEYS[] = {
     {"case", "Kw_bar", KEY_DIMLESS, "-", "", "wear coefficient "
      "pi mu E* Kw / 2, >= 0"},
     {"case", "d_bar", KEY_DIMLESS, "-", "", "flat half-width d/R, >= 0"},
-    {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body modulus "
-     "pi E*/(2 kappa), >= 0; only if gamma > 0"},
-    {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body tangential "
-     "stiffness pi E*/(2 kt), >= 0; only if gamma > 0"},
+    {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body compression "
+     "compliance pi E*/(2 kappa), >= 0 (0: rigid); only if gamma > 0"},
+    {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body shear compliance "
+     "pi E*/(2 kt), >= 0 (0: rigid in shear); only if gamma > 0"},
     {"solver", "report", KEY_BOTH, "cycles", "",
      "the N to report, ascending whole numbers, comma-separated, continued "
      "on indented lines; logspace(FROM, TO, COUNT); then optionally steady "
