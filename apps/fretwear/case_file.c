@@ -500,20 +500,15 @@ static const char *unit_hint(const parser *ps, const char *name) {
   return unit;
 }
 
-/* The hint after a value that is not a number: the unit to leave out
- * (keys with a unit), and how a comment starts (every key whose value
- * has text after a number). */
+/* The hint after a value that is not a number, for keys with a unit: the
+ * unit to leave out, and how a comment starts. */
 static const char *number_hint(const parser *ps, const char *name,
                                const char *value, char *hint, size_t cap) {
   const char *unit = unit_hint(ps, name);
-  char *end;
-  (void)strtod(value, &end);
+  (void)value;
   if (unit[0] != '\0')
     snprintf(hint, cap, " (write the number alone, in %s; a comment "
              "after it starts with ' ;')", unit);
-  else if (end != value && strpbrk(end, "#;") != NULL)
-    snprintf(hint, cap, " (write the number alone; a comment after "
-             "it starts with ' ;', a blank and a semicolon)");
   else
     hint[0] = '\0';
   return hint;
@@ -600,9 +595,26 @@ static void note_key_line(parser *ps, const char *section, const char *name) {
   k->line = ps->line;
 }
 
+static int entry(parser *ps, const char *section, const char *name,
+                 const char *value);
+
+/* Every entry; a refused value with '#' or ';' in it (a comment that did
+ * not start with ' ;') gets the hint on comments, whatever the key. */
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
+  int before = ps->fail_line, rc = entry(ps, section, name, value);
+  size_t n = strlen(ps->err);
+  if (before == 0 && ps->fail_line != 0 && strpbrk(value, "#;") != NULL &&
+      strstr(ps->err, "a comment after") == NULL && n + 1 < ps->errlen)
+    snprintf(ps->err + n, ps->errlen - n, " (a comment after a value "
+             "starts with ' ;', a blank and a semicolon: write the value "
+             "alone)");
+  return rc;
+}
+
+static int entry(parser *ps, const char *section, const char *name,
+                 const char *value) {
   const param_spec *spec;
   size_t i;
   if (ps->fail_line != 0)

@@ -59,7 +59,11 @@ static int on_fatigue(void *user, const char *section, const char *name,
     while (isspace((unsigned char)*end)) end++;
     if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v))
       snprintf(fs->err, sizeof fs->err,
-               "[fatigue] %s = '%s': not a finite number", name, value);
+               "[fatigue] %s = '%s': not a finite number%s", name, value,
+               strpbrk(value, "#;") != NULL
+                   ? " (a comment after a value starts with ' ;', a blank "
+                     "and a semicolon: write the value alone)"
+                   : "");
     else
       *slots[i] = v;
     return 1;

@@ -452,8 +452,12 @@ cli_expect(refused.table_f_unit_first 1 "run|${DIR}/refused/table_f_unit.ini"
 # Key typos: the nearest key, case, comments after any value.
 cli_refused(typo_near "line 8: unknown key 'Qstar' in [case] (did you mean Q_star?)")
 cli_refused(key_case "line 9: unknown key 'Mu' in [case] (keys are case-sensitive: did you mean mu?)")
-cli_refused(comment_hash "line 4: nu = '0.3 # comment': not a number (write the number alone; a comment after it starts with ' ;', a blank and a semicolon)")
-cli_refused(comment_semicolon "line 4: nu = '0.3;comment': not a number (write the number alone; a comment after it starts with ' ;', a blank and a semicolon)")
+cli_refused(comment_hash "line 4: nu = '0.3 # comment': not a number (a comment after a value starts with ' ;', a blank and a semicolon: write the value alone)")
+cli_refused(comment_semicolon "line 4: nu = '0.3;comment': not a number (a comment after a value starts with ' ;', a blank and a semicolon: write the value alone)")
+cli_refused(comment_word "line 17: scheme = 'bdf2 # the default': expected bdf2 or trapezoid (a comment after a value starts with ' ;', a blank and a semicolon: write the value alone)")
+cli_expect(fatigue.comment 1
+  "fatigue|${DIR}/refused/comment_fatigue.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "line 19: [fatigue] L = '1e-4 # m': not a finite number (a comment after a value starts with ' ;', a blank and a semicolon: write the value alone)")
 # stress and fatigue: --N a whole number; fatigue --instants.
 foreach(cmd stress fatigue)
   cli_expect(${cmd}.N_whole 2
