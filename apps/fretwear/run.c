@@ -600,14 +600,12 @@ int run_no_wear(const case_file *cf) {
                        &kw) == FW_OK && kw == 0.0;
 }
 
-void run_no_wear_inf(const case_file *cf, const char *what, char *err,
-                     size_t errlen) {
+void run_no_wear_inf(const case_file *cf, const char *what,
+                     const char *fix, char *err, size_t errlen) {
   snprintf(err, errlen, "%s: %s = 0, nothing wears: the state at every N, "
            "also as N -> infinity, is the unworn one of N = 0 (a_inf = a(0), "
            "W_inf = 0); %s", what,
-           cf->units == FW_UNITS_SI ? "Kw" : "Kw_bar",
-           strcmp(what, "report entry inf") == 0 ? "leave inf out of report"
-                                                 : "give --N 0");
+           cf->units == FW_UNITS_SI ? "Kw" : "Kw_bar", fix);
 }
 
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
@@ -616,7 +614,8 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
   int st, rc;
   if (cf->report_inf && run_no_wear(cf)) {
     char what[CLI_ERR_LEN];
-    run_no_wear_inf(cf, "report entry inf", what, sizeof what);
+    run_no_wear_inf(cf, "report entry inf", "leave inf out of report", what,
+                    sizeof what);
     snprintf(err, errlen, "line %d: %s",
              case_file_key_line(cf, "solver", "report"), what);
     return -1;
@@ -654,7 +653,7 @@ int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
   run_result res;
   int rc;
   if (!isfinite(N) && run_no_wear(cf)) {
-    run_no_wear_inf(cf, "--N inf", err, errlen);
+    run_no_wear_inf(cf, "--N inf", "give --N 0", err, errlen);
     return -1;
   }
   if (!isfinite(N)) { /* the closed-form asymptote: no stepping */

@@ -70,10 +70,10 @@ int run_choose_nodes(const case_file *cf, double N, char *err, size_t errlen);
  * are then those of the worn limit; run reports a_inf = a(0), W_inf = 0. */
 int run_no_wear(const case_file *cf);
 
-/* The refusal of N = infinity (what: "report entry inf" or "--N inf") in a
- * case where nothing wears, to err. */
-void run_no_wear_inf(const case_file *cf, const char *what, char *err,
-                     size_t errlen);
+/* The refusal of N = infinity (what: "report entry inf" or "--N inf")
+ * in a case where nothing wears, with fix (what to do instead), to err. */
+void run_no_wear_inf(const case_file *cf, const char *what,
+                     const char *fix, char *err, size_t errlen);
 
 void run_result_free(run_result *res);
 
