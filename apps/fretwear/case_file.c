@@ -66,6 +66,7 @@ struct parser {
   int line;     /* line just read */
   int indented; /* it starts with a blank: it may continue a list */
   int entries;  /* key = value lines seen */
+  int sections; /* [section] lines seen */
   int report_line; /* last line of the report list (0: none yet) */
   case_file *cf;
   pending_value values[N_PARAMS];
@@ -122,7 +123,27 @@ static const char *parse_number(const char *text, double *out) {
   return NULL;
 }
 
+/* An unknown key of section, with the known key it is nearest to (a typo,
+ * or a key in the wrong case) and the list of the keys (more: "" or
+ * "its keys: ..."). */
+static int unknown_key(parser *ps, const char *section, const char *name,
+                       const char *more) {
+  int case_only;
+  const char *near = key_nearest(section, name, &case_only);
+  if (near == NULL)
+    return more[0] != '\0'
+               ? fail(ps, "unknown key '%s' in [%s] (%s)", name, section, more)
+               : fail(ps, "unknown key '%s' in [%s]", name, section);
+  return fail(ps, "unknown key '%s' in [%s] (%s %s?%s%s)", name, section,
+              case_only ? "keys are case-sensitive: did you mean"
+                        : "did you mean",
+              near, more[0] != '\0' ? " " : "", more);
+}
+
 /* ------------------------------------------------------------ options */
+
+static const char *number_hint(const parser *ps, const char *name,
+                               const char *value, char *hint, size_t cap);
 
 static int set_profile(parser *ps, const char *value) {
   if (strcasecmp(value, "table") == 0)
@@ -213,7 +234,7 @@ static int handle_profile(parser *ps, const char *name, const char *value) {
               : strcmp(name, "f") == 0   ? &ps->f_line
                                          : NULL;
   if (line == NULL)
-    return fail(ps, "unknown key '%s' in [profile]", name);
+    return unknown_key(ps, "profile", name, "");
   int continued = ps->last_list != NULL && strcmp(name, ps->last_list) == 0 &&
                   ps->line == ps->last_list_line + 1;
   if (*line != 0 && !continued)
@@ -248,8 +269,10 @@ static int set_units(parser *ps, const char *value) {
 static int set_positive(parser *ps, const char *name, const char *value,
                         double *out) {
   const char *why = parse_number(value, out);
+  char hint[128];
   if (why != NULL)
-    return fail(ps, "%s = '%s': %s", name, value, why);
+    return fail(ps, "%s = '%s': %s%s", name, value, why,
+                number_hint(ps, name, value, hint, sizeof hint));
   if (*out <= 0.0)
     return fail(ps, "%s = %s: must be > 0", name, value);
   return 1;
@@ -477,9 +500,24 @@ static const char *unit_hint(const parser *ps, const char *name) {
   return unit;
 }
 
+/* The hint after a value that is not a number, for keys with a unit: the
+ * unit to leave out, and how a comment starts. */
+static const char *number_hint(const parser *ps, const char *name,
+                               const char *value, char *hint, size_t cap) {
+  const char *unit = unit_hint(ps, name);
+  (void)value;
+  if (unit[0] != '\0')
+    snprintf(hint, cap, " (write the number alone, in %s; a comment "
+             "after it starts with ' ;')", unit);
+  else
+    hint[0] = '\0';
+  return hint;
+}
+
 static int handle_param(parser *ps, const param_spec *spec,
                         const char *value) {
   const char *name = fw_param_name(spec->key);
+  char hint[128];
   pending_value *pv;
   const char *why;
   size_t i;
@@ -490,10 +528,8 @@ static int handle_param(parser *ps, const param_spec *spec,
   pv = &ps->values[ps->n_values];
   why = parse_number(value, &pv->value);
   if (why != NULL)
-    return fail(ps, "%s = '%s': %s%s%s%s", name, value, why,
-                unit_hint(ps, name)[0] != '\0' ? " (write the number alone, in " : "",
-                unit_hint(ps, name),
-                unit_hint(ps, name)[0] != '\0' ? "; a comment after it starts with ' ;')" : "");
+    return fail(ps, "%s = '%s': %s%s", name, value, why,
+                number_hint(ps, name, value, hint, sizeof hint));
   pv->spec = spec;
   pv->line = ps->line;
   snprintf(pv->text, sizeof pv->text, "%s", value);
@@ -534,6 +570,7 @@ static void check_section(parser *ps, const char *line) {
     line++;
   if (sscanf(line, "[%63[^]]]", name) != 1)
     return;
+  ps->sections++;
   for (size_t i = 0; i < sizeof known / sizeof *known; i++) {
     if (strcmp(name, known[i]) == 0)
       return;
@@ -558,9 +595,26 @@ static void note_key_line(parser *ps, const char *section, const char *name) {
   k->line = ps->line;
 }
 
+static int entry(parser *ps, const char *section, const char *name,
+                 const char *value);
+
+/* Every entry; a refused value with '#' or ';' in it (a comment that did
+ * not start with ' ;') gets the hint on comments, whatever the key. */
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
+  int before = ps->fail_line, rc = entry(ps, section, name, value);
+  size_t n = strlen(ps->err);
+  if (before == 0 && ps->fail_line != 0 && strpbrk(value, "#;") != NULL &&
+      strstr(ps->err, "a comment after") == NULL && n + 1 < ps->errlen)
+    snprintf(ps->err + n, ps->errlen - n, " (a comment after a value "
+             "starts with ' ;', a blank and a semicolon: write the value "
+             "alone)");
+  return rc;
+}
+
+static int entry(parser *ps, const char *section, const char *name,
+                 const char *value) {
   const param_spec *spec;
   size_t i;
   if (ps->fail_line != 0)
@@ -572,8 +626,8 @@ static int on_entry(void *user, const char *section, const char *name,
   if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
     return is_fatigue_key(name)
                ? 1
-               : fail(ps, "unknown key '%s' in [fatigue] (its keys: nu, "
-                      "k_findley, k_fs, sigma_y, L)", name);
+               : unknown_key(ps, "fatigue", name,
+                             "its keys: nu, k_findley, k_fs, sigma_y, L");
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)
@@ -590,7 +644,7 @@ static int on_entry(void *user, const char *section, const char *name,
   spec = find_param(section, name);
   if (spec != NULL)
     return handle_param(ps, spec, value);
-  return fail(ps, "unknown key '%s' in [%s]", name, section);
+  return unknown_key(ps, section, name, "");
 }
 
 /* fgets that counts lines and refuses lines longer than inih's buffer. */
@@ -678,9 +732,16 @@ static void profile_refused(parser *ps) {
   const char *msg = fw_params_errmsg(ps->cf->prm);
   const char *at = strstr(msg, "point ");
   const char *way_out = "";
+  char constant[160];
   unsigned long k = 0;
   size_t n;
-  if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
+  if (strstr(msg, "f is constant") != NULL) {
+    snprintf(constant, sizeof constant, "; f does not vary: check columns "
+             "in [profile] (column %d of the file was read as f%s)",
+             ps->col_f > 0 ? ps->col_f : 2,
+             ps->columns_line ? "" : ", columns = 1, 2 by default");
+    way_out = ps->table_line ? constant : "";
+  } else if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
     way_out = "; a measured trace with noise: monotone = yes in [profile] "
               "fits the nearest non-decreasing f";
   else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)
@@ -930,6 +991,13 @@ static int parse_file(parser *ps) {
   }
   if (ps->fail_line != 0 && (ret <= 0 || ret >= ps->fail_line))
     return -1; /* the message is in ps->err */
+  if (ret > 0 && ps->entries == 0 && ps->sections == 0) {
+    snprintf(ps->err, ps->errlen, "line %d: no [section] or key = value "
+             "before it: this is not a fretwear case file (a table of "
+             "points? it is named by [profile] table = FILE in a case file; "
+             "fretwear init si > case.ini writes one)", ret);
+    return -1;
+  }
   if (ret > 0) {
     snprintf(ps->err, ps->errlen,
              "line %d: expected [section] or key = value", ret);

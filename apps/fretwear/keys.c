@@ -5,6 +5,7 @@
 #include "keys.h"
 
 #include <string.h>
+#include <strings.h>
 
 static const key_doc KEYS[] = {
     {"case", "units", KEY_BOTH, "", "dimensionless",
@@ -28,10 +29,11 @@ static const key_doc KEYS[] = {
      "1/Pa) is Kw = 2 k"},
     {"case", "gamma", KEY_BOTH, "-", "", "share of the worn material kept "
      "in the contact as a third body, >= 0 and < 1 (0: all removed)"},
-    {"case", "kappa", KEY_SI, "Pa", "", "Winkler modulus of the third body, "
-     "> 0; only if gamma > 0"},
-    {"case", "kt", KEY_SI, "Pa", "", "tangential stiffness of the third "
-     "body, > 0; only if gamma > 0"},
+    {"case", "kappa", KEY_SI, "Pa", "", "modulus of the third body in "
+     "compression: the layer (thickness gamma w) is compressed by "
+     "gamma w p / kappa, > 0; only if gamma > 0"},
+    {"case", "kt", KEY_SI, "Pa", "", "modulus of the third body in shear: "
+     "the layer shears by gamma w q / kt along x, > 0; only if gamma > 0"},
     {"case", "P_bar", KEY_DIMLESS, "-", "", "normal load 2P/(pi R E*), > 0 "
      "and <= 1; E* = E/(2(1 - nu^2))"},
     {"case", "Q_bar", KEY_DIMLESS, "-", "", "stick-zone load "
@@ -39,10 +41,10 @@ static const key_doc KEYS[] = {
     {"case", "Kw_bar", KEY_DIMLESS, "-", "", "wear coefficient "
      "pi mu E* Kw / 2, >= 0"},
     {"case", "d_bar", KEY_DIMLESS, "-", "", "flat half-width d/R, >= 0"},
-    {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body modulus "
-     "pi E*/(2 kappa), >= 0; only if gamma > 0"},
-    {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body tangential "
-     "stiffness pi E*/(2 kt), >= 0; only if gamma > 0"},
+    {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body compression "
+     "compliance pi E*/(2 kappa), >= 0 (0: rigid); only if gamma > 0"},
+    {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body shear compliance "
+     "pi E*/(2 kt), >= 0 (0: rigid in shear); only if gamma > 0"},
     {"solver", "report", KEY_BOTH, "cycles", "",
      "the N to report, ascending whole numbers, comma-separated, continued "
      "on indented lines; logspace(FROM, TO, COUNT); then optionally steady "
@@ -93,6 +95,16 @@ static const key_doc KEYS[] = {
      "comma-separated (dimensionless: x/R)"},
     {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "
      "centre (dimensionless: f/R)"},
+    {"fatigue", "nu", KEY_DIMLESS, "-", "", "Poisson's ratio for stress "
+     "and fatigue (SI cases use [case] nu)"},
+    {"fatigue", "k_findley", KEY_BOTH, "-", "none", "Findley's constant "
+     "(fatigue: without it the Findley cells are empty)"},
+    {"fatigue", "k_fs", KEY_BOTH, "-", "none", "Fatemi-Socie's constant, "
+     "given with sigma_y (without both the Fatemi-Socie cells are empty)"},
+    {"fatigue", "sigma_y", KEY_BOTH, "Pa", "none", "yield stress for "
+     "Fatemi-Socie (dimensionless cases: in pi E*/2)"},
+    {"fatigue", "L", KEY_BOTH, "m", "none", "critical distance of the point "
+     "and line methods, > 0 (dimensionless cases: in R)"},
 };
 #define N_KEYS (sizeof KEYS / sizeof KEYS[0])
 
@@ -105,10 +117,56 @@ const key_doc *key_find(const char *section, const char *name) {
   return NULL;
 }
 
+/* Edit distance of a and b (insertions, deletions, substitutions), up to
+ * the keys' length. */
+static size_t distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b), i, j, row[64];
+  if (la >= 64 || lb >= 64)
+    return (size_t)-1;
+  for (j = 0; j <= lb; j++)
+    row[j] = j;
+  for (i = 1; i <= la; i++) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (j = 1; j <= lb; j++) {
+      size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
+      if (up + 1 < best)
+        best = up + 1;
+      if (row[j - 1] + 1 < best)
+        best = row[j - 1] + 1;
+      diag = up;
+      row[j] = best;
+    }
+  }
+  return row[lb];
+}
+
+const char *key_nearest(const char *section, const char *name,
+                        int *case_only) {
+  const char *best = NULL;
+  size_t i, d_best = 3; /* at most 2 edits, and fewer than the key has */
+  *case_only = 0;
+  for (i = 0; i < N_KEYS; i++) {
+    if (strcmp(KEYS[i].section, section) != 0)
+      continue;
+    if (strcasecmp(KEYS[i].name, name) == 0) {
+      *case_only = 1;
+      return KEYS[i].name;
+    }
+    size_t d = distance(KEYS[i].name, name);
+    if (d < d_best && d < strlen(KEYS[i].name)) {
+      d_best = d;
+      best = KEYS[i].name;
+    }
+  }
+  return best;
+}
+
 const char *key_unit(const char *name, int system) {
   size_t i;
   for (i = 0; i < N_KEYS; i++)
-    if (strcmp(KEYS[i].section, "profile") != 0 &&
+    if ((strcmp(KEYS[i].section, "case") == 0 ||
+         strcmp(KEYS[i].section, "solver") == 0) &&
         strcmp(KEYS[i].name, name) == 0 && (KEYS[i].systems & system))
       return system == KEY_DIMLESS && strcmp(KEYS[i].unit, "m") == 0
                  ? "-"
