@@ -2,7 +2,7 @@ set(FW_SOURCES
   # base
   errors.c version.c roots.c
   # profile: closed forms (7.1), general profiles, the backend table
-  profile.c stick.c asymptotic.c profile_table.c profile_general.c
+  profile.c stick.c asymptotic.c monotone_cubic.c profile_table.c profile_general.c
   stick_general.c asymptotic_general.c profile_backend.c
   # parameters
   params.c

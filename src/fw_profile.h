@@ -41,6 +41,13 @@ double fw_asym_sigma(double x, double P, double Q, double d, double cstar,
 double fw_asym_wear_removed(double x, double P, double Q, double d,
                             double cstar, double a_inf);
 
+/* ---- monotone_cubic.c: Steffen's monotone cubic on n >= 2 knots x
+ * ascending: the slopes yp at the knots, and f, f' at xq (the end cubics
+ * continued outside [x_0, x_n-1]) */
+void fw_cubic_slopes(size_t n, const double *x, const double *y, double *yp);
+void fw_cubic_eval(size_t n, const double *x, const double *y,
+                   const double *yp, double xq, double *f, double *fp);
+
 /* ---- general profiles (profile_table.c, profile_general.c,
  *      stick_general.c, asymptotic_general.c) */
 /* A tabulated profile: Steffen's monotone spline through (x_k, f_k - f_0),

@@ -1,32 +1,29 @@
 /* A tabulated profile f(x), x >= 0 (measured data): the points are checked,
  * f(0) is subtracted, and the even extension of the points (-x_k, f_k),
- * (x_k, f_k) is interpolated by Steffen's monotone cubic (GSL
- * gsl_interp_steffen): on monotone data it is monotone, C1, and exact for
+ * (x_k, f_k) is interpolated by Steffen's monotone cubic
+ * (monotone_cubic.c, as GSL's gsl_interp_steffen): on monotone data it is monotone, C1, and exact for
  * the constant and the linear parts of the data, so a flat base stays flat
  * and f' >= 0 for x >= 0; as the spline of the even profile it has
  * f'(0) = 0 (Steffen's one-sided end slope would not). Beyond the last
  * point f continues
  * linearly with the end slope (only root brackets look there; a case needs
- * the table to reach its mesh, case_create.c). GSL's interpolation functions are
- * called only with validated data and x inside the table, where they
- * cannot fail (their error handler would abort). */
+ * the table to reach its mesh, case_create.c). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_interp.h>
 #include "fw_profile.h"
 
 struct fw_table {
   size_t n;
   double *x, *f;   /* f - f(0) */
-  double *ex, *ef; /* the even extension, 2n - 1 points */
+  double *ex, *ef; /* the even extension, 2n - 1 points ... */
+  double *ep;      /* ... and its cubic's slopes there */
   double flat;     /* largest knot with f = 0 */
-  gsl_interp *sp;
 };
 
 void fw_table_free(fw_table *t) {
   if (!t) return;
-  if (t->sp) gsl_interp_free(t->sp);
+  free(t->ep);
   free(t->x);
   free(t->f);
   free(t->ex);
@@ -44,10 +41,9 @@ static int build(size_t n, const double *x, const double *f, double f0,
     t->f = malloc(n * sizeof *t->f);
     t->ex = malloc(ne * sizeof *t->ex);
     t->ef = malloc(ne * sizeof *t->ef);
+    t->ep = malloc(ne * sizeof *t->ep);
   }
-  if (t && t->x && t->f && t->ex && t->ef)
-    t->sp = gsl_interp_alloc(gsl_interp_steffen, ne);
-  if (!t || !t->sp) {
+  if (!t || !t->x || !t->f || !t->ex || !t->ef || !t->ep) {
     fw_table_free(t);
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (profile table, %zu "
                     "points)", n);
@@ -63,7 +59,7 @@ static int build(size_t n, const double *x, const double *f, double f0,
     t->ef[n - 1 - k] = t->ef[n - 1 + k] = t->f[k];
   }
   t->ex[n - 1] = 0.0; /* not -0 */
-  gsl_interp_init(t->sp, t->ex, t->ef, ne);
+  fw_cubic_slopes(ne, t->ex, t->ef, t->ep);
   *out = t;
   return FW_OK;
 }
@@ -113,15 +109,16 @@ int fw_table_copy(const fw_table *t, fw_table **out, char *msg) {
 
 void fw_table_eval(const fw_table *t, double x, double *f, double *fp) {
   double xe = t->x[t->n - 1];
+  size_t ne = 2 * t->n - 1;
   if (x >= xe) {
-    double s = gsl_interp_eval_deriv(t->sp, t->ex, t->ef, xe, NULL);
+    double fe, s;
+    fw_cubic_eval(ne, t->ex, t->ef, t->ep, xe, &fe, &s);
     *f = t->f[t->n - 1] + s * (x - xe);
     *fp = s;
     return;
   }
   if (x < 0) x = 0;
-  *f = gsl_interp_eval(t->sp, t->ex, t->ef, x, NULL);
-  *fp = gsl_interp_eval_deriv(t->sp, t->ex, t->ef, x, NULL);
+  fw_cubic_eval(ne, t->ex, t->ef, t->ep, x, f, fp);
 }
 
 size_t fw_table_size(const fw_table *t) { return t->n; }

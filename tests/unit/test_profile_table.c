@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_interp.h>
 #include "fw_case.h"
 #include "fw_test_util.h"
 
@@ -141,12 +142,51 @@ static void test_parabola_exact(void **state) {
   fw_table_free(t);
 }
 
+/* The library's Steffen cubic (monotone_cubic.c) against GSL's
+ * gsl_interp_steffen, a second implementation of the same method, on
+ * uneven knots with monotone, flat and non-monotone stretches (turning
+ * points, where the slope is set to 0) and 0 <= y: value and derivative at
+ * 2000 points, including the knots, agree to 16 eps of the data's scale
+ * (measured 4.6e-16 and 1.7e-15). */
+static void test_cubic_matches_gsl(void **state) {
+  (void)state;
+  enum { K = 23, Q = 2000 };
+  double x[K], y[K], yp[K];
+  unsigned r = 12345;
+  x[0] = 0;
+  for (int k = 1; k < K; k++) {
+    r = r * 1103515245u + 12345u;
+    x[k] = x[k - 1] + 0.1 + (r >> 16) % 1000 / 500.0;
+  }
+  for (int k = 0; k < K; k++)
+    y[k] = k < 4 ? 1.0 : k < 12 ? 1.0 + x[k] * x[k] : 5.0 + sin(x[k]);
+  fw_cubic_slopes(K, x, y, yp);
+  gsl_interp *g = gsl_interp_alloc(gsl_interp_steffen, K);
+  assert_non_null(g);
+  gsl_interp_init(g, x, y, K);
+  double scale = 0, err_f = 0, err_d = 0;
+  for (int k = 0; k < K; k++) scale = fmax(scale, fabs(y[k]));
+  for (int q = 0; q <= Q; q++) {
+    double xq = x[K - 1] * q / Q, f, fp;
+    if (q % 100 == 0) xq = x[(q / 100) % K]; /* knots too */
+    fw_cubic_eval(K, x, y, yp, xq, &f, &fp);
+    err_f = fmax(err_f, fabs(f - gsl_interp_eval(g, x, y, xq, NULL)));
+    err_d = fmax(err_d, fabs(fp - gsl_interp_eval_deriv(g, x, y, xq, NULL)));
+  }
+  gsl_interp_free(g);
+  print_message("Steffen against GSL: f %.2e, f' %.2e of max |y|\n",
+                err_f / scale, err_d / scale);
+  assert_true(err_f <= 16 * FW_EPS * scale);
+  assert_true(err_d <= 16 * FW_EPS * scale);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_refusals),
       cmocka_unit_test(test_setter_keeps_set),
       cmocka_unit_test(test_interpolant),
       cmocka_unit_test(test_parabola_exact),
+      cmocka_unit_test(test_cubic_matches_gsl),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
