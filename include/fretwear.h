@@ -285,7 +285,10 @@ FW_API int fw_step_block(fw_case *c, double dN);
  * N_target. N_target = +infinity jumps to the closed-form asymptotic state
  * (5.1)-(5.7): afterwards the getters return p_inf, w_inf, a_inf, W_inf (N is
  * reported as +HUGE_VAL) and stepping is refused (FW_ERR_DOMAIN). A case
- * where nothing wears (Q* = 0, or K_w = 0) goes to N_target at once, exactly.
+ * where nothing wears (Q* = 0, or K_w = 0) goes to N_target at once, exactly;
+ * with K_w = 0 (and Q* > 0), N_target = +infinity is refused
+ * (FW_ERR_DOMAIN): the asymptotic state is that of a wearing contact, and
+ * FW_SCALAR_A_INF, FW_SCALAR_W_INF keep describing it.
  * On a failure (FW_ERR_NO_CONVERGENCE after 30 rejections in a row, blocks
  * below 1e-12 N, or 20000 blocks in one call: the trapezoid rule rings near
  * the steady state, a very tight FW_RTOL takes many blocks; the message

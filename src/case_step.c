@@ -49,6 +49,12 @@ static int advance(fw_case *c, double N_target, int to_steady) {
   if (N_target == HUGE_VAL) {
     if (to_steady)
       return fw_error(c->msg, FW_ERR_BAD_ARGUMENT, "N_max must be finite");
+    if (!c->disc.no_slip && !(c->disc.Kw > 0))
+      return fw_error(c->msg, FW_ERR_DOMAIN,
+                      "N = infinity with K_w = 0: nothing wears, so the "
+                      "state at every N is the initial contact (advance to "
+                      "a finite N); the asymptotic state (a_inf, W_inf) is "
+                      "that of a wearing contact, K_w > 0");
     c->at_infinity = 1;
     c->msg[0] = '\0';
     return FW_OK;

@@ -14,6 +14,7 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include "fw_test_cases.h"
 #include "fw_test_util.h"
 
@@ -101,6 +102,11 @@ static void test_no_slip(void **state) {
   double x = fwt_scalar(c, FW_SCALAR_A0), sx = NAN, e = NAN;
   assert_int_equal(fw_get_sigma_xx(c, 1, &x, &sx), FW_OK);
   assert_true(sx == 0);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A0_DISCRETE,
+                                       FW_ERROR_MESH, &e), FW_OK);
+  assert_true(e >= 0);
+  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_P_MAX, FW_ERROR_TIME, &e),
+                   FW_ERR_DOMAIN); /* as fw_get_scalar: no maximum */
   fw_case_destroy(c);
   /* K_w = 0: nothing wears either, the steady state is N = 0 */
   const kv kw0[MAX_KV] = {KV(FW_KW_BAR, 0)};
@@ -114,12 +120,15 @@ static void test_no_slip(void **state) {
   double a0 = fwt_scalar(c, FW_SCALAR_A0);
   assert_close(e, fabs(fwt_scalar(c, FW_SCALAR_A0_DISCRETE) - a0),
                1e-9, 1e-15 * a0); /* the same difference, scaled */
-  assert_int_equal(fw_advance(c, HUGE_VAL), FW_OK);
+  /* N = infinity is the asymptote of a wearing contact, not this one's:
+   * refused, the case as it was */
+  double N = fwt_scalar(c, FW_SCALAR_N), a = fwt_scalar(c, FW_SCALAR_A);
+  assert_int_equal(fw_advance(c, HUGE_VAL), FW_ERR_DOMAIN);
+  assert_non_null(strstr(fw_case_errmsg(c), "K_w = 0"));
+  assert_true(fwt_scalar(c, FW_SCALAR_N) == N && fwt_scalar(c, FW_SCALAR_A) == a);
   assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_A0_DISCRETE,
                                        FW_ERROR_MESH, &e), FW_OK);
   assert_true(e > 0);
-  assert_int_equal(fw_get_scalar_error(c, FW_SCALAR_P_MAX, FW_ERROR_TIME, &e),
-                   FW_ERR_DOMAIN); /* as fw_get_scalar: no maximum */
   fw_case_destroy(c);
 }
 
