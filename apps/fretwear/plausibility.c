@@ -1,7 +1,9 @@
 /*
  * Unit slips in SI case files (plausibility.h). The ranges, in SI units:
  * radii of contact pads and cylinders from 0.1 mm to 10 m, flat
- * half-widths up to 1 m, Young's moduli from 1e8 Pa (soft polymers) to
+ * half-widths up to 0.1 m and 10 R, contact half-widths a(0) up to 0.1 m,
+ * Q_star / (mu P) at least 0.01 (below it, a thin slip zone: a Q* in N/mm
+ * given with P in N/m), Young's moduli from 1e8 Pa (soft polymers) to
  * 1.2e12 Pa (diamond), wear coefficients Kw from 1e-20 to 1e-10 1/Pa
  * (Kw = 2 k: specific wear rates k of metals, ceramics and polymers, 1e-9
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
@@ -20,9 +22,17 @@
 
 #include "table_hint.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 #define R_MIN 1e-4
 #define R_MAX 10.0
-#define D_MAX 1.0
+#define D_MAX 0.1
+#define D_OVER_R 10.0
+#define A0_MAX 0.1
+#define Q_OVER_MU_P_MIN 0.01
+#define LIGHT_OVER_E 1e-5
 #define E_MIN 1e8
 #define E_MAX 1.2e12
 #define KW_MIN 1e-20
@@ -65,6 +75,21 @@ static void warn_mm(FILE *fp, const char *path, const case_file *cf,
   warn(fp, path, line, what);
 }
 
+/* A flat half-width d above 0.1 m or 10 R (flat_rounded SI cases): a d
+ * in mm given as m. 1 and the words in text (line: d's line) if so. */
+static int d_fix(const case_file *cf, char *text, size_t cap, int *line) {
+  int r_line = 0;
+  double d = input(cf, "d", line), R = input(cf, "R", &r_line);
+  if (cf->units != FW_UNITS_SI || cf->profile_table ||
+      !(d > D_MAX || d > D_OVER_R * R))
+    return 0;
+  snprintf(text, cap, "d = %g m is above %s, more than any contact pad's "
+           "flat half-width (the contact would be %.2g m wide); if d is in "
+           "mm, it is d = %g (m)", d, d > D_MAX ? "0.1 m" : "10 R", 2.0 * d,
+           d * 1e-3);
+  return 1;
+}
+
 /* kappa, kt (kappa_bar, kt_bar) given with gamma = 0: ignored. */
 static void warn_third_body(const char *path, const case_file *cf, FILE *fp) {
   int si = cf->units == FW_UNITS_SI, line = 0, l_kappa = 0, l_kt = 0;
@@ -100,7 +125,8 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
       warn(fp, path, line, what);
     }
     warn_mm(fp, path, cf, "R", R_MAX, "any contact pad's radius");
-    warn_mm(fp, path, cf, "d", D_MAX, "any contact pad's flat half-width");
+    if (d_fix(cf, what, sizeof what, &line))
+      warn(fp, path, line, what);
   }
   v = input(cf, "E", &line);
   if (v < E_MIN || v > E_MAX) {
@@ -140,7 +166,17 @@ static void warn_load(const char *path, const case_file *cf, double a0,
   double E = input(cf, "E", &e_line), P = input(cf, "P", &line);
   if (cf->units != FW_UNITS_SI || isnan(P))
     return;
-  if (a0 < A0_MIN) {
+  if (a0 > A0_MAX) {
+    int d_line = 0;
+    double d = cf->profile_table ? 0.0 : input(cf, "d", &d_line);
+    if (d_fix(cf, what, sizeof what, &d_line))
+      return; /* warned of before the run */
+    snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
+             "above 0.1 m, wider than any contact pad: check the units of "
+             "R (m)%s and of P (N per metre of contact length, P = %g N/m)",
+             a0, d > 0 ? " and d (m)" : "", P);
+    warn(fp, path, line, what);
+  } else if (a0 < A0_MIN) {
     snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
              "below 20 um: check the unit of P (N per metre of contact "
              "length): P = %g N/m (%g N/mm would be P = %g)", a0, P, P,
@@ -227,24 +263,87 @@ void plausibility_warn_fatigue(const char *path, const case_file *cf,
   }
 }
 
-void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+/* The mean pressure P over the wider of the flat (2 d) and the Hertz
+ * contact of R (2 a, a^2 = 4 P R / (pi E*)), E* = E / (2 (1 - nu^2)). */
+static double light_pressure(const case_file *cf, double P, double R) {
   int line = 0;
-  double P;
-  size_t n = strlen(msg);
+  double E = input(cf, "E", &line), nu = input(cf, "nu", &line);
+  double d = input(cf, "d", &line), Es = E / (2.0 * (1.0 - nu * nu));
+  double a = sqrt(4.0 * P * R / (M_PI * Es));
+  if (d > a)
+    a = d;
+  return P / (2.0 * a);
+}
+
+/* A flat_rounded contact whose mean pressure is below 1e-5 E (2 MPa on
+ * steel): a P in N/mm given as N/m is likelier than a narrow contact. */
+static int light_contact(const case_file *cf, double P, double R) {
+  int line = 0;
+  return !cf->profile_table &&
+         light_pressure(cf, P, R) < LIGHT_OVER_E * input(cf, "E", &line);
+}
+
+/* text before msg, if it fits. */
+static void prepend(char *msg, size_t cap, const char *text) {
+  size_t lm = strlen(msg), lt = strlen(text);
+  if (lm + lt + 1 > cap)
+    return;
+  memmove(msg + lt, msg, lm + 1);
+  memcpy(msg, text, lt);
+}
+
+void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+  int line = 0, q_line = 0, mu_line = 0;
+  double P, Q, mu, R;
+  size_t k;
+  char fix[CLI_ERR_LEN], text[2 * CLI_ERR_LEN];
   if (cf->units != FW_UNITS_SI ||
       (strstr(msg, "raise nodes") == NULL &&
        strstr(msg, "no mesh up to nodes") == NULL))
     return;
-  double R = input(cf, "R", &line), d = input(cf, "d", &line);
-  char fix[CLI_ERR_LEN];
-  if (R < R_MIN || R > R_MAX || d > D_MAX || table_unit_fix(cf, 0, fix,
-                                                            sizeof fix))
-    return; /* R, d or the table's unit is the likelier slip, named */
-  P = input(cf, "P", &line);
-  if (isnan(P) || n + 1 >= cap)
+  /* the likelier cause first, before the advice of the refusal */
+  if (d_fix(cf, fix, sizeof fix, &line)) {
+    snprintf(text, sizeof text, "line %d: %s, which would explain this: ",
+             line, fix);
+    prepend(msg, cap, text);
     return;
-  snprintf(msg + n, cap - n, "; the contact is very narrow for its mesh: "
-           "if it should not be, check the unit of P (line %d), N per metre "
-           "of contact length: P = %g N/m (%g N/mm would be P = %g)", line,
-           P, P, P * 1e3);
+  }
+  R = input(cf, "R", &line);
+  if (R < R_MIN || R > R_MAX || table_unit_fix(cf, 0, fix, sizeof fix))
+    return; /* R or the table's unit is the likelier slip, named */
+  P = input(cf, "P", &line);
+  Q = input(cf, "Q_star", &q_line);
+  mu = input(cf, "mu", &mu_line);
+  if (isnan(P))
+    return;
+  if (Q > 0 && mu > 0 && Q / (mu * P) < Q_OVER_MU_P_MIN) {
+    snprintf(text, sizeof text, "Q*/(mu P) = %.2g is tiny, a thin slip "
+             "zone: check the unit of Q_star (line %d), N per metre of "
+             "contact length like P: Q_star = %g N/m (%g N/mm would be "
+             "Q_star = %g), which would explain this: ", Q / (mu * P),
+             q_line, Q, Q, Q * 1e3);
+    prepend(msg, cap, text);
+    return;
+  }
+  if (!light_contact(cf, P, R)) {
+    k = strlen(msg);
+    if (k + 1 < cap)
+      snprintf(msg + k, cap - k, "; the contact is very narrow for its "
+               "mesh: if it should not be, check the unit of P (line %d), N "
+               "per metre of contact length: P = %g N/m (%g N/mm would be "
+               "P = %g)", line, P, P, P * 1e3);
+    return;
+  }
+  snprintf(text, sizeof text, "P = %g N/m (line %d) is a light load for "
+           "its contact (a mean pressure of about %.2g Pa): check the unit "
+           "of P, N per metre of contact length (%g N/mm would be P = %g)",
+           P, line, light_pressure(cf, P, R), P, P * 1e3);
+  if (Q > 0) {
+    k = strlen(text);
+    snprintf(text + k, sizeof text - k, ", and of Q_star (line %d): "
+             "%g N/mm would be Q_star = %g", q_line, Q, Q * 1e3);
+  }
+  k = strlen(text);
+  snprintf(text + k, sizeof text - k, ", which would explain this: ");
+  prepend(msg, cap, text);
 }

@@ -378,13 +378,23 @@ function(cli_slip name rc what)
   cli_expect(slip.${name} ${rc} "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)")
-cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 1 m, more than any contact pad's flat half-width; if d is in mm, it is d = 0.002 (m)")
+cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 4 m wide); if d is in mm, it is d = 0.002 (m)")
+# d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
+# (not P: the contact is wide, not narrow).
+cli_expect(slip.d_half_mm 1 "run|${DIR}/slips/d_half_mm.ini"
+  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d = 0.5 m is above 0.1 m, |d = 0.0005 (m), which would explain this: no mesh up to nodes = 4000"
+  NOT_STDERR "unit of P")
+# Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
+# before the advice on nodes.
+cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
 cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
 cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
 cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
-cli_slip(P_Nmm 1 "line 16: nodes = 60 is too few for this case: |raise nodes to 1588 or more; the contact is very narrow for its mesh: if it should not be, check the unit of P (line 7), N per metre of contact length: P = 600 N/m (600 N/mm would be P = 600000)")
+cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
+# P and Q_star in N/mm: their units first, then the advice on nodes.
+cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 60 is too few for this case: ")
 # The R that looks like mm is named, not P.
 cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
 cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
