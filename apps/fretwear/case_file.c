@@ -402,8 +402,11 @@ static int add_report(parser *ps, const char *tok) {
   double v;
   const char *why;
   if (strcasecmp(tok, "steady") == 0) {
-    if (cf->report_steady || cf->report_inf)
-      return fail(ps, "report entry steady: given twice or after inf");
+    if (cf->report_steady)
+      return fail(ps, "report entry steady: given twice");
+    if (cf->report_inf)
+      return fail(ps, "report entry steady: after inf; the order is "
+                  "steady, inf (write steady, inf)");
     cf->report_steady = 1;
     return 1;
   }

@@ -117,9 +117,7 @@ const key_doc *key_find(const char *section, const char *name) {
   return NULL;
 }
 
-/* Edit distance of a and b (insertions, deletions, substitutions), up to
- * the keys' length. */
-static size_t distance(const char *a, const char *b) {
+size_t key_distance(const char *a, const char *b) {
   size_t la = strlen(a), lb = strlen(b), i, j, row[64];
   if (la >= 64 || lb >= 64)
     return (size_t)-1;
@@ -153,7 +151,7 @@ const char *key_nearest(const char *section, const char *name,
       *case_only = 1;
       return KEYS[i].name;
     }
-    size_t d = distance(KEYS[i].name, name);
+    size_t d = key_distance(KEYS[i].name, name);
     if (d < d_best && d < strlen(KEYS[i].name)) {
       d_best = d;
       best = KEYS[i].name;

@@ -28,6 +28,10 @@ const key_doc *key_find(const char *section, const char *name);
  * (KEY_DIMLESS or KEY_SI): "" if unknown, "-" for dimensionless numbers. */
 const char *key_unit(const char *name, int system);
 
+/* Edit distance of a and b (insertions, deletions, substitutions);
+ * (size_t)-1 if either has 64 characters or more. */
+size_t key_distance(const char *a, const char *b);
+
 /* The key of section nearest to a name it does not know (a typo: at most
  * 2 edits), or NULL; *case_only is 1 when they differ only in case. */
 const char *key_nearest(const char *section, const char *name,

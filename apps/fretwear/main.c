@@ -25,6 +25,7 @@
 #include "fretwear.h"
 #include "init.h"
 #include "keys.h"
+#include "option_nearest.h"
 #include "output.h"
 #include "plausibility.h"
 #include "plot.h"
@@ -74,6 +75,28 @@ static const char HELP[] =
     "OPENBLAS_NUM_THREADS is set to 1 unless it is set already (small solves\n"
     "are much faster single-threaded).\n";
 
+static const char TABLE_HELP[] =
+    "\n"
+    "Runs every case file and prints one Markdown table on stdout, one row\n"
+    "per case that ran (a refused case is named on stderr, the others are\n"
+    "still tabulated, exit status 1). Columns:\n"
+    "  case            the case file's name without .ini\n"
+    "  a(0), c*        the unworn contact half-width and stick half-width\n"
+    "  a(N), (1-gamma)W(N)  at each report N of any case (empty when a case\n"
+    "                  does not report that N); W(N) is the worn area, one\n"
+    "                  side, (1-gamma)W the part removed\n"
+    "  N_steady, a(steady), (1-gamma)W(steady)  with report entry steady\n"
+    "  a_inf, (1-gamma)W_inf  the asymptotic state (N -> infinity)\n"
+    "  err a, err (1-gamma)W  the largest error estimates over the reports\n"
+    "  units           lengths and W, which errors the err columns hold,\n"
+    "                  nodes = auto's n\n"
+    "Under the table, \"warnings:\", one line per warning of a case (as on\n"
+    "stderr): - CASE: line L: what.\n"
+    "Units (SI cases): lengths in m; W in m^2 (volume per metre of contact\n"
+    "length, one side: m^3/m). Dimensionless: lengths in R, W in R^2.\n"
+    "Options: none (fretwear run CASE.ini --json, --history, --csv-dir for\n"
+    "the files of one case).\n";
+
 static const char RUN_HELP[] =
     "\n"
     "Runs CASE.ini: from N = 0 through every entry of [solver] report.\n"
@@ -87,7 +110,8 @@ static const char RUN_HELP[] =
     "                   it is not a terminal, one line per stretch\n"
     "Every output path is checked before the run; files appear when complete.\n"
     "Units (SI cases): x, a, c*, s, w in m; p, q, sigma_xx in Pa; W in m^2\n"
-    "per metre of contact length (one side, the area of the worn profile).\n"
+    "(volume per metre of contact length, one side: m^3/m; the area of the\n"
+    "worn profile).\n"
     "Dimensionless cases: lengths in R, stresses in pi E*/2, W in R^2.\n"
     "\n"
     "Keys of a case file (SI: units = si only; dim.: dimensionless only):\n";
@@ -193,6 +217,11 @@ static double max_error(const case_file *cf, const run_result *res,
   return e;
 }
 
+/* The N at which nodes = auto chose the mesh: the last report N. */
+static double auto_N(const case_file *cf) {
+  return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
+}
+
 static void print_row(const case_file *cf, const run_result *res,
                       const double *cols, size_t n_cols, int steady) {
   size_t j, k = 0;
@@ -214,18 +243,47 @@ static void print_row(const case_file *cf, const run_result *res,
   } else if (steady) {
     printf(" | | |");
   }
-  printf(" %#.5g | %#.5g | %.1e | %.1e | %s, %s |\n", res->a_inf,
+  printf(" %#.5g | %#.5g | %.1e | %.1e | %s, ", res->a_inf,
          res->W_removed_inf, max_error(cf, res, 0), max_error(cf, res, 2),
-         cf->units == FW_UNITS_SI ? "lengths m, W m^2/m"
-                                  : "lengths R, W R^2",
-         cf->mesh_error ? "err of stepping and mesh"
-                        : "err of the stepping only (mesh_error = yes adds "
-                          "the mesh)");
+         cf->units == FW_UNITS_SI
+             ? "lengths m, W m^2 (volume per metre of contact length, one "
+               "side: m^3/m)"
+             : "lengths R, W R^2");
+  if (cf->mesh_error)
+    printf("err of stepping and mesh");
+  else
+    printf("err of the stepping only, not the mesh's (usually larger at "
+           "n = %.0f: mesh_error = yes adds it)", res->nodes);
+  if (cf->nodes_auto) {
+    char label[32];
+    format_cycles(label, sizeof label, auto_N(cf));
+    printf(", nodes = auto: n = %.0f (mesh_tol = %g at N = %s)", res->nodes,
+           cf->mesh_tol, label);
+  }
+  printf(" |\n");
+}
+
+/* The warnings of the cases under the table, each with its case. */
+static void print_warnings(const case_file *cf, char *const *warnings,
+                           size_t n_cases) {
+  size_t i;
+  int any = 0;
+  for (i = 0; i < n_cases; i++) {
+    const char *at = warnings[i];
+    while (at != NULL && *at != '\0') {
+      size_t len = strcspn(at, "\n");
+      if (!any)
+        printf("\nwarnings:\n");
+      any = 1;
+      printf("- %s: %.*s\n", cf[i].name, (int)len, at);
+      at += len + (at[len] == '\n');
+    }
+  }
 }
 
 /* The Markdown table of the cases that ran; -1 if out of memory. */
 static int print_table(const case_file *cf, const run_result *res,
-                       size_t n_cases) {
+                       char *const *warnings, size_t n_cases) {
   size_t n_cols = 0, i;
   double *cols = report_union(cf, n_cases, &n_cols);
   int steady = any_steady(cf, n_cases);
@@ -234,30 +292,80 @@ static int print_table(const case_file *cf, const run_result *res,
   print_header(cols, n_cols, steady);
   for (i = 0; i < n_cases; i++)
     print_row(&cf[i], &res[i], cols, n_cols, steady);
+  print_warnings(cf, warnings, n_cases);
   free(cols);
   return fflush(stdout) == 0 ? 0 : -1;
 }
 
 /* ------------------------------------------------------------ commands */
 
-/* Read and run one case file; on failure print why and return nonzero. */
+/* The lines "fretwear: PATH: warning: WHAT" of buf as "WHAT" lines; NULL
+ * if there are none or out of memory. */
+static char *warning_lines(const char *buf) {
+  size_t cap = buf != NULL ? strlen(buf) + 1 : 0, n = 0;
+  char *out = cap > 1 ? malloc(cap) : NULL;
+  const char *at = buf;
+  if (out == NULL)
+    return NULL;
+  while (*at != '\0') {
+    size_t len = strcspn(at, "\n");
+    const char *what = strstr(at, ": warning: ");
+    if (what != NULL && what < at + len) {
+      what += strlen(": warning: ");
+      memcpy(out + n, what, (size_t)(at + len - what));
+      n += (size_t)(at + len - what);
+      out[n++] = '\n';
+    }
+    at += len + (at[len] == '\n');
+  }
+  out[n] = '\0';
+  return out;
+}
+
+/* Read and run one case file; on failure print why and return nonzero.
+ * Its warnings go to stderr as they come and, if warnings is not NULL, to
+ * *warnings (warning_lines; free it). */
 static int run_file(const char *path, const run_options *opt, case_file *cf,
-                    run_result *res) {
+                    run_result *res, char **warnings) {
   char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *mem = NULL;
+  if (warnings != NULL)
+    *warnings = NULL;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
+  if (warnings != NULL)
+    mem = open_memstream(&buf, &len);
   plausibility_warn_inputs(path, cf, stderr);
+  if (mem != NULL)
+    plausibility_warn_inputs(path, cf, mem);
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
     case_file_locate(cf, err, sizeof err);
     plausibility_mesh_hint(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     case_file_free(cf);
+    if (mem != NULL)
+      fclose(mem);
+    free(buf);
     return EXIT_REFUSED;
   }
+  if (cf->nodes_auto) {
+    char label[32];
+    format_cycles(label, sizeof label, auto_N(cf));
+    fprintf(stderr, "fretwear: %s: nodes = auto chose n = %.0f (mesh_tol = "
+            "%g at N = %s)\n", path, res->nodes, cf->mesh_tol, label);
+  }
   plausibility_warn_contact(path, cf, res->a0, res->c_star, stderr);
+  if (mem != NULL) {
+    plausibility_warn_contact(path, cf, res->a0, res->c_star, mem);
+    if (fclose(mem) == 0)
+      *warnings = warning_lines(buf);
+  }
+  free(buf);
   return 0;
 }
 
@@ -304,11 +412,11 @@ static int open_outputs(const char *path, run_outputs *o,
 }
 
 static int finish_run(const char *path, run_outputs *o, case_file *cf,
-                      run_result *res) {
+                      run_result *res, char *warnings) {
   char err[CLI_ERR_LEN] = "";
   int rc = 0;
   if (o->json != NULL &&
-      (summary_write_json(cf, res, o->json_out.fp) != 0 ||
+      (summary_write_json(cf, res, warnings, o->json_out.fp) != 0 ||
        out_commit(&o->json_out, err, sizeof err) != 0)) {
     fprintf(stderr, "fretwear: %s: %s\n", path,
             err[0] ? err : "out of memory writing the JSON summary");
@@ -323,7 +431,7 @@ static int finish_run(const char *path, run_outputs *o, case_file *cf,
   }
   if (rc == 0 && (o->json == NULL || strcmp(o->json, "-") != 0) &&
       (o->history == NULL || strcmp(o->history, "-") != 0) &&
-      print_table(cf, res, 1) != 0) {
+      print_table(cf, res, &warnings, 1) != 0) {
     fprintf(stderr, "fretwear: %s: cannot print the table\n", path);
     rc = EXIT_REFUSED;
   }
@@ -331,6 +439,7 @@ static int finish_run(const char *path, run_outputs *o, case_file *cf,
   out_abort(&o->history_out);
   run_result_free(res);
   case_file_free(cf);
+  free(warnings);
   return rc;
 }
 
@@ -340,6 +449,7 @@ static int cmd_run(int argc, char **argv) {
   run_options opt = {NULL, 0};
   case_file cf;
   run_result res;
+  char *warnings = NULL;
   int i, rc, forced = 0;
   memset(&o, 0, sizeof o);
   for (i = 2; i < argc; i++) {
@@ -360,7 +470,10 @@ static int cmd_run(int argc, char **argv) {
     } else if (strcmp(argv[i], "--progress") == 0) {
       forced = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      fprintf(stderr, "fretwear: unknown option %s\n%s", argv[i], USAGE);
+      static const char *const RUN_OPTIONS[] = {
+          "--json", "--history", "--csv-dir", "--progress", "--help", NULL};
+      option_unknown(stderr, NULL, argv[i], RUN_OPTIONS);
+      fputs(USAGE, stderr);
       return EXIT_USAGE;
     } else if (path != NULL) {
       return usage_error("run takes one case file");
@@ -376,13 +489,13 @@ static int cmd_run(int argc, char **argv) {
   opt.progress = forced ? 2 : isatty(2);
   if (open_outputs(path, &o, &opt) != 0)
     return EXIT_REFUSED;
-  rc = run_file(path, &opt, &cf, &res);
+  rc = run_file(path, &opt, &cf, &res, &warnings);
   if (rc != 0) {
     out_abort(&o.json_out);
     out_abort(&o.history_out);
     return rc;
   }
-  return finish_run(path, &o, &cf, &res);
+  return finish_run(path, &o, &cf, &res, warnings);
 }
 
 /* Run every case; the table shows those that ran. */
@@ -391,9 +504,10 @@ static int cmd_table(int argc, char **argv) {
   run_options opt = {NULL, 0};
   case_file *cf;
   run_result *res;
+  char **warnings;
   int rc = 0;
   if (n == 1 && is_help(argv[2])) {
-    printf("usage: fretwear table CASE.ini...\n%s", HELP);
+    printf("usage: fretwear table CASE.ini...\n%s", TABLE_HELP);
     return 0;
   }
   if (n == 0)
@@ -403,27 +517,32 @@ static int cmd_table(int argc, char **argv) {
       return usage_error("table takes no options");
   cf = calloc(n, sizeof *cf);
   res = calloc(n, sizeof *res);
-  if (cf == NULL || res == NULL) {
+  warnings = calloc(n, sizeof *warnings);
+  if (cf == NULL || res == NULL || warnings == NULL) {
     free(cf);
     free(res);
+    free(warnings);
     fprintf(stderr, "fretwear: out of memory\n");
     return EXIT_REFUSED;
   }
   opt.progress = isatty(2);
   for (i = 0; i < n; i++) {
-    if (run_file(argv[i + 2], &opt, &cf[done], &res[done]) != 0)
+    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done]) !=
+        0)
       rc = EXIT_REFUSED;
     else
       done++;
   }
-  if (done > 0 && print_table(cf, res, done) != 0) {
+  if (done > 0 && print_table(cf, res, warnings, done) != 0) {
     fprintf(stderr, "fretwear: cannot print the table\n");
     rc = EXIT_REFUSED;
   }
   for (i = 0; i < done; i++) {
     run_result_free(&res[i]);
     case_file_free(&cf[i]);
+    free(warnings[i]);
   }
+  free(warnings);
   free(res);
   free(cf);
   return rc;
@@ -494,7 +613,10 @@ static int cmd_plot(int argc, char **argv) {
           !isfinite(po.p_max))
         rc = usage_error("--p-max needs a pressure > 0");
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      fprintf(stderr, "fretwear: unknown option %s\n%s", argv[i], USAGE);
+      static const char *const PLOT_OPTIONS[] = {
+          "--out", "--units", "--p-max", "--help", NULL};
+      option_unknown(stderr, NULL, argv[i], PLOT_OPTIONS);
+      fputs(USAGE, stderr);
       rc = EXIT_USAGE;
     } else {
       files[n++] = argv[i];

@@ -24,6 +24,7 @@
 #include "case_file.h"
 #include "fretwear.h"
 #include "number_format.h"
+#include "option_nearest.h"
 #include "output.h"
 #include "plausibility.h"
 #include "profile_input.h"
@@ -244,6 +245,10 @@ static const char FATIGUE_HELP[] =
     "empty (the columns stay).\n"
     "OUT.csv: x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,\n"
     "fatemi_socie_angle_deg,ruiz[,...the averages with L].\n"
+    "Units (SI cases; dimensionless: stress pi E*/2, length R): x, z in m;\n"
+    "swt in Pa (stress x strain), findley in Pa, fatemi_socie a\n"
+    "dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m, the\n"
+    "*_angle_deg in degrees; the averages with L in the unit of theirs.\n"
     "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
     "a(N), time) on stderr; --progress shows it also off a terminal.\n";
 
@@ -291,7 +296,10 @@ static int parse_options(int argc, char **argv, int stress,
     } else if (strcmp(argv[i], "--progress") == 0) {
       o->progress = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      fprintf(stderr, "fretwear %s: unknown option %s\n", cmd, argv[i]);
+      static const char *const OPTIONS[] = {"--N", "--points", "--out",
+                                            "--instants", "--progress",
+                                            "--help", NULL};
+      option_unknown(stderr, cmd, argv[i], OPTIONS);
       return usage(cmd, "see the usage");
     } else if (o->path != NULL) {
       return usage(cmd, "one case file only");

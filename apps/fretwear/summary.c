@@ -59,6 +59,25 @@ static int add_history(cJSON *root, const run_result *res) {
   return 0;
 }
 
+/* "report": {"value": [100, 1000, "steady", "inf"], "unit": "cycles"}. */
+static int add_report(cJSON *obj, const case_file *cf) {
+  cJSON *item = cJSON_AddObjectToObject(obj, "report");
+  cJSON *list = item != NULL ? cJSON_AddArrayToObject(item, "value") : NULL;
+  size_t i;
+  if (list == NULL ||
+      cJSON_AddStringToObject(item, "unit", "cycles") == NULL)
+    return -1;
+  for (i = 0; i < cf->n_report; i++)
+    if (!cJSON_AddItemToArray(list, cJSON_CreateNumber(cf->report[i])))
+      return -1;
+  if ((cf->report_steady &&
+       !cJSON_AddItemToArray(list, cJSON_CreateString("steady"))) ||
+      (cf->report_inf &&
+       !cJSON_AddItemToArray(list, cJSON_CreateString("inf"))))
+    return -1;
+  return 0;
+}
+
 /* "inputs": {"E": {"value": 2.1e11, "unit": "Pa"}, ...} as read. */
 static int add_inputs(cJSON *root, const case_file *cf) {
   cJSON *obj = cJSON_AddObjectToObject(root, "inputs");
@@ -74,6 +93,31 @@ static int add_inputs(cJSON *root, const case_file *cf) {
                                 key_unit(cf->inputs[i].name, system)) == NULL)
       return -1;
   }
+  return add_report(obj, cf);
+}
+
+/* "warnings": ["line 6: ...", ...], one a line of warnings (may be NULL). */
+static int add_warnings(cJSON *root, const char *warnings) {
+  cJSON *arr = cJSON_AddArrayToObject(root, "warnings");
+  const char *at = warnings;
+  if (arr == NULL)
+    return -1;
+  while (at != NULL && *at != '\0') {
+    size_t len = strcspn(at, "\n");
+    char *text = malloc(len + 1);
+    cJSON *item;
+    if (text == NULL)
+      return -1;
+    memcpy(text, at, len);
+    text[len] = '\0';
+    item = cJSON_CreateString(text);
+    free(text);
+    if (!cJSON_AddItemToArray(arr, item)) {
+      cJSON_Delete(item);
+      return -1;
+    }
+    at += len + (at[len] == '\n');
+  }
   return 0;
 }
 
@@ -84,7 +128,8 @@ static int add_derived(cJSON *root, const case_file *cf) {
   return obj == NULL ? -1 : add_numbers(obj, d.name, d.value, d.n);
 }
 
-static cJSON *summary_json(const case_file *cf, const run_result *res) {
+static cJSON *summary_json(const case_file *cf, const run_result *res,
+                          const char *warnings) {
   static const char *const names[] = {
       "nodes", "a0",           "a0_discrete", "c_star", "a_inf", "W_inf",
       "W_removed_inf", "steps", "rejected_steps", "N_steady"};
@@ -107,7 +152,7 @@ static cJSON *summary_json(const case_file *cf, const run_result *res) {
       add_numbers(root, names, values, sizeof values / sizeof values[0]) ||
       (cf->nodes_auto &&
        cJSON_AddNumberToObject(root, "mesh_tol", cf->mesh_tol) == NULL) ||
-      add_history(root, res) != 0) {
+      add_history(root, res) != 0 || add_warnings(root, warnings) != 0) {
     cJSON_Delete(root);
     return NULL;
   }
@@ -115,8 +160,8 @@ static cJSON *summary_json(const case_file *cf, const run_result *res) {
 }
 
 int summary_write_json(const case_file *cf, const run_result *res,
-                       FILE *fp) {
-  cJSON *root = summary_json(cf, res);
+                       const char *warnings, FILE *fp) {
+  cJSON *root = summary_json(cf, res, warnings);
   char *text = root != NULL ? cJSON_Print(root) : NULL;
   if (text != NULL) {
     fputs(text, fp);

@@ -17,8 +17,10 @@
   "N,a,W,W_removed,p_max,wear_depth,scar_width,a_err,W_err,W_removed_err," \
   "p_max_err,err_kind,state"
 
-/* Write the JSON summary to fp; 0, or -1 if out of memory. */
-int summary_write_json(const case_file *cf, const run_result *res, FILE *fp);
+/* Write the JSON summary to fp, with "warnings", the lines of warnings
+ * (NULL: none); 0, or -1 if out of memory. */
+int summary_write_json(const case_file *cf, const run_result *res,
+                       const char *warnings, FILE *fp);
 
 /* Write the history CSV to fp. */
 void summary_write_history(const case_file *cf, const run_result *res,

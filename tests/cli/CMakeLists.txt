@@ -33,14 +33,16 @@ set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
 
 # cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]
-#            [NOT_STDERR <substrings>]): args and substrings are
-# '|'-separated; NOT_STDERR's must not be on stderr.
+#            [NOT_STDERR <substrings>] [NOT_STDOUT <substrings>]): args
+# and substrings are '|'-separated; NOT_STDERR's must not be on stderr,
+# NOT_STDOUT's not on stdout.
 function(cli_expect name rc args)
-  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR" "" ${ARGN})
+  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR;NOT_STDOUT" "" ${ARGN})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}" -DRC=${rc}
             "-DSTDOUT_HAS=${X_STDOUT}" "-DSTDERR_HAS=${X_STDERR}"
-            "-DSTDERR_LACKS=${X_NOT_STDERR}" -P ${DIR}/expect.cmake)
+            "-DSTDERR_LACKS=${X_NOT_STDERR}" "-DSTDOUT_LACKS=${X_NOT_STDOUT}"
+            -P ${DIR}/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endfunction()
@@ -165,9 +167,35 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2/m, err of the stepping only (mesh_error = yes adds the mesh) ||\
-| lengths R, W R^2, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
+| lengths R, W R^2, err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
 | lengths R, W R^2, err of stepping and mesh |")
+# Warnings also under the table (case and line) and in the JSON, not only
+# on stderr; none: no list, an empty array.
+cli_expect(table_warnings 0 "table|${DIR}/small_si.ini|${DIR}/slips/R_mm.ini"
+  STDOUT "|\n\nwarnings:\n- R_mm: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\n"
+  STDERR "R_mm.ini: warning: line 5: R = 50 m is above 10 m")
+cli_expect(table_no_warnings 0 "table|${DIR}/small_si.ini" NOT_STDOUT "warnings:")
+cli_expect(json_warnings 0 "run|${DIR}/slips/R_mm.ini|--json|-"
+  STDOUT "\"warnings\":\t[\"line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\"]")
+cli_expect(json_no_warnings 0 "run|${DIR}/small_si.ini|--json|-"
+  STDOUT "\"warnings\":\t[]")
+# The report list among the inputs, as read (logspace expanded).
+cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
+  STDOUT "\"report\":\t{|\"value\":\t[100, 1000, 10000, 100000, \"steady\", \"inf\"],|\"unit\":\t\"cycles\"")
+# nodes = auto says the n it chose, on stderr and in the units cell.
+cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
+  STDOUT "err of stepping and mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
+  STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
+# Help of table and fatigue; the nearest option.
+cli_expect(table_help 0 "table|--help"
+  STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
+cli_expect(fatigue_help_units 0 "fatigue|--help"
+  STDOUT "swt in Pa (stress x strain), findley in Pa, fatemi_socie a|dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m")
+cli_expect(usage.option_nearest 2 "run|${DIR}/small_g0.ini|--jsn|x"
+  STDERR "unknown option --jsn (did you mean --json?)")
+cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
+  STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
 cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
@@ -219,7 +247,8 @@ if(GNUPLOT)
   set_tests_properties(cli.plot PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endif()
-cli_refused(report_twice "line 15: report entry steady: given twice or after inf")
+cli_refused(report_twice "line 15: report entry steady: given twice")
+cli_refused(report_inf_steady "line 15: report entry steady: after inf; the order is steady, inf (write steady, inf)")
 cli_refused(logspace_range "line 15: report entry 'logspace(1e3, 1e2, 3)': needs 1 <= FROM < TO and a whole COUNT from 2 to 10000")
 cli_refused(logspace_syntax "line 15: report entry 'logspace(1e2; 1e3)': expected logspace(FROM, TO, COUNT)")
 cli_refused(x_unit_word "line 15: x_unit = 'cm': expected m, mm or um")

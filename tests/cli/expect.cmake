@@ -1,8 +1,9 @@
 # Run the CLI once and check its exit status and output.
 #   cmake -DCLI=... -DARGS="a|b|c" -DRC=1 [-DSTDOUT_HAS="x|y"]
-#         [-DSTDERR_HAS="x|y"] [-DSTDERR_LACKS="x|y"] [-DSTDERR_EMPTY=1]
+#         [-DSTDERR_HAS="x|y"] [-DSTDERR_LACKS="x|y"] [-DSTDOUT_LACKS="x|y"]
+#         [-DSTDERR_EMPTY=1]
 #         -P expect.cmake
-# ARGS, STDOUT_HAS, STDERR_HAS and STDERR_LACKS are '|'-separated; the
+# ARGS, STDOUT_HAS, STDERR_HAS and the *_LACKS are '|'-separated; the
 # *_HAS entries are literal substrings that must all occur, the *_LACKS
 # entries substrings that must not.
 cmake_minimum_required(VERSION 3.25)
@@ -39,6 +40,7 @@ endfunction()
 expect_substrings("${out}" "stdout" "${STDOUT_HAS}")
 expect_substrings("${err}" "stderr" "${STDERR_HAS}")
 expect_no_substrings("${err}" "stderr" "${STDERR_LACKS}")
+expect_no_substrings("${out}" "stdout" "${STDOUT_LACKS}")
 if(STDERR_EMPTY AND NOT err STREQUAL "")
   message(FATAL_ERROR "stderr not empty:\n${err}")
 endif()

@@ -1,0 +1,31 @@
+/*
+ * The option a mistyped one was meant to be (option_nearest.h).
+ */
+#include "option_nearest.h"
+
+#include <string.h>
+
+#include "keys.h"
+
+void option_unknown(FILE *fp, const char *cmd, const char *arg,
+                    const char *const *options) {
+  char name[64];
+  const char *best = NULL;
+  size_t len = strcspn(arg, "="), i, d_best = 3; /* at most 2 edits */
+  if (len < sizeof name) {
+    memcpy(name, arg, len);
+    name[len] = '\0';
+    for (i = 0; options[i] != NULL; i++) {
+      size_t d = key_distance(options[i], name);
+      if (d < d_best) {
+        d_best = d;
+        best = options[i];
+      }
+    }
+  }
+  fprintf(fp, "fretwear%s%s: unknown option %s", cmd ? " " : "",
+          cmd ? cmd : "", arg);
+  if (best != NULL)
+    fprintf(fp, " (did you mean %s?)", best);
+  fputc('\n', fp);
+}
