@@ -87,6 +87,23 @@ void out_abort(out_file *o) {
 }
 
 int out_make_dir(const char *dir, char *err, size_t errlen) {
+  char part[4096];
+  size_t i, len = strlen(dir);
+  if (len >= sizeof part) {
+    snprintf(err, errlen, "%s: the directory's name is too long", dir);
+    return -1;
+  }
+  /* every level, as mkdir -p: a/b/c makes a and a/b first */
+  for (i = 1; i < len; i++)
+    if (dir[i] == '/' && dir[i - 1] != '/') {
+      memcpy(part, dir, i);
+      part[i] = '\0';
+      if (mkdir(part, 0777) != 0 && errno != EEXIST) {
+        snprintf(err, errlen, "%s: cannot make the directory %s: %s", dir,
+                 part, strerror(errno));
+        return -1;
+      }
+    }
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
              strerror(errno));

@@ -31,8 +31,8 @@ int out_rename(const char *tmp, const char *path);
 /* Remove the temporary file (nothing if closed or standard output). */
 void out_abort(out_file *o);
 
-/* The CSV directory dir, made if it is missing (one level), and checked to
- * be writable. 0, or -1 with "DIR: reason" in err. */
+/* The CSV directory dir, made if it is missing (with its parents, as
+ * mkdir -p), and checked to be writable. 0, or -1 with "DIR: reason" in err. */
 int out_make_dir(const char *dir, char *err, size_t errlen);
 
 #endif /* FRETWEAR_CLI_OUTPUT_H */

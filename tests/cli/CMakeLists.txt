@@ -480,6 +480,12 @@ cli_expect(slip.far_points 0
 cli_expect(slip.none_fatigue 0
   "fatigue|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|--N|0|--points|${PROJECT_SOURCE_DIR}/examples/fatigue_grid_hertz.csv|--out|${WORK}/fatigue.none.csv|--instants|2"
   NOT_STDERR "warning")
+# --csv-dir makes every level of a new path (as mkdir -p), and names the
+# level it cannot make.
+cli_expect(csv_dir_deep 0 "run|${DIR}/small_nomu.ini|--csv-dir|${WORK}/csv_deep/a/b/c"
+  STDOUT "| small_nomu |")
+cli_expect(csv_dir_deep_file 1 "run|${DIR}/small_nomu.ini|--csv-dir|${DIR}/small_g0.ini/b/c"
+  STDERR "small_g0.ini/b/c: cannot make the directory ${DIR}/small_g0.ini/b: Not a directory (nothing was run)")
 # --csv-dir naming an existing file.
 cli_expect(csv_dir_file 1 "run|${DIR}/small_g0.ini|--csv-dir|${DIR}/small_g0.ini"
   STDERR "small_g0.ini: not a directory, an existing file (--csv-dir needs a directory: a new name makes one) (nothing was run)"
