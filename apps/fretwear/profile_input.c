@@ -1,7 +1,9 @@
 /*
  * Tabulated profiles for case files: numbers from inline lists and from a
- * text file of columns (a CSV file or a profilometer export). The library checks the points themselves (x[0] = 0,
- * ascending, f non-decreasing, ...) and names the bad entry.
+ * text file of columns (a CSV file, a European one with ';' and decimal
+ * commas, or a profilometer export). The library checks the points
+ * themselves (x[0] = 0, ascending, f non-decreasing, ...) and names the
+ * bad entry.
  */
 #include "profile_input.h"
 
@@ -79,26 +81,30 @@ int number_list_append(number_list *l, const char *text, char *err,
   }
 }
 
-/* Cut line into fields: at commas if it has one (blanks around the fields
- * are trimmed later), else at runs of blanks and tabs. Returns the number
- * of fields (at most cap); field k is [start[k], start[k] + len[k]). */
+/* Cut line into fields: at semicolons if it has one (a European CSV
+ * export, whose numbers have decimal commas), else at commas if it has one
+ * (blanks around the fields are trimmed later), else at runs of blanks and
+ * tabs. Returns the number of fields (at most cap); field k is
+ * [start[k], start[k] + len[k]). */
 static size_t split_fields(const char *line, const char **start, size_t *len,
                            size_t cap) {
   const char *p = line;
-  const char *seps = strchr(line, ',') != NULL ? ",\r\n" : " \t\r\n";
+  const char *seps = strchr(line, ';') != NULL   ? ";\r\n"
+                     : strchr(line, ',') != NULL ? ",\r\n"
+                                                 : " \t\r\n";
   size_t n = 0;
-  if (seps[0] != ',')
+  if (seps[0] == ' ')
     p += strspn(p, " \t");
   while (n < cap && *p != '\0' && *p != '\r' && *p != '\n') {
     size_t l = strcspn(p, seps);
     start[n] = p;
     len[n++] = l;
     p += l;
-    if (seps[0] == ',') {
-      if (*p != ',')
+    if (seps[0] != ' ') {
+      if (*p != seps[0])
         break;
       p++;
-      if (*p == '\0' || *p == '\r' || *p == '\n') { /* "x,f," */
+      if (*p == '\0' || *p == '\r' || *p == '\n') { /* "x,f," or "x;f;" */
         if (n < cap) {
           start[n] = p;
           len[n++] = 0;
@@ -142,17 +148,26 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
   const char *start[64];
   size_t len[64], n = split_fields(line, start, len, 64);
   int need = col_x > col_f ? col_x : col_f, j;
+  int semicolons = strchr(line, ';') != NULL;
   char tok[64];
   if (n < (size_t)need) {
     snprintf(err, errlen, "%zu column%s, column %d is needed (columns are "
-             "separated by commas, tabs or blanks)", n, n == 1 ? "" : "s",
+             "separated by commas, semicolons, tabs or blanks)", n, n == 1 ? "" : "s",
              need);
     return -1;
   }
   for (j = 0; j < 2; j++) {
     int col = j == 0 ? col_x : col_f;
-    const char *why = number_of(start[col - 1], len[col - 1], tok,
-                                sizeof tok, j == 0 ? vx : vf);
+    const char *field = start[col - 1], *why;
+    char comma[64];
+    size_t k, l = len[col - 1];
+    if (semicolons && l < sizeof comma) {
+      /* decimal commas in a ';'-separated file: 0,01 is 0.01 */
+      for (k = 0; k < l; k++)
+        comma[k] = field[k] == ',' ? '.' : field[k];
+      field = comma;
+    }
+    why = number_of(field, l, tok, sizeof tok, j == 0 ? vx : vf);
     if (why != NULL) {
       snprintf(err, errlen, "column %d ('%s'): %s%s", col, tok, why,
                decimal_comma(line) ? " (the numbers seem to have decimal "

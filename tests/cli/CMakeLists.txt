@@ -144,7 +144,7 @@ cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: 
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one: each row equal to the first
