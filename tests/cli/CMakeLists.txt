@@ -252,7 +252,7 @@ cli_refused(report_inf_steady "line 15: report entry steady: after inf; the orde
 cli_refused(logspace_range "line 15: report entry 'logspace(1e3, 1e2, 3)': needs 1 <= FROM < TO and a whole COUNT from 2 to 10000")
 cli_refused(logspace_syntax "line 15: report entry 'logspace(1e2; 1e3)': expected logspace(FROM, TO, COUNT)")
 cli_refused(x_unit_word "line 15: x_unit = 'cm': expected m, mm or um")
-cli_refused(columns_missing "${DIR}/refused/table_line.txt, line 3: 2 columns, column 3 is needed (columns are separated by commas, tabs or blanks)")
+cli_refused(columns_missing "${DIR}/refused/table_line.txt, line 3: 2 columns, column 3 is needed (columns are separated by commas, semicolons, tabs or blanks)")
 cli_expect(usage.plot_out 2 "plot|--out" STDERR "--out needs a prefix")
 cli_expect(usage.plot_option 2 "plot|--png" STDERR "unknown option --png")
 # fretwear stress: the CSV contract (header, one row per point and instant).
