@@ -42,7 +42,7 @@ static const char USAGE[] =
     "       fretwear table CASE.ini...\n"
     "       fretwear init si|dimensionless\n"
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
-    "             [--p-max P]\n"
+    "             [--p-max P] [--x-range XMIN:XMAX]\n"
     "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
     "             [--instants M] [--progress]\n"
     "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
@@ -571,7 +571,7 @@ static int cmd_init(int argc, char **argv) {
 static int cmd_plot(int argc, char **argv) {
   const char **files = calloc((size_t)argc, sizeof *files);
   const char *v;
-  plot_options po = {NULL, -1, 0.0};
+  plot_options po = {NULL, -1, 0.0, NAN, NAN};
   char err[CLI_ERR_LEN] = "";
   size_t n = 0;
   int i, rc = 0;
@@ -582,7 +582,8 @@ static int cmd_plot(int argc, char **argv) {
   for (i = 2; i < argc && rc == 0; i++) {
     if (is_help(argv[i])) {
       printf("usage: fretwear plot FILE.csv... [--out PREFIX] "
-             "[--units si|dimensionless] [--p-max P]\n\n"
+             "[--units si|dimensionless] [--p-max P]\n"
+             "       [--x-range XMIN:XMAX]\n\n"
              "PNG plots with gnuplot of the CSV files of fretwear run:\n"
              "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
              "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
@@ -594,7 +595,15 @@ static int cmd_plot(int argc, char **argv) {
              "--p-max: the top of the pressure axis, in the case's stress\n"
              "  unit; by default 1.2 x the 99th percentile of the pressures\n"
              "  plotted, so that the singular peaks at sharp edges do not\n"
-             "  flatten the rest (they are cut off).\n");
+             "  flatten the rest (they are cut off).\n"
+             "--x-range XMIN:XMAX: the x range of the profile plot, in the\n"
+             "  unit of x (m in SI cases, R in dimensionless ones), e.g. a\n"
+             "  slip zone: --x-range 0.0021:0.0025; by default the files'\n"
+             "  whole range (1.5 a(0) either side of the centre).\n"
+             "The legend names each profile by its N (N = 1e6, N = steady,\n"
+             "N = inf; with the case's name when the files are of several).\n"
+             "Units on the axes with --units si: x, w, a in m, p in Pa, W in\n"
+             "m^2 (volume per metre of contact length, one side: m^3/m).\n");
       free(files);
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
@@ -613,9 +622,20 @@ static int cmd_plot(int argc, char **argv) {
       if (v == NULL || end == v || *end != '\0' || !(po.p_max > 0) ||
           !isfinite(po.p_max))
         rc = usage_error("--p-max needs a pressure > 0");
+    } else if (option_value(argc, argv, &i, "--x-range", &v)) {
+      char *mid = NULL, *end = NULL;
+      po.x_min = v != NULL ? strtod(v, &mid) : NAN;
+      po.x_max = mid != NULL && mid != v && *mid == ':'
+                     ? strtod(mid + 1, &end) : NAN;
+      if (end == NULL || end == mid + 1 || *end != '\0' ||
+          !isfinite(po.x_min) || !isfinite(po.x_max) ||
+          !(po.x_max > po.x_min))
+        rc = usage_error("--x-range needs XMIN:XMAX, XMIN < XMAX, in the "
+                         "unit of x (m in SI cases, R in dimensionless "
+                         "ones), e.g. --x-range 0.0015:0.0025");
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       static const char *const PLOT_OPTIONS[] = {
-          "--out", "--units", "--p-max", "--help", NULL};
+          "--out", "--units", "--p-max", "--x-range", "--help", NULL};
       option_unknown(stderr, NULL, argv[i], PLOT_OPTIONS);
       fputs(USAGE, stderr);
       rc = EXIT_USAGE;

@@ -51,12 +51,16 @@ static int file_kind(const char *path, char *err, size_t errlen) {
 /* The axis labels' units: [0] SI, [1] dimensionless, [2] not known. */
 typedef struct {
   const char *x, *p, *w, *a, *W;
+  const char *W_what; /* what W is, the axis label's second line */
 } axis_units;
 
 static const axis_units UNITS[3] = {
-    {"m", "Pa", "m", "m", "m^2/m"},
-    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2"},
-    {"case units", "case units", "case units", "case units", "case units"},
+    {"m", "Pa", "m", "m", "m^2",
+     "volume per m of contact length, one side (m^3/m)"},
+    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2",
+     "area of the worn profile, one side"},
+    {"case units", "case units", "case units", "case units", "case units",
+     "one side"},
 };
 
 static const axis_units *units_of(int units) {
@@ -167,6 +171,34 @@ static void history_references(const char *file, double *a0, double *a_inf,
     fclose(fp);
 }
 
+/* The significant digits that tell the labels of an axis over [lo, hi]
+ * apart: those of hi's size over the range's, and 2 more for the tic step
+ * (a from 0.00125 to 0.00126: 0.001250, 0.001252, ...: 5 or more). */
+static int axis_digits(double lo, double hi) {
+  double span = hi - lo, big = fmax(fabs(lo), fabs(hi));
+  int d;
+  if (!(span > 0) || !(big > 0))
+    return 6;
+  d = (int)ceil(log10(big / span)) + 2;
+  return d < 3 ? 3 : d > 15 ? 15 : d;
+}
+
+/* The smallest and largest finite a (column 2) of a history CSV. */
+static void a_range(const char *file, double *lo, double *hi) {
+  char line[1024];
+  FILE *fp = fopen(file, "r");
+  double a;
+  *lo = HUGE_VAL;
+  *hi = -HUGE_VAL;
+  while (fp != NULL && fgets(line, sizeof line, fp) != NULL)
+    if (sscanf(line, "%*[^,],%lf", &a) == 1 && isfinite(a)) {
+      *lo = fmin(*lo, a);
+      *hi = fmax(*hi, a);
+    }
+  if (fp != NULL)
+    fclose(fp);
+}
+
 /* A dashed horizontal line at v (nothing if v is NAN), a function of the
  * plot command, so that the y range holds it... */
 static void reference(FILE *gp, double v) {
@@ -187,8 +219,9 @@ static void reference_label(FILE *gp, double v, const char *name, int top) {
 static void history_script(FILE *gp, const char *png, const char *file,
                            const axis_units *u) {
   int lo, hi, step;
-  double a0, a_inf, W_inf;
+  double a0, a_inf, W_inf, a_lo, a_hi;
   history_references(file, &a0, &a_inf, &W_inf);
+  a_range(file, &a_lo, &a_hi);
   cycle_decades(file, &lo, &hi);
   step = (hi - lo + N_TIC_INTERVALS - 1) / N_TIC_INTERVALS;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
@@ -201,7 +234,8 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fprintf(gp, "set xrange [1e%d:1e%d]\nset xtics 1e%d, 1e%d\n"
           "set mxtics %d\nset format x '1e%%T'\n", lo, hi, lo, step,
           step == 1 ? 10 : step);
-  fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n", u->a);
+  fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n"
+          "set format y '%%.%dg'\n", u->a, axis_digits(a_lo, a_hi));
   reference_label(gp, a0, "a(0)", 0);
   reference_label(gp, a_inf, "a_inf", 1);
   fputs("plot ", gp);
@@ -209,8 +243,8 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fputs(" skip 1 using (finite($1)):2 with linespoints pt 7", gp);
   reference(gp, a0);
   reference(gp, a_inf);
-  fprintf(gp, "\nunset label\nset ylabel '(1-gamma)W(N), one side [%s]'\n",
-          u->W);
+  fprintf(gp, "\nunset label\nset format y '%% h'\n"
+          "set ylabel \"(1-gamma)W(N) [%s]\\n%s\"\n", u->W, u->W_what);
   reference_label(gp, W_inf, "(1-gamma)W_inf", 1);
   fputs("plot ", gp);
   quoted(gp, file);
@@ -219,10 +253,64 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fputs("\nunset multiplot\n", gp);
 }
 
+/* Distinguishable line colours (Okabe and Ito's), in turn. */
+static const char *const COLOURS[] = {"#0072B2", "#D55E00", "#009E73",
+                                      "#CC79A7", "#E69F00", "#56B4E9",
+                                      "#000000", "#F0E442"};
+#define N_COLOURS (sizeof COLOURS / sizeof COLOURS[0])
+
+/* The case of a profile CSV's name <case>_N<N>.csv, <case>_steady.csv,
+ * <case>_inf.csv: its length before the suffix (0 if it has none); the N
+ * ("1e6", "steady", "inf") to n_text. */
+static size_t profile_case(const char *base, char *n_text, size_t cap) {
+  size_t len = strlen(base);
+  const char *u = strrchr(base, '_');
+  if (len < 4 || strcmp(base + len - 4, ".csv") != 0 || u == NULL)
+    return 0;
+  if (u[1] == 'N' && u + 2 < base + len - 4)
+    snprintf(n_text, cap, "%.*s", (int)(base + len - 4 - u - 2), u + 2);
+  else if (strcmp(u, "_steady.csv") == 0 || strcmp(u, "_inf.csv") == 0)
+    snprintf(n_text, cap, "%.*s", (int)(base + len - 4 - u - 1), u + 1);
+  else
+    return 0;
+  return (size_t)(u - base);
+}
+
+static const char *base_name(const char *path) {
+  const char *slash = strrchr(path, '/');
+  return slash != NULL ? slash + 1 : path;
+}
+
+/* The legend entry of profile file i: "N = 1e6" ("case, N = 1e6" when
+ * the files are of more than one case), the file's name if it is not
+ * named as --csv-dir names them. */
+static void profile_title(FILE *gp, const char *const *files,
+                          const int *kind, size_t n, size_t i) {
+  char text[300], n_i[64], n_j[64];
+  const char *base = base_name(files[i]);
+  size_t len = profile_case(base, n_i, sizeof n_i), j;
+  int one_case = len > 0;
+  for (j = 0; j < n && one_case; j++) {
+    const char *other = base_name(files[j]);
+    if (kind[j] == FILE_PROFILE &&
+        (profile_case(other, n_j, sizeof n_j) != len ||
+         strncmp(other, base, len) != 0))
+      one_case = 0;
+  }
+  if (len == 0)
+    snprintf(text, sizeof text, "%s", base);
+  else if (one_case)
+    snprintf(text, sizeof text, "N = %s", n_i);
+  else
+    snprintf(text, sizeof text, "%.*s, N = %s", (int)len, base, n_i);
+  quoted(gp, text);
+}
+
 static void profile_script(FILE *gp, const char *png,
                            const char *const *files, const int *kind,
-                           size_t n, const axis_units *u, double p_top) {
-  size_t i;
+                           size_t n, const axis_units *u, double p_top,
+                           const plot_options *opt) {
+  size_t i, line;
   int col, first;
   fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
   quoted(gp, png);
@@ -230,6 +318,8 @@ static void profile_script(FILE *gp, const char *png,
           "title 'fretwear %s'\n", fw_version_string());
   fprintf(gp, "set xlabel 'x [%s]'\nset xtics rotate by -30\nset grid\n"
           "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n", u->x);
+  if (!isnan(opt->x_min))
+    fprintf(gp, "set xrange [%.10g:%.10g]\n", opt->x_min, opt->x_max);
   for (col = 2; col <= 5; col += 3) {
     if (col == 2 && p_top > 0)
       fprintf(gp, "set yrange [0:%.17g]\n", p_top);
@@ -240,16 +330,16 @@ static void profile_script(FILE *gp, const char *png,
             col == 2 ? u->p : u->w,
             col == 2 && p_top > 0 ? ", peaks above cut off" : "");
     first = 1;
-    for (i = 0; i < n; i++) {
-      const char *base = strrchr(files[i], '/');
+    for (i = 0, line = 0; i < n; i++) {
       if (kind[i] != FILE_PROFILE)
         continue;
       if (!first)
         fputs(", ", gp);
       first = 0;
       quoted(gp, files[i]);
-      fprintf(gp, " skip 1 using 1:%d with lines title ", col);
-      quoted(gp, base != NULL ? base + 1 : files[i]);
+      fprintf(gp, " skip 1 using 1:%d with lines lw 2 lc rgb '%s' title ",
+              col, COLOURS[line++ % N_COLOURS]);
+      profile_title(gp, files, kind, n, i);
     }
     fputc('\n', gp);
   }
@@ -299,7 +389,7 @@ static int run_gnuplot(const char *png, int is_history,
                  : P_HEADROOM * pressure_quantile(files, kind, n, P_QUANTILE);
     warn_p_max(opt, files, kind, n);
     profile_script(gp, tmp, files, kind, n, units_of(opt->units),
-                   isfinite(top) ? top : 0.0);
+                   isfinite(top) ? top : 0.0, opt);
   }
   rc = pclose(gp);
   if (rc != 0) {

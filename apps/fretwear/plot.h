@@ -16,6 +16,8 @@ typedef struct {
   double p_max;       /* top of the pressure axis; 0: 1.2 x the 99th
                          percentile of the p > 0 plotted (the singular
                          edge peaks are cut off) */
+  double x_min, x_max; /* x range of the profile plot, in the unit of x;
+                          NAN: the files' whole range */
 } plot_options;
 
 /* Plot the files. Writes the names of the PNGs made to stdout. 0, or -1

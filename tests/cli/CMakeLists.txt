@@ -204,7 +204,7 @@ cli_expect(help_commands 0 "--help"
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
-cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
 cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
@@ -537,3 +537,28 @@ add_test(NAME cli.plot_references
           "-DSTDERR_HAS=warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08"
           -P ${DIR}/check_plot_script.cmake)
 set_tests_properties(cli.plot_references PROPERTIES LABELS cli)
+# A contact that hardly grows (a from 0.00125 to 0.0012509): labels of 6
+# significant digits, which differ; the legend by N, in distinct colours;
+# --x-range.
+add_test(NAME cli.plot_narrow_a
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/history_narrow.csv|--units|si"
+          -DWORKDIR=${WORK}/plot_narrow_a
+          "-DSCRIPT_HAS=set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\""
+          -P ${DIR}/check_plot_script.cmake)
+add_test(NAME cli.plot_legend
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
+          -DWORKDIR=${WORK}/plot_legend
+          "-DSCRIPT_HAS=set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|lc rgb '#D55E00' title 'N = inf'"
+          -P ${DIR}/check_plot_script.cmake)
+add_test(NAME cli.plot_legend_cases
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
+          -DWORKDIR=${WORK}/plot_legend_cases
+          "-DSCRIPT_HAS=title 'pad, N = 0'|title 'profile_small.csv'"
+          -P ${DIR}/check_plot_script.cmake)
+set_tests_properties(cli.plot_narrow_a cli.plot_legend cli.plot_legend_cases
+  PROPERTIES LABELS cli)
+cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
+  STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
