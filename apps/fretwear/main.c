@@ -590,7 +590,7 @@ static int cmd_plot(int argc, char **argv) {
              "PREFIX-profiles.png, p(x) and w(x), one line per file.\n"
              "PREFIX defaults to fretwear in the first file's directory.\n"
              "--units: the case's unit system, for the units on the axes\n"
-             "  (si: m, Pa, m^2/m; dimensionless: R, pi E*/2, R^2); without\n"
+             "  (si: m, Pa, m^2 = m^3/m; dimensionless: R, pi E*/2, R^2); without\n"
              "  it the axes say 'case units' (the CSV files do not say).\n"
              "--p-max: the top of the pressure axis, in the case's stress\n"
              "  unit; by default 1.2 x the 99th percentile of the pressures\n"
