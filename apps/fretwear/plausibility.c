@@ -171,10 +171,14 @@ static void warn_load(const char *path, const case_file *cf, double a0,
     double d = cf->profile_table ? 0.0 : input(cf, "d", &d_line);
     if (d_fix(cf, what, sizeof what, &d_line))
       return; /* warned of before the run */
+    char d_mm[96] = "";
+    if (d > 0)
+      snprintf(d_mm, sizeof d_mm, " and d (m; if d = %g is in mm, it is "
+               "d = %g)", d, d * 1e-3);
     snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
              "above 0.1 m, wider than any contact pad: check the units of "
              "R (m)%s and of P (N per metre of contact length, P = %g N/m)",
-             a0, d > 0 ? " and d (m)" : "", P);
+             a0, d_mm, P);
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
     snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "

@@ -3,8 +3,8 @@
  * possible but implausible for their unit (R or d in mm given as m, E in
  * GPa, a specific wear rate in mm^3/(N m) given as Kw, a profile table in
  * mm), each with the value it would have in the unit it looks like; and
- * the hint on the unit of P added to a refusal for a mesh that cannot
- * resolve a very narrow contact. The ranges are wide on purpose: a hint
+ * the hints on the units of d, Q_star and P added to a refusal for a mesh
+ * that cannot resolve a thin slip zone or a narrow edge. The ranges are wide on purpose: a hint
  * that fires on a sound case teaches users to ignore hints.
  */
 #ifndef FRETWEAR_CLI_PLAUSIBILITY_H
@@ -36,8 +36,12 @@ void plausibility_warn_fatigue(const char *path, const case_file *cf,
                                FILE *fp);
 
 /* A refusal of the mesh (msg: "... raise nodes to ..." or "no mesh up to
- * nodes ...") in an SI case: the unit of P named as a cause (not when R,
- * d or a table's unit looks wrong: that is named). */
+ * nodes ...") in an SI case: the likelier unit slip put before the advice
+ * of the refusal, "..., which would explain this: <msg>": a d above 0.1 m
+ * or 10 R (in mm), a Q_star / (mu P) below 0.01 (Q_star in N/mm), a mean
+ * pressure below 1e-5 E (P, and Q_star, in N/mm); else the unit of P
+ * appended as a possible cause (not when R or a table's unit looks wrong:
+ * that is named). */
 void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap);
 
 #endif /* FRETWEAR_CLI_PLAUSIBILITY_H */

@@ -422,6 +422,7 @@ cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficient
 cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
 cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
+cli_slip(a_wide_d 0 "warning: line 7: the contact half-width a(0) = 0.119518 m is above 0.1 m, wider than any contact pad: check the units of R (m) and d (m; if d = 0.1 is in mm, it is d = 0.0001) and of P (N per metre of contact length, P = 1e+08 N/m)")
 # P and Q_star in N/mm: their units first, then the advice on nodes.
 cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 60 is too few for this case: ")
 # The R that looks like mm is named, not P.
