@@ -620,6 +620,11 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
              case_file_key_line(cf, "solver", "report"), what);
     return -1;
   }
+  if (cf->nodes_auto && opt->progress)
+    fprintf(stderr, "fretwear: %s: nodes = auto: finding the n that meets "
+            "mesh_tol = %g at N = %g (about 2 to 3 runs on it)...\n",
+            cf->name, cf->mesh_tol,
+            cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0);
   if (run_choose_nodes(cf, cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0,
                        err, errlen) != 0)
     return -1;

@@ -187,6 +187,8 @@ cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
 cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
   STDOUT "err of stepping and mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
   STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
+cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini|--progress"
+  STDERR "fretwear: small_auto: nodes = auto: finding the n that meets mesh_tol = 0.01 at N = 1000 (about 2 to 3 runs on it)...|small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
