@@ -33,14 +33,16 @@ set_tests_properties(cli.run.small_si PROPERTIES
   ENVIRONMENT "" ENVIRONMENT_MODIFICATION OPENBLAS_NUM_THREADS=unset:)
 
 # cli_expect(<name> <rc> <args> [STDOUT <substrings>] [STDERR <substrings>]
-#            [NOT_STDERR <substrings>]): args and substrings are
-# '|'-separated; NOT_STDERR's must not be on stderr.
+#            [NOT_STDERR <substrings>] [NOT_STDOUT <substrings>]): args
+# and substrings are '|'-separated; NOT_STDERR's must not be on stderr,
+# NOT_STDOUT's not on stdout.
 function(cli_expect name rc args)
-  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR" "" ${ARGN})
+  cmake_parse_arguments(X "" "STDOUT;STDERR;NOT_STDERR;NOT_STDOUT" "" ${ARGN})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} "-DARGS=${args}" -DRC=${rc}
             "-DSTDOUT_HAS=${X_STDOUT}" "-DSTDERR_HAS=${X_STDERR}"
-            "-DSTDERR_LACKS=${X_NOT_STDERR}" -P ${DIR}/expect.cmake)
+            "-DSTDERR_LACKS=${X_NOT_STDERR}" "-DSTDOUT_LACKS=${X_NOT_STDOUT}"
+            -P ${DIR}/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endfunction()
@@ -142,7 +144,7 @@ cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: 
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one: each row equal to the first
@@ -165,9 +167,37 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2/m, err of the stepping only (mesh_error = yes adds the mesh) ||\
-| lengths R, W R^2, err of the stepping only (mesh_error = yes adds the mesh) ||\
+| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
+| lengths R, W R^2, err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
 | lengths R, W R^2, err of stepping and mesh |")
+# Warnings also under the table (case and line) and in the JSON, not only
+# on stderr; none: no list, an empty array.
+cli_expect(table_warnings 0 "table|${DIR}/small_si.ini|${DIR}/slips/R_mm.ini"
+  STDOUT "|\n\nwarnings:\n- R_mm: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\n"
+  STDERR "R_mm.ini: warning: line 5: R = 50 m is above 10 m")
+cli_expect(table_no_warnings 0 "table|${DIR}/small_si.ini" NOT_STDOUT "warnings:")
+cli_expect(json_warnings 0 "run|${DIR}/slips/R_mm.ini|--json|-"
+  STDOUT "\"warnings\":\t[\"line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\"]")
+cli_expect(json_no_warnings 0 "run|${DIR}/small_si.ini|--json|-"
+  STDOUT "\"warnings\":\t[]")
+# The report list among the inputs, as read (logspace expanded).
+cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
+  STDOUT "\"report\":\t{|\"value\":\t[100, 1000, 10000, 100000, \"steady\", \"inf\"],|\"unit\":\t\"cycles\"")
+# nodes = auto says the n it chose, on stderr and in the units cell.
+cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
+  STDOUT "err of stepping and mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
+  STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
+cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini|--progress"
+  STDERR "fretwear: small_auto: nodes = auto: finding the n that meets mesh_tol = 0.01 at N = 1000 (about 2 to 3 runs on it)...|small_auto.ini: nodes = auto chose n = 75")
+# Help of table and fatigue; the nearest option.
+cli_expect(table_help 0 "table|--help"
+  STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
+cli_expect(fatigue_help_units 0 "fatigue|--help"
+  STDOUT "swt in Pa (stress x strain), findley in Pa, fatemi_socie a|dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m")
+cli_expect(usage.option_nearest 2 "run|${DIR}/small_g0.ini|--jsn|x"
+  STDERR "unknown option --jsn (did you mean --json?)")
+cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
+  STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
 cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
@@ -176,7 +206,7 @@ cli_expect(help_commands 0 "--help"
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
-cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
 cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
@@ -219,11 +249,12 @@ if(GNUPLOT)
   set_tests_properties(cli.plot PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endif()
-cli_refused(report_twice "line 15: report entry steady: given twice or after inf")
+cli_refused(report_twice "line 15: report entry steady: given twice")
+cli_refused(report_inf_steady "line 15: report entry steady: after inf; the order is steady, inf (write steady, inf)")
 cli_refused(logspace_range "line 15: report entry 'logspace(1e3, 1e2, 3)': needs 1 <= FROM < TO and a whole COUNT from 2 to 10000")
 cli_refused(logspace_syntax "line 15: report entry 'logspace(1e2; 1e3)': expected logspace(FROM, TO, COUNT)")
 cli_refused(x_unit_word "line 15: x_unit = 'cm': expected m, mm or um")
-cli_refused(columns_missing "${DIR}/refused/table_line.txt, line 3: 2 columns, column 3 is needed (columns are separated by commas, tabs or blanks)")
+cli_refused(columns_missing "${DIR}/refused/table_line.txt, line 3: 2 columns, column 3 is needed (columns are separated by commas, semicolons, tabs or blanks)")
 cli_expect(usage.plot_out 2 "plot|--out" STDERR "--out needs a prefix")
 cli_expect(usage.plot_option 2 "plot|--png" STDERR "unknown option --png")
 # fretwear stress: the CSV contract (header, one row per point and instant).
@@ -378,13 +409,24 @@ function(cli_slip name rc what)
   cli_expect(slip.${name} ${rc} "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)")
-cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 1 m, more than any contact pad's flat half-width; if d is in mm, it is d = 0.002 (m)")
+cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 4 m wide); if d is in mm, it is d = 0.002 (m)")
+# d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
+# (not P: the contact is wide, not narrow).
+cli_expect(slip.d_half_mm 1 "run|${DIR}/slips/d_half_mm.ini"
+  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d = 0.5 m is above 0.1 m, |d = 0.0005 (m), which would explain this: no mesh up to nodes = 4000"
+  NOT_STDERR "unit of P")
+# Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
+# before the advice on nodes.
+cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
 cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
 cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
 cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
-cli_slip(P_Nmm 1 "line 16: nodes = 60 is too few for this case: |raise nodes to 1588 or more; the contact is very narrow for its mesh: if it should not be, check the unit of P (line 7), N per metre of contact length: P = 600 N/m (600 N/mm would be P = 600000)")
+cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
+cli_slip(a_wide_d 0 "warning: line 7: the contact half-width a(0) = 0.119518 m is above 0.1 m, wider than any contact pad: check the units of R (m) and d (m; if d = 0.1 is in mm, it is d = 0.0001) and of P (N per metre of contact length, P = 1e+08 N/m)")
+# P and Q_star in N/mm: their units first, then the advice on nodes.
+cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 60 is too few for this case: ")
 # The R that looks like mm is named, not P.
 cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
 cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
@@ -441,6 +483,12 @@ cli_expect(slip.far_points 0
 cli_expect(slip.none_fatigue 0
   "fatigue|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|--N|0|--points|${PROJECT_SOURCE_DIR}/examples/fatigue_grid_hertz.csv|--out|${WORK}/fatigue.none.csv|--instants|2"
   NOT_STDERR "warning")
+# --csv-dir makes every level of a new path (as mkdir -p), and names the
+# level it cannot make.
+cli_expect(csv_dir_deep 0 "run|${DIR}/small_nomu.ini|--csv-dir|${WORK}/csv_deep/a/b/c"
+  STDOUT "| small_nomu |")
+cli_expect(csv_dir_deep_file 1 "run|${DIR}/small_nomu.ini|--csv-dir|${DIR}/small_g0.ini/b/c"
+  STDERR "small_g0.ini/b/c: cannot make the directory ${DIR}/small_g0.ini/b: Not a directory (nothing was run)")
 # --csv-dir naming an existing file.
 cli_expect(csv_dir_file 1 "run|${DIR}/small_g0.ini|--csv-dir|${DIR}/small_g0.ini"
   STDERR "small_g0.ini: not a directory, an existing file (--csv-dir needs a directory: a new name makes one) (nothing was run)"
@@ -492,3 +540,28 @@ add_test(NAME cli.plot_references
           "-DSTDERR_HAS=warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08"
           -P ${DIR}/check_plot_script.cmake)
 set_tests_properties(cli.plot_references PROPERTIES LABELS cli)
+# A contact that hardly grows (a from 0.00125 to 0.0012509): labels of 6
+# significant digits, which differ; the legend by N, in distinct colours;
+# --x-range.
+add_test(NAME cli.plot_narrow_a
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/history_narrow.csv|--units|si"
+          -DWORKDIR=${WORK}/plot_narrow_a
+          "-DSCRIPT_HAS=set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\""
+          -P ${DIR}/check_plot_script.cmake)
+add_test(NAME cli.plot_legend
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
+          -DWORKDIR=${WORK}/plot_legend
+          "-DSCRIPT_HAS=set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|lc rgb '#D55E00' title 'N = inf'"
+          -P ${DIR}/check_plot_script.cmake)
+add_test(NAME cli.plot_legend_cases
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
+          -DWORKDIR=${WORK}/plot_legend_cases
+          "-DSCRIPT_HAS=title 'pad, N = 0'|title 'profile_small.csv'"
+          -P ${DIR}/check_plot_script.cmake)
+set_tests_properties(cli.plot_narrow_a cli.plot_legend cli.plot_legend_cases
+  PROPERTIES LABELS cli)
+cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
+  STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
