@@ -61,7 +61,8 @@ static const key_doc KEYS[] = {
     {"solver", "atol", KEY_BOTH, "m", "0", "absolute tolerance on the wear "
      "depth w (dimensionless cases: w/R), >= 0"},
     {"solver", "mesh_error", KEY_BOTH, "", "no", "yes: also estimate the "
-     "mesh error at every report (about 4x the run time)"},
+     "mesh error at every report (a companion run on 2n elements: about "
+     "8x the run time)"},
     {"solver", "dN_ratio", KEY_BOTH, "-", "0.02", "growing: dN = max(1, "
      "dN_ratio N), > 0"},
     {"solver", "dN_max", KEY_BOTH, "cycles", "none", "growing: largest "

@@ -27,7 +27,7 @@
 #endif
 
 #define R_MIN 1e-4
-#define R_MAX 10.0
+#define R_MAX 1.0 /* a railway wheel is 0.46 m; a pad of 5 mm in mm is 5 */
 #define D_MAX 0.1
 #define D_OVER_R 10.0
 #define A0_MAX 0.1
@@ -124,9 +124,19 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
                "radius of a contact pad (R is in m: 5 mm is R = 0.005)", v);
       warn(fp, path, line, what);
     }
-    warn_mm(fp, path, cf, "R", R_MAX, "any contact pad's radius");
+    warn_mm(fp, path, cf, "R", R_MAX, "a fretting contact's radius");
     if (d_fix(cf, what, sizeof what, &line))
       warn(fp, path, line, what);
+  }
+  int q_line = 0, mu_line = 0, p_line = 0;
+  double Q = input(cf, "Q_star", &q_line), mu = input(cf, "mu", &mu_line),
+         P = input(cf, "P", &p_line);
+  if (Q > 0 && mu > 0 && P > 0 && Q / (mu * P) < Q_OVER_MU_P_MIN) {
+    snprintf(what, sizeof what, "Q*/(mu P) = %.2g is tiny: a thin slip zone "
+             "that hardly wears; if Q_star is in N/mm, it is Q_star = %g "
+             "(N per metre of contact length, like P = %g N/m)",
+             Q / (mu * P), Q * 1e3, P);
+    warn(fp, path, q_line, what);
   }
   v = input(cf, "E", &line);
   if (v < E_MIN || v > E_MAX) {

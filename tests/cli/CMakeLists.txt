@@ -173,11 +173,11 @@ cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/s
 # Warnings also under the table (case and line) and in the JSON, not only
 # on stderr; none: no list, an empty array.
 cli_expect(table_warnings 0 "table|${DIR}/small_si.ini|${DIR}/slips/R_mm.ini"
-  STDOUT "|\n\nwarnings:\n- R_mm: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\n"
-  STDERR "R_mm.ini: warning: line 5: R = 50 m is above 10 m")
+  STDOUT "|\n\nwarnings:\n- R_mm: line 5: R = 50 m is above 1 m, more than a fretting contact's radius; if R is in mm, it is R = 0.05 (m)\n"
+  STDERR "R_mm.ini: warning: line 5: R = 50 m is above 1 m")
 cli_expect(table_no_warnings 0 "table|${DIR}/small_si.ini" NOT_STDOUT "warnings:")
 cli_expect(json_warnings 0 "run|${DIR}/slips/R_mm.ini|--json|-"
-  STDOUT "\"warnings\":\t[\"line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)\"]")
+  STDOUT "\"warnings\":\t[\"line 5: R = 50 m is above 1 m, more than a fretting contact's radius; if R is in mm, it is R = 0.05 (m)\"]")
 cli_expect(json_no_warnings 0 "run|${DIR}/small_si.ini|--json|-"
   STDOUT "\"warnings\":\t[]")
 # The report list among the inputs, as read (logspace expanded).
@@ -408,7 +408,8 @@ function(cli_slip name rc what)
   set(file ${DIR}/slips/${name}.ini)
   cli_expect(slip.${name} ${rc} "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
-cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 10 m, more than any contact pad's radius; if R is in mm, it is R = 0.05 (m)")
+cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 1 m, more than a fretting contact's radius; if R is in mm, it is R = 0.05 (m)")
+cli_slip(Q_Nmm_runs 0 "warning: line 9: Q*/(mu P) = 0.00063 is tiny: a thin slip zone that hardly wears; if Q_star is in N/mm, it is Q_star = 100000 (N per metre of contact length, like P = 200000 N/m)")
 cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 4 m wide); if d is in mm, it is d = 0.002 (m)")
 # d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
 # (not P: the contact is wide, not narrow).
