@@ -281,6 +281,23 @@ static const char *base_name(const char *path) {
   return slash != NULL ? slash + 1 : path;
 }
 
+/* N as a legend says it: as written below 1e4, else to 3 digits with a
+ * plain exponent (1000000 -> 1e6, 316228 -> 3.16e5); "inf" as it is. */
+static void legend_N(char *n, size_t cap) {
+  char *end, e[64];
+  double v = strtod(n, &end);
+  if (end == n || *end != '\0' || !(v >= 1e4) || !isfinite(v))
+    return;
+  snprintf(e, sizeof e, "%.3g", v); /* 1e+06, 3.16e+05 */
+  char *x = strchr(e, 'e');
+  if (x != NULL) {
+    const char *digits = x + 1;
+    while (*digits == '+' || *digits == '0') digits++;
+    memmove(x + 1, digits, strlen(digits) + 1);
+  }
+  snprintf(n, cap, "%s", e);
+}
+
 /* The legend entry of profile file i: "N = 1e6" ("case, N = 1e6" when
  * the files are of more than one case), the file's name if it is not
  * named as --csv-dir names them. */
@@ -290,6 +307,7 @@ static void profile_title(FILE *gp, const char *const *files,
   const char *base = base_name(files[i]);
   size_t len = profile_case(base, n_i, sizeof n_i), j;
   int one_case = len > 0;
+  legend_N(n_i, sizeof n_i);
   for (j = 0; j < n && one_case; j++) {
     const char *other = base_name(files[j]);
     if (kind[j] == FILE_PROFILE &&

@@ -552,9 +552,9 @@ add_test(NAME cli.plot_narrow_a
           -P ${DIR}/check_plot_script.cmake)
 add_test(NAME cli.plot_legend
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
-          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
+          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
           -DWORKDIR=${WORK}/plot_legend
-          "-DSCRIPT_HAS=set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|lc rgb '#D55E00' title 'N = inf'"
+          "-DSCRIPT_HAS=set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'"
           -P ${DIR}/check_plot_script.cmake)
 add_test(NAME cli.plot_legend_cases
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
