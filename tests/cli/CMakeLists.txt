@@ -437,12 +437,22 @@ cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
 cli_expect(slip.none 0
   "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"
   STDOUT "| si_steel |" NOT_STDERR "warning")
-# The history plot's N axis: labels that do not collide.
-add_test(NAME cli.plot_tics
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DHISTORY=${DIR}/history_wide.csv
-          -DFAKE=${DIR}/fake_gnuplot -DWORKDIR=${WORK}/plot_tics
-          -P ${DIR}/check_plot_tics.cmake)
-set_tests_properties(cli.plot_tics PROPERTIES LABELS cli)
+# The gnuplot script `fretwear plot` writes (gnuplot replaced by a script
+# that keeps what it is given) contains each of SCRIPT; stderr each of
+# STDERR (check_plot_script.cmake).
+function(cli_plot_script name args)
+  cmake_parse_arguments(X "" "SCRIPT;STDERR" "" ${ARGN})
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
+            "-DARGS=${args}" -DWORKDIR=${WORK}/${name}
+            "-DSCRIPT_HAS=${X_SCRIPT}" "-DSTDERR_HAS=${X_STDERR}"
+            -P ${DIR}/check_plot_script.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+# The history plot's N axis: labels 1e<k> over whole decades, at most 6
+# intervals (N from 1 to 1e12: every 2 decades), so they do not collide.
+cli_plot_script(plot_tics "${DIR}/history_wide.csv"
+  SCRIPT "set xrange [1e0:1e12]|set xtics 1e0, 1e2|set format x '1e%T'")
 # stress and fatigue show run's progress line (here forced off a terminal).
 cli_expect(fatigue.progress 0
   "fatigue|${DIR}/small_si_fatigue.ini|--N|1000|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.progress.csv|--progress"
@@ -533,36 +543,17 @@ cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.
   STDERR "no [section] or key = value before it: this is not a fretwear case file")
 # The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, the key
 # below the plots; a --p-max far above the pressures.
-add_test(NAME cli.plot_references
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
-          "-DARGS=${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
-          -DWORKDIR=${WORK}/plot_references
-          "-DSCRIPT_HAS=set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
-          "-DSTDERR_HAS=warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08"
-          -P ${DIR}/check_plot_script.cmake)
-set_tests_properties(cli.plot_references PROPERTIES LABELS cli)
+cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
+  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
+  STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
 # A contact that hardly grows (a from 0.00125 to 0.0012509): labels of 6
 # significant digits, which differ; the legend by N, in distinct colours;
 # --x-range.
-add_test(NAME cli.plot_narrow_a
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
-          "-DARGS=${DIR}/plot/history_narrow.csv|--units|si"
-          -DWORKDIR=${WORK}/plot_narrow_a
-          "-DSCRIPT_HAS=set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\""
-          -P ${DIR}/check_plot_script.cmake)
-add_test(NAME cli.plot_legend
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
-          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
-          -DWORKDIR=${WORK}/plot_legend
-          "-DSCRIPT_HAS=set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'"
-          -P ${DIR}/check_plot_script.cmake)
-add_test(NAME cli.plot_legend_cases
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
-          "-DARGS=${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
-          -DWORKDIR=${WORK}/plot_legend_cases
-          "-DSCRIPT_HAS=title 'pad, N = 0'|title 'profile_small.csv'"
-          -P ${DIR}/check_plot_script.cmake)
-set_tests_properties(cli.plot_narrow_a cli.plot_legend cli.plot_legend_cases
-  PROPERTIES LABELS cli)
+cli_plot_script(plot_narrow_a "${DIR}/plot/history_narrow.csv|--units|si"
+  SCRIPT "set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\"")
+cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
+  SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
+cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
+  SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
   STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
