@@ -14,9 +14,9 @@
 #define MESH_TOL_MARGIN 1.2   /* on the second-order prediction of n */
 #define MESH_TOL_N_MAX (FW_NODES_MAX / 2) /* the companion needs 2n */
 
-/* The mesh-error estimates of a(N) and W(N) relative to their values (W:
- * 0 while there is no wear). */
-static int relative_mesh_error(fw_case *c, double *ea, double *eW) {
+/* The larger of the mesh-error estimates of a(N) and W(N), each relative
+ * to its value (W's once there is wear). */
+static int relative_mesh_error(fw_case *c, double *e) {
   double a, W, sa, sW;
   int st = fw_estimate_mesh_error(c);
   if (!st) st = fw_get_scalar(c, FW_SCALAR_A, &a);
@@ -24,9 +24,13 @@ static int relative_mesh_error(fw_case *c, double *ea, double *eW) {
   if (!st) st = fw_get_scalar_error(c, FW_SCALAR_A, FW_ERROR_MESH, &sa);
   if (!st) st = fw_get_scalar_error(c, FW_SCALAR_W, FW_ERROR_MESH, &sW);
   if (st) return st;
-  *ea = sa / a;
-  *eW = W > 0 ? sW / W : 0;
+  *e = fmax(sa / a, W > 0 ? sW / W : 0);
   return FW_OK;
+}
+
+/* The next n, at most MESH_TOL_N_MAX. */
+static int capped(double n) {
+  return n < MESH_TOL_N_MAX ? (int)ceil(n) : MESH_TOL_N_MAX;
 }
 
 int fw_case_create_for_mesh_tol(fw_params *prm, double N, double mesh_tol,
@@ -51,19 +55,18 @@ int fw_case_create_for_mesh_tol(fw_params *prm, double N, double mesh_tol,
     fw_case *c = NULL;
     m.nodes = n;
     st = fw_case_from_model(&m, fw_params_profile(prm), &c, msg);
-    double ea = 0, eW = 0;
+    double e = 0;
     if (st == FW_ERR_MESH && n < MESH_TOL_N_MAX) { /* too coarse to start */
-      n = 2 * n < MESH_TOL_N_MAX ? 2 * n : MESH_TOL_N_MAX;
+      n = capped(2.0 * n);
       continue;
     }
     if (!st) st = fw_advance(c, N);
-    if (!st) st = relative_mesh_error(c, &ea, &eW);
+    if (!st) st = relative_mesh_error(c, &e);
     if (st) {
       if (c) fw_error(msg, st, "nodes = %d: %s", n, c->msg);
       fw_case_destroy(c);
       return st;
     }
-    double e = fmax(ea, eW);
     if (e <= mesh_tol) {
       msg[0] = '\0';
       *out = c;
@@ -81,8 +84,7 @@ int fw_case_create_for_mesh_tol(fw_params *prm, double N, double mesh_tol,
                       "was %.3g (relative), at nodes = %d; a larger mesh_tol "
                       "would do",
                       MESH_TOL_N_MAX, mesh_tol, N, best, best_n);
-    double next = n * fmax(MESH_TOL_GROWTH,
-                           MESH_TOL_MARGIN * sqrt(e / mesh_tol));
-    n = next < MESH_TOL_N_MAX ? (int)ceil(next) : MESH_TOL_N_MAX;
+    n = capped(n * fmax(MESH_TOL_GROWTH,
+                        MESH_TOL_MARGIN * sqrt(e / mesh_tol)));
   }
 }
