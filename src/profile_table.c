@@ -110,9 +110,8 @@ int fw_table_copy(const fw_table *t, fw_table **out, char *msg) {
 void fw_table_eval(const fw_table *t, double x, double *f, double *fp) {
   double xe = t->x[t->n - 1];
   size_t ne = 2 * t->n - 1;
-  if (x >= xe) {
-    double fe, s;
-    fw_cubic_eval(ne, t->ex, t->ef, t->ep, xe, &fe, &s);
+  if (x >= xe) { /* the cubic's slope at the last knot */
+    double s = t->ep[ne - 1];
     *f = t->f[t->n - 1] + s * (x - xe);
     *fp = s;
     return;
