@@ -37,6 +37,10 @@ int out_open(out_file *o, const char *path, char *err, size_t errlen) {
     snprintf(err, errlen, "%s: path too long", path);
     return -1;
   }
+  if (out_make_parents(path, err, errlen) != 0) {
+    o->tmp[0] = '\0';
+    return -1;
+  }
   fd = mkstemp(o->tmp);
   if (fd < 0 || (o->fp = fdopen(fd, "w")) == NULL) {
     snprintf(err, errlen, "%s: cannot write there: %s", path,
@@ -86,24 +90,30 @@ void out_abort(out_file *o) {
   o->tmp[0] = '\0';
 }
 
-int out_make_dir(const char *dir, char *err, size_t errlen) {
+int out_make_parents(const char *path, char *err, size_t errlen) {
   char part[4096];
-  size_t i, len = strlen(dir);
+  size_t i, len = strlen(path);
   if (len >= sizeof part) {
-    snprintf(err, errlen, "%s: the directory's name is too long", dir);
+    snprintf(err, errlen, "%s: the name is too long", path);
     return -1;
   }
-  /* every level, as mkdir -p: a/b/c makes a and a/b first */
+  /* every level before the last '/', as mkdir -p: a/b/c makes a and a/b */
   for (i = 1; i < len; i++)
-    if (dir[i] == '/' && dir[i - 1] != '/') {
-      memcpy(part, dir, i);
+    if (path[i] == '/' && path[i - 1] != '/') {
+      memcpy(part, path, i);
       part[i] = '\0';
       if (mkdir(part, 0777) != 0 && errno != EEXIST) {
-        snprintf(err, errlen, "%s: cannot make the directory %s: %s", dir,
+        snprintf(err, errlen, "%s: cannot make the directory %s: %s", path,
                  part, strerror(errno));
         return -1;
       }
     }
+  return 0;
+}
+
+int out_make_dir(const char *dir, char *err, size_t errlen) {
+  if (out_make_parents(dir, err, errlen) != 0)
+    return -1;
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
              strerror(errno));

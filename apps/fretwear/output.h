@@ -1,7 +1,8 @@
 /*
  * Output files that appear only when complete: each is written to a
- * temporary file in its own directory, made when the file is opened (so a
- * path that cannot be written is found before a run starts), and renamed
+ * temporary file in its own directory, made when the file is opened (with
+ * any missing directory of its path, so a path that cannot be written is
+ * found before a run starts), and renamed
  * to its name once it is complete; a file given up on is removed. "-" is
  * standard output.
  */
@@ -17,7 +18,8 @@ typedef struct {
   FILE *fp;         /* NULL while closed */
 } out_file;
 
-/* Create the temporary file of path. 0, or -1 with "PATH: reason" in err. */
+/* Create the temporary file of path (and the missing directories of its
+ * path). 0, or -1 with "PATH: reason" in err. */
 int out_open(out_file *o, const char *path, char *err, size_t errlen);
 
 /* Close, check for write errors and rename to the final name. 0, or -1
@@ -30,6 +32,10 @@ int out_rename(const char *tmp, const char *path);
 
 /* Remove the temporary file (nothing if closed or standard output). */
 void out_abort(out_file *o);
+
+/* The missing directories of path, every level before its last '/' (as
+ * mkdir -p of its directory). 0, or -1 with "PATH: reason" in err. */
+int out_make_parents(const char *path, char *err, size_t errlen);
 
 /* The CSV directory dir, made if it is missing (with its parents, as
  * mkdir -p), and checked to be writable. 0, or -1 with "DIR: reason" in err. */

@@ -112,6 +112,43 @@ static double pressure_quantile(const char *const *files, const int *kind,
   return res;
 }
 
+/* The smallest and largest x (column 1) of the profile files. */
+static void x_range(const char *const *files, const int *kind, size_t n,
+                    double *lo, double *hi) {
+  *lo = HUGE_VAL;
+  *hi = -HUGE_VAL;
+  for (size_t i = 0; i < n; i++) {
+    char line[1024];
+    double x;
+    FILE *fp = kind[i] == FILE_PROFILE ? fopen(files[i], "r") : NULL;
+    while (fp != NULL && fgets(line, sizeof line, fp) != NULL)
+      if (sscanf(line, "%lf", &x) == 1 && isfinite(x)) {
+        *lo = fmin(*lo, x);
+        *hi = fmax(*hi, x);
+      }
+    if (fp != NULL)
+      fclose(fp);
+  }
+}
+
+/* Most intervals between the labels of the x axis of a profile panel:
+ * each label ("-0.0025") then has room, unrotated. */
+#define X_TIC_INTERVALS 4
+
+/* A tic step of 1, 2 or 5 times a power of 10 that cuts span into at most
+ * X_TIC_INTERVALS intervals; 0 if span is not positive. */
+static double x_tic_step(double span) {
+  static const double MULT[] = {1.0, 2.0, 5.0, 10.0};
+  double base;
+  if (!(span > 0) || !isfinite(span))
+    return 0.0;
+  base = pow(10.0, floor(log10(span / X_TIC_INTERVALS)));
+  for (size_t k = 0; k < sizeof MULT / sizeof *MULT; k++)
+    if (span / (MULT[k] * base) <= X_TIC_INTERVALS + 1e-9)
+      return MULT[k] * base;
+  return 10.0 * base;
+}
+
 /* A path as a gnuplot string literal (single quotes doubled). */
 static void quoted(FILE *gp, const char *s) {
   fputc('\'', gp);
@@ -330,14 +367,22 @@ static void profile_script(FILE *gp, const char *png,
                            const plot_options *opt) {
   size_t i, line;
   int col, first;
+  /* the label says the axis cuts the peaks only if some pressure is above
+   * its top */
+  int cut = p_top > 0 && pressure_quantile(files, kind, n, 1.0) > p_top;
   fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
   quoted(gp, png);
   fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
           "title 'fretwear %s'\n", fw_version_string());
-  fprintf(gp, "set xlabel 'x [%s]'\nset xtics rotate by -30\nset grid\n"
+  fprintf(gp, "set xlabel 'x [%s]'\nset grid\n"
           "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n", u->x);
+  double x_lo = opt->x_min, x_hi = opt->x_max, step;
   if (!isnan(opt->x_min))
     fprintf(gp, "set xrange [%.10g:%.10g]\n", opt->x_min, opt->x_max);
+  else
+    x_range(files, kind, n, &x_lo, &x_hi);
+  if ((step = x_tic_step(x_hi - x_lo)) > 0)
+    fprintf(gp, "set xtics %.10g\n", step);
   for (col = 2; col <= 5; col += 3) {
     if (col == 2 && p_top > 0)
       fprintf(gp, "set yrange [0:%.17g]\n", p_top);
@@ -346,7 +391,7 @@ static void profile_script(FILE *gp, const char *png,
     fprintf(gp, col == 2 ? "set ylabel 'p, contact pressure [%s]%s'\nplot "
                          : "set ylabel 'w, wear depth [%s]%s'\nplot ",
             col == 2 ? u->p : u->w,
-            col == 2 && p_top > 0 ? ", peaks above cut off" : "");
+            col == 2 && cut ? ", peaks above cut off" : "");
     first = 1;
     for (i = 0, line = 0; i < n; i++) {
       if (kind[i] != FILE_PROFILE)
@@ -387,6 +432,8 @@ static int run_gnuplot(const char *png, int is_history,
   char tmp[4096];
   FILE *gp;
   int fd, rc;
+  if (out_make_parents(png, err, errlen) != 0)
+    return -1;
   if (snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", png) >= (int)sizeof tmp ||
       (fd = mkstemp(tmp)) < 0) {
     snprintf(err, errlen, "%s: cannot write there: %s", png,
@@ -425,10 +472,62 @@ static int run_gnuplot(const char *png, int is_history,
   return 0;
 }
 
+/* Without --out, the history plot is named after its CSV: DIR/h.csv gives
+ * DIR/h.png. */
+static void history_png(const char *file, char *png, size_t cap) {
+  size_t len = strlen(file);
+  if (len > 4 && strcmp(file + len - 4, ".csv") == 0)
+    len -= 4;
+  snprintf(png, cap, "%.*s.png", (int)len, file);
+}
+
+/* Without --out, the profile plot is named after the cases of the files,
+ * in the first file's directory: DIR/case_N0.csv, ... give
+ * DIR/case-profiles.png; files of two cases DIR/a+b-profiles.png; a file
+ * not named as --csv-dir names them counts with its name less .csv. */
+static void profiles_png(const char *const *files, const int *kind, size_t n,
+                         char *png, size_t cap) {
+  size_t used = 0, i, j;
+  const char *first = NULL;
+  char n_text[64];
+  for (i = 0; i < n; i++) {
+    const char *base;
+    size_t len;
+    int seen = 0;
+    if (kind[i] != FILE_PROFILE)
+      continue;
+    base = base_name(files[i]);
+    len = profile_case(base, n_text, sizeof n_text);
+    if (len == 0)
+      len = strlen(base) > 4 ? strlen(base) - 4 : strlen(base);
+    for (j = 0; j < i && !seen; j++) { /* a case already named */
+      const char *other = base_name(files[j]);
+      size_t olen = profile_case(other, n_text, sizeof n_text);
+      if (olen == 0)
+        olen = strlen(other) > 4 ? strlen(other) - 4 : strlen(other);
+      seen = kind[j] == FILE_PROFILE && olen == len &&
+             strncmp(other, base, len) == 0;
+    }
+    if (seen)
+      continue;
+    if (first == NULL) {
+      first = files[i];
+      used = (size_t)snprintf(png, cap, "%.*s", (int)(base - files[i]),
+                              files[i]);
+    } else if (used + 1 < cap) {
+      used += (size_t)snprintf(png + used, cap - used, "+");
+    }
+    if (used < cap)
+      used += (size_t)snprintf(png + used, cap - used, "%.*s", (int)len, base);
+  }
+  if (used < cap)
+    snprintf(png + used, cap - used, "-profiles.png");
+}
+
 int plot_files(const char *const *files, size_t n, const plot_options *opt,
                char *err, size_t errlen) {
   const char *prefix = opt->prefix;
-  char stem[4096], png[4200];
+  char png[4200];
   int *kind = calloc(n, sizeof *kind);
   size_t i, history = n, profiles = 0;
   int rc = 0;
@@ -449,19 +548,18 @@ int plot_files(const char *const *files, size_t n, const plot_options *opt,
     } else
       history = i;
   }
-  if (rc == 0 && prefix != NULL) {
-    snprintf(stem, sizeof stem, "%s", prefix);
-  } else if (rc == 0) { /* DIR/fretwear, DIR the first file's directory */
-    const char *slash = strrchr(files[0], '/');
-    snprintf(stem, sizeof stem, "%.*sfretwear",
-             slash != NULL ? (int)(slash - files[0] + 1) : 0, files[0]);
-  }
   if (rc == 0 && history < n) {
-    snprintf(png, sizeof png, "%s-history.png", stem);
+    if (prefix != NULL)
+      snprintf(png, sizeof png, "%s-history.png", prefix);
+    else
+      history_png(files[history], png, sizeof png);
     rc = run_gnuplot(png, 1, files, kind, n, history, opt, err, errlen);
   }
   if (rc == 0 && profiles > 0) {
-    snprintf(png, sizeof png, "%s-profiles.png", stem);
+    if (prefix != NULL)
+      snprintf(png, sizeof png, "%s-profiles.png", prefix);
+    else
+      profiles_png(files, kind, n, png, sizeof png);
     rc = run_gnuplot(png, 0, files, kind, n, history, opt, err, errlen);
   }
   free(kind);

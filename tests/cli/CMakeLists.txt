@@ -206,7 +206,7 @@ cli_expect(help_commands 0 "--help"
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
-cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
+cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|gives DIR/h.png, DIR/case_N0.csv, ... give DIR/case-profiles.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
 cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
@@ -298,9 +298,19 @@ cli_cycle(stress.blanks 16 ${STRESS_HEADER}
 cli_expect(stress.no_points 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
   STDERR "no_such_points.csv: cannot open: No such file or directory")
+# An output path under an existing file: the level that cannot be made is
+# named, before anything is run (a missing directory is made).
 cli_expect(stress.out_dir 1
-  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/no_such_dir/x.csv"
-  STDERR "no_such_dir/x.csv: cannot write there: No such file or directory (nothing was run)")
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${DIR}/small_g0.ini/b/x.csv"
+  STDERR "small_g0.ini/b/x.csv: cannot make the directory ${DIR}/small_g0.ini/b: Not a directory (nothing was run)")
+cli_expect(json_dir_file 1 "run|${DIR}/small_nomu.ini|--json|${DIR}/small_g0.ini/b/x.json"
+  STDERR "small_g0.ini/b/x.json: cannot make the directory ${DIR}/small_g0.ini/b: Not a directory (nothing was run)")
+add_test(NAME cli.new_dirs
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
+          -DPOINTS=${DIR}/cycle_points_si.csv -DWORKDIR=${WORK}/new_dirs
+          -P ${DIR}/check_new_dirs.cmake)
+set_tests_properties(cli.new_dirs PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(stress.N_limit 2
   "stress|${DIR}/small_fatigue.ini|--N|1e20|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "--N: at most 1e15 cycles")
@@ -441,11 +451,12 @@ cli_expect(slip.none 0
 # that keeps what it is given) contains each of SCRIPT; stderr each of
 # STDERR (check_plot_script.cmake).
 function(cli_plot_script name args)
-  cmake_parse_arguments(X "" "SCRIPT;STDERR" "" ${ARGN})
+  cmake_parse_arguments(X "" "SCRIPT;NOT_SCRIPT;STDERR" "" ${ARGN})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DFAKE=${DIR}/fake_gnuplot
             "-DARGS=${args}" -DWORKDIR=${WORK}/${name}
-            "-DSCRIPT_HAS=${X_SCRIPT}" "-DSTDERR_HAS=${X_STDERR}"
+            "-DSCRIPT_HAS=${X_SCRIPT}" "-DSCRIPT_LACKS=${X_NOT_SCRIPT}"
+            "-DSTDERR_HAS=${X_STDERR}"
             -P ${DIR}/check_plot_script.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
@@ -545,7 +556,12 @@ cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.
 # below the plots; a --p-max far above the pressures.
 cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
   SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
+  NOT_SCRIPT "peaks above cut off"
   STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
+# The pressure axis cut below the peaks says so; the x labels unrotated,
+# at most 4 intervals (x from -0.0036 to 0.0036 m: every 0.002 m).
+cli_plot_script(plot_cut "${DIR}/plot/pad_peak_N1000000.csv"
+  SCRIPT "peaks above cut off|set xtics 0.002\n" NOT_SCRIPT "rotate")
 # A contact that hardly grows (a from 0.00125 to 0.0012509): labels of 6
 # significant digits, which differ; the legend by N, in distinct colours;
 # --x-range.

@@ -32,3 +32,15 @@ file(GLOB left "${WORKDIR}/*tmp-*")
 if(left)
   message(FATAL_ERROR "temporary files left: ${left}")
 endif()
+# Without --out, each plot is named after its files (h.csv: h.png; the
+# case's profiles: csv/<case>-profiles.png), so two cases do not collide.
+execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv
+                        ${WORKDIR}/csv/${name}_N0.csv
+                        ${WORKDIR}/csv/${name}_N1000.csv --units si
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+foreach(png h.png csv/${name}-profiles.png)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/${png}")
+    message(FATAL_ERROR "plot without --out made no ${png}: status ${rc}\n"
+                        "${out}\n${err}")
+  endif()
+endforeach()

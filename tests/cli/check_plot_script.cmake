@@ -1,7 +1,8 @@
 # The gnuplot script of `fretwear plot` (gnuplot replaced by a script that
 # keeps what it is given) and its stderr.
 #   cmake -DCLI=... -DARGS="a|b" -DFAKE=dir -DWORKDIR=dir
-#         [-DSCRIPT_HAS="x|y"] [-DSTDERR_HAS="x|y"] -P check_plot_script.cmake
+#         [-DSCRIPT_HAS="x|y"] [-DSCRIPT_LACKS="x|y"] [-DSTDERR_HAS="x|y"]
+#         -P check_plot_script.cmake
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${WORKDIR}")
@@ -28,4 +29,11 @@ foreach(what script err)
       message(FATAL_ERROR "${what} lacks '${want}':\n${${what}}")
     endif()
   endforeach()
+endforeach()
+string(REPLACE "|" ";" unwanted "${SCRIPT_LACKS}")
+foreach(item IN LISTS unwanted)
+  string(FIND "${script}" "${item}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "script has '${item}':\n${script}")
+  endif()
 endforeach()
