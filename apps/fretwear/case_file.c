@@ -4,6 +4,7 @@
  * the unit system is known and they go into an fw_params.
  */
 #include "case_file.h"
+#include "decimal_comma.h"
 #include "keys.h"
 #include "number_format.h"
 #include "profile_fix.h"
@@ -503,12 +504,14 @@ static const char *unit_hint(const parser *ps, const char *name) {
   return unit;
 }
 
-/* The hint after a value that is not a number, for keys with a unit: the
- * unit to leave out, and how a comment starts. */
+/* The hint after a value that is not a number: the decimal point for a
+ * decimal comma; for keys with a unit, the unit to leave out and how a
+ * comment starts. */
 static const char *number_hint(const parser *ps, const char *name,
                                const char *value, char *hint, size_t cap) {
   const char *unit = unit_hint(ps, name);
-  (void)value;
+  if (decimal_comma_hint(value, hint, cap))
+    return hint;
   if (unit[0] != '\0')
     snprintf(hint, cap, " (write the number alone, in %s; a comment "
              "after it starts with ' ;')", unit);
@@ -608,6 +611,14 @@ static int on_entry(void *user, const char *section, const char *name,
   parser *ps = user;
   int before = ps->fail_line, rc = entry(ps, section, name, value);
   size_t n = strlen(ps->err);
+  char hint[128];
+  if (before == 0 && ps->fail_line != 0 && strstr(ps->err, "not a") != NULL &&
+      strstr(ps->err, "decimal separator") == NULL &&
+      decimal_comma_hint(value, hint, sizeof hint) &&
+      n + strlen(hint) < ps->errlen) {
+    snprintf(ps->err + n, ps->errlen - n, "%s", hint);
+    return rc;
+  }
   if (before == 0 && ps->fail_line != 0 && strpbrk(value, "#;") != NULL &&
       strstr(ps->err, "a comment after") == NULL && n + 1 < ps->errlen)
     snprintf(ps->err + n, ps->errlen - n, " (a comment after a value "
@@ -1137,6 +1148,14 @@ void case_file_locate(const case_file *cf, char *msg, size_t cap) {
     return;
   if (strncmp(msg, "report entry ", 13) == 0 &&
       (line = case_file_key_line(cf, "solver", "report")) != 0) {
+    snprintf(out, sizeof out, "line %d: %s", line, msg);
+    snprintf(msg, cap, "%s", out);
+    return;
+  }
+  if (strncmp(msg, "Q*/(mu P) = ", 12) == 0 &&
+      ((line = case_file_key_line(cf, "case", "Q_star")) != 0 ||
+       (line = case_file_key_line(cf, "case", "Q_bar")) != 0)) {
+    /* the ratio of loads: the line of the tangential one */
     snprintf(out, sizeof out, "line %d: %s", line, msg);
     snprintf(msg, cap, "%s", out);
     return;

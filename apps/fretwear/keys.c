@@ -22,7 +22,7 @@ static const key_doc KEYS[] = {
      "length, > 0"},
     {"case", "Q_star", KEY_SI, "N/m", "", "amplitude of the tangential "
      "load per metre of contact length, >= 0 and < mu P"},
-    {"case", "mu", KEY_BOTH, "-", "", "friction coefficient, > 0 (SI: "
+    {"case", "mu", KEY_BOTH, "-", "", "friction coefficient, > 0 and <= 1000 (SI: "
      "required; dimensionless: only for sigma_xx)"},
     {"case", "Kw", KEY_SI, "1/Pa", "", "wear coefficient of dw/dN = "
      "2 Kw |s| p, >= 0: a measured Archard coefficient k (m^3/(N m) = "

@@ -447,13 +447,16 @@ static double ladder_after(double N) {
   return next;
 }
 
-/* Growing cycle blocks from the current N up to target. */
-static int grow_to(runner *r, double target) {
+static int steady(runner *r);
+
+/* Growing cycle blocks from the current N up to target; until_steady:
+ * stop after the block in which the running-in was seen to end. */
+static int grow_to(runner *r, double target, int until_steady) {
   const case_file *cf = r->cf;
   double N, before;
   if (get_cycles(r, &N) != 0)
     return -1;
-  while (N < target) {
+  while (N < target && !(until_steady && steady(r))) {
     double dN = fmax(1.0, cf->dN_ratio * N);
     dN = fmin(fmin(dN, cf->dN_max), fmin(target - N, 2.0 * r->dN_accepted));
     before = N;
@@ -476,18 +479,30 @@ static int steady(runner *r) {
 }
 
 /* From the current N up to target, stretch by stretch along the ladder;
- * until_steady: stop after the stretch where the running-in ended. */
+ * until_steady: stop at the end of the block in which the running-in was
+ * seen to end (a(N) and W(N) within rtol over the decade from N_steady:
+ * the first block to end at or after about 10 N_steady), not at the end
+ * of its stretch. */
 static int step_to(runner *r, double target, int until_steady) {
   double N;
   if (get_cycles(r, &N) != 0)
     return -1;
   while (N < target && !(until_steady && steady(r))) {
     double next = fmin(target, ladder_after(N));
-    if (r->cf->adaptive) {
+    if (r->cf->adaptive && until_steady) {
+      int st = fw_advance_to_steady_state(r->c, next);
+      double reached;
+      /* not yet steady by next: the case is at next, go on */
+      if (st != FW_OK &&
+          !(st == FW_ERR_NO_CONVERGENCE &&
+            fw_get_cycles(r->c, &reached) == FW_OK && reached == next &&
+            !steady(r)))
+        return case_error(r, st, "stepping");
+    } else if (r->cf->adaptive) {
       int st = fw_advance(r->c, next);
       if (st != FW_OK)
         return case_error(r, st, "stepping");
-    } else if (grow_to(r, next) != 0) {
+    } else if (grow_to(r, next, until_steady) != 0) {
       return -1;
     }
     if (get_cycles(r, &N) != 0)
@@ -620,9 +635,10 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
              case_file_key_line(cf, "solver", "report"), what);
     return -1;
   }
-  if (cf->nodes_auto && opt->progress)
-    fprintf(stderr, "fretwear: %s: nodes = auto: finding the n that meets "
-            "mesh_tol = %g at N = %g (about 2 to 3 runs on it)...\n",
+  if (cf->nodes_auto) /* one library call, with no progress of its own */
+    fprintf(stderr, "fretwear: %s: nodes = auto: choosing n from mesh_tol = "
+            "%g at N = %g; this runs the case about 2 to 3 times before "
+            "the run itself...\n",
             cf->name, cf->mesh_tol,
             cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0);
   if (run_choose_nodes(cf, cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0,

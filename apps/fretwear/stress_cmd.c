@@ -22,6 +22,7 @@
 #include <ini.h>
 
 #include "case_file.h"
+#include "decimal_comma.h"
 #include "fretwear.h"
 #include "number_format.h"
 #include "option_nearest.h"
@@ -58,10 +59,12 @@ static int on_fatigue(void *user, const char *section, const char *name,
     errno = 0;
     double v = strtod(value, &end);
     while (isspace((unsigned char)*end)) end++;
+    char comma[128];
     if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v))
       snprintf(fs->err, sizeof fs->err,
                "[fatigue] %s = '%s': not a finite number%s", name, value,
-               strpbrk(value, "#;") != NULL
+               decimal_comma_hint(value, comma, sizeof comma) ? comma
+               : strpbrk(value, "#;") != NULL
                    ? " (a comment after a value starts with ' ;', a blank "
                      "and a semicolon: write the value alone)"
                    : "");

@@ -187,8 +187,10 @@ cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
 cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
   STDOUT "err of stepping and mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
   STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
-cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini|--progress"
-  STDERR "fretwear: small_auto: nodes = auto: finding the n that meets mesh_tol = 0.01 at N = 1000 (about 2 to 3 runs on it)...|small_auto.ini: nodes = auto chose n = 75")
+# ...and says before the search (one library call) what it does, also
+# off a terminal without --progress.
+cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
+  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1000; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
@@ -371,6 +373,14 @@ cli_expect(fatigue.third_body_si 1
 # value the library writes at full precision is written as in the file.
 cli_refused(q_star_mu_p "line 8: Q_star = 300000 must be < mu P = 300000 (Q_star >= mu P is gross slip: no stick zone)")
 cli_refused(nu_written "line 4: nu = 0.6: nu must be > -1 and < 0.5")
+cli_refused(q_ratio_tiny "line 5: Q*/(mu P) = 1.58e-05 is below 1e-04: the asymptotic state loses its accuracy there")
+# A decimal comma: the fix in the message, for every numeric key.
+cli_refused(decimal_comma "line 5: R = '0,05': not a number (write 0.05: the decimal separator is a point)")
+cli_expect(fatigue.decimal_comma 1
+  "fatigue|${DIR}/refused/fatigue_comma.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "line 19: [fatigue] L = '1,5e-4': not a finite number (write 1.5e-4: the decimal separator is a point)")
+cli_refused(mu_bound "line 9: mu = 2000: mu must be > 0 and <= 1000")
+cli_expect(run_help_mu 0 "run|--help" STDOUT "friction coefficient, > 0 and <= 1000")
 cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
 # nodes = auto: n chosen for mesh_tol at the last report N (75 for 1 % at
 # N = 1e3), with the mesh error in every estimate; its refusals.

@@ -4,6 +4,7 @@
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 add_executable(fuzz_case_file fuzz_case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/case_file.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/decimal_comma.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/keys.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/number_format.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/profile_fix.c
