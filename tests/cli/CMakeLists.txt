@@ -402,6 +402,15 @@ add_test(NAME cli.steady_once
           -DN=1000000 -P ${DIR}/check_steady_once.cmake)
 set_tests_properties(cli.steady_once PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# steady after the last report N: at about 10 x N_steady, both steppings.
+foreach(growing 0 1)
+  add_test(NAME cli.steady_row.${growing}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_steady_after.ini
+            -DGROWING=${growing} -DWORKDIR=${WORK}
+            -P ${DIR}/check_steady_row.cmake)
+  set_tests_properties(cli.steady_row.${growing} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endforeach()
 # Measured traces: a full one without symmetrize is told so (also with
 # monotone = yes, which alone would flatten its falling half).
 cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from 1.12e-05 m at x = 0 m to -2e-06 m at x = 0.0011 m and rises again to 1.76e-05 m at x = 0.0064 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
