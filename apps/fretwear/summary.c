@@ -128,6 +128,67 @@ static int add_derived(cJSON *root, const case_file *cf) {
   return obj == NULL ? -1 : add_numbers(obj, d.name, d.value, d.n);
 }
 
+/* The unit of every number of the JSON but the inputs (which carry their
+ * own): "output_units", {"a0": "m", ..., "history": {"a": "m", ...},
+ * "derived": {"P_bar": "-", ..., "E_star": "Pa"}} in the case's system
+ * (SI: m, m^2 (m^3/m), Pa; dimensionless: R, R^2, pi E* over 2). */
+enum { U_LENGTH, U_AREA, U_STRESS, U_CYCLES, U_SECONDS, U_COUNT, U_RATIO };
+
+static const char *unit_name(int kind, fw_units units) {
+  static const char *const si[] = {"m", "m^2", "Pa", "cycles", "s", "-",
+                                   "-"};
+  static const char *const dimless[] = {"R", "R^2", "pi E*/2", "cycles", "s",
+                                        "-", "-"};
+  return units == FW_UNITS_SI ? si[kind] : dimless[kind];
+}
+
+typedef struct {
+  const char *name;
+  int kind;
+} unit_entry;
+
+static int add_units(cJSON *obj, const unit_entry *e, size_t n,
+                     fw_units units) {
+  for (size_t i = 0; i < n; i++)
+    if (cJSON_AddStringToObject(obj, e[i].name, unit_name(e[i].kind, units)) ==
+        NULL)
+      return -1;
+  return 0;
+}
+
+static int add_output_units(cJSON *root, const case_file *cf) {
+  static const unit_entry top[] = {
+      {"nodes", U_COUNT},  {"a0", U_LENGTH},     {"a0_discrete", U_LENGTH},
+      {"c_star", U_LENGTH}, {"a_inf", U_LENGTH}, {"W_inf", U_AREA},
+      {"W_removed_inf", U_AREA}, {"steps", U_COUNT},
+      {"rejected_steps", U_COUNT}, {"N_steady", U_CYCLES},
+      {"mesh_tol", U_RATIO}};
+  static const unit_entry hist[] = {
+      {"N", U_CYCLES},          {"a", U_LENGTH},
+      {"W", U_AREA},            {"W_removed", U_AREA},
+      {"p_max", U_STRESS},      {"wall_s", U_SECONDS},
+      {"wear_depth", U_LENGTH}, {"scar_width", U_LENGTH},
+      {"a_err_time", U_LENGTH}, {"W_err_time", U_AREA},
+      {"W_removed_err_time", U_AREA}, {"p_max_err_time", U_STRESS},
+      {"a_err_mesh", U_LENGTH}, {"W_err_mesh", U_AREA},
+      {"W_removed_err_mesh", U_AREA}, {"p_max_err_mesh", U_STRESS}};
+  cJSON *obj = cJSON_AddObjectToObject(root, "output_units");
+  cJSON *h = obj != NULL ? cJSON_AddObjectToObject(obj, "history") : NULL;
+  cJSON *dv = h != NULL ? cJSON_AddObjectToObject(obj, "derived") : NULL;
+  derived_set d;
+  if (dv == NULL)
+    return -1;
+  derived_compute(cf, &d);
+  for (size_t i = 0; i < d.n; i++)
+    if (cJSON_AddStringToObject(dv, d.name[i],
+                                strcmp(d.name[i], "E_star") == 0 ? "Pa"
+                                                                 : "-") == NULL)
+      return -1;
+  return add_units(obj, top, sizeof top / sizeof *top - !cf->nodes_auto,
+                   cf->units) ||
+         add_units(h, hist, sizeof hist / sizeof *hist, cf->units);
+}
+
 static cJSON *summary_json(const case_file *cf, const run_result *res,
                           const char *warnings) {
   static const char *const names[] = {
@@ -152,7 +213,8 @@ static cJSON *summary_json(const case_file *cf, const run_result *res,
       add_numbers(root, names, values, sizeof values / sizeof values[0]) ||
       (cf->nodes_auto &&
        cJSON_AddNumberToObject(root, "mesh_tol", cf->mesh_tol) == NULL) ||
-      add_history(root, res) != 0 || add_warnings(root, warnings) != 0) {
+      add_history(root, res) != 0 || add_output_units(root, cf) != 0 ||
+      add_warnings(root, warnings) != 0) {
     cJSON_Delete(root);
     return NULL;
   }

@@ -402,6 +402,21 @@ add_test(NAME cli.steady_once
           -DN=1000000 -P ${DIR}/check_steady_once.cmake)
 set_tests_properties(cli.steady_once PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# The JSON says the unit of every output number, in both unit systems
+# (nodes = auto adds mesh_tol).
+foreach(case_units "small_si|m|m^2|Pa" "small_auto|R|R^2|pi E*/2")
+  string(REPLACE "|" ";" cu "${case_units}")
+  list(GET cu 0 case)
+  list(GET cu 1 length)
+  list(GET cu 2 area)
+  list(GET cu 3 stress)
+  add_test(NAME cli.json_units.${case}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/${case}.ini
+            -DLENGTH=${length} -DAREA=${area} "-DSTRESS=${stress}"
+            -P ${DIR}/check_json_units.cmake)
+  set_tests_properties(cli.json_units.${case} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endforeach()
 # steady after the last report N: at about 10 x N_steady, both steppings.
 foreach(growing 0 1)
   add_test(NAME cli.steady_row.${growing}
