@@ -248,7 +248,12 @@ if(GNUPLOT)
   add_test(NAME cli.plot
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
             -DWORKDIR=${WORK}/plot -P ${DIR}/check_plot.cmake)
-  set_tests_properties(cli.plot PROPERTIES LABELS cli
+  add_test(NAME cli.swt_map
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGNUPLOT=${GNUPLOT}
+            -DSCRIPT=${PROJECT_SOURCE_DIR}/examples/swt_map.gp
+            -DCASE=${DIR}/small_si.ini -DPOINTS=${DIR}/grid_small_si.csv
+            -DWORKDIR=${WORK}/swt_map -P ${DIR}/check_swt_map.cmake)
+  set_tests_properties(cli.plot cli.swt_map PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endif()
 cli_refused(report_twice "line 15: report entry steady: given twice")

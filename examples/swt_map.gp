@@ -1,0 +1,58 @@
+# A map of a critical-plane parameter below the contact, from the CSV of
+#   fretwear fatigue CASE.ini --N N --points GRID.csv --out FILE.csv
+# with GRID.csv a grid of points (x, z), as examples/fatigue_grid_*.csv:
+#
+#   gnuplot -e "file='punch_1e6.csv'" swt_map.gp
+#
+# writes punch_1e6.png. Variables (gnuplot -e "name='value'; ..."):
+#   file    the CSV of fretwear fatigue (required)
+#   file2   a second one, drawn beside it on the same colour scale
+#           (e.g. the same grid at another N)
+#   out     the PNG (default: file with .png for .csv)
+#   column  the column mapped: swt (default), findley, fatemi_socie, or an
+#           average of L: swt_point, swt_line, ... (values below 0, where
+#           the criterion predicts no crack, are drawn as 0)
+#   scale   the factor from the case's length unit to the axes' (default
+#           1e3: m to mm, for SI cases; 1 for dimensionless ones)
+#   unit    the axes' length unit (default mm; R for dimensionless cases)
+#   title   the title (default: column and file names)
+if (!exists("file")) {
+  print "swt_map.gp: give the CSV, gnuplot -e \"file='x.csv'\" swt_map.gp"
+  exit status 1
+}
+if (!exists("out")) {
+  out = (file[strlen(file)-3:] eq ".csv" ? file[1:strlen(file)-4] : file).".png"
+}
+if (!exists("column")) { column = "swt" }
+if (!exists("scale")) { scale = 1e3 }
+if (!exists("unit")) { unit = "mm" }
+if (!exists("title")) {
+  title = column.": ".file.(exists("file2") ? " and ".file2 : "")
+}
+set terminal pngcairo noenhanced size (exists("file2") ? 1000 : 560),420 font ",10"
+set output out
+set datafile separator ","
+set datafile columnheaders
+set xlabel "x (".unit.")"
+set ylabel "depth z (".unit.")"
+set yrange [*:*] reverse
+set autoscale xfix
+set autoscale yfix
+set palette rgbformulae 33,13,10
+positive(c) = column(c) > 0 ? column(c) : 0
+# one colour scale for both maps: the larger maximum
+stats file using (positive(column)) nooutput
+top = STATS_max
+if (exists("file2")) {
+  stats file2 using (positive(column)) nooutput
+  top = STATS_max > top ? STATS_max : top
+}
+set cbrange [0:(top > 0 ? top : 1)]
+set multiplot layout 1,(exists("file2") ? 2 : 1) title title
+set title file
+plot file using ($1*scale):($2*scale):(positive(column)) with image notitle
+if (exists("file2")) {
+  set title file2
+  plot file2 using ($1*scale):($2*scale):(positive(column)) with image notitle
+}
+unset multiplot

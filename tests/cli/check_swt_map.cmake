@@ -1,0 +1,26 @@
+# examples/swt_map.gp maps the CSV of fretwear fatigue named by the
+# gnuplot variable file (the PNG named after it), and refuses to run
+# without it.
+#   cmake -DCLI=... -DGNUPLOT=... -DSCRIPT=swt_map.gp -DCASE=case.ini
+#         -DPOINTS=grid.csv -DWORKDIR=dir -P check_swt_map.cmake
+cmake_minimum_required(VERSION 3.25)
+
+file(REMOVE_RECURSE "${WORKDIR}")
+file(MAKE_DIRECTORY "${WORKDIR}")
+execute_process(COMMAND ${CLI} fatigue ${CASE} --N 0 --points ${POINTS}
+                        --instants 2 --out ${WORKDIR}/map.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "fatigue: status ${rc}\n${err}")
+endif()
+execute_process(COMMAND ${GNUPLOT} -e "file='${WORKDIR}/map.csv'" ${SCRIPT}
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ "${WORKDIR}/map.png" magic LIMIT 4 HEX)
+if(NOT rc EQUAL 0 OR NOT magic STREQUAL "89504e47")
+  message(FATAL_ERROR "swt_map.gp: status ${rc}, no map.png\n${err}")
+endif()
+execute_process(COMMAND ${GNUPLOT} ${SCRIPT}
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "give the CSV")
+  message(FATAL_ERROR "swt_map.gp without file: status ${rc}\n${err}")
+endif()
