@@ -510,7 +510,7 @@ cli_expect(fatigue.progress 0
 cli_expect(stress.progress 0
   "stress|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.progress.csv|--instants|2|--progress"
   STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
-cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal")
+cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal|about 15 times the time")
 # A report entry the run cannot reach names the line of report.
 cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
 
