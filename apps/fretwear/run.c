@@ -595,6 +595,10 @@ int run_choose_nodes(const case_file *cf, double N, char *err,
   double n = 0;
   if (!cf->nodes_auto)
     return 0;
+  /* one library call, with no progress of its own: said before it */
+  fprintf(stderr, "fretwear: %s: nodes = auto: choosing n from mesh_tol = "
+          "%g at N = %g; this runs the case about 2 to 3 times before the "
+          "run itself...\n", cf->name, cf->mesh_tol, N);
   int st = fw_case_create_for_mesh_tol(cf->prm, N, cf->mesh_tol, &c);
   if (st == FW_OK)
     st = fw_get_scalar(c, FW_SCALAR_NODES, &n);
@@ -635,12 +639,6 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
              case_file_key_line(cf, "solver", "report"), what);
     return -1;
   }
-  if (cf->nodes_auto) /* one library call, with no progress of its own */
-    fprintf(stderr, "fretwear: %s: nodes = auto: choosing n from mesh_tol = "
-            "%g at N = %g; this runs the case about 2 to 3 times before "
-            "the run itself...\n",
-            cf->name, cf->mesh_tol,
-            cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0);
   if (run_choose_nodes(cf, cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0,
                        err, errlen) != 0)
     return -1;

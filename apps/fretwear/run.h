@@ -62,8 +62,8 @@ int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
                 double N, char *err, size_t errlen);
 
 /* nodes = auto: set cf's nodes to the n fw_case_create_for_mesh_tol
- * chooses for cf's mesh_tol at N (nothing without nodes = auto). 0, or -1
- * with the reason in err. */
+ * chooses for cf's mesh_tol at N (nothing without nodes = auto), saying
+ * so on stderr first. 0, or -1 with the reason in err. */
 int run_choose_nodes(const case_file *cf, double N, char *err, size_t errlen);
 
 /* Whether nothing wears: Kw (Kw_bar) = 0. The library's a_inf and W_inf

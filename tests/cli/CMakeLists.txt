@@ -391,6 +391,9 @@ cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
 # N = 1e3), with the mesh error in every estimate; its refusals.
 cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
   STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|75,")
+cli_expect(stress.nodes_auto_progress 0
+  "stress|${DIR}/small_auto_fatigue.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.auto.csv|--instants|2"
+  STDERR "fretwear: small_auto_fatigue: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself...")
 cli_refused(mesh_tol_alone "line 12: mesh_tol is the tolerance of nodes = auto: add nodes = auto, or leave mesh_tol out")
 cli_refused(auto_steady "line 11: nodes = auto chooses the mesh at the last report N")
 cli_refused(mesh_tol_range "line 12: mesh_tol = 2: must be < 1")
