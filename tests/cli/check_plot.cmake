@@ -1,4 +1,5 @@
-# `fretwear plot` makes the two PNGs from a run's CSV outputs.
+# `fretwear plot` makes the two PNGs from a run's CSV outputs (named by
+# --out, or after their files), making missing directories.
 #   cmake -DCLI=... -DCASE=case.ini -DWORKDIR=dir -P check_plot.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -44,3 +45,9 @@ foreach(png h.png csv/${name}-profiles.png)
                         "${out}\n${err}")
   endif()
 endforeach()
+# --out in a directory that does not exist yet: made, as for every output.
+execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv --out ${WORKDIR}/new/deep/p
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/new/deep/p-history.png")
+  message(FATAL_ERROR "plot --out new/deep/p: status ${rc}\n${out}\n${err}")
+endif()
