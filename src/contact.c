@@ -389,6 +389,7 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
                      char *msg) {
   double a = tr->a;
   int m = tr->m, stale = 1;
+  c->wk.h = h;
   int st = newton(c, cs, tr, h, dN, tol, &stale, stats, msg);
   if (st == FW_ERR_NO_CONVERGENCE && stale) {
     tr->a = a;
@@ -397,4 +398,30 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
     st = newton(c, cs, tr, h, dN, tol, &stale, stats, msg);
   }
   return st;
+}
+
+/* R_i depends on the history term B_i through w_i, dw_i/dB_i = 1/D (wear.c);
+ * J (dp, da) = -dR/dB dw, the load row unchanged. */
+int fw_contact_response(fw_disc *c, const fw_fields *tr, double *dw,
+                        double *da) {
+  fw_work *wk = &c->wk;
+  const double *X = c->mesh.X;
+  int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic, one = 1, info = 0;
+  if (wk->lu_n != n1 || m >= c->mesh.M) return -1;
+  double gkt = c->gamma * c->kt, b = wk->t[m];
+  double dwb = dw[m - 1] + (dw[m] - dw[m - 1]) * (b - X[m - 1]) / (X[m] - X[m - 1]);
+  for (int i = 0; i < n; i++) {
+    double r = 0;
+    if (i > ic) {
+      double p = wk->pc[i], sg = wk->sc[i] >= 0 ? 1.0 : -1.0;
+      double D = 1.0 - sg * wk->h * gkt * p * p;
+      r = (c->kappa * c->gamma * p + 1 - c->gamma) * (i < m ? dw[i] : dwb) / D;
+    }
+    wk->rhs[i] = -r;
+  }
+  wk->rhs[n] = 0;
+  dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
+  for (int i = 0; i <= c->mesh.M; i++) dw[i] = i < m ? wk->rhs[i] : 0;
+  *da = wk->rhs[n];
+  return 0;
 }

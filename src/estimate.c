@@ -54,6 +54,20 @@ static int check_kind(fw_case *c, fw_error_kind kind) {
   return FW_OK;
 }
 
+/* The time error of max p: the largest estimate at the node where p is
+ * largest and its neighbours (the nodes the maximum may move to). */
+static double p_max_time(const fw_case *c) {
+  const fw_fields *f = c->integ.cur;
+  const double *e = c->integ.est.err_p;
+  int k = 0;
+  for (int j = 1; j < f->m; j++)
+    if (f->p[j] > f->p[k]) k = j;
+  double r = e[k];
+  if (k > 0) r = fmax(r, e[k - 1]);
+  if (k + 1 <= c->disc.mesh.M) r = fmax(r, e[k + 1]);
+  return r;
+}
+
 /* Time part of a scalar's estimate, in the case's units; -1: not a key with
  * an estimate. */
 static double scalar_time(const fw_case *c, fw_scalar key) {
@@ -64,7 +78,7 @@ static double scalar_time(const fw_case *c, fw_scalar key) {
   case FW_SCALAR_A: return s->err_a * L * md->Lx;
   case FW_SCALAR_W: return s->err_W * LW;
   case FW_SCALAR_W_REMOVED: return (1.0 - c->disc.gamma) * s->err_W * LW;
-  case FW_SCALAR_P_MAX: return s->err_p * L * md->Lp;
+  case FW_SCALAR_P_MAX: return p_max_time(c) * L * md->Lp;
   case FW_SCALAR_N: case FW_SCALAR_C_STAR: case FW_SCALAR_A0:
   case FW_SCALAR_A_INF: case FW_SCALAR_W_INF: case FW_SCALAR_W_REMOVED_INF:
   case FW_SCALAR_A0_DISCRETE:
@@ -126,8 +140,7 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
   const fw_model *md = &c->model;
   double L = c->a0, Lx = L * md->Lx;
   double a = c->integ.cur->a * Lx, ea = s->err_a * Lx, cs = c->disc.cstar * Lx;
-  double et = field == FW_FIELD_SHEAR ? s->err_p * L * md->Lq
-                                      : s->err_p * L * md->Lp;
+  double et = field == FW_FIELD_SHEAR ? L * md->Lq : L * md->Lp;
   for (size_t i = 0; i < n; i++) {
     double ax = fabs(x[i]), t = 0, m = 0;
     if (c->at_infinity) {
@@ -139,7 +152,11 @@ int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
               ? fw_fields_interp(c->disc.mesh.M + 1, c->disc.mesh.X, s->err_w,
                                  ax / Lx) * L * L * md->Lw
               : 0;
-    else if (timed) t = ax <= a + ea ? et : 0;
+    else if (timed)
+      t = ax <= a + ea
+              ? fw_fields_interp(c->disc.mesh.M + 1, c->disc.mesh.X, s->err_p,
+                                 ax / Lx) * et
+              : 0;
     if (kind != FW_ERROR_TIME) {
       double v, vf;
       if ((st = fw_get_field(c, field, 1, &x[i], &v)) ||

@@ -95,6 +95,7 @@ typedef struct {
                     lu_age solves since (contact.c) */
   double lu_h;
   int lu_age;
+  double h;      /* stage coefficient of the last solve */
 } fw_work;
 
 /* Newton's work, counted by the stage solves. */
@@ -219,6 +220,15 @@ double fw_newton_floor(const fw_mesh *mesh);
 int fw_contact_solve(fw_disc *d, const fw_fields *cs, fw_fields *trial,
                      double h, double dN, double tol, fw_solver_stats *stats,
                      char *msg);
+/* The first-order change of the last solved state tr that a change dw of
+ * its wear at the fixed nodes makes (through the history term of the
+ * stage): dw on entry, the change of p at the fixed nodes on return (0
+ * beyond the unknowns), that of a in *da. Solved with the last Jacobian's
+ * factors, the state's or a close one's (Newton contracted with them), as
+ * an implicit integrator estimates with its Newton matrix. Returns -1 (dw
+ * untouched) when no factors of the state's size are at hand. */
+int fw_contact_response(fw_disc *d, const fw_fields *tr, double *dw,
+                        double *da);
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
 #define FW_EDGE0_FRACTION 0.5

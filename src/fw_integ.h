@@ -51,9 +51,10 @@ typedef struct {
 } fw_history;
 
 typedef struct {
-  double vel_a, vel_W, vel_p; /* |change| / dN over the last step */
-  double err_a, err_W, err_p; /* carried time-error estimates */
-  double *vel_w, *err_w;      /* the same for the wear, at each fixed node */
+  double vel_a, vel_W; /* |change| / dN over the last step */
+  double err_a, err_W; /* carried time-error estimates */
+  double *vel_w, *err_w; /* the same for the wear, at each fixed node */
+  double *vel_p, *err_p; /* and for the pressure, at each fixed node */
 } fw_estimates;
 
 typedef struct {
@@ -103,9 +104,9 @@ void fw_integ_start(fw_integ *ig);
 double fw_step_error_tol(const fw_integ *ig, const fw_disc *d, double W,
                          double a);
 /* Local error of the trial fields tr from the committed state over dN
- * (weights k): the errors of w (at each node), W, a and p (max norm) into e;
+ * (weights k): the errors of w and p (at each node), W and a into e;
  * returns the norm against the tolerances (1 = at tolerance). */
-double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
+double fw_step_error_local(const fw_integ *ig, fw_disc *d,
                            const fw_step_coef *k, const fw_fields *tr,
                            double dN, fw_estimates *e);
 /* Carry the committed estimates forward into e (the step's local errors

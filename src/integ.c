@@ -10,7 +10,9 @@ int fw_integ_alloc(fw_integ *ig, int M) {
   for (int k = 0; k < 2 + FW_HIST; k++)
     if (fw_fields_alloc(&ig->pool[k], M)) return FW_ERR_NOMEM;
   double **arr[] = {&ig->lerr, &ig->est.vel_w, &ig->est.err_w,
-                    &ig->est_trial.vel_w, &ig->est_trial.err_w};
+                    &ig->est_trial.vel_w, &ig->est_trial.err_w,
+                    &ig->est.vel_p, &ig->est.err_p,
+                    &ig->est_trial.vel_p, &ig->est_trial.err_p};
   for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++)
     if (!(*arr[k] = calloc((size_t)M + 1, sizeof **arr[k]))) return FW_ERR_NOMEM;
   ig->cur = &ig->pool[0];
@@ -22,10 +24,14 @@ int fw_integ_alloc(fw_integ *ig, int M) {
 void fw_integ_free(fw_integ *ig) {
   for (int k = 0; k < 2 + FW_HIST; k++) fw_fields_free(&ig->pool[k]);
   double *arr[] = {ig->lerr, ig->est.vel_w, ig->est.err_w,
-                   ig->est_trial.vel_w, ig->est_trial.err_w};
+                   ig->est_trial.vel_w, ig->est_trial.err_w,
+                   ig->est.vel_p, ig->est.err_p,
+                   ig->est_trial.vel_p, ig->est_trial.err_p};
   for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) free(arr[k]);
   ig->lerr = ig->est.vel_w = ig->est.err_w = NULL;
   ig->est_trial.vel_w = ig->est_trial.err_w = NULL;
+  ig->est.vel_p = ig->est.err_p = NULL;
+  ig->est_trial.vel_p = ig->est_trial.err_p = NULL;
 }
 
 void fw_integ_start(fw_integ *ig) {

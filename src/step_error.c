@@ -24,11 +24,17 @@
  * events, are tested only against EDGE_SLACK times the tolerance (and
  * estimated in full).
  *
- * The local errors of the algebraic unknowns, for the estimates only: p's
- * and a's from W's through the step's own sensitivity, the share
- * le_W / |delta W| (at most 1) of their change over the step; a's also by
- * Milne's device with the quadratic through the last three states
- * (Cp h^3 = h (h + h1)(h + h1 + h2) / 6), and the larger of the two taken.
+ * The local errors of the algebraic unknowns, for the estimates only:
+ * p's at each fixed node as the contact problem's first-order response to
+ * the wear's local error (fw_contact_response: one solve with the Newton
+ * matrix's factors, as an implicit integrator reuses its Newton matrix).
+ * The share le_W / |delta W| (at most 1) of the step's change, the
+ * estimate p had before, was 0.02 to 0.5 of the true time error at N <=
+ * 1e4 in 146 of 222 rows of the estimate table: the wear's error moves the
+ * pressure far more than it moves W. a's is the larger of that share of
+ * its change and Milne's device with the quadratic through the last three
+ * states (Cp h^3 = h (h + h1)(h + h1 + h2) / 6); the response's change of a
+ * was measured too, and was below the true error in 110 of 225 rows.
  * a's Milne estimate also sees the small jumps of a when a node joins the
  * unknowns (no time error): at tight tolerances it overestimates (measured
  * up to 100x at rtol 1e-5), but it does not miss the error of a that the
@@ -66,14 +72,6 @@ static double ratio(double num, double den) {
   return num > 0 ? HUGE_VAL : 0.0;
 }
 
-/* max |tr->p - cs->p| over the fixed nodes active in both. */
-static double pressure_change(const fw_fields *cs, const fw_fields *tr) {
-  int m = tr->m < cs->m ? tr->m : cs->m;
-  double d = 0;
-  for (int i = 0; i < m; i++) d = fmax(d, fabs(tr->p[i] - cs->p[i]));
-  return d;
-}
-
 /* Milne's device for y with the quadratic through the last three states. */
 static double milne3(const fw_history *hs, double h, double C, double y,
                      double y0, double y1, double y2) {
@@ -90,7 +88,7 @@ double fw_step_error_tol(const fw_integ *ig, const fw_disc *d, double W,
   return ig->rtol * W + ig->atol_w * (a - d->cstar);
 }
 
-double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
+double fw_step_error_local(const fw_integ *ig, fw_disc *d,
                            const fw_step_coef *k, const fw_fields *tr,
                            double h, fw_estimates *e) {
   const fw_fields *cs = ig->cur, *cp = ig->hist.past[0];
@@ -125,7 +123,13 @@ double fw_step_error_local(const fw_integ *ig, const fw_disc *d,
    * (near the steady state W hardly changes and a, p only jitter) */
   double share = fmin(1.0, ratio(e->err_W, fabs(tr->W - cs->W)));
   e->err_a = share * fabs(tr->a - cs->a);
-  e->err_p = share * pressure_change(cs, tr);
+  /* p's, node by node: the contact problem's response to the wear's local
+   * error (or, without the factors, the share of the node's change) */
+  double *ep = e->err_p, da;
+  for (int i = 0; i <= M; i++) ep[i] = i < passive ? le[i] : 0;
+  int resp = fw_contact_response(d, tr, ep, &da);
+  for (int i = 0; i <= M; i++)
+    ep[i] = resp ? share * fabs(tr->p[i] - cs->p[i]) : fabs(ep[i]);
   if (hs->n >= 2)
     e->err_a = fmax(e->err_a, milne3(hs, h, C, tr->a, cs->a, cp->a,
                                      hs->past[1]->a));
@@ -146,12 +150,12 @@ void fw_step_error_carry(const fw_integ *ig, const fw_fields *tr, double h,
   double h1 = ig->hist.dN[0];
   e->vel_a = fabs(tr->a - cs->a) / h;
   e->vel_W = fabs(tr->W - cs->W) / h;
-  e->vel_p = pressure_change(cs, tr) / h;
   e->err_a += decay(e->vel_a, ce->vel_a, h, h1) * ce->err_a;
   e->err_W += decay(e->vel_W, ce->vel_W, h, h1) * ce->err_W;
-  e->err_p += decay(e->vel_p, ce->vel_p, h, h1) * ce->err_p;
   for (int i = 0; i <= ig->M; i++) { /* each node at its own rate */
     e->vel_w[i] = fabs(tr->w[i] - cs->w[i]) / h;
     e->err_w[i] += decay(e->vel_w[i], ce->vel_w[i], h, h1) * ce->err_w[i];
+    e->vel_p[i] = fabs(tr->p[i] - cs->p[i]) / h;
+    e->err_p[i] += decay(e->vel_p[i], ce->vel_p[i], h, h1) * ce->err_p[i];
   }
 }

@@ -18,10 +18,12 @@
  *     rate): in [1, 10] on the punch, 2.5 to 12.6 on the Hertz case; it was
  *     20 to 200 times too large while the wear field had one estimate, the
  *     largest over the nodes;
- *   time part of p and q: down to 0.03 here (0.015 in the table: the
- *     pressure's time estimate is low where the edge passes a point);
+ *   time part of p and q (each node's own estimate, the contact problem's
+ *     response to the wear's local error): 1.4 to 10.4 here; it was 0.03
+ *     to 1.3 while it was the share of the pressure's change that W's
+ *     error is of W's change;
  *   time part of a: 3 to 25 here, up to 210 in the table (Milne's estimate
- *     of a sees the edge's jumps), and of max p 21 to 133; of W up to 56
+ *     of a sees the edge's jumps), and of max p 18.3 on the punch; of W up to 56
  *     (the trapezoid rule: 34) at N = 1e3, where the true time error is
  *     10^-3 to 10^-4 of the mesh error;
  *   mesh part of a at N = 1e3: 0.75 to 1.5 (the mesh error of a converges
@@ -170,9 +172,9 @@ static void test_paper_case(void **state) {
        {0.41, 10} /* 0.82 - 2.91 */},
       {{2, 111} /* 4.04 - 55.5 */, NEAR /* 0.99 - 1.58 */, IN},
       {{2, 111}, NEAR, IN},
-      {{66, 266} /* 133 */, {0.05, 0.3} /* 0.165 - 0.178 */, {0.05, 0.6} /* 0.168 - 0.325 */},
-      {{0.02, 2.5} /* 0.046 - 1.21 */, IN, IN},
-      {{0.02, 2.5}, IN, IN},
+      {{9, 37} /* 18.3 */, {0.05, 0.3} /* 0.165 - 0.178 */, {0.05, 0.6} /* 0.168 - 0.325 */},
+      {IN /* 1.4 - 4.08 */, IN, IN},
+      {IN, IN, IN},
       {IN /* 1.71 - 6.31 */, IN, IN}};
   assert_int_equal(rows(0.002, FW_SCHEME_BDF2, 3, b), 0);
 }
@@ -183,9 +185,9 @@ static void test_hertz(void **state) {
       {{1.5, 60} /* 3.15 - 23.2 */, {0.38, 10} /* 0.76 - 1.52 */, {0.38, 10} /* 0.78 - 3.31 */},
       {{0.8, 40} /* 1.61 - 6.69 */, {0.41, 10} /* 0.82 - 1.66 */, IN},
       {{0.8, 40}, {0.41, 10}, IN},
-      {{10, 42} /* 20.8 */, IN, IN},
-      {{0.045, 2.5} /* 0.092 - 1.26 */, IN, IN},
-      {{0.045, 2.5}, IN, IN},
+      {IN /* 3.07 */, IN, IN},
+      {{1, 21} /* 2.13 - 10.4 */, IN, IN},
+      {{1, 21}, IN, IN},
       {{1.25, 25} /* 2.5 - 12.6 */, IN, IN /* 1.41 - 2.16 */}};
   assert_int_equal(rows(0.0, FW_SCHEME_BDF2, 3, b), 0);
 }
@@ -196,8 +198,8 @@ static void test_trapezoid_time(void **state) {
                          {{0.86, 70} /* 1.72 - 34.1 */, OFF, OFF},
                          {{0.86, 70}, OFF, OFF},
                          {OFF, OFF, OFF}, /* not resolved in these rows */
-                         {{0.016, 1.6} /* 0.033 - 0.81 */, OFF, OFF},
-                         {{0.016, 1.6}, OFF, OFF},
+                         {IN /* 3.02 - 6.69 */, OFF, OFF},
+                         {IN, OFF, OFF},
                          {IN /* 1.99 - 2.8 */, OFF, OFF}};
   assert_int_equal(rows(0.002, FW_SCHEME_TRAPEZOID, 1, b), 0);
 }
