@@ -91,9 +91,12 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   int m = tr->m, n = m + 1;
   size_t nf = (size_t)wk->M + 1;
   fw_fields_nodes(c, tr, wk->t);
-  for (int j = 0; j + 1 < m; j++)
-    memcpy(wk->K + (size_t)j * n, wk->Kfix + (size_t)j * nf,
-           (size_t)m * sizeof *wk->K);
+  if (wk->K_m != m) /* the layout of K changes with m; else only the
+                       entries below are rewritten */
+    for (int j = 0; j + 1 < m; j++)
+      memcpy(wk->K + (size_t)j * n, wk->Kfix + (size_t)j * nf,
+             (size_t)m * sizeof *wk->K);
+  wk->K_m = m;
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
     for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];

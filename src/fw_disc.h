@@ -96,6 +96,7 @@ typedef struct {
   double lu_h;
   int lu_age;
   double h;      /* stage coefficient of the last solve */
+  int K_m;       /* K holds the fixed columns of Kfix for m = K_m (0: none) */
 } fw_work;
 
 /* Newton's work, counted by the stage solves. */
