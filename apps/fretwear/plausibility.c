@@ -8,7 +8,7 @@
  * (Kw = 2 k: specific wear rates k of metals, ceramics and polymers, 1e-9
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
  * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
- * half-space theory needs small slopes), a contact at least 20 um wide
+ * half-space theory needs small slopes), a contact at least 50 um wide
  * whose mean pressure P/(2 a(0)) is below E/20. In both unit systems: a
  * smoothing cutoff at most 3 times the slip zone's width a(0) - c* (the
  * filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5 times), a
@@ -38,7 +38,7 @@
 #define KW_MIN 1e-20
 #define KW_MAX 1e-10
 #define EDGE_REACH 0.3
-#define A0_MIN 20e-6
+#define A0_MIN 50e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
 #define PRESSURE_OVER_E 20.0
 #define SMOOTH_SLIP 3.0
 #define L_OVER_A0 5.0
@@ -167,7 +167,7 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
   }
 }
 
-/* The contact that P makes, in SI cases: narrower than 20 um, or a mean
+/* The contact that P makes, in SI cases: narrower than 50 um, or a mean
  * pressure above E/20 (no elastic contact carries that): P's unit. */
 static void warn_load(const char *path, const case_file *cf, double a0,
                       FILE *fp) {
@@ -191,10 +191,16 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              a0, d_mm, P);
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
-    snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
-             "below 20 um: check the unit of P (N per metre of contact "
-             "length): P = %g N/m (%g N/mm would be P = %g)", a0, P, P,
-             P * 1e3);
+    int q_line = 0;
+    double Q = input(cf, "Q_star", &q_line);
+    size_t k = (size_t)snprintf(what, sizeof what, "the contact half-width "
+             "a(0) = %g m (%.3g um) is below 50 um, narrower than fretting "
+             "tests make (0.1 to 2 mm): P and Q_star are in N per metre of "
+             "contact length; if they are in N/mm, multiply them by 1000: "
+             "P = %g", a0, a0 * 1e6, P * 1e3);
+    if (Q > 0 && k < sizeof what)
+      snprintf(what + k, sizeof what - k, ", Q_star = %g (line %d)", Q * 1e3,
+               q_line);
     warn(fp, path, line, what);
   } else if (P / (2.0 * a0) > E / PRESSURE_OVER_E) {
     snprintf(what, sizeof what, "the mean contact pressure P/(2 a(0)) = %g "

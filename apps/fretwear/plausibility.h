@@ -22,7 +22,7 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
 
 /* The warnings once a(0) and c* are known: the contact's reach over the
  * rounded edge, a(0) - d (flat_rounded SI cases); a contact narrower than
- * 20 um or a mean pressure above E/20 (the unit of P; SI cases); a
+ * 50 um or a mean pressure above E/20 (the unit of P; SI cases); a
  * smoothing cutoff wider than 3 times the slip zone (table cases). */
 void plausibility_warn_contact(const char *path, const case_file *cf,
                                double a0, double c_star, FILE *fp);
