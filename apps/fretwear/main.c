@@ -28,6 +28,7 @@
 #include "option_nearest.h"
 #include "output.h"
 #include "plausibility.h"
+#include "number_format.h"
 #include "plot.h"
 #include "run.h"
 #include "stress_cmd.h"
@@ -137,20 +138,6 @@ static void single_threaded_blas(char **argv) {
 
 /* ------------------------------------------------------------ table */
 
-/* "1e3" for 1000, "200" for 200, "15e3" for 15000. */
-static void format_cycles(char *buf, size_t cap, double N) {
-  double m = N;
-  int k = 0;
-  while (m >= 10.0 && fmod(m, 10.0) == 0.0) {
-    m /= 10.0;
-    k++;
-  }
-  if (k >= 3)
-    snprintf(buf, cap, "%.0fe%d", m, k);
-  else
-    snprintf(buf, cap, "%.0f", N);
-}
-
 static int compare_doubles(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -191,7 +178,7 @@ static void print_header(const double *cols, size_t n_cols, int steady) {
   size_t j;
   printf("| case | a(0) | c* |");
   for (j = 0; j < n_cols; j++) {
-    format_cycles(label, sizeof label, cols[j]);
+    number_format_cycles(label, sizeof label, cols[j]);
     printf(" a(%s) | (1-gamma)W(%s) |", label, label);
   }
   if (steady)
@@ -240,7 +227,9 @@ static void print_row(const case_file *cf, const run_result *res,
     const run_record *h = res->history;
     while (h->kind != RECORD_STEADY) /* the last report's, or after it */
       h++;
-    printf(" %.3g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
+    char Ns[32];
+    number_format_cycles(Ns, sizeof Ns, res->N_steady);
+    printf(" %s | %#.5g | %#.5g |", Ns, h->a, h->W_removed);
   } else if (steady) {
     printf(" | | |");
   }
@@ -257,7 +246,7 @@ static void print_row(const case_file *cf, const run_result *res,
            "n = %.0f: mesh_error = yes adds it)", res->nodes);
   if (cf->nodes_auto) {
     char label[32];
-    format_cycles(label, sizeof label, auto_N(cf));
+    number_format_cycles(label, sizeof label, auto_N(cf));
     printf(", nodes = auto: n = %.0f (mesh_tol = %g at N = %s)", res->nodes,
            cf->mesh_tol, label);
   }
@@ -323,11 +312,57 @@ static char *warning_lines(const char *buf) {
   return out;
 }
 
+/* The outputs of a run, opened before it starts. */
+typedef struct {
+  const char *json, *history;
+  out_file json_out, history_out;
+} run_outputs;
+
+/* After a failed run: the history up to the failure to o's history file
+ * (its last line "# the run failed at N = ...: ..."), and which outputs
+ * were written and which not, to stderr. */
+static void failed_outputs(const char *path, const case_file *cf,
+                           const run_result *res, const run_options *opt,
+                           run_outputs *o, const char *why) {
+  char err[CLI_ERR_LEN] = "", at[32];
+  const run_record *last = res->n_history > 0
+                               ? &res->history[res->n_history - 1] : NULL;
+  int history = 0;
+  if (o->history != NULL && last != NULL) {
+    number_format_cycles(at, sizeof at, last->N);
+    summary_write_history(cf, res, o->history_out.fp);
+    fprintf(o->history_out.fp, "# the run failed after N = %s: %s\n", at,
+            why);
+    history = out_commit(&o->history_out, err, sizeof err) == 0;
+  }
+  fprintf(stderr, "fretwear: %s: written:", path);
+  if (opt->csv_dir != NULL && last != NULL) {
+    number_format_cycles(at, sizeof at, last->N);
+    fprintf(stderr, " the profiles in %s up to N = %s (%zu file%s);",
+            opt->csv_dir, at, res->n_history, res->n_history == 1 ? "" : "s");
+  }
+  if (history)
+    fprintf(stderr, " the history %s with the %zu rows up to the failure "
+            "(its last line says the run failed);", o->history,
+            res->n_history);
+  if ((opt->csv_dir == NULL || last == NULL) && !history)
+    fprintf(stderr, " nothing;");
+  fprintf(stderr, " not written:");
+  if (o->json != NULL)
+    fprintf(stderr, " the JSON %s%s;", o->json,
+            strcmp(o->json, "-") == 0 ? ""
+            : " (an earlier file of that name is unchanged)");
+  if (o->history != NULL && !history)
+    fprintf(stderr, " the history %s%s;", o->history,
+            err[0] != '\0' ? err : " (an earlier file of that name is unchanged)");
+  fprintf(stderr, " the table row\n");
+}
+
 /* Read and run one case file; on failure print why and return nonzero.
  * Its warnings go to stderr as they come and, if warnings is not NULL, to
  * *warnings (warning_lines; free it). */
 static int run_file(const char *path, const run_options *opt, case_file *cf,
-                    run_result *res, char **warnings) {
+                    run_result *res, char **warnings, run_outputs *o) {
   char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
   char *buf = NULL;
   size_t len = 0;
@@ -348,6 +383,9 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     plausibility_mesh_hint(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    if (o != NULL)
+      failed_outputs(path, cf, res, opt, o, err);
+    run_result_free(res);
     case_file_free(cf);
     if (mem != NULL)
       fclose(mem);
@@ -356,7 +394,7 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
   }
   if (cf->nodes_auto) {
     char label[32];
-    format_cycles(label, sizeof label, auto_N(cf));
+    number_format_cycles(label, sizeof label, auto_N(cf));
     fprintf(stderr, "fretwear: %s: nodes = auto chose n = %.0f (mesh_tol = "
             "%g at N = %s)\n", path, res->nodes, cf->mesh_tol, label);
   }
@@ -389,12 +427,6 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 static int is_help(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
-
-/* The outputs of a run, opened before it starts. */
-typedef struct {
-  const char *json, *history;
-  out_file json_out, history_out;
-} run_outputs;
 
 static int open_outputs(const char *path, run_outputs *o,
                         const run_options *opt) {
@@ -490,7 +522,7 @@ static int cmd_run(int argc, char **argv) {
   opt.progress = forced ? 2 : isatty(2);
   if (open_outputs(path, &o, &opt) != 0)
     return EXIT_REFUSED;
-  rc = run_file(path, &opt, &cf, &res, &warnings);
+  rc = run_file(path, &opt, &cf, &res, &warnings, &o);
   if (rc != 0) {
     out_abort(&o.json_out);
     out_abort(&o.history_out);
@@ -528,8 +560,8 @@ static int cmd_table(int argc, char **argv) {
   }
   opt.progress = isatty(2);
   for (i = 0; i < n; i++) {
-    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done]) !=
-        0)
+    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done],
+                 NULL) != 0)
       rc = EXIT_REFUSED;
     else
       done++;

@@ -435,6 +435,27 @@ static int step_block(runner *r, double dN) {
   }
 }
 
+/* The library's refusal to step on, in words: "the stepping could not go
+ * on beyond N = ...: <the library's detail>" (its "fw_advance: " left
+ * out); returns -1. */
+static int stepping_error(runner *r, int st) {
+  const char *msg = fw_case_errmsg(r->c), *colon;
+  char at[32];
+  double N;
+  if (msg[0] == '\0')
+    msg = fw_strerror(st);
+  colon = strncmp(msg, "fw_", 3) == 0 ? strstr(msg, ": ") : NULL;
+  if (colon != NULL)
+    msg = colon + 2;
+  if (fw_get_cycles(r->c, &N) != FW_OK)
+    N = NAN; /* only for the message */
+  number_format_cycles(at, sizeof at, N);
+  snprintf(r->err, r->errlen, "the stepping could not go on beyond N = %s "
+           "(the blocks of cycles it needed became too short); in the "
+           "library's words: %s", at, msg);
+  return -1;
+}
+
 /* The next N of the ladder 10^(k / LADDER_PER_DECADE), rounded to whole
  * cycles (3, 10, 32, 100, ...), above N. */
 static double ladder_after(double N) {
@@ -497,11 +518,11 @@ static int step_to(runner *r, double target, int until_steady) {
           !(st == FW_ERR_NO_CONVERGENCE &&
             fw_get_cycles(r->c, &reached) == FW_OK && reached == next &&
             !steady(r)))
-        return case_error(r, st, "stepping");
+        return stepping_error(r, st);
     } else if (r->cf->adaptive) {
       int st = fw_advance(r->c, next);
       if (st != FW_OK)
-        return case_error(r, st, "stepping");
+        return stepping_error(r, st);
     } else if (grow_to(r, next, until_steady) != 0) {
       return -1;
     }
@@ -596,9 +617,11 @@ int run_choose_nodes(const case_file *cf, double N, char *err,
   if (!cf->nodes_auto)
     return 0;
   /* one library call, with no progress of its own: said before it */
+  char at[32];
+  number_format_cycles(at, sizeof at, N);
   fprintf(stderr, "fretwear: %s: nodes = auto: choosing n from mesh_tol = "
-          "%g at N = %g; this runs the case about 2 to 3 times before the "
-          "run itself...\n", cf->name, cf->mesh_tol, N);
+          "%g at N = %s; this runs the case about 2 to 3 times before the "
+          "run itself...\n", cf->name, cf->mesh_tol, at);
   int st = fw_case_create_for_mesh_tol(cf->prm, N, cf->mesh_tol, &c);
   if (st == FW_OK)
     st = fw_get_scalar(c, FW_SCALAR_NODES, &n);
@@ -661,8 +684,6 @@ int run_case(const case_file *cf, const run_options *opt, run_result *res,
   rc = res->history == NULL ? out_of_memory(&r) : run_created(&r);
   progress_clear(&r);
   fw_case_destroy(r.c);
-  if (rc != 0)
-    run_result_free(res);
   return rc;
 }
 

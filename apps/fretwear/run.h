@@ -50,8 +50,10 @@ typedef struct {
                           1 s; 2: always, from the start, one a line */
 } run_options;
 
-/* Run cf through its report list. Returns 0 and fills *res (free with
- * run_result_free), or -1 with the reason in err. */
+/* Run cf through its report list. Returns 0 and fills *res, or -1 with
+ * the reason in err and in *res the records up to the failure (with
+ * csv_dir, the profile CSV of each was written). Free *res with
+ * run_result_free in both cases. */
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen);
 

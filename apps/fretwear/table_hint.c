@@ -76,7 +76,7 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
           "the table's flat centre to a(0) is");
   replace(msg, cap, " (a larger P or a smaller d widens it)",
           " (a larger P widens it)");
-  if (t->monotone && (strncmp(msg, "stepping", 8) == 0 ||
+  if (t->monotone && (strncmp(msg, "the stepping", 12) == 0 ||
                       strstr(msg, "even blocks of") != NULL)) {
     /* the stepping gave up on the staircase of an isotonic fit */
     if (t->smooth > 0)

@@ -190,7 +190,7 @@ cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
 cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
-  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1000; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
+  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
@@ -241,7 +241,10 @@ add_test(NAME cli.nothing_lost
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
           -DREFUSED=${DIR}/refused/edge_element.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
-set_tests_properties(cli.outputs cli.nothing_lost PROPERTIES LABELS cli
+add_test(NAME cli.failed_run
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini
+          -DWORKDIR=${WORK}/failed_run -P ${DIR}/check_failed_run.cmake)
+set_tests_properties(cli.outputs cli.nothing_lost cli.failed_run PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
@@ -440,7 +443,7 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "stepping: fw_advance: |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
