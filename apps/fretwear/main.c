@@ -50,12 +50,21 @@ static const char USAGE[] =
     "             [--instants M] [--progress]\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
+static const char RUN_USAGE[] =
+    "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
+    "[--csv-dir DIR] [--progress]\n";
+
+static const char PLOT_USAGE[] =
+    "usage: fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
+    "             [--p-max P] [--x-range XMIN:XMAX]\n";
+
 static const char HELP[] =
     "\n"
     "Fretting wear of a plane elastic contact under partial slip: a pad\n"
     "pressed by P and rubbed by a tangential load between -Q* and Q*, cycle\n"
     "after cycle. Wear law: dw/dN = 2 Kw |s| p per cycle (s the slip\n"
-    "amplitude; a measured Archard coefficient k gives Kw = 2 k).\n"
+    "amplitude; a measured Archard coefficient k gives Kw = 2 k with k in\n"
+    "m^3/(N m) = 1/Pa, Kw = 2e-9 k with k in mm^3/(N m)).\n"
     "\n"
     "init    prints a commented case file that runs as it is:\n"
     "        fretwear init si > case.ini\n"
@@ -318,6 +327,12 @@ typedef struct {
   out_file json_out, history_out;
 } run_outputs;
 
+/* " (an earlier file of that name is unchanged)" if path is a file. */
+static const char *earlier(const char *path) {
+  return strcmp(path, "-") != 0 && access(path, F_OK) == 0
+             ? " (an earlier file of that name is unchanged)" : "";
+}
+
 /* After a failed run: the history up to the failure to o's history file
  * (its last line "# the run failed at N = ...: ..."), and which outputs
  * were written and which not, to stderr. */
@@ -349,12 +364,11 @@ static void failed_outputs(const char *path, const case_file *cf,
     fprintf(stderr, " nothing;");
   fprintf(stderr, " not written:");
   if (o->json != NULL)
-    fprintf(stderr, " the JSON %s%s;", o->json,
-            strcmp(o->json, "-") == 0 ? ""
-            : " (an earlier file of that name is unchanged)");
-  if (o->history != NULL && !history)
-    fprintf(stderr, " the history %s%s;", o->history,
-            err[0] != '\0' ? err : " (an earlier file of that name is unchanged)");
+    fprintf(stderr, " the JSON %s%s;", o->json, earlier(o->json));
+  if (o->history != NULL && !history && err[0] != '\0')
+    fprintf(stderr, " the history %s (%s);", o->history, err);
+  else if (o->history != NULL && !history)
+    fprintf(stderr, " the history %s%s;", o->history, earlier(o->history));
   fprintf(stderr, " the table row\n");
 }
 
@@ -487,8 +501,7 @@ static int cmd_run(int argc, char **argv) {
   memset(&o, 0, sizeof o);
   for (i = 2; i < argc; i++) {
     if (is_help(argv[i])) {
-      printf("usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
-             "[--csv-dir DIR] [--progress]\n%s", RUN_HELP);
+      printf("%s%s", RUN_USAGE, RUN_HELP);
       keys_print_help(stdout);
       return 0;
     } else if (option_value(argc, argv, &i, "--json", &o.json)) {
@@ -506,7 +519,7 @@ static int cmd_run(int argc, char **argv) {
       static const char *const RUN_OPTIONS[] = {
           "--json", "--history", "--csv-dir", "--progress", "--help", NULL};
       option_unknown(stderr, NULL, argv[i], RUN_OPTIONS);
-      fputs(USAGE, stderr);
+      fputs(RUN_USAGE, stderr);
       return EXIT_USAGE;
     } else if (path != NULL) {
       return usage_error("run takes one case file");
@@ -613,9 +626,7 @@ static int cmd_plot(int argc, char **argv) {
   }
   for (i = 2; i < argc && rc == 0; i++) {
     if (is_help(argv[i])) {
-      printf("usage: fretwear plot FILE.csv... [--out PREFIX] "
-             "[--units si|dimensionless] [--p-max P]\n"
-             "       [--x-range XMIN:XMAX]\n\n"
+      printf("%s\n"
              "PNG plots with gnuplot of the CSV files of fretwear run:\n"
              "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
              "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
@@ -639,7 +650,8 @@ static int cmd_plot(int argc, char **argv) {
              "The legend names each profile by its N (N = 1e6, N = steady,\n"
              "N = inf; with the case's name when the files are of several).\n"
              "Units on the axes with --units si: x, w, a in m, p in Pa, W in\n"
-             "m^2 (volume per metre of contact length, one side: m^3/m).\n");
+             "m^2 (volume per metre of contact length, one side: m^3/m).\n",
+             PLOT_USAGE);
       free(files);
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
@@ -673,7 +685,7 @@ static int cmd_plot(int argc, char **argv) {
       static const char *const PLOT_OPTIONS[] = {
           "--out", "--units", "--p-max", "--x-range", "--help", NULL};
       option_unknown(stderr, NULL, argv[i], PLOT_OPTIONS);
-      fputs(USAGE, stderr);
+      fputs(PLOT_USAGE, stderr);
       rc = EXIT_USAGE;
     } else {
       files[n++] = argv[i];

@@ -24,6 +24,40 @@ int out_rename(const char *tmp, const char *path) {
   return rename(tmp, path);
 }
 
+void out_cannot_make(const char *path, int is_dir, int e, char *err,
+                     size_t errlen) {
+  const char *slash = strrchr(path, '/');
+  int dlen = is_dir ? (int)strlen(path)
+             : slash == NULL ? 1
+             : slash == path ? 1 : (int)(slash - path);
+  const char *dir = is_dir || slash != NULL ? path : ".";
+  const char *what = is_dir ? "files in it" : "the file";
+  switch (e) {
+  case EACCES:
+  case EPERM:
+    snprintf(err, errlen, "%s: %s cannot be written: the directory %.*s gives "
+             "you no permission to make files", path, what, dlen, dir);
+    return;
+  case EROFS:
+    snprintf(err, errlen, "%s: %s cannot be written: the directory %.*s is on "
+             "a read-only file system", path, what, dlen, dir);
+    return;
+  case ENOSPC:
+  case EDQUOT:
+    snprintf(err, errlen, "%s: %s cannot be written: the disk of %.*s is full "
+             "(or your quota is used up)", path, what, dlen, dir);
+    return;
+  case ENOENT:
+    snprintf(err, errlen, "%s: %s cannot be written: the directory %.*s takes "
+             "no new files (a system directory such as /proc or /sys)", path,
+             what, dlen, dir);
+    return;
+  default:
+    snprintf(err, errlen, "%s: %s cannot be written in the directory %.*s: %s",
+             path, what, dlen, dir, strerror(e));
+  }
+}
+
 int out_open(out_file *o, const char *path, char *err, size_t errlen) {
   int fd, len;
   memset(o, 0, sizeof *o);
@@ -43,8 +77,7 @@ int out_open(out_file *o, const char *path, char *err, size_t errlen) {
   }
   fd = mkstemp(o->tmp);
   if (fd < 0 || (o->fp = fdopen(fd, "w")) == NULL) {
-    snprintf(err, errlen, "%s: cannot write there: %s", path,
-             strerror(errno));
+    out_cannot_make(path, 0, errno, err, errlen);
     if (fd >= 0) {
       close(fd);
       unlink(o->tmp);
@@ -126,7 +159,7 @@ int out_make_dir(const char *dir, char *err, size_t errlen) {
     return -1;
   }
   if (access(dir, W_OK | X_OK) != 0) {
-    snprintf(err, errlen, "%s: cannot write there: %s", dir, strerror(errno));
+    out_cannot_make(dir, 1, errno, err, errlen);
     return -1;
   }
   return 0;

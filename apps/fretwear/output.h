@@ -41,4 +41,11 @@ int out_make_parents(const char *path, char *err, size_t errlen);
  * mkdir -p), and checked to be writable. 0, or -1 with "DIR: reason" in err. */
 int out_make_dir(const char *dir, char *err, size_t errlen);
 
+/* Why no file can be made in the directory of path (or in path, a
+ * directory: is_dir), in words, from errno e, to err: "PATH: the file
+ * cannot be written: the directory DIR gives you no permission to make
+ * files". */
+void out_cannot_make(const char *path, int is_dir, int e, char *err,
+                     size_t errlen);
+
 #endif /* FRETWEAR_CLI_OUTPUT_H */

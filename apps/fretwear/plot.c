@@ -436,8 +436,7 @@ static int run_gnuplot(const char *png, int is_history,
     return -1;
   if (snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", png) >= (int)sizeof tmp ||
       (fd = mkstemp(tmp)) < 0) {
-    snprintf(err, errlen, "%s: cannot write there: %s", png,
-             strerror(errno));
+    out_cannot_make(png, 0, errno, err, errlen);
     return -1;
   }
   close(fd);

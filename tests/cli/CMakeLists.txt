@@ -197,14 +197,21 @@ cli_expect(table_help 0 "table|--help"
 cli_expect(fatigue_help_units 0 "fatigue|--help"
   STDOUT "swt in Pa (stress x strain), findley in Pa, fatemi_socie a|dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m")
 cli_expect(usage.option_nearest 2 "run|${DIR}/small_g0.ini|--jsn|x"
-  STDERR "unknown option --jsn (did you mean --json?)")
+  STDERR "unknown option --jsn (did you mean --json?)\nusage: fretwear run CASE.ini"
+  NOT_STDERR "fretwear table|fretwear plot")
+cli_expect(usage.plot_option_nearest 2 "plot|x.csv|--ot|p"
+  STDERR "unknown option --ot (did you mean --out?)\nusage: fretwear plot FILE.csv"
+  NOT_STDERR "fretwear table|fretwear run")
+cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
+  STDERR "/proc/x.json: the file cannot be written: the directory /proc takes no new files (a system directory such as /proc or /sys) (nothing was run)"
+  NOT_STDERR "No such file")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
   STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
 cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
-  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
+  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Kw = 2e-9 k with k in mm^3/(N m)|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
