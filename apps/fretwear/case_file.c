@@ -1139,12 +1139,32 @@ static void short_values(const case_file *cf, const char *msg, char *out,
     snprintf(out + n, cap - n, "%s", p);
 }
 
+/* "NAME is missing (...)" of a required [case] key: the line to add
+ * appended, "...: add to [case]: mu = 0.5"; 1 if it was. */
+static int missing_fix(const case_file *cf, char *msg, size_t cap) {
+  size_t len = strspn(msg, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                           "_"), k;
+  char name[32];
+  const char *value;
+  if (len == 0 || len >= sizeof name || strncmp(msg + len, " is missing", 11))
+    return 0;
+  memcpy(name, msg, len);
+  name[len] = '\0';
+  value = key_example(name, cf->units == FW_UNITS_SI ? KEY_SI : KEY_DIMLESS);
+  k = strlen(msg);
+  if (value == NULL || k + 1 >= cap)
+    return 0;
+  snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s "
+           "(fretwear run --help lists every key)", name, value);
+  return 1;
+}
+
 void case_file_locate(const case_file *cf, char *msg, size_t cap) {
   const char *section = NULL, *p = msg;
   char name[32], out[2 * CLI_ERR_LEN];
   size_t len;
   int line;
-  if (strncmp(msg, "line ", 5) == 0)
+  if (strncmp(msg, "line ", 5) == 0 || missing_fix(cf, msg, cap))
     return;
   if (strncmp(msg, "report entry ", 13) == 0 &&
       (line = case_file_key_line(cf, "solver", "report")) != 0) {

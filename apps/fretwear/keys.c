@@ -109,6 +109,32 @@ static const key_doc KEYS[] = {
 };
 #define N_KEYS (sizeof KEYS / sizeof KEYS[0])
 
+/* A value of each required key, as in the case files of fretwear init
+ * (and the third body's of tests/cli/small_si_third_body.ini). */
+static const struct {
+  const char *name;
+  int systems;
+  const char *value;
+} EXAMPLES[] = {
+    {"E", KEY_SI, "210e9"},         {"nu", KEY_SI, "0.3"},
+    {"R", KEY_SI, "0.05"},          {"d", KEY_SI, "0.002"},
+    {"P", KEY_SI, "6e5"},           {"Q_star", KEY_SI, "1.8e5"},
+    {"mu", KEY_BOTH, "0.5"},        {"Kw", KEY_SI, "5.5e-13"},
+    {"gamma", KEY_BOTH, "0"},       {"kappa", KEY_SI, "1.65e11"},
+    {"kt", KEY_SI, "3.18e11"},      {"P_bar", KEY_DIMLESS, "0.631e-5"},
+    {"Q_bar", KEY_DIMLESS, "0.310e-5"}, {"Kw_bar", KEY_DIMLESS, "0.0495"},
+    {"d_bar", KEY_DIMLESS, "0.002"}, {"kappa_bar", KEY_DIMLESS, "1.1"},
+    {"kt_bar", KEY_DIMLESS, "0.57"},
+};
+
+const char *key_example(const char *name, int system) {
+  size_t i;
+  for (i = 0; i < sizeof EXAMPLES / sizeof EXAMPLES[0]; i++)
+    if ((EXAMPLES[i].systems & system) && strcmp(EXAMPLES[i].name, name) == 0)
+      return EXAMPLES[i].value;
+  return NULL;
+}
+
 const key_doc *key_find(const char *section, const char *name) {
   size_t i;
   for (i = 0; i < N_KEYS; i++)

@@ -37,6 +37,11 @@ size_t key_distance(const char *a, const char *b);
 const char *key_nearest(const char *section, const char *name,
                         int *case_only);
 
+/* A typical value of a required [case] key in a case of the given system
+ * (KEY_DIMLESS or KEY_SI), for the fix of a missing key: "0.5" for mu;
+ * NULL for a key that is not required. */
+const char *key_example(const char *name, int system);
+
 /* The key reference of `fretwear run --help`. */
 void keys_print_help(FILE *fp);
 

@@ -397,7 +397,8 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     plausibility_mesh_hint(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
-    if (o != NULL)
+    if (o != NULL && (o->json != NULL || o->history != NULL ||
+                      opt->csv_dir != NULL))
       failed_outputs(path, cf, res, opt, o, err);
     run_result_free(res);
     case_file_free(cf);

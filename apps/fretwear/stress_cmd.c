@@ -106,7 +106,8 @@ static int read_fatigue(const char *path, const case_file *cf,
   } else if (isnan(fs->nu)) {
     snprintf(err, errlen,
              "[fatigue] nu is missing: the stresses (sigma_yy) and strains "
-             "of a dimensionless case need Poisson's ratio");
+             "of a dimensionless case need Poisson's ratio: add to [fatigue] "
+             "a line such as nu = 0.3");
     return -1;
   }
   return 0;

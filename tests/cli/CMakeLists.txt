@@ -54,7 +54,8 @@ function(cli_refused case what)
 endfunction()
 
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
-cli_refused(missing_kappa "kappa_bar is missing")
+cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
+cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
@@ -333,7 +334,7 @@ cli_expect(stress.N_limit 2
   STDERR "--N: at most 1e15 cycles")
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] nu is missing")
+  STDERR "[fatigue] nu is missing|Poisson's ratio: add to [fatigue] a line such as nu = 0.3")
 
 # fretwear fatigue: one row per point, the columns of the contract.
 set(FATIGUE_HEADER "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg")
