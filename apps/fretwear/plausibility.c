@@ -43,6 +43,10 @@
 #define SMOOTH_SLIP 3.0
 #define L_OVER_A0 5.0
 #define POINTS_OVER_A0 10.0
+/* Below this many nodes W(N) is more than about 3 % off (W(1e6) against
+ * nodes = 400: 8 and 11 % off at 20 and 30 nodes, 3 to 5 % at 50, 1 to 2 %
+ * at 80, 0.4 to 1 % at 120, on si_steel.ini and on a Hertz cylinder). */
+#define COARSE_NODES 50
 
 /* The value of [case] key name as read, or NAN. */
 static double input(const case_file *cf, const char *name, int *line) {
@@ -109,12 +113,31 @@ static void warn_third_body(const char *path, const case_file *cf, FILE *fp) {
   warn(fp, path, has_kappa ? l_kappa : l_kt, what);
 }
 
+/* A mesh coarse enough for a mesh error of several % while the err
+ * columns show only the stepping's (no mesh_error, no nodes = auto). */
+static void warn_coarse_mesh(const char *path, const case_file *cf,
+                             FILE *fp) {
+  char what[CLI_ERR_LEN];
+  double n = 0;
+  if (cf->nodes_auto || cf->mesh_error ||
+      fw_params_get(cf->prm, FW_NODES, &n) != FW_OK || !(n < COARSE_NODES))
+    return;
+  snprintf(what, sizeof what, "nodes = %.0f is a coarse mesh: W(N) may be "
+           "several %% off (against nodes = 400: 8 to 11 %% at 20 to 30 "
+           "nodes, 3 to 5 %% at 50, 1 to 2 %% at 80), and the err columns "
+           "hold the stepping's error only: add mesh_error = yes to [solver] "
+           "to see the mesh's, or choose nodes = auto (or 200, the default)",
+           n);
+  warn(fp, path, case_file_key_line(cf, "solver", "nodes"), what);
+}
+
 void plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp) {
   char what[CLI_ERR_LEN];
   int line = 0;
   double v;
   warn_third_body(path, cf, fp);
+  warn_coarse_mesh(path, cf, fp);
   if (cf->units != FW_UNITS_SI)
     return;
   if (!cf->profile_table) {
@@ -283,16 +306,19 @@ void plausibility_warn_fatigue(const char *path, const case_file *cf,
   }
 }
 
-/* The mean pressure P over the wider of the flat (2 d) and the Hertz
- * contact of R (2 a, a^2 = 4 P R / (pi E*)), E* = E / (2 (1 - nu^2)). */
-static double light_pressure(const case_file *cf, double P, double R) {
+/* The wider of the flat's half-width d and the Hertz contact's of R
+ * (a^2 = 4 P R / (pi E*)), E* = E / (2 (1 - nu^2)). */
+static double contact_width(const case_file *cf, double P, double R) {
   int line = 0;
   double E = input(cf, "E", &line), nu = input(cf, "nu", &line);
   double d = input(cf, "d", &line), Es = E / (2.0 * (1.0 - nu * nu));
   double a = sqrt(4.0 * P * R / (M_PI * Es));
-  if (d > a)
-    a = d;
-  return P / (2.0 * a);
+  return d > a ? d : a;
+}
+
+/* The mean pressure P over that contact. */
+static double light_pressure(const case_file *cf, double P, double R) {
+  return P / (2.0 * contact_width(cf, P, R));
 }
 
 /* A flat_rounded contact whose mean pressure is below 1e-5 E (2 MPa on
@@ -347,7 +373,7 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
   }
   if (!light_contact(cf, P, R)) {
     k = strlen(msg);
-    if (k + 1 < cap)
+    if (k + 1 < cap && contact_width(cf, P, R) < A0_MIN)
       snprintf(msg + k, cap - k, "; the contact is very narrow for its "
                "mesh: if it should not be, check the unit of P (line %d), N "
                "per metre of contact length: P = %g N/m (%g N/mm would be "

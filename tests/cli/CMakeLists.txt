@@ -546,6 +546,9 @@ cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-
 cli_slip(P_Nmm_ti 0 "warning: line 9: the contact half-width a(0) = 2.3")
 cli_expect(slip.P_Nmm_ti_fix 0 "run|${DIR}/slips/P_Nmm_ti.ini"
   STDERR "multiply them by 1000: P = 543000, Q_star = 120000 (line 10)")
+cli_slip(coarse_mesh 0 "warning: line 16: nodes = 30 is a coarse mesh: W(N) may be several % off (against nodes = 400: 8 to 11 % at 20 to 30 nodes, 3 to 5 % at 50, 1 to 2 % at 80), and the err columns hold the stepping's error only: add mesh_error = yes to [solver] to see the mesh's, or choose nodes = auto (or 200, the default)")
+cli_expect(slip.coarse_mesh_estimated 0 "run|${DIR}/slips/coarse_mesh_estimated.ini"
+  NOT_STDERR "coarse mesh")
 cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
