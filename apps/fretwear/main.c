@@ -251,8 +251,9 @@ static void print_row(const case_file *cf, const run_result *res,
   if (cf->mesh_error)
     printf("err of stepping and mesh");
   else
-    printf("err of the stepping only, not the mesh's (usually larger at "
-           "n = %.0f: mesh_error = yes adds it)", res->nodes);
+    printf("err of the stepping only, an upper estimate (often 10 to 200 x "
+           "the true stepping error), not the mesh's at n = %.0f: "
+           "mesh_error = yes adds it", res->nodes);
   if (cf->nodes_auto) {
     char label[32];
     number_format_cycles(label, sizeof label, auto_N(cf));

@@ -168,8 +168,8 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
-| lengths R, W R^2, err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
+| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
+| lengths R, W R^2, err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
 | lengths R, W R^2, err of stepping and mesh |")
 # Warnings also under the table (case and line) and in the JSON, not only
 # on stderr; none: no list, an empty array.
