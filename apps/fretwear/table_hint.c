@@ -66,6 +66,47 @@ static void prepend(char *msg, size_t cap, const char *text) {
   memcpy(msg, text, lt);
 }
 
+/* "12.5 mm = 0.0125 m" in an SI case whose x is in mm; "0.0125 m"; "0.3 R". */
+static void length(const case_file *cf, double x, char *buf, size_t cap) {
+  const case_table *t = &cf->table;
+  if (cf->units != FW_UNITS_SI)
+    snprintf(buf, cap, "%.3g R", x);
+  else if (t->x_scale != 1.0)
+    snprintf(buf, cap, "%.3g %s = %.3g m", x / t->x_scale,
+             UNIT_NAME[unit_of(t->x_scale)], x);
+  else
+    snprintf(buf, cap, "%.3g m", x);
+}
+
+/* The refusal of a table that ends before the contact does: said first
+ * as such, with units; a unit hint only where the warning before the run
+ * gave one (a table that is no pad in the units given). 1 if msg was
+ * that refusal. */
+static int truncated(const case_file *cf, char *msg, size_t cap) {
+  const char *at = strstr(msg, "the profile table ends at x = ");
+  double end, need, a_inf;
+  char e[64], n[64], a[64], text[2 * CLI_ERR_LEN], fix[CLI_ERR_LEN];
+  if (at == NULL ||
+      sscanf(at, "the profile table ends at x = %lf, the case needs it to "
+                 "x = %lf (1.05 a_inf; a_inf = %lf)", &end, &need, &a_inf) != 3)
+    return 0;
+  length(cf, end, e, sizeof e);
+  length(cf, need, n, sizeof n);
+  length(cf, a_inf, a, sizeof a);
+  snprintf(text, sizeof text, "the table may be truncated, or only a part "
+           "of the trace: it ends at x = %s from its centre, and the case "
+           "needs x up to %s (1.05 a_inf; the contact's final half-width "
+           "a_inf = %s): give the trace over the whole contact and beyond",
+           e, n, a);
+  if (table_unit_fix(cf, 1, fix, sizeof fix)) {
+    append(text, sizeof text, "; also, ");
+    append(text, sizeof text, fix);
+  }
+  append(text, sizeof text, ". In the library's words: ");
+  prepend(msg, cap, text);
+  return 1;
+}
+
 void table_hint(const case_file *cf, char *msg, size_t cap) {
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
@@ -101,6 +142,8 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
            "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
            "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
   append(msg, cap, text);
+  if (truncated(cf, msg, cap))
+    return;
   if (table_unit_fix(cf, 0, text, sizeof text)) {
     /* the likelier cause: said first, before the advice of the refusal
      * (more nodes, ...) */
@@ -123,8 +166,16 @@ int table_unit_fix(const case_file *cf, int outside_only, char *text,
                          : -1;
   int fix_x = gx >= 0 && gx != ux, fix_f = gf >= 0 && gf != uf;
   if (outside_only) {
-    /* only a unit whose table is no pad at all */
+    /* only a unit whose table is no pad at all; f's slope over x as given
+     * unless x's unit is named too */
     fix_x = fix_x && !(t->x_max >= PAD_X_MIN && t->x_max <= PAD_X_MAX);
+    if (!fix_x) {
+      x_m = t->x_max;
+      gf = t->f_rise > 0 ? likely_unit(t->f_rise / t->f_scale, x_m,
+                                       SLOPE_MIN, SLOPE_MAX)
+                         : -1;
+      fix_f = gf >= 0 && gf != uf;
+    }
     fix_f = fix_f && !(t->f_rise / x_m >= SLOPE_MIN &&
                        t->f_rise / x_m <= SLOPE_MAX);
   }

@@ -452,6 +452,10 @@ cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, line
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
 cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+# A table that ends short is said to, with units, and no unit is blamed.
+cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
+  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.7 mm = 0.0287 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
+  NOT_STDERR "looks like")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
