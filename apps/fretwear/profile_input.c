@@ -141,6 +141,20 @@ static int decimal_comma(const char *line) {
   return 0;
 }
 
+/* text with each tab written as <tab>, to quote a field readably. */
+static void readable(const char *text, char *out, size_t cap) {
+  size_t n = 0;
+  for (; *text != '\0' && n + 6 < cap; text++) {
+    if (*text == '\t') {
+      memcpy(out + n, "<tab>", 5);
+      n += 5;
+    } else {
+      out[n++] = *text;
+    }
+  }
+  out[n] = '\0';
+}
+
 /* The numbers of columns col_x, col_f (from 1) of one point line; 0, or -1
  * with the reason in err. */
 static int point_of(const char *line, int col_x, int col_f, double *vx,
@@ -169,10 +183,13 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
     }
     why = number_of(field, l, tok, sizeof tok, j == 0 ? vx : vf);
     if (why != NULL) {
-      snprintf(err, errlen, "column %d ('%s'): %s%s", col, tok, why,
+      char shown[96];
+      readable(tok, shown, sizeof shown);
+      snprintf(err, errlen, "column %d ('%.90s'): %s%s", col, shown, why,
                decimal_comma(line) ? " (the numbers seem to have decimal "
                "commas, as 3,217: write decimal points, 3.217; columns are "
-               "separated by commas, tabs or blanks)" : "");
+               "separated by commas, tabs or blanks, or by semicolons with "
+               "decimal commas)" : "");
       return -1;
     }
   }
@@ -183,7 +200,7 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
                       number_list *f, number_list *lines, char *err,
                       size_t errlen) {
   FILE *fp = fopen(path, "r");
-  char line[CSV_LINE], why[256];
+  char line[CSV_LINE], why[512];
   int lineno = 0, rc = 0;
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));

@@ -116,8 +116,9 @@ static int read_fatigue(const char *path, const case_file *cf,
 /* ------------------------------------------------------------ points */
 
 /* The first line of the points file that is not blank or a '#' comment
- * must be the header: the names x and z, separated by a comma (blanks
- * around it allowed) or by blanks or tabs. 0, or -1 with err. */
+ * must be the header: the names x and z, separated by a comma, a
+ * semicolon (blanks around it allowed) or by blanks or tabs. 0, or -1
+ * with err. */
 static int check_header(const char *path, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[512];
@@ -127,21 +128,19 @@ static int check_header(const char *path, char *err, size_t errlen) {
     return -1;
   }
   while (fgets(line, sizeof line, fp) != NULL) {
-    char *s = line, name[2][8];
-    int used = 0;
+    char *s = line, *name[3] = {NULL, NULL, NULL}, *save = NULL;
+    int k;
     ln++;
     while (isspace((unsigned char)*s)) s++;
     if (*s == '\0' || *s == '#') continue;
     fclose(fp);
-    if ((sscanf(s, "%7[^, \t\r\n] , %7[^, \t\r\n] %n", name[0], name[1],
-                &used) == 2 ||
-         sscanf(s, "%7[^, \t\r\n] %7[^, \t\r\n] %n", name[0], name[1],
-                &used) == 2) &&
-        s[used] == '\0' && strcmp(name[0], "x") == 0 &&
-        strcmp(name[1], "z") == 0)
+    for (k = 0; k < 3; k++)
+      if ((name[k] = strtok_r(k == 0 ? s : NULL, " \t,;\r\n", &save)) == NULL)
+        break;
+    if (k == 2 && strcmp(name[0], "x") == 0 && strcmp(name[1], "z") == 0)
       return 0;
     snprintf(err, errlen, "%s, line %d: the header must be x,z (x and z "
-             "separated by a comma, blanks or a tab)", path, ln);
+             "separated by a comma, a semicolon, blanks or a tab)", path, ln);
     return -1;
   }
   fclose(fp);
@@ -151,8 +150,8 @@ static int check_header(const char *path, char *err, size_t errlen) {
 }
 
 /* The points (x, z) of a points file: the header x,z, then one point a
- * line, as a profile table (columns separated by commas, tabs or blanks;
- * '#' comments); z >= 0. 0, or -1 with "FILE, line L: reason" in err. */
+ * line, as a profile table (columns separated by commas, tabs or blanks,
+ * or by semicolons with decimal commas; '#' comments); z >= 0. 0, or -1 with "FILE, line L: reason" in err. */
 static int read_points(const char *path, double **x, double **z, size_t *n,
                        char *err, size_t errlen) {
   number_list px = {0}, pz = {0}, lines = {0};

@@ -307,6 +307,19 @@ cli_expect(stress.instants 2
 cli_expect(stress.header 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
   STDERR "line 1: the header must be x,z")
+cli_expect(stress.header_words 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 1: the header must be x,z (x and z separated by a comma, a semicolon, blanks or a tab)")
+# A European CSV (';' and decimal commas) gives the same rows as the
+# points with decimal points.
+add_test(NAME cli.stress.points_semicolon
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
+          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_semicolon.csv
+          -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
+set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+cli_expect(refused.table_comma_tab 1 "run|${DIR}/refused/table_comma.ini"
+  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000<tab>0'): not a number")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
