@@ -638,8 +638,9 @@ static int cmd_plot(int argc, char **argv) {
              "(files of two cases: DIR/a+b-profiles.png). Missing directories\n"
              "of PREFIX are made.\n"
              "--units: the case's unit system, for the units on the axes\n"
-             "  (si: m, Pa, m^2 = m^3/m; dimensionless: R, pi E*/2, R^2); without\n"
-             "  it the axes say 'case units' (the CSV files do not say).\n"
+             "  (si: x and a in mm, p in MPa, w in um, W in um^2 = um^3/um;\n"
+             "  dimensionless: R, pi E*/2, R^2); without it the axes say\n"
+             "  'case units' (the CSV files do not say).\n"
              "--p-max: the top of the pressure axis, in the case's stress\n"
              "  unit; by default 1.2 x the 99th percentile of the pressures\n"
              "  plotted, so that the singular peaks at sharp edges do not\n"
@@ -647,12 +648,11 @@ static int cmd_plot(int argc, char **argv) {
              "  off', if any pressure is above the top).\n"
              "--x-range XMIN:XMAX: the x range of the profile plot, in the\n"
              "  unit of x (m in SI cases, R in dimensionless ones), e.g. a\n"
-             "  slip zone: --x-range 0.0021:0.0025; by default the files'\n"
-             "  whole range (1.5 a(0) either side of the centre).\n"
+             "  slip zone: --x-range 0.0021:0.0025; by default 1.2 times the\n"
+             "  widest contact of the files, either side of the centre.\n"
              "The legend names each profile by its N (N = 1e6, N = steady,\n"
              "N = inf; with the case's name when the files are of several).\n"
-             "Units on the axes with --units si: x, w, a in m, p in Pa, W in\n"
-             "m^2 (volume per metre of contact length, one side: m^3/m).\n",
+             "The N = 0 profile is dashed. The title names the case.\n",
              PLOT_USAGE);
       free(files);
       return 0;

@@ -48,19 +48,19 @@ static int file_kind(const char *path, char *err, size_t errlen) {
 /* The top of the pressure axis over that quantile. */
 #define P_HEADROOM 1.2
 
-/* The axis labels' units: [0] SI, [1] dimensionless, [2] not known. */
+/* The axis labels' units: [0] SI, [1] dimensionless, [2] not known; and
+ * the factors from the CSV's units to the axes' (SI: x and a in mm, p in
+ * MPa, w in um, W in um^2 = um^3 per um of contact length). */
 typedef struct {
   const char *x, *p, *w, *a, *W;
-  const char *W_what; /* what W is, the axis label's second line */
+  double sx, sp, sw, sa, sW;
 } axis_units;
 
 static const axis_units UNITS[3] = {
-    {"m", "Pa", "m", "m", "m^2",
-     "volume per m of contact length, one side (m^3/m)"},
-    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2",
-     "area of the worn profile, one side"},
+    {"mm", "MPa", "um", "mm", "um^2", 1e3, 1e-6, 1e6, 1e3, 1e12},
+    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2", 1, 1, 1, 1, 1},
     {"case units", "case units", "case units", "case units", "case units",
-     "one side"},
+     1, 1, 1, 1, 1},
 };
 
 static const axis_units *units_of(int units) {
@@ -130,6 +130,28 @@ static void x_range(const char *const *files, const int *kind, size_t n,
       fclose(fp);
   }
 }
+
+/* The largest |x| with p > 0 (column 2) of the profile files: a(N) of the
+ * widest contact; 0 if none. */
+static double contact_reach(const char *const *files, const int *kind,
+                            size_t n) {
+  double reach = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    char line[1024];
+    double x, p;
+    FILE *fp = kind[i] == FILE_PROFILE ? fopen(files[i], "r") : NULL;
+    while (fp != NULL && fgets(line, sizeof line, fp) != NULL)
+      if (sscanf(line, "%lf,%lf", &x, &p) == 2 && p > 0 && isfinite(x))
+        reach = fmax(reach, fabs(x));
+    if (fp != NULL)
+      fclose(fp);
+  }
+  return reach;
+}
+
+/* The default x range of the profile plot over the contact: this many
+ * times its widest half-width. */
+#define X_OVER_A 1.2
 
 /* Most intervals between the labels of the x axis of a profile panel:
  * each label ("-0.0025") then has room, unrotated. */
@@ -244,48 +266,73 @@ static void reference(FILE *gp, double v) {
   fprintf(gp, ", %.17g with lines dt 2 lc rgb 'gray40' notitle", v);
 }
 
-/* ...and its name at the left end (where a(N) is near a(0), far from
- * a_inf), above (top) or below it. */
-static void reference_label(FILE *gp, double v, const char *name, int top) {
+/* ...and its name inside the frame: the lower line's above it at the left
+ * end (where a(N) starts), the upper line's below it at the right end
+ * (where a(N) ends); the y range has room above and below. */
+static void reference_label(FILE *gp, double v, const char *name,
+                            int upper) {
   if (isnan(v))
     return;
-  fprintf(gp, "set label '%s' at graph 0.03, first %.17g left offset 0,%s "
-          "front\n", name, v, top ? "0.7" : "-0.7");
+  fprintf(gp, "set label '%s' at graph %s, first %.17g %s offset 0,%s "
+          "front\n", name, upper ? "0.97" : "0.03", v,
+          upper ? "right" : "left", upper ? "-0.8" : "0.8");
 }
+
+/* The name of a file without its directory and .csv, quoted for gnuplot
+ * after "fretwear <version>: ". */
+static void title_of(FILE *gp, const char *name, size_t len) {
+  char text[512];
+  snprintf(text, sizeof text, "fretwear %s: %.*s", fw_version_string(),
+           (int)len, name);
+  quoted(gp, text);
+}
+
+static const char *base_name(const char *path);
 
 static void history_script(FILE *gp, const char *png, const char *file,
                            const axis_units *u) {
   int lo, hi, step;
   double a0, a_inf, W_inf, a_lo, a_hi;
+  const char *base = base_name(file);
+  size_t len = strlen(base);
+  if (len > 4 && strcmp(base + len - 4, ".csv") == 0)
+    len -= 4;
   history_references(file, &a0, &a_inf, &W_inf);
+  a0 *= u->sa;
+  a_inf *= u->sa;
+  W_inf *= u->sW;
   a_range(file, &a_lo, &a_hi);
   cycle_decades(file, &lo, &hi);
   step = (hi - lo + N_TIC_INTERVALS - 1) / N_TIC_INTERVALS;
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
-  fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
-          "title 'fretwear %s'\n", fw_version_string());
-  fputs("set logscale x\nset xlabel 'N [cycles]'\nset grid\nunset key\n"
-        "set rmargin 6\nset tmargin 3\nfinite(v) = (v > 0 && v < 1e300) ? v : NaN\n", gp);
+  fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
+  title_of(gp, base, len);
+  fputs("\nset logscale x\nset xlabel 'N [cycles]'\nset grid\nunset key\n"
+        "set rmargin 6\nset tmargin 3\nset offsets 0, 0, graph 0.05, graph 0.05\n"
+        "finite(v) = (v > 0 && v < 1e300) ? v : NaN\n", gp);
   /* labels 1e0, 1e3, ... every step decades over whole decades */
   fprintf(gp, "set xrange [1e%d:1e%d]\nset xtics 1e%d, 1e%d\n"
           "set mxtics %d\nset format x '1e%%T'\n", lo, hi, lo, step,
           step == 1 ? 10 : step);
   fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n"
           "set format y '%%.%dg'\n", u->a, axis_digits(a_lo, a_hi));
-  reference_label(gp, a0, "a(0)", 0);
-  reference_label(gp, a_inf, "a_inf", 1);
+  reference_label(gp, a0, "a(0)", !(a0 <= a_inf));
+  reference_label(gp, a_inf, "a_inf", a0 <= a_inf || isnan(a0));
   fputs("plot ", gp);
   quoted(gp, file);
-  fputs(" skip 1 using (finite($1)):2 with linespoints pt 7", gp);
+  fprintf(gp, " skip 1 using (finite($1)):($2*%g) with linespoints pt 7",
+          u->sa);
   reference(gp, a0);
   reference(gp, a_inf);
-  fprintf(gp, "\nunset label\nset format y '%% h'\n"
-          "set ylabel \"(1-gamma)W(N) [%s]\\n%s\"\n", u->W, u->W_what);
+  fprintf(gp, "\nunset label\nset offsets 0, 0, graph 0.05, 0\n"
+          "set format y '%% h'\nset ylabel '(1-gamma)W(N), one side [%s]'\n",
+          u->W);
   reference_label(gp, W_inf, "(1-gamma)W_inf", 1);
   fputs("plot ", gp);
   quoted(gp, file);
-  fputs(" skip 1 using (finite($1)):4 with linespoints pt 7", gp);
+  fprintf(gp, " skip 1 using (finite($1)):($4*%g) with linespoints pt 7",
+          u->sW);
   reference(gp, W_inf);
   fputs("\nunset multiplot\n", gp);
 }
@@ -361,31 +408,64 @@ static void profile_title(FILE *gp, const char *const *files,
   quoted(gp, text);
 }
 
+static void profile_cases(const char *const *files, const int *kind,
+                          size_t n, char *out, size_t cap);
+
+/* Whether profile file i is of N = 0 (<case>_N0.csv). */
+static int is_N0(const char *file) {
+  char n_text[64];
+  return profile_case(base_name(file), n_text, sizeof n_text) > 0 &&
+         strcmp(n_text, "0") == 0;
+}
+
+/* One curve of column col of profile file i, in its colour; the N = 0
+ * curve dashed. */
+static void profile_curve(FILE *gp, const char *const *files,
+                          const int *kind, size_t n, size_t i, int col,
+                          size_t colour, const axis_units *u) {
+  quoted(gp, files[i]);
+  fprintf(gp, " skip 1 using ($1*%g):($%d*%g) with lines lw 2%s lc rgb "
+          "'%s' title ", u->sx, col, col == 2 ? u->sp : u->sw,
+          is_N0(files[i]) ? " dt 2" : "", COLOURS[colour % N_COLOURS]);
+  profile_title(gp, files, kind, n, i);
+}
+
 static void profile_script(FILE *gp, const char *png,
                            const char *const *files, const int *kind,
                            size_t n, const axis_units *u, double p_top,
                            const plot_options *opt) {
-  size_t i, line;
+  size_t i, line, n0 = n, n0_colour = 0;
   int col, first;
+  char cases[512];
   /* the label says the axis cuts the peaks only if some pressure is above
    * its top */
   int cut = p_top > 0 && pressure_quantile(files, kind, n, 1.0) > p_top;
+  profile_cases(files, kind, n, cases, sizeof cases);
   fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
   quoted(gp, png);
-  fprintf(gp, "\nset datafile separator ','\nset multiplot layout 1,2 "
-          "title 'fretwear %s'\n", fw_version_string());
-  fprintf(gp, "set xlabel 'x [%s]'\nset grid\n"
-          "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n", u->x);
-  double x_lo = opt->x_min, x_hi = opt->x_max, step;
-  if (!isnan(opt->x_min))
-    fprintf(gp, "set xrange [%.10g:%.10g]\n", opt->x_min, opt->x_max);
-  else
+  fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
+  title_of(gp, cases, strlen(cases));
+  fprintf(gp, "\nset xlabel 'x [%s]'\nset grid\n"
+          "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n"
+          "set xlabel offset 0,0.5\n", u->x);
+  double x_lo = opt->x_min, x_hi = opt->x_max, step, reach;
+  if (isnan(opt->x_min)) {
+    /* the contact and a little beyond: 1.2 times the widest a(N) */
     x_range(files, kind, n, &x_lo, &x_hi);
+    reach = X_OVER_A * contact_reach(files, kind, n);
+    if (reach > 0 && reach < fmax(fabs(x_lo), fabs(x_hi))) {
+      x_hi = reach;
+      x_lo = x_lo < 0 ? -reach : x_lo;
+    }
+  }
+  x_lo *= u->sx;
+  x_hi *= u->sx;
+  fprintf(gp, "set xrange [%.10g:%.10g]\n", x_lo, x_hi);
   if ((step = x_tic_step(x_hi - x_lo)) > 0)
     fprintf(gp, "set xtics %.10g\n", step);
   for (col = 2; col <= 5; col += 3) {
     if (col == 2 && p_top > 0)
-      fprintf(gp, "set yrange [0:%.17g]\n", p_top);
+      fprintf(gp, "set yrange [0:%.17g]\n", p_top * u->sp);
     else
       fputs("set autoscale y\n", gp);
     fprintf(gp, col == 2 ? "set ylabel 'p, contact pressure [%s]%s'\nplot "
@@ -396,13 +476,21 @@ static void profile_script(FILE *gp, const char *png,
     for (i = 0, line = 0; i < n; i++) {
       if (kind[i] != FILE_PROFILE)
         continue;
+      if (is_N0(files[i]) && n0 == n) { /* drawn last, on top */
+        n0 = i;
+        n0_colour = line++;
+        continue;
+      }
       if (!first)
         fputs(", ", gp);
       first = 0;
-      quoted(gp, files[i]);
-      fprintf(gp, " skip 1 using 1:%d with lines lw 2 lc rgb '%s' title ",
-              col, COLOURS[line++ % N_COLOURS]);
-      profile_title(gp, files, kind, n, i);
+      profile_curve(gp, files, kind, n, i, col, line++, u);
+    }
+    if (n0 < n) {
+      if (!first)
+        fputs(", ", gp);
+      profile_curve(gp, files, kind, n, n0, col, n0_colour, u);
+      n0 = n;
     }
     fputc('\n', gp);
   }
@@ -480,15 +568,14 @@ static void history_png(const char *file, char *png, size_t cap) {
   snprintf(png, cap, "%.*s.png", (int)len, file);
 }
 
-/* Without --out, the profile plot is named after the cases of the files,
- * in the first file's directory: DIR/case_N0.csv, ... give
- * DIR/case-profiles.png; files of two cases DIR/a+b-profiles.png; a file
- * not named as --csv-dir names them counts with its name less .csv. */
-static void profiles_png(const char *const *files, const int *kind, size_t n,
-                         char *png, size_t cap) {
+/* The cases of the profile files, "case" or "a+b": each file named as
+ * --csv-dir names them counts with its case, any other with its name less
+ * .csv. */
+static void profile_cases(const char *const *files, const int *kind,
+                          size_t n, char *out, size_t cap) {
   size_t used = 0, i, j;
-  const char *first = NULL;
   char n_text[64];
+  out[0] = '\0';
   for (i = 0; i < n; i++) {
     const char *base;
     size_t len;
@@ -509,18 +596,26 @@ static void profiles_png(const char *const *files, const int *kind, size_t n,
     }
     if (seen)
       continue;
-    if (first == NULL) {
-      first = files[i];
-      used = (size_t)snprintf(png, cap, "%.*s", (int)(base - files[i]),
-                              files[i]);
-    } else if (used + 1 < cap) {
-      used += (size_t)snprintf(png + used, cap - used, "+");
-    }
+    if (used > 0 && used + 1 < cap)
+      used += (size_t)snprintf(out + used, cap - used, "+");
     if (used < cap)
-      used += (size_t)snprintf(png + used, cap - used, "%.*s", (int)len, base);
+      used += (size_t)snprintf(out + used, cap - used, "%.*s", (int)len, base);
   }
-  if (used < cap)
-    snprintf(png + used, cap - used, "-profiles.png");
+}
+
+/* Without --out, the profile plot is named after the cases of the files,
+ * in the first profile file's directory: DIR/case_N0.csv, ... give
+ * DIR/case-profiles.png; files of two cases DIR/a+b-profiles.png. */
+static void profiles_png(const char *const *files, const int *kind, size_t n,
+                         char *png, size_t cap) {
+  char cases[2048];
+  size_t i = 0;
+  while (i < n && kind[i] != FILE_PROFILE)
+    i++;
+  profile_cases(files, kind, n, cases, sizeof cases);
+  snprintf(png, cap, "%.*s%s-profiles.png",
+           i < n ? (int)(base_name(files[i]) - files[i]) : 0,
+           i < n ? files[i] : "", cases);
 }
 
 int plot_files(const char *const *files, size_t n, const plot_options *opt,

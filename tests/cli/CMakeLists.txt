@@ -631,7 +631,7 @@ cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.
 # The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, the key
 # below the plots; a --p-max far above the pressures.
 cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
-  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
+  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206 left offset 0,0.8|set label 'a_inf' at graph 0.97, first 0.0023947924089467044 right offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.97, first 5.439557162155823e-11 right offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
   NOT_SCRIPT "peaks above cut off"
   STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
 # The pressure axis cut below the peaks says so; the x labels unrotated,
@@ -642,7 +642,12 @@ cli_plot_script(plot_cut "${DIR}/plot/pad_peak_N1000000.csv"
 # significant digits, which differ; the legend by N, in distinct colours;
 # --x-range.
 cli_plot_script(plot_narrow_a "${DIR}/plot/history_narrow.csv|--units|si"
-  SCRIPT "set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\"")
+  SCRIPT "set format y '%.6g'|set ylabel '(1-gamma)W(N), one side [um^2]'|using (finite($1)):($2*1000)|using (finite($1)):($4*1e+12)|set ylabel 'a(N), contact half-width [mm]'")
+# SI profiles in mm, MPa and um; the x range fits the contact (1.2 a(N));
+# the N = 0 curve dashed and drawn last, on top of the later ones.
+cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|--units|si"
+  SCRIPT "set xrange [-2.789051674:2.789051674]|set xlabel 'x [mm]'|set ylabel 'p, contact pressure [MPa]|set ylabel 'w, wear depth [um]|using ($1*1000):($2*1e-06) with lines lw 2 lc rgb '#D55E00' title 'N = 1e6', '|pad_N0.csv' skip 1 using ($1*1000):($2*1e-06) with lines lw 2 dt 2 lc rgb '#0072B2' title 'N = 0'\n|title 'fretwear ${PROJECT_VERSION}: pad'"
+  NOT_SCRIPT "set xrange [-3.48")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
