@@ -15,7 +15,13 @@
 #   scale   the factor from the case's length unit to the axes' (default
 #           1e3: m to mm, for SI cases; 1 for dimensionless ones)
 #   unit    the axes' length unit (default mm; R for dimensionless cases)
-#   title   the title (default: column and file names)
+#   cbunit  the colour bar's unit (default Pa for swt and findley, the
+#           stress unit of SI cases; none for fatemi_socie, a strain; give
+#           cbunit='pi E*/2' for a dimensionless case's swt and findley)
+#   label   the title of the map of file (default: file's name), e.g.
+#           label='N = 0'
+#   label2  the same for file2, e.g. label2='N = 1e6'
+#   title   the title over the maps (default: the column)
 if (!exists("file")) {
   print "swt_map.gp: give the CSV, gnuplot -e \"file='x.csv'\" swt_map.gp"
   exit status 1
@@ -26,10 +32,11 @@ if (!exists("out")) {
 if (!exists("column")) { column = "swt" }
 if (!exists("scale")) { scale = 1e3 }
 if (!exists("unit")) { unit = "mm" }
-if (!exists("title")) {
-  title = column.": ".file.(exists("file2") ? " and ".file2 : "")
-}
-set terminal pngcairo noenhanced size (exists("file2") ? 1000 : 560),420 font ",10"
+if (!exists("cbunit")) { cbunit = strstrt(column, "fatemi") > 0 ? "" : "Pa" }
+if (!exists("label")) { label = file }
+if (exists("file2") && !exists("label2")) { label2 = file2 }
+if (!exists("title")) { title = column }
+set terminal pngcairo noenhanced size (exists("file2") ? 1100 : 600),440 font ",10"
 set output out
 set datafile separator ","
 set datafile columnheaders
@@ -39,6 +46,9 @@ set yrange [*:*] reverse
 set autoscale xfix
 set autoscale yfix
 set palette rgbformulae 33,13,10
+set cblabel column.(cbunit ne "" ? " (".cbunit.")" : "")
+set format cb "%.3g"
+set rmargin 12
 positive(c) = column(c) > 0 ? column(c) : 0
 # one colour scale for both maps: the larger maximum
 stats file using (positive(column)) nooutput
@@ -49,10 +59,10 @@ if (exists("file2")) {
 }
 set cbrange [0:(top > 0 ? top : 1)]
 set multiplot layout 1,(exists("file2") ? 2 : 1) title title
-set title file
+set title label
 plot file using ($1*scale):($2*scale):(positive(column)) with image notitle
 if (exists("file2")) {
-  set title file2
+  set title label2
   plot file2 using ($1*scale):($2*scale):(positive(column)) with image notitle
 }
 unset multiplot
