@@ -531,9 +531,11 @@ static int step_to(runner *r, double target, int until_steady) {
     progress_show(r, N);
   }
   if (until_steady && !steady(r)) {
+    char at[32];
+    number_format_cycles(at, sizeof at, target);
     snprintf(r->err, r->errlen, "report entry steady: the running-in had "
-             "not ended by N = %g (a(N) and W(N) still changed by more than "
-             "rtol over a decade); raise rtol or report a fixed N", target);
+             "not ended by N = %s (a(N) and W(N) still changed by more than "
+             "rtol over a decade); raise rtol or report a fixed N", at);
     return -1;
   }
   return 0;

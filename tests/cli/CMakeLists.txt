@@ -543,7 +543,7 @@ cli_expect(stress.progress 0
   STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
 cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal|about 15 times the time")
 # A report entry the run cannot reach names the line of report.
-cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
+cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e15")
 
 # A first hour with the README: what a newcomer hit.
 # Kw = 0: nothing wears, so the limit is the unworn state: a_inf = a(0),
