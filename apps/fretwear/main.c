@@ -28,6 +28,7 @@
 #include "option_nearest.h"
 #include "output.h"
 #include "plausibility.h"
+#include "number_format.h"
 #include "plot.h"
 #include "run.h"
 #include "stress_cmd.h"
@@ -49,12 +50,21 @@ static const char USAGE[] =
     "             [--instants M] [--progress]\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
+static const char RUN_USAGE[] =
+    "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
+    "[--csv-dir DIR] [--progress]\n";
+
+static const char PLOT_USAGE[] =
+    "usage: fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
+    "             [--p-max P] [--x-range XMIN:XMAX]\n";
+
 static const char HELP[] =
     "\n"
     "Fretting wear of a plane elastic contact under partial slip: a pad\n"
     "pressed by P and rubbed by a tangential load between -Q* and Q*, cycle\n"
     "after cycle. Wear law: dw/dN = 2 Kw |s| p per cycle (s the slip\n"
-    "amplitude; a measured Archard coefficient k gives Kw = 2 k).\n"
+    "amplitude; a measured Archard coefficient k gives Kw = 2 k with k in\n"
+    "m^3/(N m) = 1/Pa, Kw = 2e-9 k with k in mm^3/(N m)).\n"
     "\n"
     "init    prints a commented case file that runs as it is:\n"
     "        fretwear init si > case.ini\n"
@@ -137,20 +147,6 @@ static void single_threaded_blas(char **argv) {
 
 /* ------------------------------------------------------------ table */
 
-/* "1e3" for 1000, "200" for 200, "15e3" for 15000. */
-static void format_cycles(char *buf, size_t cap, double N) {
-  double m = N;
-  int k = 0;
-  while (m >= 10.0 && fmod(m, 10.0) == 0.0) {
-    m /= 10.0;
-    k++;
-  }
-  if (k >= 3)
-    snprintf(buf, cap, "%.0fe%d", m, k);
-  else
-    snprintf(buf, cap, "%.0f", N);
-}
-
 static int compare_doubles(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -191,7 +187,7 @@ static void print_header(const double *cols, size_t n_cols, int steady) {
   size_t j;
   printf("| case | a(0) | c* |");
   for (j = 0; j < n_cols; j++) {
-    format_cycles(label, sizeof label, cols[j]);
+    number_format_cycles(label, sizeof label, cols[j]);
     printf(" a(%s) | (1-gamma)W(%s) |", label, label);
   }
   if (steady)
@@ -240,7 +236,9 @@ static void print_row(const case_file *cf, const run_result *res,
     const run_record *h = res->history;
     while (h->kind != RECORD_STEADY) /* the last report's, or after it */
       h++;
-    printf(" %.3g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
+    char Ns[32];
+    number_format_cycles(Ns, sizeof Ns, res->N_steady);
+    printf(" %s | %#.5g | %#.5g |", Ns, h->a, h->W_removed);
   } else if (steady) {
     printf(" | | |");
   }
@@ -253,11 +251,12 @@ static void print_row(const case_file *cf, const run_result *res,
   if (cf->mesh_error)
     printf("err of stepping and mesh");
   else
-    printf("err of the stepping only, not the mesh's (usually larger at "
-           "n = %.0f: mesh_error = yes adds it)", res->nodes);
+    printf("err of the stepping only, an upper estimate (often 10 to 200 x "
+           "the true stepping error), not the mesh's at n = %.0f: "
+           "mesh_error = yes adds it", res->nodes);
   if (cf->nodes_auto) {
     char label[32];
-    format_cycles(label, sizeof label, auto_N(cf));
+    number_format_cycles(label, sizeof label, auto_N(cf));
     printf(", nodes = auto: n = %.0f (mesh_tol = %g at N = %s)", res->nodes,
            cf->mesh_tol, label);
   }
@@ -323,11 +322,62 @@ static char *warning_lines(const char *buf) {
   return out;
 }
 
+/* The outputs of a run, opened before it starts. */
+typedef struct {
+  const char *json, *history;
+  out_file json_out, history_out;
+} run_outputs;
+
+/* " (an earlier file of that name is unchanged)" if path is a file. */
+static const char *earlier(const char *path) {
+  return strcmp(path, "-") != 0 && access(path, F_OK) == 0
+             ? " (an earlier file of that name is unchanged)" : "";
+}
+
+/* After a failed run: the history up to the failure to o's history file
+ * (its last line "# the run failed at N = ...: ..."), and which outputs
+ * were written and which not, to stderr. */
+static void failed_outputs(const char *path, const case_file *cf,
+                           const run_result *res, const run_options *opt,
+                           run_outputs *o, const char *why) {
+  char err[CLI_ERR_LEN] = "", at[32];
+  const run_record *last = res->n_history > 0
+                               ? &res->history[res->n_history - 1] : NULL;
+  int history = 0;
+  if (o->history != NULL && last != NULL) {
+    number_format_cycles(at, sizeof at, last->N);
+    summary_write_history(cf, res, o->history_out.fp);
+    fprintf(o->history_out.fp, "# the run failed after N = %s: %s\n", at,
+            why);
+    history = out_commit(&o->history_out, err, sizeof err) == 0;
+  }
+  fprintf(stderr, "fretwear: %s: written:", path);
+  if (opt->csv_dir != NULL && last != NULL) {
+    number_format_cycles(at, sizeof at, last->N);
+    fprintf(stderr, " the profiles in %s up to N = %s (%zu file%s);",
+            opt->csv_dir, at, res->n_history, res->n_history == 1 ? "" : "s");
+  }
+  if (history)
+    fprintf(stderr, " the history %s with the %zu rows up to the failure "
+            "(its last line says the run failed);", o->history,
+            res->n_history);
+  if ((opt->csv_dir == NULL || last == NULL) && !history)
+    fprintf(stderr, " nothing;");
+  fprintf(stderr, " not written:");
+  if (o->json != NULL)
+    fprintf(stderr, " the JSON %s%s;", o->json, earlier(o->json));
+  if (o->history != NULL && !history && err[0] != '\0')
+    fprintf(stderr, " the history %s (%s);", o->history, err);
+  else if (o->history != NULL && !history)
+    fprintf(stderr, " the history %s%s;", o->history, earlier(o->history));
+  fprintf(stderr, " the table row\n");
+}
+
 /* Read and run one case file; on failure print why and return nonzero.
  * Its warnings go to stderr as they come and, if warnings is not NULL, to
  * *warnings (warning_lines; free it). */
 static int run_file(const char *path, const run_options *opt, case_file *cf,
-                    run_result *res, char **warnings) {
+                    run_result *res, char **warnings, run_outputs *o) {
   char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
   char *buf = NULL;
   size_t len = 0;
@@ -348,6 +398,10 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     plausibility_mesh_hint(cf, err, sizeof err);
     table_hint(cf, err, sizeof err);
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    if (o != NULL && (o->json != NULL || o->history != NULL ||
+                      opt->csv_dir != NULL))
+      failed_outputs(path, cf, res, opt, o, err);
+    run_result_free(res);
     case_file_free(cf);
     if (mem != NULL)
       fclose(mem);
@@ -356,7 +410,7 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
   }
   if (cf->nodes_auto) {
     char label[32];
-    format_cycles(label, sizeof label, auto_N(cf));
+    number_format_cycles(label, sizeof label, auto_N(cf));
     fprintf(stderr, "fretwear: %s: nodes = auto chose n = %.0f (mesh_tol = "
             "%g at N = %s)\n", path, res->nodes, cf->mesh_tol, label);
   }
@@ -389,12 +443,6 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 static int is_help(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
-
-/* The outputs of a run, opened before it starts. */
-typedef struct {
-  const char *json, *history;
-  out_file json_out, history_out;
-} run_outputs;
 
 static int open_outputs(const char *path, run_outputs *o,
                         const run_options *opt) {
@@ -455,8 +503,7 @@ static int cmd_run(int argc, char **argv) {
   memset(&o, 0, sizeof o);
   for (i = 2; i < argc; i++) {
     if (is_help(argv[i])) {
-      printf("usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
-             "[--csv-dir DIR] [--progress]\n%s", RUN_HELP);
+      printf("%s%s", RUN_USAGE, RUN_HELP);
       keys_print_help(stdout);
       return 0;
     } else if (option_value(argc, argv, &i, "--json", &o.json)) {
@@ -474,7 +521,7 @@ static int cmd_run(int argc, char **argv) {
       static const char *const RUN_OPTIONS[] = {
           "--json", "--history", "--csv-dir", "--progress", "--help", NULL};
       option_unknown(stderr, NULL, argv[i], RUN_OPTIONS);
-      fputs(USAGE, stderr);
+      fputs(RUN_USAGE, stderr);
       return EXIT_USAGE;
     } else if (path != NULL) {
       return usage_error("run takes one case file");
@@ -490,7 +537,7 @@ static int cmd_run(int argc, char **argv) {
   opt.progress = forced ? 2 : isatty(2);
   if (open_outputs(path, &o, &opt) != 0)
     return EXIT_REFUSED;
-  rc = run_file(path, &opt, &cf, &res, &warnings);
+  rc = run_file(path, &opt, &cf, &res, &warnings, &o);
   if (rc != 0) {
     out_abort(&o.json_out);
     out_abort(&o.history_out);
@@ -528,8 +575,8 @@ static int cmd_table(int argc, char **argv) {
   }
   opt.progress = isatty(2);
   for (i = 0; i < n; i++) {
-    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done]) !=
-        0)
+    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done],
+                 NULL) != 0)
       rc = EXIT_REFUSED;
     else
       done++;
@@ -581,9 +628,7 @@ static int cmd_plot(int argc, char **argv) {
   }
   for (i = 2; i < argc && rc == 0; i++) {
     if (is_help(argv[i])) {
-      printf("usage: fretwear plot FILE.csv... [--out PREFIX] "
-             "[--units si|dimensionless] [--p-max P]\n"
-             "       [--x-range XMIN:XMAX]\n\n"
+      printf("%s\n"
              "PNG plots with gnuplot of the CSV files of fretwear run:\n"
              "a history CSV (--history) gives PREFIX-history.png, a(N) and\n"
              "(1-gamma)W(N) against N; profile CSVs (--csv-dir) give\n"
@@ -593,8 +638,9 @@ static int cmd_plot(int argc, char **argv) {
              "(files of two cases: DIR/a+b-profiles.png). Missing directories\n"
              "of PREFIX are made.\n"
              "--units: the case's unit system, for the units on the axes\n"
-             "  (si: m, Pa, m^2 = m^3/m; dimensionless: R, pi E*/2, R^2); without\n"
-             "  it the axes say 'case units' (the CSV files do not say).\n"
+             "  (si: x and a in mm, p in MPa, w in um, W in um^2 = um^3/um;\n"
+             "  dimensionless: R, pi E*/2, R^2); without it the axes say\n"
+             "  'case units' (the CSV files do not say).\n"
              "--p-max: the top of the pressure axis, in the case's stress\n"
              "  unit; by default 1.2 x the 99th percentile of the pressures\n"
              "  plotted, so that the singular peaks at sharp edges do not\n"
@@ -602,12 +648,12 @@ static int cmd_plot(int argc, char **argv) {
              "  off', if any pressure is above the top).\n"
              "--x-range XMIN:XMAX: the x range of the profile plot, in the\n"
              "  unit of x (m in SI cases, R in dimensionless ones), e.g. a\n"
-             "  slip zone: --x-range 0.0021:0.0025; by default the files'\n"
-             "  whole range (1.5 a(0) either side of the centre).\n"
+             "  slip zone: --x-range 0.0021:0.0025; by default 1.2 times the\n"
+             "  widest contact of the files, either side of the centre.\n"
              "The legend names each profile by its N (N = 1e6, N = steady,\n"
              "N = inf; with the case's name when the files are of several).\n"
-             "Units on the axes with --units si: x, w, a in m, p in Pa, W in\n"
-             "m^2 (volume per metre of contact length, one side: m^3/m).\n");
+             "The N = 0 profile is dashed. The title names the case.\n",
+             PLOT_USAGE);
       free(files);
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
@@ -641,7 +687,7 @@ static int cmd_plot(int argc, char **argv) {
       static const char *const PLOT_OPTIONS[] = {
           "--out", "--units", "--p-max", "--x-range", "--help", NULL};
       option_unknown(stderr, NULL, argv[i], PLOT_OPTIONS);
-      fputs(USAGE, stderr);
+      fputs(PLOT_USAGE, stderr);
       rc = EXIT_USAGE;
     } else {
       files[n++] = argv[i];

@@ -54,7 +54,8 @@ function(cli_refused case what)
 endfunction()
 
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
-cli_refused(missing_kappa "kappa_bar is missing")
+cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
+cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
@@ -167,8 +168,8 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
-| lengths R, W R^2, err of the stepping only, not the mesh's (usually larger at n = 60: mesh_error = yes adds it) ||\
+| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
+| lengths R, W R^2, err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
 | lengths R, W R^2, err of stepping and mesh |")
 # Warnings also under the table (case and line) and in the JSON, not only
 # on stderr; none: no list, an empty array.
@@ -190,21 +191,28 @@ cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
 cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
-  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1000; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
+  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
 cli_expect(fatigue_help_units 0 "fatigue|--help"
   STDOUT "swt in Pa (stress x strain), findley in Pa, fatemi_socie a|dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m")
 cli_expect(usage.option_nearest 2 "run|${DIR}/small_g0.ini|--jsn|x"
-  STDERR "unknown option --jsn (did you mean --json?)")
+  STDERR "unknown option --jsn (did you mean --json?)\nusage: fretwear run CASE.ini"
+  NOT_STDERR "fretwear table|fretwear plot")
+cli_expect(usage.plot_option_nearest 2 "plot|x.csv|--ot|p"
+  STDERR "unknown option --ot (did you mean --out?)\nusage: fretwear plot FILE.csv"
+  NOT_STDERR "fretwear table|fretwear run")
+cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
+  STDERR "/proc/x.json: the file cannot be written: the directory /proc takes no new files (a system directory such as /proc or /sys) (nothing was run)"
+  NOT_STDERR "No such file")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
   STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
 cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
-  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Q_star     SI|[N/m]|(default 200)")
+  STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Kw = 2e-9 k with k in mm^3/(N m)|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
@@ -241,7 +249,10 @@ add_test(NAME cli.nothing_lost
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
           -DREFUSED=${DIR}/refused/edge_element.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
-set_tests_properties(cli.outputs cli.nothing_lost PROPERTIES LABELS cli
+add_test(NAME cli.failed_run
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini
+          -DWORKDIR=${WORK}/failed_run -P ${DIR}/check_failed_run.cmake)
+set_tests_properties(cli.outputs cli.nothing_lost cli.failed_run PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
@@ -296,6 +307,19 @@ cli_expect(stress.instants 2
 cli_expect(stress.header 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
   STDERR "line 1: the header must be x,z")
+cli_expect(stress.header_words 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 1: the header must be x,z (x and z separated by a comma, a semicolon, blanks or a tab)")
+# A European CSV (';' and decimal commas) gives the same rows as the
+# points with decimal points.
+add_test(NAME cli.stress.points_semicolon
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
+          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_semicolon.csv
+          -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
+set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+cli_expect(refused.table_comma_tab 1 "run|${DIR}/refused/table_comma.ini"
+  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000<tab>0'): not a number")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
@@ -323,7 +347,7 @@ cli_expect(stress.N_limit 2
   STDERR "--N: at most 1e15 cycles")
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
-  STDERR "[fatigue] nu is missing")
+  STDERR "[fatigue] nu is missing|Poisson's ratio: add to [fatigue] a line such as nu = 0.3")
 
 # fretwear fatigue: one row per point, the columns of the contract.
 set(FATIGUE_HEADER "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg")
@@ -440,7 +464,11 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "stepping: fw_advance: |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+# A table that ends short is said to, with units, and no unit is blamed.
+cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
+  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.7 mm = 0.0287 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
+  NOT_STDERR "looks like")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
@@ -515,7 +543,7 @@ cli_expect(stress.progress 0
   STDERR "fretwear: small_fatigue: N = 3 of 300, a = |fretwear: small_fatigue: N = 300 of 300, a = ")
 cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progress shows it also off a terminal|about 15 times the time")
 # A report entry the run cannot reach names the line of report.
-cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e+15")
+cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e15")
 
 # A first hour with the README: what a newcomer hit.
 # Kw = 0: nothing wears, so the limit is the unworn state: a_inf = a(0),
@@ -531,7 +559,13 @@ cli_expect(no_wear.stress_inf 1
   STDERR "--N inf: Kw = 0, nothing wears: |give --N 0")
 # Unit slips found by the contact a run makes, by [fatigue] L and by the
 # fatigue points; the smoothing cutoff against the slip zone.
-cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m is below 20 um: check the unit of P (N per metre of contact length): P = 600 N/m (600 N/mm would be P = 600000)")
+cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m (18.2 um) is below 50 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length; if they are in N/mm, multiply them by 1000: P = 600000, Q_star = 180000 (line 9)")
+cli_slip(P_Nmm_ti 0 "warning: line 9: the contact half-width a(0) = 2.3")
+cli_expect(slip.P_Nmm_ti_fix 0 "run|${DIR}/slips/P_Nmm_ti.ini"
+  STDERR "multiply them by 1000: P = 543000, Q_star = 120000 (line 10)")
+cli_slip(coarse_mesh 0 "warning: line 16: nodes = 30 is a coarse mesh: W(N) may be several % off (against nodes = 400: 8 to 11 % at 20 to 30 nodes, 3 to 5 % at 50, 1 to 2 % at 80), and the err columns hold the stepping's error only: add mesh_error = yes to [solver] to see the mesh's, or choose nodes = auto (or 200, the default)")
+cli_expect(slip.coarse_mesh_estimated 0 "run|${DIR}/slips/coarse_mesh_estimated.ini"
+  NOT_STDERR "coarse mesh")
 cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
@@ -597,7 +631,7 @@ cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.
 # The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, the key
 # below the plots; a --p-max far above the pressures.
 cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
-  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206|set label 'a_inf' at graph 0.03, first 0.0023947924089467044|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11|, 0.0023244751497085206 with lines dt 2|set key outside below"
+  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206 left offset 0,0.8|set label 'a_inf' at graph 0.97, first 0.0023947924089467044 right offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.97, first 5.439557162155823e-11 right offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
   NOT_SCRIPT "peaks above cut off"
   STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
 # The pressure axis cut below the peaks says so; the x labels unrotated,
@@ -608,7 +642,12 @@ cli_plot_script(plot_cut "${DIR}/plot/pad_peak_N1000000.csv"
 # significant digits, which differ; the legend by N, in distinct colours;
 # --x-range.
 cli_plot_script(plot_narrow_a "${DIR}/plot/history_narrow.csv|--units|si"
-  SCRIPT "set format y '%.6g'|set ylabel \"(1-gamma)W(N) [m^2]\\nvolume per m of contact length, one side (m^3/m)\"")
+  SCRIPT "set format y '%.6g'|set ylabel '(1-gamma)W(N), one side [um^2]'|using (finite($1)):($2*1000)|using (finite($1)):($4*1e+12)|set ylabel 'a(N), contact half-width [mm]'")
+# SI profiles in mm, MPa and um; the x range fits the contact (1.2 a(N));
+# the N = 0 curve dashed and drawn last, on top of the later ones.
+cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|--units|si"
+  SCRIPT "set xrange [-2.789051674:2.789051674]|set xlabel 'x [mm]'|set ylabel 'p, contact pressure [MPa]|set ylabel 'w, wear depth [um]|using ($1*1000):($2*1e-06) with lines lw 2 lc rgb '#D55E00' title 'N = 1e6', '|pad_N0.csv' skip 1 using ($1*1000):($2*1e-06) with lines lw 2 dt 2 lc rgb '#0072B2' title 'N = 0'\n|title 'fretwear ${PROJECT_VERSION}: pad'"
+  NOT_SCRIPT "set xrange [-3.48")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
