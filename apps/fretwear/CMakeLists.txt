@@ -5,12 +5,12 @@
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 
-add_executable(fretwear_cli main.c case_file.c decimal_comma.c derived.c init.c keys.c number_format.c output.c
+add_executable(fretwear_cli main.c case_file.c decimal_comma.c derived.c init.c interrupt.c keys.c number_format.c output.c
   plausibility.c plot.c profile_fix.c profile_input.c run.c stress_cmd.c summary.c
   option_nearest.c table_hint.c)
 set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-# POSIX: clock_gettime, isatty, setenv, execv, mkdir, mkstemp, popen, strcasecmp.
+# POSIX: sigaction, clock_gettime, isatty, setenv, execv, mkdir, mkstemp, popen, strcasecmp.
 target_compile_definitions(fretwear_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(fretwear_cli PRIVATE
   fretwear PkgConfig::INIH PkgConfig::CJSON GSL::gsl m)

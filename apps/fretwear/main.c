@@ -24,6 +24,7 @@
 #include "case_file.h"
 #include "fretwear.h"
 #include "init.h"
+#include "interrupt.h"
 #include "keys.h"
 #include "option_nearest.h"
 #include "output.h"
@@ -347,8 +348,8 @@ static void failed_outputs(const char *path, const case_file *cf,
   if (o->history != NULL && last != NULL) {
     number_format_cycles(at, sizeof at, last->N);
     summary_write_history(cf, res, o->history_out.fp);
-    fprintf(o->history_out.fp, "# the run failed after N = %s: %s\n", at,
-            why);
+    fprintf(o->history_out.fp, "# the run %s after N = %s: %s\n",
+            interrupt_caught() ? "was interrupted" : "failed", at, why);
     history = out_commit(&o->history_out, err, sizeof err) == 0;
   }
   fprintf(stderr, "fretwear: %s: written:", path);
@@ -358,9 +359,10 @@ static void failed_outputs(const char *path, const case_file *cf,
             opt->csv_dir, at, res->n_history, res->n_history == 1 ? "" : "s");
   }
   if (history)
-    fprintf(stderr, " the history %s with the %zu rows up to the failure "
-            "(its last line says the run failed);", o->history,
-            res->n_history);
+    fprintf(stderr, " the history %s with the %zu rows up to the %s (its "
+            "last line says the run %s);", o->history, res->n_history,
+            interrupt_caught() ? "interruption" : "failure",
+            interrupt_caught() ? "was interrupted" : "failed");
   if ((opt->csv_dir == NULL || last == NULL) && !history)
     fprintf(stderr, " nothing;");
   fprintf(stderr, " not written:");
@@ -394,9 +396,11 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
   if (mem != NULL)
     plausibility_warn_inputs(path, cf, mem);
   if (run_case(cf, opt, res, err, sizeof err) != 0) {
-    case_file_locate(cf, err, sizeof err);
-    plausibility_mesh_hint(cf, err, sizeof err);
-    table_hint(cf, err, sizeof err);
+    if (!interrupt_caught()) {
+      case_file_locate(cf, err, sizeof err);
+      plausibility_mesh_hint(cf, err, sizeof err);
+      table_hint(cf, err, sizeof err);
+    }
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     if (o != NULL && (o->json != NULL || o->history != NULL ||
                       opt->csv_dir != NULL))
@@ -574,7 +578,7 @@ static int cmd_table(int argc, char **argv) {
     return EXIT_REFUSED;
   }
   opt.progress = isatty(2);
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < n && !interrupt_caught(); i++) {
     if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done],
                  NULL) != 0)
       rc = EXIT_REFUSED;
@@ -735,11 +739,12 @@ static const struct {
 int main(int argc, char **argv) {
   size_t i;
   single_threaded_blas(argv);
+  interrupt_install();
   if (argc < 2)
     return usage_error("no command");
   for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++)
     if (strcmp(argv[1], COMMANDS[i].name) == 0)
-      return COMMANDS[i].run(argc, argv);
+      return interrupt_status(COMMANDS[i].run(argc, argv));
   fprintf(stderr, "fretwear: unknown command '%s'\n%s", argv[1], USAGE);
   return EXIT_USAGE;
 }

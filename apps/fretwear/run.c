@@ -20,6 +20,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "interrupt.h"
 #include "output.h"
 
 /* A rejected block is halved down to this size, then the run gives up. */
@@ -470,6 +471,20 @@ static double ladder_after(double N) {
 
 static int steady(runner *r);
 
+/* Whether Ctrl-C or SIGTERM came (then the reason in err, -1 to return). */
+static int interrupted(runner *r) {
+  char at[32];
+  double N;
+  if (!interrupt_caught())
+    return 0;
+  if (fw_get_cycles(r->c, &N) != FW_OK)
+    N = NAN; /* only for the message */
+  number_format_cycles(at, sizeof at, N);
+  snprintf(r->err, r->errlen, "interrupted by %s at N = %s",
+           interrupt_name(), at);
+  return 1;
+}
+
 /* Growing cycle blocks from the current N up to target; until_steady:
  * stop after the block in which the running-in was seen to end. */
 static int grow_to(runner *r, double target, int until_steady) {
@@ -481,7 +496,7 @@ static int grow_to(runner *r, double target, int until_steady) {
     double dN = fmax(1.0, cf->dN_ratio * N);
     dN = fmin(fmin(dN, cf->dN_max), fmin(target - N, 2.0 * r->dN_accepted));
     before = N;
-    if (step_block(r, dN) != 0)
+    if (interrupted(r) || step_block(r, dN) != 0)
       return -1;
     if (get_cycles(r, &N) != 0)
       return -1;
@@ -510,6 +525,8 @@ static int step_to(runner *r, double target, int until_steady) {
     return -1;
   while (N < target && !(until_steady && steady(r))) {
     double next = fmin(target, ladder_after(N));
+    if (interrupted(r))
+      return -1;
     if (r->cf->adaptive && until_steady) {
       int st = fw_advance_to_steady_state(r->c, next);
       double reached;
@@ -575,7 +592,7 @@ static int case_scalars(runner *r) {
 /* The whole run on a created case. */
 static int run_created(runner *r) {
   size_t k;
-  if (case_scalars(r) != 0 || make_csv_dir(r) != 0)
+  if (interrupted(r) || case_scalars(r) != 0 || make_csv_dir(r) != 0)
     return -1;
   if (record(r, RECORD_START) != 0)
     return -1;
@@ -603,7 +620,10 @@ static int run_created(runner *r) {
     r->res->rejections = (size_t)rejected;
   }
   if (r->cf->report_inf) {
-    int st = fw_advance(r->c, INFINITY);
+    int st;
+    if (interrupted(r))
+      return -1;
+    st = fw_advance(r->c, INFINITY);
     if (st != FW_OK)
       return case_error(r, st, "report entry inf");
     if (record(r, RECORD_INF) != 0)

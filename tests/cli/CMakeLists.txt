@@ -654,3 +654,18 @@ cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.c
   SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
   STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
+
+# Ctrl-C and SIGTERM during a run: status 130 and 143, no temporary file,
+# the profiles and the history up to the last report N kept.
+foreach(sig INT TERM)
+  if(sig STREQUAL INT)
+    set(status 130)
+  else()
+    set(status 143)
+  endif()
+  add_test(NAME cli.interrupt.${sig}
+    COMMAND sh ${DIR}/check_interrupt.sh ${CLI} ${DIR}/slow_growing.ini
+            ${WORK}/interrupt_${sig} ${sig} ${status})
+  set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endforeach()
