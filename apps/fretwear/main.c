@@ -28,6 +28,7 @@
 #include "keys.h"
 #include "option_nearest.h"
 #include "output.h"
+#include "output_clash.h"
 #include "plausibility.h"
 #include "number_format.h"
 #include "plot.h"
@@ -375,6 +376,27 @@ static void failed_outputs(const char *path, const case_file *cf,
   fprintf(stderr, " the table row\n");
 }
 
+/* The outputs of run, checked before the run: none the same file as
+ * another, each one writable (its temporary file made, the CSV directory
+ * made). */
+static int open_outputs(const char *path, const case_file *cf,
+                        run_outputs *o, const run_options *opt) {
+  char err[CLI_ERR_LEN] = "";
+  if (output_clash(cf, path, o->json, o->history, opt->csv_dir, err,
+                   sizeof err) != 0 ||
+      (o->json != NULL &&
+       out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
+      (o->history != NULL &&
+       out_open(&o->history_out, o->history, err, sizeof err) != 0) ||
+      (opt->csv_dir != NULL && out_make_dir(opt->csv_dir, err, sizeof err))) {
+    fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", path, err);
+    out_abort(&o->json_out);
+    out_abort(&o->history_out);
+    return EXIT_REFUSED;
+  }
+  return 0;
+}
+
 /* Read and run one case file; on failure print why and return nonzero.
  * Its warnings go to stderr as they come and, if warnings is not NULL, to
  * *warnings (warning_lines; free it). */
@@ -388,6 +410,10 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     *warnings = NULL;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    return EXIT_REFUSED;
+  }
+  if (o != NULL && open_outputs(path, cf, o, opt) != 0) {
+    case_file_free(cf);
     return EXIT_REFUSED;
   }
   if (warnings != NULL)
@@ -446,22 +472,6 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 
 static int is_help(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
-}
-
-static int open_outputs(const char *path, run_outputs *o,
-                        const run_options *opt) {
-  char err[CLI_ERR_LEN] = "";
-  if ((o->json != NULL &&
-       out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
-      (o->history != NULL &&
-       out_open(&o->history_out, o->history, err, sizeof err) != 0) ||
-      (opt->csv_dir != NULL && out_make_dir(opt->csv_dir, err, sizeof err))) {
-    fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", path, err);
-    out_abort(&o->json_out);
-    out_abort(&o->history_out);
-    return EXIT_REFUSED;
-  }
-  return 0;
 }
 
 static int finish_run(const char *path, run_outputs *o, case_file *cf,
@@ -539,8 +549,6 @@ static int cmd_run(int argc, char **argv) {
       strcmp(o.history, "-") == 0)
     return usage_error("--json - and --history - cannot both be stdout");
   opt.progress = forced ? 2 : isatty(2);
-  if (open_outputs(path, &o, &opt) != 0)
-    return EXIT_REFUSED;
   rc = run_file(path, &opt, &cf, &res, &warnings, &o);
   if (rc != 0) {
     out_abort(&o.json_out);

@@ -247,15 +247,19 @@ static void write_rows(runner *r, FILE *fp, size_t n, const double *x,
   }
 }
 
-/* DIR/<case>_N<N>.csv; DIR/<case>_steady.csv, DIR/<case>_inf.csv */
+int run_csv_path(const case_file *cf, const char *dir, record_kind kind,
+                 double N, char *path, size_t cap) {
+  int len = kind == RECORD_STEADY || kind == RECORD_INF
+                ? snprintf(path, cap, "%s/%s_%s.csv", dir, cf->name,
+                           run_record_kind_name(kind))
+                : snprintf(path, cap, "%s/%s_N%.0f.csv", dir, cf->name, N);
+  return len < 0 || (size_t)len >= cap ? -1 : 0;
+}
+
 static int csv_path(runner *r, const run_record *rec, char *path,
                     size_t cap) {
-  int len = rec->kind == RECORD_STEADY || rec->kind == RECORD_INF
-                ? snprintf(path, cap, "%s/%s_%s.csv", r->opt->csv_dir,
-                           r->cf->name, run_record_kind_name(rec->kind))
-                : snprintf(path, cap, "%s/%s_N%.0f.csv", r->opt->csv_dir,
-                           r->cf->name, rec->N);
-  if (len < 0 || (size_t)len >= cap) {
+  if (run_csv_path(r->cf, r->opt->csv_dir, rec->kind, rec->N, path, cap) !=
+      0) {
     snprintf(r->err, r->errlen, "CSV path too long in %s", r->opt->csv_dir);
     return -1;
   }

@@ -77,6 +77,11 @@ int run_no_wear(const case_file *cf);
 void run_no_wear_inf(const case_file *cf, const char *what,
                      const char *fix, char *err, size_t errlen);
 
+/* The profile CSV of a record of cf in dir: DIR/<case>_N<N>.csv,
+ * DIR/<case>_steady.csv, DIR/<case>_inf.csv. 0, or -1 if longer than cap. */
+int run_csv_path(const case_file *cf, const char *dir, record_kind kind,
+                 double N, char *path, size_t cap);
+
 void run_result_free(run_result *res);
 
 /* "start", "report", "steady" or "inf". */

@@ -339,6 +339,7 @@ cli_expect(json_dir_file 1 "run|${DIR}/small_nomu.ini|--json|${DIR}/small_g0.ini
 add_test(NAME cli.new_dirs
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
           -DPOINTS=${DIR}/cycle_points_si.csv -DWORKDIR=${WORK}/new_dirs
+          -DREFUSED=${DIR}/refused/typo_key.ini
           -P ${DIR}/check_new_dirs.cmake)
 set_tests_properties(cli.new_dirs PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
@@ -669,3 +670,14 @@ foreach(sig INT TERM)
   set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+
+# Two outputs of one run that would be the same file: refused before the
+# run, both named.
+cli_expect(clash.json_history 1
+  "run|${DIR}/small_si.ini|--json|${WORK}/clash/a.json|--history|${WORK}/clash/./a.json"
+  STDERR "--json ${WORK}/clash/a.json and --history ${WORK}/clash/./a.json are the same file: give them different names (nothing was run)")
+cli_expect(clash.csv_history 1
+  "run|${DIR}/small_si.ini|--csv-dir|${WORK}/clash|--history|${WORK}/clash/small_si_N100.csv"
+  STDERR "--history ${WORK}/clash/small_si_N100.csv and the profile CSV ${WORK}/clash/small_si_N100.csv of --csv-dir ${WORK}/clash are the same file")
+cli_expect(clash.case_file 1 "run|${DIR}/small_si.ini|--json|${DIR}/small_si.ini"
+  STDERR "the case file ${DIR}/small_si.ini and --json ${DIR}/small_si.ini are the same file")

@@ -27,3 +27,10 @@ file(GLOB_RECURSE left "${WORKDIR}/*tmp-*")
 if(left)
   message(FATAL_ERROR "temporary files left: ${left}")
 endif()
+# A case refused before it runs makes no directory.
+execute_process(COMMAND ${CLI} run ${REFUSED} --csv-dir ${WORKDIR}/r/csv
+                --json ${WORKDIR}/r/j/x.json
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT rc EQUAL 1 OR EXISTS "${WORKDIR}/r")
+  message(FATAL_ERROR "a refused case (status ${rc}) made ${WORKDIR}/r")
+endif()
