@@ -546,8 +546,12 @@ static int cmd_run(int argc, char **argv) {
   if (path == NULL)
     return usage_error("run needs a case file");
   if (o.json != NULL && o.history != NULL && strcmp(o.json, "-") == 0 &&
-      strcmp(o.history, "-") == 0)
-    return usage_error("--json - and --history - cannot both be stdout");
+      strcmp(o.history, "-") == 0) {
+    fprintf(stderr, "fretwear: run: --json - and --history -: only one "
+            "output can go to stdout (\"-\"); give the other a file name\n%s",
+            RUN_USAGE);
+    return EXIT_USAGE;
+  }
   opt.progress = forced ? 2 : isatty(2);
   rc = run_file(path, &opt, &cf, &res, &warnings, &o);
   if (rc != 0) {

@@ -224,7 +224,8 @@ cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
 cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"
   STDERR "--history needs a file name")
 cli_expect(usage.both_stdout 2 "run|${DIR}/small_g0.ini|--json|-|--history|-"
-  STDERR "cannot both be stdout")
+  STDERR "fretwear: run: --json - and --history -: only one output can go to stdout|give the other a file name|usage: fretwear run CASE.ini"
+  NOT_STDERR "fretwear table")
 cli_expect(usage.plot_none 2 "plot" STDERR "plot needs CSV files")
 cli_expect(plot_not_csv 1 "plot|${DIR}/small_g0.ini"
   STDERR "small_g0.ini: not a fretwear history CSV (--history) or profile CSV (--csv-dir)")
