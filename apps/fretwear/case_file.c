@@ -810,9 +810,41 @@ static int smooth_profile(parser *ps) {
   return rc == 0 ? 0 : -1;
 }
 
+/* The name of a length unit of [profile] from its factor to metres ("R"
+ * in dimensionless cases). */
+static const char *length_unit(const parser *ps, double scale) {
+  if (ps->cf->units != FW_UNITS_SI)
+    return "R";
+  return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
+}
+
+/* symmetrize = yes on a trace that does not reach across the pad (one
+ * side only: f does not rise on both sides of its lowest point): refused, as the fold about its
+ * middle would make a wrong pad. */
+static int half_trace(parser *ps) {
+  size_t lo, n = ps->px.n;
+  const char *xu = length_unit(ps, ps->x_scale);
+  const char *fu = length_unit(ps, ps->f_scale);
+  double xs = ps->x_scale, fs = ps->f_scale;
+  if (!ps->symmetrize || n < 5 || profile_looks_full(&ps->px, &ps->pf, &lo))
+    return 0;
+  snprintf(ps->err, ps->errlen, "[profile]%s%s: symmetrize = yes folds a "
+           "trace across the whole pad about its middle (x = %.6g %s), but "
+           "this one does not rise on both sides of its lowest point: f = "
+           "%.6g %s at x = %.6g %s, lowest %.6g %s at x = %.6g %s, %.6g %s at "
+           "x = %.6g %s. It looks truncated (one side of the pad only): "
+           "export the whole trace, or, for a trace that starts at the pad's "
+           "centre, leave out symmetrize",
+           ps->table_line ? " table = " : "", ps->table_line ? ps->table : "",
+           0.5 * (ps->px.v[0] + ps->px.v[n - 1]) / xs, xu, ps->pf.v[0] / fs,
+           fu, ps->px.v[0] / xs, xu, ps->pf.v[lo] / fs, fu, ps->px.v[lo] / xs,
+           xu, ps->pf.v[n - 1] / fs, fu, ps->px.v[n - 1] / xs, xu);
+  return -1;
+}
+
 /* symmetrize, smooth and monotone: the points made into a profile table. */
 static int fix_profile(parser *ps) {
-  if (full_trace(ps) != 0)
+  if (full_trace(ps) != 0 || half_trace(ps) != 0)
     return -1;
   if (ps->symmetrize) {
     long bad = profile_symmetrize(&ps->px, &ps->pf, &ps->plines);
