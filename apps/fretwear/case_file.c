@@ -818,27 +818,34 @@ static const char *length_unit(const parser *ps, double scale) {
   return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
 }
 
-/* symmetrize = yes on a trace that does not reach across the pad (one
- * side only: f does not rise on both sides of its lowest point): refused, as the fold about its
- * middle would make a wrong pad. */
+/* symmetrize = yes folds a trace about its middle: one that stops inside
+ * the pad (an end hardly above the middle, below HALF_TRACE_RISE of the
+ * other end's rise) would fold into a different pad, and is refused. */
+#define HALF_TRACE_RISE 0.1
 static int half_trace(parser *ps) {
-  size_t lo, n = ps->px.n;
+  size_t n = ps->px.n, k, low;
   const char *xu = length_unit(ps, ps->x_scale);
   const char *fu = length_unit(ps, ps->f_scale);
-  double xs = ps->x_scale, fs = ps->f_scale;
-  if (!ps->symmetrize || n < 5 || profile_looks_full(&ps->px, &ps->pf, &lo))
+  double xs = ps->x_scale, fs = ps->f_scale, mid;
+  if (!ps->symmetrize || n < 5)
     return 0;
+  for (k = 1; k < n; k++)
+    if (!(ps->px.v[k] > ps->px.v[k - 1]))
+      return 0; /* refused by profile_symmetrize, with the point */
+  if (!(profile_end_rise(&ps->px, &ps->pf, &mid) < HALF_TRACE_RISE))
+    return 0;
+  low = ps->pf.v[0] < ps->pf.v[n - 1] ? 0 : n - 1;
   snprintf(ps->err, ps->errlen, "[profile]%s%s: symmetrize = yes folds a "
-           "trace across the whole pad about its middle (x = %.6g %s), but "
-           "this one does not rise on both sides of its lowest point: f = "
-           "%.6g %s at x = %.6g %s, lowest %.6g %s at x = %.6g %s, %.6g %s at "
-           "x = %.6g %s. It looks truncated (one side of the pad only): "
-           "export the whole trace, or, for a trace that starts at the pad's "
-           "centre, leave out symmetrize",
+           "trace across the whole pad about its middle, but this one rises "
+           "at one end only: f = %.6g %s at x = %.6g %s (an end), %.6g %s at "
+           "x = %.6g %s (the middle), %.6g %s at x = %.6g %s (the other "
+           "end). It looks truncated (it stops inside the pad): export the "
+           "trace from edge to edge, or, for a trace that starts at the "
+           "pad's centre, leave out symmetrize",
            ps->table_line ? " table = " : "", ps->table_line ? ps->table : "",
-           0.5 * (ps->px.v[0] + ps->px.v[n - 1]) / xs, xu, ps->pf.v[0] / fs,
-           fu, ps->px.v[0] / xs, xu, ps->pf.v[lo] / fs, fu, ps->px.v[lo] / xs,
-           xu, ps->pf.v[n - 1] / fs, fu, ps->px.v[n - 1] / xs, xu);
+           ps->pf.v[low] / fs, fu, ps->px.v[low] / xs, xu, mid / fs, fu,
+           0.5 * (ps->px.v[0] + ps->px.v[n - 1]) / xs, xu,
+           ps->pf.v[n - 1 - low] / fs, fu, ps->px.v[n - 1 - low] / xs, xu);
   return -1;
 }
 

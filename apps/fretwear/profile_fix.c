@@ -70,6 +70,16 @@ long profile_symmetrize(number_list *x, number_list *f, number_list *lines) {
   return 0;
 }
 
+double profile_end_rise(const number_list *x, const number_list *f,
+                        double *mid) {
+  size_t n = x->n;
+  double hi, lo;
+  *mid = interp(x->v, f->v, n, 0.5 * (x->v[0] + x->v[n - 1]));
+  hi = fmax(f->v[0], f->v[n - 1]) - *mid;
+  lo = fmin(f->v[0], f->v[n - 1]) - *mid;
+  return hi > 0 ? lo / hi : 1.0;
+}
+
 int profile_looks_full(const number_list *x, const number_list *f,
                        size_t *lowest) {
   size_t n = f->n, lo = 0, k;

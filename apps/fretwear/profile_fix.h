@@ -18,6 +18,14 @@
  * when point k + 1 (counted from 1) has an x not above the one before. */
 long profile_symmetrize(number_list *x, number_list *f, number_list *lines);
 
+/* How far the lower end of the trace x, f (x increasing, at least 2
+ * points) rises above the middle of its x range, as a fraction of the
+ * higher end's rise (1 if neither end is above the middle): near 1 for a
+ * trace across the whole pad, near 0 (or below) for one that stops inside
+ * the pad. *mid gets f at the middle. */
+double profile_end_rise(const number_list *x, const number_list *f,
+                        double *mid);
+
 /* Whether the trace x, f (x increasing) looks like one across the whole
  * pad: f falls from its first point to a minimum inside the x range (not
  * in its first or last 5 %) and rises again, both ends more than a quarter of f's range

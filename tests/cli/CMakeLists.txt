@@ -684,4 +684,4 @@ cli_expect(clash.case_file 1 "run|${DIR}/small_si.ini|--json|${DIR}/small_si.ini
   STDERR "the case file ${DIR}/small_si.ini and --json ${DIR}/small_si.ini are the same file")
 
 # symmetrize = yes on a trace of one side of the pad only: refused.
-cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes folds a trace across the whole pad about its middle (x = -2 mm), but this one does not rise on both sides of its lowest point: f = 11.2 um at x = -3.2 mm, lowest -2 um at x = -2.1 mm, -0.8 um at x = -0.8 mm. It looks truncated (one side of the pad only): export the whole trace, or, for a trace that starts at the pad's centre, leave out symmetrize")
+cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes folds a trace across the whole pad about its middle, but this one rises at one end only: f = -0.8 um at x = -0.8 mm (an end), -2 um at x = -2 mm (the middle), 11.2 um at x = -3.2 mm (the other end). It looks truncated (it stops inside the pad): export the trace from edge to edge, or, for a trace that starts at the pad's centre, leave out symmetrize")
