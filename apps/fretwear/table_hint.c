@@ -66,16 +66,17 @@ static void prepend(char *msg, size_t cap, const char *text) {
   memcpy(msg, text, lt);
 }
 
-/* "12.5 mm = 0.0125 m" in an SI case whose x is in mm; "0.0125 m"; "0.3 R". */
-static void length(const case_file *cf, double x, char *buf, size_t cap) {
-  const case_table *t = &cf->table;
+/* "12.5 mm = 0.0125 m" for a length in m of a column in the unit scale
+ * (x_scale or f_scale) other than m; "0.0125 m"; "0.3 R". */
+static void length(const case_file *cf, double x, double scale, char *buf,
+                   size_t cap) {
   if (cf->units != FW_UNITS_SI)
-    snprintf(buf, cap, "%.3g R", x);
-  else if (t->x_scale != 1.0)
-    snprintf(buf, cap, "%.3g %s = %.3g m", x / t->x_scale,
-             UNIT_NAME[unit_of(t->x_scale)], x);
+    snprintf(buf, cap, "%.4g R", x);
+  else if (scale != 1.0)
+    snprintf(buf, cap, "%.4g %s = %.4g m", x / scale,
+             UNIT_NAME[unit_of(scale)], x);
   else
-    snprintf(buf, cap, "%.3g m", x);
+    snprintf(buf, cap, "%.4g m", x);
 }
 
 /* The refusal of a table that ends before the contact does: said first
@@ -90,9 +91,9 @@ static int truncated(const case_file *cf, char *msg, size_t cap) {
       sscanf(at, "the profile table ends at x = %lf, the case needs it to "
                  "x = %lf (1.05 a_inf; a_inf = %lf)", &end, &need, &a_inf) != 3)
     return 0;
-  length(cf, end, e, sizeof e);
-  length(cf, need, n, sizeof n);
-  length(cf, a_inf, a, sizeof a);
+  length(cf, end, cf->table.x_scale, e, sizeof e);
+  length(cf, need, cf->table.x_scale, n, sizeof n);
+  length(cf, a_inf, cf->table.x_scale, a, sizeof a);
   snprintf(text, sizeof text, "the table may be truncated, or only a part "
            "of the trace: it ends at x = %s from its centre, and the case "
            "needs x up to %s (1.05 a_inf; the contact's final half-width "
@@ -110,38 +111,50 @@ static int truncated(const case_file *cf, char *msg, size_t cap) {
 void table_hint(const case_file *cf, char *msg, size_t cap) {
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
-  const char *len = si ? " m" : " R";
-  char text[CLI_ERR_LEN];
+  char text[CLI_ERR_LEN], x_max[64], f_rise[64], step[64];
   if (!cf->profile_table) return;
   replace(msg, cap, "the rounded edge a(0) - d", "the stretch from the end of "
           "the table's flat centre to a(0) is");
   replace(msg, cap, " (a larger P or a smaller d widens it)",
           " (a larger P widens it)");
   if (t->monotone && (strncmp(msg, "the stepping", 12) == 0 ||
-                      strstr(msg, "even blocks of") != NULL)) {
-    /* the stepping gave up on the staircase of an isotonic fit */
+                      strstr(msg, "even blocks of") != NULL ||
+                      strstr(msg, "the initial contact") != NULL)) {
+    /* the stepping, or the contact at N = 0, gave up on the staircase of
+     * an isotonic fit (more nodes resolve the steps no better) */
+    replace(msg, cap, "; try more nodes", "");
+    length(cf, t->monotone_step, t->f_scale, step, sizeof step);
     if (t->smooth > 0)
       snprintf(text, sizeof text, "; the trace was filtered with smooth = "
-               "%g and made non-decreasing (steps up to %.3g%s): a longer "
+               "%g and made non-decreasing (steps up to %s): a longer "
                "cutoff (smooth in [profile]) rounds the steps more",
-               t->smooth, t->monotone_step, len);
+               t->smooth, step);
     else
       snprintf(text, sizeof text, "; monotone = yes made the noise of the "
-               "trace into steps (up to %.3g%s), which the stepping cannot "
-               "follow: filter the trace with smooth = CUTOFF in [profile], "
-               "the cutoff wavelength in the unit of x, e.g. 10 to 30 times "
-               "the spacing of the points (here %.3g%s: smooth = %.2g)",
-               t->monotone_step, len, t->spacing,
+               "trace into steps (up to %s), which the %s cannot follow: "
+               "filter the trace with smooth = CUTOFF in [profile], the "
+               "cutoff wavelength in the unit of x, e.g. 10 to 30 times the "
+               "spacing of the points (here %.3g%s: smooth = %.2g)", step,
+               strstr(msg, "the initial contact") != NULL
+                   ? "contact solution at N = 0" : "stepping",
+               t->spacing,
                si ? (t->x_scale == 1.0 ? " m" : t->x_scale == 1e-3 ? " mm"
                                                                   : " um")
                   : " R",
                25 * t->spacing);
     append(msg, cap, text);
   }
-  snprintf(text, sizeof text, "; the profile table spans x = 0 to %.4g%s "
-           "and f = 0 to %.4g%s above its centre, flat (f = f(0)) up to "
-           "x = %.4g%s", t->x_max, len, t->f_rise, len, t->x_flat, len);
+  length(cf, t->x_max, t->x_scale, x_max, sizeof x_max);
+  length(cf, t->f_rise, t->f_scale, f_rise, sizeof f_rise);
+  snprintf(text, sizeof text, "; the profile table spans x = 0 to %s and "
+           "f = 0 to %s above its centre", x_max, f_rise);
   append(msg, cap, text);
+  if (t->x_flat > 0 && !t->monotone && !(t->smooth > 0)) {
+    /* a table as given (a fit's first step is no flat) */
+    length(cf, t->x_flat, t->x_scale, x_max, sizeof x_max);
+    snprintf(text, sizeof text, ", flat (f = f(0)) up to x = %s", x_max);
+    append(msg, cap, text);
+  }
   if (truncated(cf, msg, cap))
     return;
   if (table_unit_fix(cf, 0, text, sizeof text)) {

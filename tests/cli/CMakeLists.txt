@@ -136,7 +136,7 @@ cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table:
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
   STDERR "the stretch from the end of the table's flat centre to a(0) is|(a larger P widens it)|the profile table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 m|for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
 cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
-  STDERR "the profile table spans x = 0 to 0.0032 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 0.002 m|for the size of a contact pad, f looks like um (write f_unit = um) in [profile]")
+  STDERR "the profile table spans x = 0 to 3.2 mm = 0.0032 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 mm = 0.002 m|for the size of a contact pad, f looks like um (write f_unit = um) in [profile]")
 # Measured traces: refused with the way out named, and with symmetrize or
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
@@ -466,10 +466,15 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 1.08e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+# ...already at N = 0 on a finer noisy trace (more nodes do not help: not
+# suggested), the numbers in the file's units.
+cli_expect(refused.table_staircase0 1 "run|${DIR}/refused/table_staircase0.ini"
+  STDERR "Newton did not converge in 40 iterations (dN = 0): the initial contact; monotone = yes made the noise of the trace into steps (up to 0.1113 um = 1.113e-07 m), which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.005 mm: smooth = 0.12); the profile table spans x = 0 to 2 mm = 0.002 m and f = 0 to 12.63 um = 1.263e-05 m above its centre"
+  NOT_STDERR "try more nodes|flat (f = f(0))")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
-  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.7 mm = 0.0287 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
+  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
   NOT_STDERR "looks like")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
