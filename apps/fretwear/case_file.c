@@ -742,8 +742,50 @@ static void scale(number_list *l, double factor) {
 
 /* The library refused the points: its message, with the file line of the
  * point it names ("point K", counted from 1) when they come from a file. */
+/* The name of a length unit of [profile] from its factor to metres ("R"
+ * in dimensionless cases). */
+static const char *length_unit(const parser *ps, double scale) {
+  if (ps->cf->units != FW_UNITS_SI)
+    return "R";
+  return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
+}
+
+/* The library's "point K has f = A, below f = B of point J" (%.4g) with
+ * as many digits as show A below B, in the unit of f (and m), into buf;
+ * msg itself if it says something else. */
+static const char *decrease_digits(const parser *ps, const char *msg,
+                                   char *buf, size_t cap) {
+  const char *at = strstr(msg, "point "), *rest;
+  const char *fu = length_unit(ps, ps->f_scale);
+  unsigned long k, j;
+  double a, b;
+  int digits = 4, len;
+  if (at == NULL ||
+      sscanf(at, "point %lu has f = %*g, below f = %*g of point %lu%n", &k, &j,
+             &len) != 2 ||
+      k < 1 || k > ps->pf.n || j < 1 || j > ps->pf.n)
+    return msg;
+  rest = at + len;
+  a = ps->pf.v[k - 1] / ps->f_scale;
+  b = ps->pf.v[j - 1] / ps->f_scale;
+  while (digits < 17) {
+    char ta[32], tb[32];
+    snprintf(ta, sizeof ta, "%.*g", digits, a);
+    snprintf(tb, sizeof tb, "%.*g", digits, b);
+    if (strcmp(ta, tb) != 0)
+      break;
+    digits++;
+  }
+  snprintf(buf, cap, "%.*spoint %lu has f = %.*g %s, below f = %.*g %s of "
+           "point %lu%s", (int)(at - msg), msg, k, digits, a, fu, digits, b,
+           fu, j, rest);
+  return buf;
+}
+
 static void profile_refused(parser *ps) {
-  const char *msg = fw_params_errmsg(ps->cf->prm);
+  char exact[CLI_ERR_LEN];
+  const char *msg = decrease_digits(ps, fw_params_errmsg(ps->cf->prm), exact,
+                                    sizeof exact);
   const char *at = strstr(msg, "point ");
   const char *way_out = "";
   char constant[160];
@@ -808,14 +850,6 @@ static int smooth_profile(parser *ps) {
              "to 30 times the spacing", ps->smooth_line, ps->smooth,
              ps->cf->table.spacing);
   return rc == 0 ? 0 : -1;
-}
-
-/* The name of a length unit of [profile] from its factor to metres ("R"
- * in dimensionless cases). */
-static const char *length_unit(const parser *ps, double scale) {
-  if (ps->cf->units != FW_UNITS_SI)
-    return "R";
-  return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
 }
 
 /* symmetrize = yes folds a trace about its middle: one that stops inside

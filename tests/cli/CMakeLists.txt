@@ -140,7 +140,7 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # Measured traces: refused with the way out named, and with symmetrize or
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
-cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -3e-07, below f = 3e-07 of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
@@ -690,3 +690,6 @@ cli_expect(clash.case_file 1 "run|${DIR}/small_si.ini|--json|${DIR}/small_si.ini
 
 # symmetrize = yes on a trace of one side of the pad only: refused.
 cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes folds a trace across the whole pad about its middle, but this one rises at one end only: f = -0.8 um at x = -0.8 mm (an end), -2 um at x = -2 mm (the middle), 11.2 um at x = -3.2 mm (the other end). It looks truncated (it stops inside the pad): export the trace from edge to edge, or, for a trace that starts at the pad's centre, leave out symmetrize")
+
+# A fall in the 8th digit: as many digits as show it.
+cli_refused(table_close "[profile] table = table_close.txt, line 6: profile table: point 5 has f = 4.2 um, below f = 4.2000001 um of point 4 (f must not decrease from the centre outwards); a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
