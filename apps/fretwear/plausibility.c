@@ -32,6 +32,7 @@
 #define D_OVER_R 10.0
 #define A0_MAX 0.1
 #define Q_OVER_MU_P_MIN 0.01
+#define MU_MAX 2.0 /* friction coefficients of metals: 0.1 to 1.5 */
 #define LIGHT_OVER_E 1e-5
 #define E_MIN 1e8
 #define E_MAX 1.2e12
@@ -131,6 +132,18 @@ static void warn_coarse_mesh(const char *path, const case_file *cf,
   warn(fp, path, case_file_key_line(cf, "solver", "nodes"), what);
 }
 
+/* mu above MU_MAX, likely a percentage: said in text, with its line. */
+static int mu_percent(const case_file *cf, char *text, size_t cap,
+                      int *line) {
+  double mu = input(cf, "mu", line);
+  if (!(mu > MU_MAX))
+    return 0;
+  snprintf(text, cap, "mu = %g is above %g, more than the friction "
+           "coefficient of any metal pair (0.1 to 1.5): if it is a "
+           "percentage, write mu = %g", mu, MU_MAX, mu / 100.0);
+  return 1;
+}
+
 void plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp) {
   char what[CLI_ERR_LEN];
@@ -138,6 +151,8 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
   double v;
   warn_third_body(path, cf, fp);
   warn_coarse_mesh(path, cf, fp);
+  if (mu_percent(cf, what, sizeof what, &line))
+    warn(fp, path, line, what);
   if (cf->units != FW_UNITS_SI)
     return;
   if (!cf->profile_table) {
@@ -154,7 +169,8 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
   int q_line = 0, mu_line = 0, p_line = 0;
   double Q = input(cf, "Q_star", &q_line), mu = input(cf, "mu", &mu_line),
          P = input(cf, "P", &p_line);
-  if (Q > 0 && mu > 0 && P > 0 && Q / (mu * P) < Q_OVER_MU_P_MIN) {
+  if (Q > 0 && mu > 0 && mu <= MU_MAX && P > 0 &&
+      Q / (mu * P) < Q_OVER_MU_P_MIN) {
     snprintf(what, sizeof what, "Q*/(mu P) = %.2g is tiny: a thin slip zone "
              "that hardly wears; if Q_star is in N/mm, it is Q_star = %g "
              "(N per metre of contact length, like P = %g N/m)",
@@ -210,8 +226,9 @@ static void warn_load(const char *path, const case_file *cf, double a0,
                "d = %g)", d, d * 1e-3);
     snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
              "above 0.1 m, wider than any contact pad: check the units of "
-             "R (m)%s and of P (N per metre of contact length, P = %g N/m)",
-             a0, d_mm, P);
+             "%s%s and of P (N per metre of contact length, P = %g N/m)",
+             a0, cf->profile_table ? "the table (x_unit and f_unit in "
+             "[profile]: m unless given)" : "R (m)", d_mm, P);
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
     int q_line = 0;
@@ -362,6 +379,12 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
   mu = input(cf, "mu", &mu_line);
   if (isnan(P))
     return;
+  if (mu_percent(cf, fix, sizeof fix, &mu_line)) {
+    snprintf(text, sizeof text, "line %d: %s, which would explain this: ",
+             mu_line, fix);
+    prepend(msg, cap, text);
+    return;
+  }
   if (Q > 0 && mu > 0 && Q / (mu * P) < Q_OVER_MU_P_MIN) {
     snprintf(text, sizeof text, "Q*/(mu P) = %.2g is tiny, a thin slip "
              "zone: check the unit of Q_star (line %d), N per metre of "

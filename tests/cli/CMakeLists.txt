@@ -693,3 +693,13 @@ cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes
 
 # A fall in the 8th digit: as many digits as show it.
 cli_refused(table_close "[profile] table = table_close.txt, line 6: profile table: point 5 has f = 4.2 um, below f = 4.2000001 um of point 4 (f must not decrease from the centre outwards); a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+
+# mu as a percentage: said before the run, and first in the refusal it
+# causes (ahead of any hint on Q_star's unit).
+cli_expect(slip.mu_percent 1 "run|${DIR}/slips/mu_percent.ini"
+  STDERR "warning: line 9: mu = 50 is above 2, more than the friction coefficient of any metal pair (0.1 to 1.5): if it is a percentage, write mu = 0.5|mu_percent.ini: line 9: mu = 50 is above 2, |write mu = 0.5, which would explain this: line 16: nodes = 60 is too few"
+  NOT_STDERR "Q*/(mu P)")
+# A table case's contact metres wide names the table's units, not R.
+cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
+  STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
+  NOT_STDERR "units of R")
