@@ -31,6 +31,11 @@
 #define PROGRESS_EVERY_S 0.2
 /* Outside the contact, sigma_xx is written up to this multiple of a(N). */
 #define SIGMA_REACH 1.5
+/* The slip zone [c*, a] of a profile CSV gets at least this many
+ * intervals (its ends c* and a among the points). */
+#define SLIP_POINTS 50
+/* The wear-scar width: where w is at least this fraction of its maximum. */
+#define SCAR_FRACTION 0.01
 /* Stretches of stepping end on N = 10^(k / LADDER_PER_DECADE). */
 #define LADDER_PER_DECADE 2.0
 /* Report entry steady gives up beyond this N. */
@@ -173,9 +178,44 @@ static int mirror_points(runner *r, double **xs, size_t *n) {
   return 0;
 }
 
-/* The points of the profile CSV at the current state. */
+static int compare_doubles(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* SLIP_POINTS + 1 points from c* to a (without c* itself when
+ * with_cstar is 0: p_inf is unbounded there) added to the points *xs,
+ * which are then sorted, each once. */
+static int add_slip_points(runner *r, double a, int with_cstar, double **xs,
+                           size_t *n) {
+  double cs = r->res->c_star, *x;
+  size_t k, m = 0;
+  if (!(cs < a))
+    return 0;
+  x = realloc(*xs, (*n + SLIP_POINTS + 1) * sizeof *x);
+  if (x == NULL) {
+    free(*xs);
+    *xs = NULL;
+    return out_of_memory(r);
+  }
+  for (k = with_cstar ? 0 : 1; k <= SLIP_POINTS; k++)
+    x[*n + m++] = k == SLIP_POINTS
+                      ? a
+                      : cs + (a - cs) * (double)k / (double)SLIP_POINTS;
+  *n += m;
+  qsort(x, *n, sizeof *x, compare_doubles);
+  for (k = 0, m = 0; k < *n; k++)
+    if (m == 0 || x[k] != x[m - 1])
+      x[m++] = x[k];
+  *n = m;
+  *xs = x;
+  return 0;
+}
+
+/* The points of the profile CSV at the current state: the mesh nodes and
+ * the slip zone's points. */
 static int profile_points(runner *r, double a, double **xs, size_t *n) {
-  if (node_points(r, a, xs, n) != 0)
+  if (node_points(r, a, xs, n) != 0 || add_slip_points(r, a, 1, xs, n) != 0)
     return -1;
   if (r->cf->has_mu && mirror_points(r, xs, n) != 0) {
     free(*xs);
@@ -276,22 +316,30 @@ static int write_csv_file(runner *r, const char *path, size_t n,
   return out_commit(&o, r->err, r->errlen);
 }
 
-/* The wear-scar depth (max w) and width (2 x the largest x with w > 0)
- * from w at the points 0 <= x <= a(N) (the contact: nothing wears outside
- * it). */
+/* The wear-scar depth (max w) and width: 2 x the largest x where w is
+ * SCAR_FRACTION of its maximum or more (interpolated linearly between the
+ * points), from w at the points 0 <= x <= a(N) (the contact: nothing
+ * wears outside it). */
 static void scar(run_record *rec, size_t n, const double *x,
                  const double *w) {
-  size_t i;
+  double level;
+  size_t i, last = n;
   rec->wear_depth = 0.0;
   rec->scar_width = 0.0;
-  for (i = 0; i < n; i++) {
-    if (x[i] < 0 || x[i] > rec->a)
-      continue;
-    if (w[i] > rec->wear_depth)
+  for (i = 0; i < n; i++)
+    if (x[i] >= 0 && x[i] <= rec->a && w[i] > rec->wear_depth)
       rec->wear_depth = w[i];
-    if (w[i] > 0 && 2.0 * x[i] > rec->scar_width)
-      rec->scar_width = 2.0 * x[i];
-  }
+  if (!(rec->wear_depth > 0))
+    return;
+  level = SCAR_FRACTION * rec->wear_depth;
+  for (i = 0; i < n; i++)
+    if (x[i] >= 0 && x[i] <= rec->a && w[i] >= level)
+      last = i;
+  rec->scar_width = 2.0 * x[last];
+  if (last + 1 < n && x[last + 1] <= rec->a && w[last + 1] < level)
+    rec->scar_width = 2.0 * (x[last] + (x[last + 1] - x[last]) *
+                                           (w[last] - level) /
+                                           (w[last] - w[last + 1]));
 }
 
 /* At N = infinity: points over [0, a_inf] as many as the mesh has nodes,
@@ -314,7 +362,7 @@ static int asymptote_points(runner *r, double **xs, size_t *n) {
                                 (double)(extra * extra));
   *xs = x;
   *n = count;
-  return 0;
+  return add_slip_points(r, a, 0, xs, n);
 }
 
 /* The points of the profile at the current state. */
