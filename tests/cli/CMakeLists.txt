@@ -703,3 +703,10 @@ cli_expect(slip.mu_percent 1 "run|${DIR}/slips/mu_percent.ini"
 cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
   STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
   NOT_STDERR "units of R")
+
+# Profile CSVs: 50 points or more in the slip zone, c* and a among them.
+add_test(NAME cli.slip_points
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
+          -DWORKDIR=${WORK}/slip_points -P ${DIR}/check_slip_points.cmake)
+set_tests_properties(cli.slip_points PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
