@@ -81,17 +81,40 @@ int number_list_append(number_list *l, const char *text, char *err,
   }
 }
 
-/* Cut line into fields: at semicolons if it has one (a European CSV
- * export, whose numbers have decimal commas), else at commas if it has one
- * (blanks around the fields are trimmed later), else at runs of blanks and
- * tabs. Returns the number of fields (at most cap); field k is
- * [start[k], start[k] + len[k]). */
+/* Whether every comma of line is between two digits (0,01): commas that
+ * can only be decimal commas. */
+static int commas_decimal(const char *line) {
+  const char *p;
+  for (p = strchr(line, ','); p != NULL; p = strchr(p + 1, ','))
+    if (!(p > line && isdigit((unsigned char)p[-1]) &&
+          isdigit((unsigned char)p[1])))
+      return 0;
+  return 1;
+}
+
+/* The separators of line's fields: semicolons if it has one (a European
+ * CSV export, whose numbers have decimal commas); tabs and blanks if it
+ * has a tab and its commas can only be decimal commas (a European
+ * tab-separated export); else commas if it has one (blanks around the
+ * fields are trimmed later); else runs of blanks and tabs. *decimal: the
+ * commas are decimal commas. */
+static const char *separators(const char *line, int *decimal) {
+  *decimal = 1;
+  if (strchr(line, ';') != NULL)
+    return ";\r\n";
+  if (strchr(line, '\t') != NULL && commas_decimal(line))
+    return " \t\r\n";
+  *decimal = 0;
+  return strchr(line, ',') != NULL ? ",\r\n" : " \t\r\n";
+}
+
+/* Cut line into fields at its separators. Returns the number of fields (at
+ * most cap); field k is [start[k], start[k] + len[k]). */
 static size_t split_fields(const char *line, const char **start, size_t *len,
                            size_t cap) {
   const char *p = line;
-  const char *seps = strchr(line, ';') != NULL   ? ";\r\n"
-                     : strchr(line, ',') != NULL ? ",\r\n"
-                                                 : " \t\r\n";
+  int decimal;
+  const char *seps = separators(line, &decimal);
   size_t n = 0;
   if (seps[0] == ' ')
     p += strspn(p, " \t");
@@ -162,8 +185,9 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
   const char *start[64];
   size_t len[64], n = split_fields(line, start, len, 64);
   int need = col_x > col_f ? col_x : col_f, j;
-  int semicolons = strchr(line, ';') != NULL;
+  int decimal;
   char tok[64];
+  separators(line, &decimal);
   if (n < (size_t)need) {
     snprintf(err, errlen, "%zu column%s, column %d is needed (columns are "
              "separated by commas, semicolons, tabs or blanks)", n, n == 1 ? "" : "s",
@@ -175,8 +199,8 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
     const char *field = start[col - 1], *why;
     char comma[64];
     size_t k, l = len[col - 1];
-    if (semicolons && l < sizeof comma) {
-      /* decimal commas in a ';'-separated file: 0,01 is 0.01 */
+    if (decimal && l < sizeof comma) {
+      /* decimal commas in a ';'- or tab-separated file: 0,01 is 0.01 */
       for (k = 0; k < l; k++)
         comma[k] = field[k] == ',' ? '.' : field[k];
       field = comma;
@@ -188,8 +212,8 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
       snprintf(err, errlen, "column %d ('%.90s'): %s%s", col, shown, why,
                decimal_comma(line) ? " (the numbers seem to have decimal "
                "commas, as 3,217: write decimal points, 3.217; columns are "
-               "separated by commas, tabs or blanks, or by semicolons with "
-               "decimal commas)" : "");
+               "separated by commas, tabs or blanks, or by semicolons or tabs "
+               "with decimal commas)" : "");
       return -1;
     }
   }

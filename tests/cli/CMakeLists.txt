@@ -145,7 +145,7 @@ cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: 
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one: each row equal to the first
@@ -319,8 +319,8 @@ add_test(NAME cli.stress.points_semicolon
           -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
 set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
-cli_expect(refused.table_comma_tab 1 "run|${DIR}/refused/table_comma.ini"
-  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000<tab>0'): not a number")
+cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
+  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0'): not a number|or by semicolons or tabs with decimal commas")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
