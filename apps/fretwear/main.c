@@ -100,8 +100,11 @@ static const char TABLE_HELP[] =
     "  N_steady, a(steady), (1-gamma)W(steady)  with report entry steady\n"
     "  a_inf, (1-gamma)W_inf  the asymptotic state (N -> infinity)\n"
     "  err a, err (1-gamma)W  the largest error estimates over the reports\n"
-    "  units           lengths and W, which errors the err columns hold,\n"
-    "                  nodes = auto's n\n"
+    "  units           the units of lengths and W; which errors the err\n"
+    "                  columns hold: \"stepping only, n = 200\" (the\n"
+    "                  stepping's estimate, an upper one, often 10 to 200 x\n"
+    "                  its true error, without the mesh's at n nodes) or\n"
+    "                  \"stepping + mesh\" (mesh_error = yes); nodes = auto's n\n"
     "Under the table, \"warnings:\", one line per warning of a case (as on\n"
     "stderr): - CASE: line L: what.\n"
     "Units (SI cases): lengths in m; W in m^2 (volume per metre of contact\n"
@@ -246,16 +249,11 @@ static void print_row(const case_file *cf, const run_result *res,
   }
   printf(" %#.5g | %#.5g | %.1e | %.1e | %s, ", res->a_inf,
          res->W_removed_inf, max_error(cf, res, 0), max_error(cf, res, 2),
-         cf->units == FW_UNITS_SI
-             ? "lengths m, W m^2 (volume per metre of contact length, one "
-               "side: m^3/m)"
-             : "lengths R, W R^2");
+         cf->units == FW_UNITS_SI ? "lengths m, W m^2" : "lengths R, W R^2");
   if (cf->mesh_error)
-    printf("err of stepping and mesh");
+    printf("err: stepping + mesh");
   else
-    printf("err of the stepping only, an upper estimate (often 10 to 200 x "
-           "the true stepping error), not the mesh's at n = %.0f: "
-           "mesh_error = yes adds it", res->nodes);
+    printf("err: stepping only, n = %.0f", res->nodes);
   if (cf->nodes_auto) {
     char label[32];
     number_format_cycles(label, sizeof label, auto_N(cf));

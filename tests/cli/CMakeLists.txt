@@ -168,9 +168,9 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2 (volume per metre of contact length, one side: m^3/m), err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
-| lengths R, W R^2, err of the stepping only, an upper estimate (often 10 to 200 x the true stepping error), not the mesh's at n = 60: mesh_error = yes adds it ||\
-| lengths R, W R^2, err of stepping and mesh |")
+| lengths m, W m^2, err: stepping only, n = 60 ||\
+| lengths R, W R^2, err: stepping only, n = 60 ||\
+| lengths R, W R^2, err: stepping + mesh |")
 # Warnings also under the table (case and line) and in the JSON, not only
 # on stderr; none: no list, an empty array.
 cli_expect(table_warnings 0 "table|${DIR}/small_si.ini|${DIR}/slips/R_mm.ini"
@@ -186,7 +186,7 @@ cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
   STDOUT "\"report\":\t{|\"value\":\t[100, 1000, 10000, 100000, \"steady\", \"inf\"],|\"unit\":\t\"cycles\"")
 # nodes = auto says the n it chose, on stderr and in the units cell.
 cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
-  STDOUT "err of stepping and mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
+  STDOUT "err: stepping + mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
   STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
