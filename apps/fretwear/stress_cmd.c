@@ -532,6 +532,17 @@ static void cell(FILE *fp, unsigned which, unsigned bit, double v) {
   if (which & bit) put_number(fp, v);
 }
 
+/* A critical plane's angle within this many degrees below 180 is written
+ * as 0, the same plane, so that one plane has one angle. */
+#define ANGLE_WRAP_DEG 1e-3
+
+/* theta in [0, 180): theta and theta - 180 are one plane. */
+static double plane_angle(double theta) {
+  theta = fmod(theta, 180.0);
+  if (theta < 0) theta += 180.0;
+  return theta > 180.0 - ANGLE_WRAP_DEG ? 0.0 : theta;
+}
+
 int cmd_fatigue(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
@@ -578,8 +589,8 @@ int cmd_fatigue(int argc, char **argv) {
       put_number(fp, r.x[i]);
       fputc(',', fp);
       put_number(fp, r.z[i]);
-      for (int q = 0; q < 6; q++)
-        cell(fp, which, bits[q / 2], v[q]);
+      for (int q = 0; q < 6; q++) /* values and angles in turn */
+        cell(fp, which, bits[q / 2], q % 2 ? plane_angle(v[q]) : v[q]);
       fputc(',', fp);
       if (r.z[i] == 0) /* Ruiz's F2 is a surface quantity */
         put_number(fp, ruiz[is++]);

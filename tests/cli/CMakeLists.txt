@@ -710,3 +710,10 @@ add_test(NAME cli.slip_points
           -DWORKDIR=${WORK}/slip_points -P ${DIR}/check_slip_points.cmake)
 set_tests_properties(cli.slip_points PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
+# A critical plane found just below 180 degrees is written as 0 degrees,
+# the same plane.
+cli_expect(fatigue.angle_wrap 0
+  "fatigue|${DIR}/fatigue_wrap.ini|--N|1e6|--points|${DIR}/wrap_points.csv|--out|-"
+  STDOUT "\n-0.00159,0,1549010.1016165742,0,|\n-0.00162,0,168122.46295723444,0,"
+  NOT_STDOUT ",179.99")
