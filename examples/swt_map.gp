@@ -15,9 +15,12 @@
 #   scale   the factor from the case's length unit to the axes' (default
 #           1e3: m to mm, for SI cases; 1 for dimensionless ones)
 #   unit    the axes' length unit (default mm; R for dimensionless cases)
-#   cbunit  the colour bar's unit (default Pa for swt and findley, the
-#           stress unit of SI cases; none for fatemi_socie, a strain; give
-#           cbunit='pi E*/2' for a dimensionless case's swt and findley)
+#   cbscale the factor from the column's unit to the colour bar's
+#           (default 1e-6, Pa to MPa, for swt, findley and their averages
+#           in SI cases; 1 for fatemi_socie, a strain)
+#   cbunit  the colour bar's unit (default MPa for swt and findley; none
+#           for fatemi_socie; give cbscale=1; cbunit='pi E*/2' for a
+#           dimensionless case's swt and findley)
 #   label   the title of the map of file (default: file's name), e.g.
 #           label='N = 0'
 #   label2  the same for file2, e.g. label2='N = 1e6'
@@ -32,7 +35,8 @@ if (!exists("out")) {
 if (!exists("column")) { column = "swt" }
 if (!exists("scale")) { scale = 1e3 }
 if (!exists("unit")) { unit = "mm" }
-if (!exists("cbunit")) { cbunit = strstrt(column, "fatemi") > 0 ? "" : "Pa" }
+if (!exists("cbscale")) { cbscale = strstrt(column, "fatemi") > 0 ? 1 : 1e-6 }
+if (!exists("cbunit")) { cbunit = strstrt(column, "fatemi") > 0 ? "" : "MPa" }
 if (!exists("label")) { label = file }
 if (exists("file2") && !exists("label2")) { label2 = file2 }
 if (!exists("title")) { title = column }
@@ -49,7 +53,7 @@ set palette rgbformulae 33,13,10
 set cblabel column.(cbunit ne "" ? " (".cbunit.")" : "")
 set format cb "%.3g"
 set rmargin 12
-positive(c) = column(c) > 0 ? column(c) : 0
+positive(c) = column(c) > 0 ? cbscale * column(c) : 0
 # one colour scale for both maps: the larger maximum
 stats file using (positive(column)) nooutput
 top = STATS_max

@@ -446,7 +446,7 @@ static void profile_script(FILE *gp, const char *png,
   fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
   title_of(gp, cases, strlen(cases));
   fprintf(gp, "\nset xlabel 'x [%s]'\nset grid\n"
-          "set key outside below horizontal maxcols 2\nset rmargin 8\nset tmargin 3\n"
+          "set key outside below horizontal maxcols 2 height 1.5\nset rmargin 8\nset tmargin 3\n"
           "set xlabel offset 0,0.5\n", u->x);
   double x_lo = opt->x_min, x_hi = opt->x_max, step, reach;
   if (isnan(opt->x_min)) {
