@@ -673,7 +673,7 @@ foreach(sig INT TERM)
   add_test(NAME cli.interrupt.${sig}
     COMMAND sh ${DIR}/check_interrupt.sh ${CLI} ${DIR}/slow_growing.ini
             ${WORK}/interrupt_${sig} ${sig} ${status})
-  set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli
+  set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
 
