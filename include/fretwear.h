@@ -403,7 +403,11 @@ FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
  *                  by Richardson extrapolation against a companion run on
  *                  2n elements brought to the same N (fw_estimate_mesh_error;
  *                  first order assumed: 2 |y(n) - y(2n)|, which also bounds
- *                  a second-order error, by 1.5x);
+ *                  a second-order error, by 1.5x); for the scalars the
+ *                  larger of that and |y(n/2) - y(n)| / 3 from a second
+ *                  companion on n/2 elements (where n/2 can mesh and run
+ *                  the case), which sees an error that y(n) and y(2n)
+ *                  share by chance;
  *   FW_ERROR_TOTAL their sum.
  * Estimates are absolute, in the units of the result. */
 typedef enum {
@@ -412,9 +416,9 @@ typedef enum {
   FW_ERROR_TOTAL = 2
 } fw_error_kind;
 
-/* Bring the mesh-error companion (2n elements, same tolerances) to the
- * case's N; it is kept and continued by later calls, so estimating along a
- * run costs one run on 2n elements. Needed before FW_ERROR_MESH or
+/* Bring the mesh-error companions (2n and n/2 elements, same tolerances)
+ * to the case's N; they are kept and continued by later calls, so
+ * estimating along a run costs one run on 2n elements and one on n/2. Needed before FW_ERROR_MESH or
  * FW_ERROR_TOTAL is asked for at this N (FW_ERR_DOMAIN otherwise). Memory:
  * about 4x that of the case. */
 FW_API int fw_estimate_mesh_error(fw_case *c);

@@ -136,6 +136,7 @@ void fw_case_destroy(fw_case *c) {
   fw_profile_destroy(&d->prof);
   fw_integ_free(&c->integ);
   fw_case_destroy(c->fine);
+  fw_case_destroy(c->coarse);
   free(c);
 }
 

@@ -5,11 +5,22 @@
  * 2 |y(n) - y(2n)| for k = 1, 4/3 of it for k = 2 (a(0), W(N), a(N) near
  * steady state); the first-order factor bounds both, and a(N) during the
  * running-in, whose mesh error converges irregularly while the edge
- * travels (README, "How good the error estimates are"). */
+ * travels (README, "How good the error estimates are").
+ *
+ * Where y(n) and y(2n) agree by chance (an error that changes sign with n:
+ * a(N) while the edge travels its first spacings, and a, W near steady
+ * state when Q* nears mu P), that difference says nothing; the scalars
+ * also take the difference to a second companion on n/2 elements (an
+ * eighth of the run's cost), with the second-order factor,
+ * |y(n/2) - y(n)| / 3, and the larger of the two estimates. Measured over
+ * the estimate table: the mesh part of a was below its true error in 111
+ * of 240 pairs with 2n alone (down to 0.0095), W in 71. Where n/2 elements
+ * cannot mesh or run the case, the 2n estimate stands alone. */
 #include <math.h>
 #include "fw_case.h"
 
 #define RICHARDSON 2.0 /* 1 / (1 - 2^-1) */
+#define RICHARDSON_COARSE (1.0 / 3.0) /* 1 / (2^2 - 1) */
 
 int fw_estimate_mesh_error(fw_case *c) {
   if (!c) return FW_ERR_NULL;
@@ -31,6 +42,19 @@ int fw_estimate_mesh_error(fw_case *c) {
   if (st)
     return fw_error(c->msg, st, "mesh-error companion (2n elements): %s",
                     c->fine->msg);
+  if (!c->coarse && c->model.nodes / 2 >= FW_NODES_MIN) {
+    fw_model m = c->model;
+    m.nodes /= 2;
+    const fw_profile *pr = &c->disc.prof;
+    char msg[FW_MSG_LEN];
+    if (fw_case_from_model(&m, pr->ops->definition(pr->data), &c->coarse,
+                           msg))
+      c->coarse = NULL; /* n/2 cannot mesh the case: 2n alone */
+  }
+  if (c->coarse && fw_advance(c->coarse, c->integ.cur->N)) {
+    fw_case_destroy(c->coarse); /* n/2 cannot run it: 2n alone */
+    c->coarse = NULL;
+  }
   c->msg[0] = '\0';
   return FW_OK;
 }
@@ -114,9 +138,11 @@ int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
   if (kind != FW_ERROR_TIME &&
       (key == FW_SCALAR_A || key == FW_SCALAR_W ||
        key == FW_SCALAR_W_REMOVED || key == FW_SCALAR_P_MAX)) {
-    double vf;
+    double vf, vc;
     if ((st = fw_get_scalar(c->fine, key, &vf))) return st;
     em = RICHARDSON * fabs(value - vf);
+    if (c->coarse && !fw_get_scalar(c->coarse, key, &vc))
+      em = fmax(em, RICHARDSON_COARSE * fabs(vc - value));
   }
   *err = kind == FW_ERROR_TIME ? et : kind == FW_ERROR_MESH ? em : et + em;
   return FW_OK;

@@ -21,6 +21,7 @@
 /* The largest number of mesh elements (FW_NODES' upper bound; the
  * mesh-error companion needs 2n of them). */
 #define FW_NODES_MAX 4000
+#define FW_NODES_MIN 16 /* the smallest (FW_NODES' lower bound) */
 
 /* Format a message into buf (FW_MSG_LEN bytes) and return status. */
 int fw_error(char *buf, int status, const char *fmt, ...)

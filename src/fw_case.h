@@ -15,6 +15,7 @@ struct fw_case {
   fw_integ integ;
   int at_infinity;    /* fw_advance(c, inf): the closed-form asymptote */
   struct fw_case *fine; /* mesh-error companion on 2n elements (estimate.c) */
+  struct fw_case *coarse; /* and on n/2, NULL where that mesh cannot run */
   char msg[FW_MSG_LEN];
 };
 

@@ -47,7 +47,7 @@ static const key_info KEYS[] = {
     {FW_KW, "Kw", SYS_SI, 0, HUGE_VAL, 0},
     {FW_KAPPA, "kappa", SYS_SI, POS, HUGE_VAL, 0},
     {FW_KT, "kt", SYS_SI, POS, HUGE_VAL, 0},
-    {FW_NODES, "nodes", SYS_BOTH, 16, FW_NODES_MAX, 1},
+    {FW_NODES, "nodes", SYS_BOTH, FW_NODES_MIN, FW_NODES_MAX, 1},
     {FW_SCHEME, "scheme", SYS_BOTH, FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, 1},
     {FW_RTOL, "rtol", SYS_BOTH, 1e-12, 0.5, 0},
     {FW_ATOL, "atol", SYS_BOTH, 0, HUGE_VAL, 0},

@@ -28,8 +28,9 @@
  *     10^-3 to 10^-4 of the mesh error;
  *   mesh part of a at N = 1e3: 0.75 to 1.5 (the mesh error of a converges
  *     irregularly while the edge travels its first spacings at n = 50);
- *   mesh part of max p on the punch: 0.165 to 0.18 (max p is not
- *     mesh-convergent once the peak at c* forms). */
+ *   (the mesh part of max p on the punch was 0.165 to 0.18 while the
+ *     estimate was 2n's alone: max p is not mesh-convergent once the peak
+ *     at c* forms; with the n/2 companion, 2.68). */
 #include "fw_verify.h"
 
 #define NPT 40
@@ -172,7 +173,7 @@ static void test_paper_case(void **state) {
        {0.41, 10} /* 0.82 - 2.91 */},
       {{2, 111} /* 4.04 - 55.5 */, NEAR /* 0.99 - 1.58 */, IN},
       {{2, 111}, NEAR, IN},
-      {{9, 37} /* 18.3 */, {0.05, 0.3} /* 0.165 - 0.178 */, {0.05, 0.6} /* 0.168 - 0.325 */},
+      {{9, 37} /* 18.3 */, IN /* 2.68 */, IN /* 2.68 - 2.7 */},
       {IN /* 1.4 - 4.08 */, IN, IN},
       {IN, IN, IN},
       {IN /* 1.71 - 6.31 */, IN, IN}};
