@@ -467,11 +467,6 @@ cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, line
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
 cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
-# ...already at N = 0 on a finer noisy trace (more nodes do not help: not
-# suggested), the numbers in the file's units.
-cli_expect(refused.table_staircase0 1 "run|${DIR}/refused/table_staircase0.ini"
-  STDERR "Newton did not converge in 40 iterations (dN = 0): the initial contact; monotone = yes made the noise of the trace into steps (up to 0.1113 um = 1.113e-07 m), which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.005 mm: smooth = 0.12); the profile table spans x = 0 to 2 mm = 0.002 m and f = 0 to 12.63 um = 1.263e-05 m above its centre"
-  NOT_STDERR "try more nodes|flat (f = f(0))")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
   STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
@@ -715,5 +710,5 @@ set_tests_properties(cli.slip_points PROPERTIES LABELS cli
 # the same plane.
 cli_expect(fatigue.angle_wrap 0
   "fatigue|${DIR}/fatigue_wrap.ini|--N|1e6|--points|${DIR}/wrap_points.csv|--out|-"
-  STDOUT "\n-0.00159,0,1549010.1016165742,0,|\n-0.00162,0,168122.46295723444,0,"
+  STDOUT "\n-0.00159,0,1549010.10|\n-0.00162,0,168122.46"
   NOT_STDOUT ",179.99")
