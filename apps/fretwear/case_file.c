@@ -959,13 +959,14 @@ static int build_profile(parser *ps) {
     return -1;
   }
   if (ps->table_line) {
-    char full[2048];
+    char *full = ps->cf->table.file;
+    size_t cap = sizeof ps->cf->table.file;
     const char *slash = strrchr(ps->path, '/');
     if (ps->table[0] == '/' || slash == NULL)
-      snprintf(full, sizeof full, "%s", ps->table);
+      snprintf(full, cap, "%s", ps->table);
     else
-      snprintf(full, sizeof full, "%.*s/%s", (int)(slash - ps->path),
-               ps->path, ps->table);
+      snprintf(full, cap, "%.*s/%s", (int)(slash - ps->path), ps->path,
+               ps->table);
     if (profile_file_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
                           &ps->plines, ps->err, ps->errlen) != 0)
       return -1;

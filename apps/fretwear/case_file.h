@@ -40,6 +40,8 @@ typedef struct {
   double monotone_step; /* the largest change monotone made to f */
   double smooth;  /* smooth = cutoff, in the unit of x (0: none) */
   double spacing; /* mean spacing of the points as read, unit of x */
+  char file[2048]; /* table = FILE as opened (relative to the case file's
+                      directory); "" for the inline lists */
 } case_table;
 
 /* Most distinct keys a case file can give (every section). */

@@ -383,8 +383,8 @@ static void failed_outputs(const char *path, const case_file *cf,
 static int open_outputs(const char *path, const case_file *cf,
                         run_outputs *o, const run_options *opt) {
   char err[CLI_ERR_LEN] = "";
-  if (output_clash(cf, path, o->json, o->history, opt->csv_dir, err,
-                   sizeof err) != 0 ||
+  clash_outputs outs = {o->json, o->history, opt->csv_dir, NULL};
+  if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
       (o->json != NULL &&
        out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
       (o->history != NULL &&

@@ -27,6 +27,7 @@
 #include "number_format.h"
 #include "option_nearest.h"
 #include "output.h"
+#include "output_clash.h"
 #include "plausibility.h"
 #include "profile_input.h"
 #include "run.h"
@@ -358,6 +359,12 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     return EXIT_REFUSED;
   }
   plausibility_warn_inputs(o->path, &r->cf, stderr);
+  clash_outputs outs = {NULL, NULL, NULL, o->out};
+  if (output_clash(&r->cf, o->path, o->points, &outs, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", o->path, err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
   if (out_open(&r->out, o->out, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s (nothing was run)\n", err);
     cycle_run_free(r);
