@@ -1104,6 +1104,7 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   int rc;
   memset(cf, 0, sizeof *cf);
   memset(&ps, 0, sizeof ps);
+  cf->path = path;
   cf->units = FW_UNITS_DIMENSIONLESS;
   cf->dN_ratio = 0.02;
   cf->dN_max = HUGE_VAL;

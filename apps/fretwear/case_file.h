@@ -54,6 +54,8 @@ typedef struct {
 } case_key_line;
 
 typedef struct {
+  const char *path;      /* the case file as given (not owned), for
+                            messages */
   char name[256];        /* file name without directory and extension */
   fw_units units;        /* from [case] units (default dimensionless) */
   fw_params *prm;        /* owned; every [case] key and [solver] nodes */

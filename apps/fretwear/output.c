@@ -58,6 +58,27 @@ void out_cannot_make(const char *path, int is_dir, int e, char *err,
   }
 }
 
+/* The temporary files open now, for out_remove_pending (a copy of each
+ * name: the out_file may move). */
+#define PENDING_MAX 16
+static char pending[PENDING_MAX][sizeof ((out_file *)0)->tmp];
+
+static void pending_set(const char *from, const char *to) {
+  size_t i;
+  for (i = 0; i < PENDING_MAX; i++)
+    if (strcmp(pending[i], from) == 0) {
+      snprintf(pending[i], sizeof pending[i], "%s", to);
+      return;
+    }
+}
+
+void out_remove_pending(void) {
+  size_t i;
+  for (i = 0; i < PENDING_MAX; i++)
+    if (pending[i][0] != '\0')
+      unlink(pending[i]);
+}
+
 int out_open(out_file *o, const char *path, char *err, size_t errlen) {
   int fd, len;
   memset(o, 0, sizeof *o);
@@ -85,6 +106,7 @@ int out_open(out_file *o, const char *path, char *err, size_t errlen) {
     o->tmp[0] = '\0';
     return -1;
   }
+  pending_set("", o->tmp);
   return 0;
 }
 
@@ -104,6 +126,7 @@ int out_commit(out_file *o, char *err, size_t errlen) {
   if (fclose(o->fp) != 0)
     bad = 1;
   o->fp = NULL;
+  pending_set(o->tmp, "");
   if (bad || out_rename(o->tmp, o->path) != 0) {
     snprintf(err, errlen, "%s: write error: %s", o->path, strerror(errno));
     unlink(o->tmp);
@@ -117,8 +140,10 @@ int out_commit(out_file *o, char *err, size_t errlen) {
 void out_abort(out_file *o) {
   if (o->fp != NULL && o->fp != stdout)
     fclose(o->fp);
-  if (o->tmp[0] != '\0')
+  if (o->tmp[0] != '\0') {
+    pending_set(o->tmp, "");
     unlink(o->tmp);
+  }
   o->fp = NULL;
   o->tmp[0] = '\0';
 }

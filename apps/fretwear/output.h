@@ -33,6 +33,10 @@ int out_rename(const char *tmp, const char *path);
 /* Remove the temporary file (nothing if closed or standard output). */
 void out_abort(out_file *o);
 
+/* Remove every temporary file still open, from a signal handler (only
+ * unlink: async-signal-safe). */
+void out_remove_pending(void);
+
 /* The missing directories of path, every level before its last '/' (as
  * mkdir -p of its directory). 0, or -1 with "PATH: reason" in err. */
 int out_make_parents(const char *path, char *err, size_t errlen);

@@ -695,8 +695,19 @@ int run_choose_nodes(const case_file *cf, double N, char *err,
   number_format_cycles(at, sizeof at, N);
   fprintf(stderr, "fretwear: %s: nodes = auto: choosing n from mesh_tol = "
           "%g at N = %s; this runs the case about 2 to 3 times before the "
-          "run itself...\n", cf->name, cf->mesh_tol, at);
+          "run itself (Ctrl-C ends the program at once)...\n", cf->path,
+          cf->mesh_tol, at);
+  interrupt_at_once(cf->path, "nodes = auto chose n (a search that cannot "
+                    "stop part way, so the program ended at once; its "
+                    "temporary files removed)");
+  if (interrupt_caught()) { /* caught before the line above */
+    interrupt_at_once(NULL, NULL);
+    snprintf(err, errlen, "interrupted by %s before nodes = auto chose n",
+             interrupt_name());
+    return -1;
+  }
   int st = fw_case_create_for_mesh_tol(cf->prm, N, cf->mesh_tol, &c);
+  interrupt_at_once(NULL, NULL);
   if (st == FW_OK)
     st = fw_get_scalar(c, FW_SCALAR_NODES, &n);
   if (st == FW_OK)

@@ -191,7 +191,7 @@ cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
 cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
-  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
+  STDERR "fretwear: ${DIR}/small_auto.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
@@ -419,7 +419,7 @@ cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
   STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|75,")
 cli_expect(stress.nodes_auto_progress 0
   "stress|${DIR}/small_auto_fatigue.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.auto.csv|--instants|2"
-  STDERR "fretwear: small_auto_fatigue: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself...")
+  STDERR "fretwear: ${DIR}/small_auto_fatigue.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...")
 cli_refused(mesh_tol_alone "line 12: mesh_tol is the tolerance of nodes = auto: add nodes = auto, or leave mesh_tol out")
 cli_refused(auto_steady "line 11: nodes = auto chooses the mesh at the last report N")
 cli_refused(mesh_tol_range "line 12: mesh_tol = 2: must be < 1")
@@ -676,6 +676,13 @@ foreach(sig INT TERM)
   set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+
+# Ctrl-C during the search of nodes = auto: the program ends at once.
+add_test(NAME cli.interrupt.nodes_auto
+  COMMAND sh ${DIR}/check_interrupt_auto.sh ${CLI} ${DIR}/auto_unreachable.ini
+          ${WORK}/interrupt_auto)
+set_tests_properties(cli.interrupt.nodes_auto PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # Two outputs of one run that would be the same file: refused before the
 # run, both named.
