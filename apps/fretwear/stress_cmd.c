@@ -24,6 +24,7 @@
 #include "case_file.h"
 #include "decimal_comma.h"
 #include "fretwear.h"
+#include "interrupt.h"
 #include "number_format.h"
 #include "option_nearest.h"
 #include "output.h"
@@ -434,10 +435,17 @@ static double load_ratio(int branch, long j, long M) {
 }
 
 /* The library refused the fatigue or stress request: its message, at the
- * line of the key it is about ([fatigue] nu, ...). */
-static void cycle_refused(const cycle_options *o, const cycle_run *r) {
+ * line of the key it is about ([fatigue] nu, ...); first > 0: it was
+ * about the block of points from index first (0-based) of --points. */
+static void cycle_refused(const cycle_options *o, const cycle_run *r,
+                          size_t first) {
   char msg[2 * CLI_ERR_LEN];
   snprintf(msg, sizeof msg, "%s", fw_case_errmsg(r->c));
+  if (first > 0) {
+    size_t n = strlen(msg);
+    snprintf(msg + n, sizeof msg - n, " (the point numbers counted from "
+             "point %zu of --points, the first of its block)", first);
+  }
   case_file_locate(&r->cf, msg, sizeof msg);
   if (strstr(msg, "breaks the superposition") != NULL) {
     size_t n = strlen(msg);
@@ -473,7 +481,7 @@ int cmd_stress(int argc, char **argv) {
   int st = fw_cycle_get_stress_history(r.c, M, r.fs.nu, r.n, r.x, r.z, out);
   FILE *fp = r.out.fp;
   if (st != FW_OK) {
-    cycle_refused(&o, &r);
+    cycle_refused(&o, &r, 0);
     rc = EXIT_REFUSED;
   } else {
     static const char *const names[2] = {"unload", "reload"};
@@ -550,6 +558,30 @@ static double plane_angle(double theta) {
   return theta > 180.0 - ANGLE_WRAP_DEG ? 0.0 : theta;
 }
 
+/* Points per library call: an interrupt is looked at between blocks. */
+#define POINT_BLOCK 128
+
+/* The fatigue parameters of r's points into out and, with [fatigue] L,
+ * their critical-distance averages into cd (6 values a point each), block
+ * by block; the number of points done: r->n, or fewer on an interrupt
+ * (interrupt_caught) or a refusal of the library about the block from
+ * there. */
+static size_t fatigue_points(const cycle_run *r, const fw_fatigue_constants *k,
+                             size_t M, double *out, double *cd) {
+  size_t i, m;
+  for (i = 0; i < r->n; i += m) {
+    m = r->n - i < POINT_BLOCK ? r->n - i : POINT_BLOCK;
+    if (interrupt_caught() ||
+        fw_fatigue_parameters(r->c, k, M, m, r->x + i, r->z + i,
+                              out + 6 * i) != FW_OK ||
+        (!isnan(r->fs.L) &&
+         fw_fatigue_critical_distance(r->c, k, M, r->fs.L, 90.0, m, r->x + i,
+                                      r->z + i, cd + 6 * i) != FW_OK))
+      return i;
+  }
+  return r->n;
+}
+
 int cmd_fatigue(int argc, char **argv) {
   cycle_options o;
   cycle_run r;
@@ -574,12 +606,18 @@ int cmd_fatigue(int argc, char **argv) {
                             r.fs.sigma_y};
   for (size_t i = 0; rc == 0 && i < r.n; i++)
     if (r.z[i] == 0) xs[ns++] = r.x[i]; /* Ruiz: surface points */
-  if (rc == 0 &&
-      (fw_fatigue_parameters(r.c, &k, M, r.n, r.x, r.z, out) != FW_OK ||
-       fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK ||
-       (has_L && fw_fatigue_critical_distance(r.c, &k, M, r.fs.L, 90.0, r.n,
-                                              r.x, r.z, cd) != FW_OK))) {
-    cycle_refused(&o, &r);
+  size_t done = 0;
+  if (rc == 0 && (done = fatigue_points(&r, &k, M, out, cd)) < r.n) {
+    if (interrupt_caught())
+      fprintf(stderr, "fretwear: %s: interrupted by %s after %zu of %zu "
+              "points; written: nothing; not written: %s\n", o.path,
+              interrupt_name(), done, r.n, o.out);
+    else
+      cycle_refused(&o, &r, done);
+    rc = EXIT_REFUSED;
+  }
+  if (rc == 0 && fw_fatigue_ruiz(r.c, M, ns, xs, ruiz) != FW_OK) {
+    cycle_refused(&o, &r, 0);
     rc = EXIT_REFUSED;
   }
   FILE *fp = r.out.fp;

@@ -684,6 +684,13 @@ add_test(NAME cli.interrupt.nodes_auto
 set_tests_properties(cli.interrupt.nodes_auto PROPERTIES LABELS cli TIMEOUT 120
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
+# Ctrl-C during fatigue's points: stops between blocks, writes nothing.
+add_test(NAME cli.interrupt.fatigue
+  COMMAND sh ${DIR}/check_interrupt_fatigue.sh ${CLI} ${DIR}/small_fatigue.ini
+          ${WORK}/interrupt_fatigue)
+set_tests_properties(cli.interrupt.fatigue PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
 # Two outputs of one run that would be the same file: refused before the
 # run, both named.
 cli_expect(clash.json_history 1
