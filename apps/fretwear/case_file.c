@@ -1234,11 +1234,34 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap) {
   return 1;
 }
 
+/* Q_star >= mu P by more than this factor: P is likely in N/mm. */
+#define GROSS_SLIP_UNIT_RATIO 100.0
+
+/* The library's refusal of Q_star >= mu P (in msg) by a factor near the
+ * 1000 of N/mm against N/m: the fix of P appended (once). */
+static void gross_slip_hint(const case_file *cf, char *msg, size_t cap) {
+  const char *at = strstr(msg, "Q_star = ");
+  double Qs, muP, P = NAN;
+  size_t i, len = strlen(msg);
+  if (at == NULL || strstr(msg, "times mu P") != NULL ||
+      sscanf(at, "Q_star = %lg must be < mu P = %lg", &Qs, &muP) != 2 ||
+      !(Qs > GROSS_SLIP_UNIT_RATIO * muP))
+    return;
+  for (i = 0; i < cf->n_inputs; i++)
+    if (strcmp(cf->inputs[i].name, "P") == 0)
+      P = cf->inputs[i].value;
+  if (isfinite(P) && len + 1 < cap)
+    snprintf(msg + len, cap - len, "; Q_star is %.3g times mu P: P is in N "
+             "per metre of contact length, as Q_star: if P is in N/mm, "
+             "write P = %.6g", Qs / muP, P * 1e3);
+}
+
 void case_file_locate(const case_file *cf, char *msg, size_t cap) {
   const char *section = NULL, *p = msg;
   char name[32], out[2 * CLI_ERR_LEN];
   size_t len;
   int line;
+  gross_slip_hint(cf, msg, cap);
   if (strncmp(msg, "line ", 5) == 0 || missing_fix(cf, msg, cap))
     return;
   if (strncmp(msg, "report entry ", 13) == 0 &&

@@ -53,6 +53,7 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
+cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
