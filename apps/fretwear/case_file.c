@@ -463,7 +463,9 @@ static int set_report(parser *ps, const char *value) {
     if (!cut_entry(p, len, tok, sizeof tok)) {
       if (p[len] == '\0' && p != value && p[-1] == ',')
         return 1; /* a trailing comma */
-      return fail(ps, "report = '%s': empty or overlong entry", value);
+      return fail(ps, "report = '%s': empty or overlong entry (an entry "
+                  "is a cycle count, logspace(FROM, TO, COUNT), steady or "
+                  "inf: report = 1e3, 1e4, 1e5, steady)", value);
     }
     if (!add_report(ps, tok))
       return 0;

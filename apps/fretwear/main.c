@@ -244,9 +244,7 @@ static void print_row(const case_file *cf, const run_result *res,
     const run_record *h = res->history;
     while (h->kind != RECORD_STEADY) /* the last report's, or after it */
       h++;
-    char Ns[32];
-    number_format_cycles(Ns, sizeof Ns, res->N_steady);
-    printf(" %s | %#.5g | %#.5g |", Ns, h->a, h->W_removed);
+    printf(" %.5g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
   } else if (steady) {
     printf(" | | |");
   }

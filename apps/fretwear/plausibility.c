@@ -365,9 +365,9 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
        strstr(msg, "no mesh up to nodes") == NULL))
     return;
   /* the likelier cause first, before the advice of the refusal */
-  if (d_fix(cf, fix, sizeof fix, &line)) {
-    snprintf(text, sizeof text, "line %d: %s, which would explain this: ",
-             line, fix);
+  if (d_fix(cf, fix, sizeof fix, &line)) { /* its words: warned before */
+    snprintf(text, sizeof text, "line %d: d looks like mm given as m (the "
+             "warning above), which would explain this: ", line);
     prepend(msg, cap, text);
     return;
   }

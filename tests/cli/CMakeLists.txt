@@ -53,6 +53,8 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
+cli_expect(report_empty 1 "run|${DIR}/refused/report_empty.ini"
+  STDERR "report = '': empty or overlong entry (an entry is a cycle count, logspace(FROM, TO, COUNT), steady or inf: report = 1e3, 1e4, 1e5, steady)")
 cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
@@ -502,7 +504,7 @@ cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact 
 # d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
 # (not P: the contact is wide, not narrow).
 cli_expect(slip.d_half_mm 1 "run|${DIR}/slips/d_half_mm.ini"
-  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d = 0.5 m is above 0.1 m, |d = 0.0005 (m), which would explain this: no mesh up to nodes = 4000"
+  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d looks like mm given as m (the warning above), which would explain this: no mesh up to nodes = 4000"
   NOT_STDERR "unit of P")
 # Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
 # before the advice on nodes.
