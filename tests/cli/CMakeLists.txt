@@ -53,7 +53,7 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
-cli_expect(report_empty 1 "run|${DIR}/refused/report_empty.ini"
+cli_expect(report_none 1 "run|${DIR}/refused/report_none.ini"
   STDERR "report = '': empty or overlong entry (an entry is a cycle count, logspace(FROM, TO, COUNT), steady or inf: report = 1e3, 1e4, 1e5, steady)")
 cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
