@@ -365,12 +365,13 @@ static const char *base_name(const char *path) {
   return slash != NULL ? slash + 1 : path;
 }
 
-/* N as a legend says it: as written below 1e4, else to 3 digits with a
- * plain exponent (1000000 -> 1e6, 316228 -> 3.16e5); "inf" as it is. */
+/* N as a legend says it: as written below 1e3, else to 3 digits with a
+ * plain exponent (1000 -> 1e3, 316228 -> 3.16e5), one format for every
+ * N of a plot; "inf" as it is. */
 static void legend_N(char *n, size_t cap) {
   char *end, e[64];
   double v = strtod(n, &end);
-  if (end == n || *end != '\0' || !(v >= 1e4) || !isfinite(v))
+  if (end == n || *end != '\0' || !(v >= 1e3) || !isfinite(v))
     return;
   snprintf(e, sizeof e, "%.3g", v); /* 1e+06, 3.16e+05 */
   char *x = strchr(e, 'e');

@@ -660,6 +660,9 @@ cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N100000
   NOT_SCRIPT "set xrange [-3.48")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
+# Every N of a legend in one format: 1000 as 1e3, as 1e6.
+cli_plot_script(plot_legend_format "${DIR}/plot/pad_N1000.csv|${DIR}/plot/pad_N1000000.csv"
+  SCRIPT "title 'N = 1e3'|title 'N = 1e6'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
   SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
