@@ -26,7 +26,8 @@ static const key_doc KEYS[] = {
      "required; dimensionless: only for sigma_xx)"},
     {"case", "Kw", KEY_SI, "1/Pa", "", "wear coefficient of dw/dN = "
      "2 Kw |s| p, >= 0: a measured Archard coefficient k is Kw = 2 k (k "
-     "in m^3/(N m) = 1/Pa) or Kw = 2e-9 k (k in mm^3/(N m))"},
+     "in m^3/(N m) = 1/Pa) or Kw = 2e-9 k (k in mm^3/(N m)); the k of the "
+     "pair (the volume both bodies lose), as w counts both"},
     {"case", "gamma", KEY_BOTH, "-", "", "share of the worn material kept "
      "in the contact as a third body, >= 0 and < 1 (0: all removed)"},
     {"case", "kappa", KEY_SI, "Pa", "", "modulus of the third body in "
