@@ -753,8 +753,9 @@ static const char *length_unit(const parser *ps, double scale) {
 }
 
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
- * as many digits as show A below B, in the unit of f (and m), into buf;
- * msg itself if it says something else. */
+ * as many digits as show A below B, in the unit of f, into buf; its
+ * "point K has x = A, not above x = B of point J" in the unit of x (and
+ * m); msg itself if it says something else. */
 static const char *decrease_digits(const parser *ps, const char *msg,
                                    char *buf, size_t cap) {
   const char *at = strstr(msg, "point "), *rest;
@@ -762,6 +763,25 @@ static const char *decrease_digits(const parser *ps, const char *msg,
   unsigned long k, j;
   double a, b;
   int digits = 4, len;
+  if (at != NULL &&
+      sscanf(at, "point %lu has x = %*g, not above x = %*g of point %lu%n",
+             &k, &j, &len) == 2 &&
+      k >= 1 && k <= ps->px.n && j >= 1 && j <= ps->px.n) {
+    const char *xu = length_unit(ps, ps->x_scale);
+    char ta[64], tb[64];
+    a = ps->px.v[k - 1];
+    b = ps->px.v[j - 1];
+    if (ps->x_scale != 1.0) { /* in the file's unit, then in m */
+      snprintf(ta, sizeof ta, "%.15g %s = %.15g m", a / ps->x_scale, xu, a);
+      snprintf(tb, sizeof tb, "%.15g %s = %.15g m", b / ps->x_scale, xu, b);
+    } else {
+      snprintf(ta, sizeof ta, "%.15g %s", a, xu);
+      snprintf(tb, sizeof tb, "%.15g %s", b, xu);
+    }
+    snprintf(buf, cap, "%.*spoint %lu has x = %s, not above x = %s of point "
+             "%lu%s", (int)(at - msg), msg, k, ta, tb, j, at + len);
+    return buf;
+  }
   if (at == NULL ||
       sscanf(at, "point %lu has f = %*g, below f = %*g of point %lu%n", &k, &j,
              &len) != 2 ||

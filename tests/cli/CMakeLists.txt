@@ -89,7 +89,7 @@ cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
 cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
-cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
+cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002 R, not above x = 0.004 R of point 2")
 cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
@@ -133,7 +133,8 @@ cli_refused(report_logspace "line 15: report entry 'logspace(1, 10, 26)': entrie
 cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
 cli_refused(report_word "line 15: report entry 'often': not a number (expected a cycle count, logspace(FROM, TO, COUNT), steady or inf)")
 # Profile files: the bad point by its file line, the columns, the units.
-cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002, not above x = 0.0025 of point 3")
+cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3")
+cli_refused(table_line_mm "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002 mm = 2e-06 m, not above x = 0.0025 mm = 2.5e-06 m of point 3")
 # A refused table case speaks of the table: its span, the end of its flat
 # centre (no d), and the likely unit of x and of f, each on its own.
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
