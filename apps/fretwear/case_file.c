@@ -962,6 +962,25 @@ static void set_table_span(parser *ps) {
   t->smooth = ps->smooth;
 }
 
+/* The table file's most suspicious point, for messages: the largest
+ * second difference, f against the mean of its two neighbours, as read. */
+static void find_outlier(parser *ps) {
+  case_table *t = &ps->cf->table;
+  const double *f = ps->pf.v;
+  double worst = 0;
+  size_t k;
+  for (k = 1; k + 1 < ps->pf.n && k < ps->plines.n; k++) {
+    double off = f[k] - 0.5 * (f[k - 1] + f[k + 1]);
+    if (fabs(off) > worst) {
+      worst = fabs(off);
+      t->outlier_line = (int)ps->plines.v[k];
+      t->outlier_x = ps->px.v[k];
+      t->outlier_f = f[k];
+      t->outlier_off = off;
+    }
+  }
+}
+
 /* The table of [profile] into the parameter set: its points from the CSV
  * file (relative to the case file's directory) or the inline lists. */
 static int build_profile(parser *ps) {
@@ -1012,6 +1031,8 @@ static int build_profile(parser *ps) {
          "tables are in x/R, f/R)");
     return -1;
   }
+  if (ps->table_line)
+    find_outlier(ps);
   ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
                                               ps->px.v[0]) /
                                              (double)(ps->px.n - 1)

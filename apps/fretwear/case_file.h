@@ -40,6 +40,10 @@ typedef struct {
   double monotone_step; /* the largest change monotone made to f */
   double smooth;  /* smooth = cutoff, in the unit of x (0: none) */
   double spacing; /* mean spacing of the points as read, unit of x */
+  int outlier_line; /* the file's line of the point whose f is farthest
+                       from the mean of its two neighbours (0: none) */
+  double outlier_x, outlier_f, outlier_off; /* that point's x, f and f less
+                       the mean of its neighbours, in the file's units */
   char file[2048]; /* table = FILE as opened (relative to the case file's
                       directory); "" for the inline lists */
 } case_table;

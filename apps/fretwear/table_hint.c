@@ -108,6 +108,25 @@ static int truncated(const case_file *cf, char *msg, size_t cap) {
   return 1;
 }
 
+/* The table file's most suspicious point appended to a stepping failure:
+ * its line, x and f in the file's units. */
+static void outlier(const case_file *cf, char *msg, size_t cap) {
+  const case_table *t = &cf->table;
+  int si = cf->units == FW_UNITS_SI;
+  const char *xu = si ? UNIT_NAME[unit_of(t->x_scale)] : "R";
+  const char *fu = si ? UNIT_NAME[unit_of(t->f_scale)] : "R";
+  char text[CLI_ERR_LEN];
+  snprintf(text, sizeof text, "; the table's most suspicious point is at "
+           "%.200s, line %d: x = %.6g %s, f = %.6g %s, %.3g %s %s the mean of "
+           "its two neighbours (an outlier of a trace can stop the "
+           "stepping: check that point%s)", t->file, t->outlier_line,
+           t->outlier_x, xu, t->outlier_f, fu, fabs(t->outlier_off), fu,
+           t->outlier_off < 0 ? "below" : "above",
+           t->monotone ? "" : ", or filter the trace with smooth = CUTOFF "
+                              "in [profile]");
+  append(msg, cap, text);
+}
+
 void table_hint(const case_file *cf, char *msg, size_t cap) {
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
@@ -144,6 +163,9 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
                25 * t->spacing);
     append(msg, cap, text);
   }
+  if (t->outlier_line > 0 &&
+      strncmp(msg, "the stepping", 12) == 0)
+    outlier(cf, msg, cap);
   length(cf, t->x_max, t->x_scale, x_max, sizeof x_max);
   length(cf, t->f_rise, t->f_scale, f_rise, sizeof f_rise);
   snprintf(text, sizeof text, "; the profile table spans x = 0 to %s and "
