@@ -1257,6 +1257,45 @@ static void short_values(const case_file *cf, const char *msg, char *out,
     snprintf(out + n, cap - n, "%s", p);
 }
 
+/* Most required keys a case can lack. */
+#define MISSING_MAX 16
+
+/* The library names one missing key at a time: with name given its
+ * example value (in the case's parameter set, which is refused anyway),
+ * the next one it names is appended, "; also nu is missing (...): add to
+ * [case] nu = 0.3", until none is. */
+static void missing_others(const case_file *cf, const char *name,
+                           const char *value, char *msg, size_t cap) {
+  char next[32];
+  int i, system = cf->units == FW_UNITS_SI ? KEY_SI : KEY_DIMLESS;
+  for (i = 0; i < MISSING_MAX; i++) {
+    const param_spec *spec = find_param("case", name);
+    const char *err;
+    fw_case *c = NULL;
+    size_t len, k = strlen(msg);
+    int st;
+    if (spec == NULL ||
+        fw_params_set(cf->prm, spec->key, strtod(value, NULL)) != FW_OK)
+      return;
+    st = fw_case_create(cf->prm, &c);
+    fw_case_destroy(c);
+    err = fw_params_errmsg(cf->prm);
+    len = strspn(err, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                      "_");
+    if (st == FW_OK || len == 0 || len >= sizeof next ||
+        strncmp(err + len, " is missing", 11) != 0)
+      return;
+    memcpy(next, err, len);
+    next[len] = '\0';
+    value = key_example(next, system);
+    if (value == NULL || k + 1 >= cap)
+      return;
+    snprintf(msg + k, cap - k, "; also %s: add to [case] %s = %s", err, next,
+             value);
+    name = next;
+  }
+}
+
 /* "NAME is missing (...)" of a required [case] key: the line to add
  * appended, "...: add to [case]: mu = 0.5"; 1 if it was. */
 static int missing_fix(const case_file *cf, char *msg, size_t cap) {
@@ -1272,8 +1311,12 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap) {
   k = strlen(msg);
   if (value == NULL || k + 1 >= cap)
     return 0;
-  snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s "
-           "(fretwear run --help lists every key)", name, value);
+  snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s",
+           name, value);
+  missing_others(cf, name, value, msg, cap);
+  k = strlen(msg);
+  if (k + 1 < cap)
+    snprintf(msg + k, cap - k, " (fretwear run --help lists every key)");
   return 1;
 }
 

@@ -113,7 +113,9 @@ int case_file_key_line(const case_file *cf, const char *section,
  * precision is written as in the file (0.59999999999999998 as 0.6). A
  * message that starts with no key of the file, or already with "line ",
  * is left as it is. A required key that is missing gets the line to add:
- * "gamma is missing (...): add to [case] a line such as gamma = 0 ...".
+ * "gamma is missing (...): add to [case] a line such as gamma = 0 ...",
+ * and so does every other missing one ("; also mu is missing ..."), found
+ * by giving cf's parameter set the example values (the case is refused).
  * Q_star >= mu P by a factor over 100 gets the fix of a P in N/mm. */
 void case_file_locate(const case_file *cf, char *msg, size_t cap);
 

@@ -59,6 +59,7 @@ cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star 
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
+cli_refused(missing_several "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also mu is missing (SI cases need the friction coefficient): add to [case] mu = 0.5; also Kw is missing (wear coefficient): add to [case] Kw = 5.5e-13 (fretwear run --help lists every key)")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
