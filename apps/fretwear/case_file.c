@@ -463,7 +463,9 @@ static int set_report(parser *ps, const char *value) {
     if (!cut_entry(p, len, tok, sizeof tok)) {
       if (p[len] == '\0' && p != value && p[-1] == ',')
         return 1; /* a trailing comma */
-      return fail(ps, "report = '%s': empty or overlong entry", value);
+      return fail(ps, "report = '%s': empty or overlong entry (an entry "
+                  "is a cycle count, logspace(FROM, TO, COUNT), steady or "
+                  "inf: report = 1e3, 1e4, 1e5, steady)", value);
     }
     if (!add_report(ps, tok))
       return 0;
@@ -751,8 +753,9 @@ static const char *length_unit(const parser *ps, double scale) {
 }
 
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
- * as many digits as show A below B, in the unit of f (and m), into buf;
- * msg itself if it says something else. */
+ * as many digits as show A below B, in the unit of f, into buf; its
+ * "point K has x = A, not above x = B of point J" in the unit of x (and
+ * m); msg itself if it says something else. */
 static const char *decrease_digits(const parser *ps, const char *msg,
                                    char *buf, size_t cap) {
   const char *at = strstr(msg, "point "), *rest;
@@ -760,6 +763,25 @@ static const char *decrease_digits(const parser *ps, const char *msg,
   unsigned long k, j;
   double a, b;
   int digits = 4, len;
+  if (at != NULL &&
+      sscanf(at, "point %lu has x = %*g, not above x = %*g of point %lu%n",
+             &k, &j, &len) == 2 &&
+      k >= 1 && k <= ps->px.n && j >= 1 && j <= ps->px.n) {
+    const char *xu = length_unit(ps, ps->x_scale);
+    char ta[64], tb[64];
+    a = ps->px.v[k - 1];
+    b = ps->px.v[j - 1];
+    if (ps->x_scale != 1.0) { /* in the file's unit, then in m */
+      snprintf(ta, sizeof ta, "%.15g %s = %.15g m", a / ps->x_scale, xu, a);
+      snprintf(tb, sizeof tb, "%.15g %s = %.15g m", b / ps->x_scale, xu, b);
+    } else {
+      snprintf(ta, sizeof ta, "%.15g %s", a, xu);
+      snprintf(tb, sizeof tb, "%.15g %s", b, xu);
+    }
+    snprintf(buf, cap, "%.*spoint %lu has x = %s, not above x = %s of point "
+             "%lu%s", (int)(at - msg), msg, k, ta, tb, j, at + len);
+    return buf;
+  }
   if (at == NULL ||
       sscanf(at, "point %lu has f = %*g, below f = %*g of point %lu%n", &k, &j,
              &len) != 2 ||
@@ -940,6 +962,25 @@ static void set_table_span(parser *ps) {
   t->smooth = ps->smooth;
 }
 
+/* The table file's most suspicious point, for messages: the largest
+ * second difference, f against the mean of its two neighbours, as read. */
+static void find_outlier(parser *ps) {
+  case_table *t = &ps->cf->table;
+  const double *f = ps->pf.v;
+  double worst = 0;
+  size_t k;
+  for (k = 1; k + 1 < ps->pf.n && k < ps->plines.n; k++) {
+    double off = f[k] - 0.5 * (f[k - 1] + f[k + 1]);
+    if (fabs(off) > worst) {
+      worst = fabs(off);
+      t->outlier_line = (int)ps->plines.v[k];
+      t->outlier_x = ps->px.v[k];
+      t->outlier_f = f[k];
+      t->outlier_off = off;
+    }
+  }
+}
+
 /* The table of [profile] into the parameter set: its points from the CSV
  * file (relative to the case file's directory) or the inline lists. */
 static int build_profile(parser *ps) {
@@ -959,13 +1000,14 @@ static int build_profile(parser *ps) {
     return -1;
   }
   if (ps->table_line) {
-    char full[2048];
+    char *full = ps->cf->table.file;
+    size_t cap = sizeof ps->cf->table.file;
     const char *slash = strrchr(ps->path, '/');
     if (ps->table[0] == '/' || slash == NULL)
-      snprintf(full, sizeof full, "%s", ps->table);
+      snprintf(full, cap, "%s", ps->table);
     else
-      snprintf(full, sizeof full, "%.*s/%s", (int)(slash - ps->path),
-               ps->path, ps->table);
+      snprintf(full, cap, "%.*s/%s", (int)(slash - ps->path), ps->path,
+               ps->table);
     if (profile_file_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
                           &ps->plines, ps->err, ps->errlen) != 0)
       return -1;
@@ -989,6 +1031,8 @@ static int build_profile(parser *ps) {
          "tables are in x/R, f/R)");
     return -1;
   }
+  if (ps->table_line)
+    find_outlier(ps);
   ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
                                               ps->px.v[0]) /
                                              (double)(ps->px.n - 1)
@@ -1103,6 +1147,7 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
   int rc;
   memset(cf, 0, sizeof *cf);
   memset(&ps, 0, sizeof ps);
+  cf->path = path;
   cf->units = FW_UNITS_DIMENSIONLESS;
   cf->dN_ratio = 0.02;
   cf->dN_max = HUGE_VAL;
@@ -1212,6 +1257,45 @@ static void short_values(const case_file *cf, const char *msg, char *out,
     snprintf(out + n, cap - n, "%s", p);
 }
 
+/* Most required keys a case can lack. */
+#define MISSING_MAX 16
+
+/* The library names one missing key at a time: with name given its
+ * example value (in the case's parameter set, which is refused anyway),
+ * the next one it names is appended, "; also nu is missing (...): add to
+ * [case] nu = 0.3", until none is. */
+static void missing_others(const case_file *cf, const char *name,
+                           const char *value, char *msg, size_t cap) {
+  char next[32];
+  int i, system = cf->units == FW_UNITS_SI ? KEY_SI : KEY_DIMLESS;
+  for (i = 0; i < MISSING_MAX; i++) {
+    const param_spec *spec = find_param("case", name);
+    const char *err;
+    fw_case *c = NULL;
+    size_t len, k = strlen(msg);
+    int st;
+    if (spec == NULL ||
+        fw_params_set(cf->prm, spec->key, strtod(value, NULL)) != FW_OK)
+      return;
+    st = fw_case_create(cf->prm, &c);
+    fw_case_destroy(c);
+    err = fw_params_errmsg(cf->prm);
+    len = strspn(err, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                      "_");
+    if (st == FW_OK || len == 0 || len >= sizeof next ||
+        strncmp(err + len, " is missing", 11) != 0)
+      return;
+    memcpy(next, err, len);
+    next[len] = '\0';
+    value = key_example(next, system);
+    if (value == NULL || k + 1 >= cap)
+      return;
+    snprintf(msg + k, cap - k, "; also %s: add to [case] %s = %s", err, next,
+             value);
+    name = next;
+  }
+}
+
 /* "NAME is missing (...)" of a required [case] key: the line to add
  * appended, "...: add to [case]: mu = 0.5"; 1 if it was. */
 static int missing_fix(const case_file *cf, char *msg, size_t cap) {
@@ -1227,9 +1311,35 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap) {
   k = strlen(msg);
   if (value == NULL || k + 1 >= cap)
     return 0;
-  snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s "
-           "(fretwear run --help lists every key)", name, value);
+  snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s",
+           name, value);
+  missing_others(cf, name, value, msg, cap);
+  k = strlen(msg);
+  if (k + 1 < cap)
+    snprintf(msg + k, cap - k, " (fretwear run --help lists every key)");
   return 1;
+}
+
+/* Q_star >= mu P by more than this factor: P is likely in N/mm. */
+#define GROSS_SLIP_UNIT_RATIO 100.0
+
+/* The library's refusal of Q_star >= mu P (in msg) by a factor near the
+ * 1000 of N/mm against N/m: the fix of P appended (once). */
+static void gross_slip_hint(const case_file *cf, char *msg, size_t cap) {
+  const char *at = strstr(msg, "Q_star = ");
+  double Qs, muP, P = NAN;
+  size_t i, len = strlen(msg);
+  if (at == NULL || strstr(msg, "times mu P") != NULL ||
+      sscanf(at, "Q_star = %lg must be < mu P = %lg", &Qs, &muP) != 2 ||
+      !(Qs > GROSS_SLIP_UNIT_RATIO * muP))
+    return;
+  for (i = 0; i < cf->n_inputs; i++)
+    if (strcmp(cf->inputs[i].name, "P") == 0)
+      P = cf->inputs[i].value;
+  if (isfinite(P) && len + 1 < cap)
+    snprintf(msg + len, cap - len, "; Q_star is %.3g times mu P: P is in N "
+             "per metre of contact length, as Q_star: if P is in N/mm, "
+             "write P = %.6g", Qs / muP, P * 1e3);
 }
 
 void case_file_locate(const case_file *cf, char *msg, size_t cap) {
@@ -1237,6 +1347,7 @@ void case_file_locate(const case_file *cf, char *msg, size_t cap) {
   char name[32], out[2 * CLI_ERR_LEN];
   size_t len;
   int line;
+  gross_slip_hint(cf, msg, cap);
   if (strncmp(msg, "line ", 5) == 0 || missing_fix(cf, msg, cap))
     return;
   if (strncmp(msg, "report entry ", 13) == 0 &&

@@ -40,6 +40,12 @@ typedef struct {
   double monotone_step; /* the largest change monotone made to f */
   double smooth;  /* smooth = cutoff, in the unit of x (0: none) */
   double spacing; /* mean spacing of the points as read, unit of x */
+  int outlier_line; /* the file's line of the point whose f is farthest
+                       from the mean of its two neighbours (0: none) */
+  double outlier_x, outlier_f, outlier_off; /* that point's x, f and f less
+                       the mean of its neighbours, in the file's units */
+  char file[2048]; /* table = FILE as opened (relative to the case file's
+                      directory); "" for the inline lists */
 } case_table;
 
 /* Most distinct keys a case file can give (every section). */
@@ -52,6 +58,8 @@ typedef struct {
 } case_key_line;
 
 typedef struct {
+  const char *path;      /* the case file as given (not owned), for
+                            messages */
   char name[256];        /* file name without directory and extension */
   fw_units units;        /* from [case] units (default dimensionless) */
   fw_params *prm;        /* owned; every [case] key and [solver] nodes */
@@ -105,7 +113,10 @@ int case_file_key_line(const case_file *cf, const char *section,
  * precision is written as in the file (0.59999999999999998 as 0.6). A
  * message that starts with no key of the file, or already with "line ",
  * is left as it is. A required key that is missing gets the line to add:
- * "gamma is missing (...): add to [case] a line such as gamma = 0 ...". */
+ * "gamma is missing (...): add to [case] a line such as gamma = 0 ...",
+ * and so does every other missing one ("; also mu is missing ..."), found
+ * by giving cf's parameter set the example values (the case is refused).
+ * Q_star >= mu P by a factor over 100 gets the fix of a P in N/mm. */
 void case_file_locate(const case_file *cf, char *msg, size_t cap);
 
 /* "dimensionless" or "si". */

@@ -244,9 +244,7 @@ static void print_row(const case_file *cf, const run_result *res,
     const run_record *h = res->history;
     while (h->kind != RECORD_STEADY) /* the last report's, or after it */
       h++;
-    char Ns[32];
-    number_format_cycles(Ns, sizeof Ns, res->N_steady);
-    printf(" %s | %#.5g | %#.5g |", Ns, h->a, h->W_removed);
+    printf(" %.5g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
   } else if (steady) {
     printf(" | | |");
   }
@@ -383,8 +381,8 @@ static void failed_outputs(const char *path, const case_file *cf,
 static int open_outputs(const char *path, const case_file *cf,
                         run_outputs *o, const run_options *opt) {
   char err[CLI_ERR_LEN] = "";
-  if (output_clash(cf, path, o->json, o->history, opt->csv_dir, err,
-                   sizeof err) != 0 ||
+  clash_outputs outs = {o->json, o->history, opt->csv_dir, NULL};
+  if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
       (o->json != NULL &&
        out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
       (o->history != NULL &&

@@ -53,9 +53,13 @@ function(cli_refused case what)
   cli_expect(refused.${case} 1 "run|${file}" STDERR "fretwear: ${file}: ${what}")
 endfunction()
 
+cli_expect(report_none 1 "run|${DIR}/refused/report_none.ini"
+  STDERR "report = '': empty or overlong entry (an entry is a cycle count, logspace(FROM, TO, COUNT), steady or inf: report = 1e3, 1e4, 1e5, steady)")
+cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
+cli_refused(missing_several "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also mu is missing (SI cases need the friction coefficient): add to [case] mu = 0.5; also Kw is missing (wear coefficient): add to [case] Kw = 5.5e-13 (fretwear run --help lists every key)")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
@@ -86,7 +90,7 @@ cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
 cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
-cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002, not above x = 0.004 of point 2")
+cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002 R, not above x = 0.004 R of point 2")
 cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
   STDERR "fretwear: ${DIR}/no_such_case.ini: cannot open")
@@ -130,7 +134,8 @@ cli_refused(report_logspace "line 15: report entry 'logspace(1, 10, 26)': entrie
 cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
 cli_refused(report_word "line 15: report entry 'often': not a number (expected a cycle count, logspace(FROM, TO, COUNT), steady or inf)")
 # Profile files: the bad point by its file line, the columns, the units.
-cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002, not above x = 0.0025 of point 3")
+cli_refused(table_line "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3")
+cli_refused(table_line_mm "[profile] table = table_line.txt, line 6: profile table: point 4 has x = 0.002 mm = 2e-06 m, not above x = 0.0025 mm = 2.5e-06 m of point 3")
 # A refused table case speaks of the table: its span, the end of its flat
 # centre (no d), and the likely unit of x and of f, each on its own.
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
@@ -191,7 +196,7 @@ cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
 cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
-  STDERR "fretwear: small_auto: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
+  STDERR "fretwear: ${DIR}/small_auto.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
@@ -419,7 +424,7 @@ cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
   STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|75,")
 cli_expect(stress.nodes_auto_progress 0
   "stress|${DIR}/small_auto_fatigue.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.auto.csv|--instants|2"
-  STDERR "fretwear: small_auto_fatigue: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself...")
+  STDERR "fretwear: ${DIR}/small_auto_fatigue.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...")
 cli_refused(mesh_tol_alone "line 12: mesh_tol is the tolerance of nodes = auto: add nodes = auto, or leave mesh_tol out")
 cli_refused(auto_steady "line 11: nodes = auto chooses the mesh at the last report N")
 cli_refused(mesh_tol_range "line 12: mesh_tol = 2: must be < 1")
@@ -466,7 +471,7 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)|the table's most suspicious point is at |, line 13: x = -3.12 mm, f = 12.6735 um, 0.235 um above the mean of its two neighbours (an outlier of a trace can stop the stepping: check that point)")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
   STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
@@ -496,7 +501,7 @@ cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact 
 # d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
 # (not P: the contact is wide, not narrow).
 cli_expect(slip.d_half_mm 1 "run|${DIR}/slips/d_half_mm.ini"
-  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d = 0.5 m is above 0.1 m, |d = 0.0005 (m), which would explain this: no mesh up to nodes = 4000"
+  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d looks like mm given as m (the warning above), which would explain this: no mesh up to nodes = 4000"
   NOT_STDERR "unit of P")
 # Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
 # before the advice on nodes.
@@ -652,6 +657,9 @@ cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N100000
   NOT_SCRIPT "set xrange [-3.48")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
+# Every N of a legend in one format: 1000 as 1e3, as 1e6.
+cli_plot_script(plot_legend_format "${DIR}/plot/pad_N1000.csv|${DIR}/plot/pad_N1000000.csv"
+  SCRIPT "title 'N = 1e3'|title 'N = 1e6'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
   SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
@@ -672,6 +680,20 @@ foreach(sig INT TERM)
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
 
+# Ctrl-C during the search of nodes = auto: the program ends at once.
+add_test(NAME cli.interrupt.nodes_auto
+  COMMAND sh ${DIR}/check_interrupt_auto.sh ${CLI} ${DIR}/auto_unreachable.ini
+          ${WORK}/interrupt_auto)
+set_tests_properties(cli.interrupt.nodes_auto PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
+# Ctrl-C during fatigue's points: stops between blocks, writes nothing.
+add_test(NAME cli.interrupt.fatigue
+  COMMAND sh ${DIR}/check_interrupt_fatigue.sh ${CLI} ${DIR}/small_fatigue.ini
+          ${WORK}/interrupt_fatigue)
+set_tests_properties(cli.interrupt.fatigue PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
 # Two outputs of one run that would be the same file: refused before the
 # run, both named.
 cli_expect(clash.json_history 1
@@ -682,6 +704,27 @@ cli_expect(clash.csv_history 1
   STDERR "--history ${WORK}/clash/small_si_N100.csv and the profile CSV ${WORK}/clash/small_si_N100.csv of --csv-dir ${WORK}/clash are the same file")
 cli_expect(clash.case_file 1 "run|${DIR}/small_si.ini|--json|${DIR}/small_si.ini"
   STDERR "the case file ${DIR}/small_si.ini and --json ${DIR}/small_si.ini are the same file")
+# An output that would overwrite an input (the case file, its [profile]
+# table, --points): refused before the run, for every command.
+cli_expect(clash.table_history 1 "run|${DIR}/small_si_table.ini|--history|${DIR}/small_pad_um.txt"
+  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --history ${DIR}/small_pad_um.txt are the same file: give them different names (nothing was run)")
+cli_expect(clash.table_json 1 "run|${DIR}/small_si_table.ini|--json|${DIR}/./small_pad_um.txt"
+  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --json ${DIR}/./small_pad_um.txt are the same file")
+cli_expect(clash.stress_case 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${DIR}/small_fatigue.ini"
+  STDERR "the case file ${DIR}/small_fatigue.ini and --out ${DIR}/small_fatigue.ini are the same file: give them different names (nothing was run)")
+cli_expect(clash.stress_points 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${DIR}/./cycle_points.csv"
+  STDERR "--points ${DIR}/cycle_points.csv and --out ${DIR}/./cycle_points.csv are the same file")
+cli_expect(clash.fatigue_case 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${DIR}/small_fatigue.ini"
+  STDERR "the case file ${DIR}/small_fatigue.ini and --out ${DIR}/small_fatigue.ini are the same file")
+cli_expect(clash.fatigue_points 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${DIR}/cycle_points.csv"
+  STDERR "--points ${DIR}/cycle_points.csv and --out ${DIR}/cycle_points.csv are the same file")
+cli_expect(clash.stress_table 1
+  "stress|${DIR}/small_si_table.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${DIR}/small_pad_um.txt"
+  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --out ${DIR}/small_pad_um.txt are the same file")
 
 # symmetrize = yes on a trace of one side of the pad only: refused.
 cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes folds a trace across the whole pad about its middle, but this one rises at one end only: f = -0.8 um at x = -0.8 mm (an end), -2 um at x = -2 mm (the middle), 11.2 um at x = -3.2 mm (the other end). It looks truncated (it stops inside the pad): export the trace from edge to edge, or, for a trace that starts at the pad's centre, leave out symmetrize")
