@@ -702,29 +702,35 @@ cli_expect(clash.json_history 1
 cli_expect(clash.csv_history 1
   "run|${DIR}/small_si.ini|--csv-dir|${WORK}/clash|--history|${WORK}/clash/small_si_N100.csv"
   STDERR "--history ${WORK}/clash/small_si_N100.csv and the profile CSV ${WORK}/clash/small_si_N100.csv of --csv-dir ${WORK}/clash are the same file")
-cli_expect(clash.case_file 1 "run|${DIR}/small_si.ini|--json|${DIR}/small_si.ini"
-  STDERR "the case file ${DIR}/small_si.ini and --json ${DIR}/small_si.ini are the same file")
 # An output that would overwrite an input (the case file, its [profile]
-# table, --points): refused before the run, for every command.
-cli_expect(clash.table_history 1 "run|${DIR}/small_si_table.ini|--history|${DIR}/small_pad_um.txt"
-  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --history ${DIR}/small_pad_um.txt are the same file: give them different names (nothing was run)")
-cli_expect(clash.table_json 1 "run|${DIR}/small_si_table.ini|--json|${DIR}/./small_pad_um.txt"
-  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --json ${DIR}/./small_pad_um.txt are the same file")
+# table, --points): refused before the run, for every command. The inputs
+# are copies in the build tree (IN), so that a broken check would
+# overwrite only them.
+set(IN ${WORK}/clash_inputs)
+file(COPY ${DIR}/small_si.ini ${DIR}/small_si_table.ini ${DIR}/small_pad_um.txt
+     ${DIR}/small_fatigue.ini ${DIR}/cycle_points.csv ${DIR}/cycle_points_si.csv
+     DESTINATION ${IN})
+cli_expect(clash.case_file 1 "run|${IN}/small_si.ini|--json|${IN}/small_si.ini"
+  STDERR "the case file ${IN}/small_si.ini and --json ${IN}/small_si.ini are the same file")
+cli_expect(clash.table_history 1 "run|${IN}/small_si_table.ini|--history|${IN}/small_pad_um.txt"
+  STDERR "the [profile] table ${IN}/small_pad_um.txt and --history ${IN}/small_pad_um.txt are the same file: give them different names (nothing was run)")
+cli_expect(clash.table_json 1 "run|${IN}/small_si_table.ini|--json|${IN}/./small_pad_um.txt"
+  STDERR "the [profile] table ${IN}/small_pad_um.txt and --json ${IN}/./small_pad_um.txt are the same file")
 cli_expect(clash.stress_case 1
-  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${DIR}/small_fatigue.ini"
-  STDERR "the case file ${DIR}/small_fatigue.ini and --out ${DIR}/small_fatigue.ini are the same file: give them different names (nothing was run)")
+  "stress|${IN}/small_fatigue.ini|--N|0|--points|${IN}/cycle_points.csv|--out|${IN}/small_fatigue.ini"
+  STDERR "the case file ${IN}/small_fatigue.ini and --out ${IN}/small_fatigue.ini are the same file: give them different names (nothing was run)")
 cli_expect(clash.stress_points 1
-  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${DIR}/./cycle_points.csv"
-  STDERR "--points ${DIR}/cycle_points.csv and --out ${DIR}/./cycle_points.csv are the same file")
+  "stress|${IN}/small_fatigue.ini|--N|0|--points|${IN}/cycle_points.csv|--out|${IN}/./cycle_points.csv"
+  STDERR "--points ${IN}/cycle_points.csv and --out ${IN}/./cycle_points.csv are the same file")
 cli_expect(clash.fatigue_case 1
-  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${DIR}/small_fatigue.ini"
-  STDERR "the case file ${DIR}/small_fatigue.ini and --out ${DIR}/small_fatigue.ini are the same file")
+  "fatigue|${IN}/small_fatigue.ini|--N|300|--points|${IN}/cycle_points.csv|--out|${IN}/small_fatigue.ini"
+  STDERR "the case file ${IN}/small_fatigue.ini and --out ${IN}/small_fatigue.ini are the same file")
 cli_expect(clash.fatigue_points 1
-  "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${DIR}/cycle_points.csv"
-  STDERR "--points ${DIR}/cycle_points.csv and --out ${DIR}/cycle_points.csv are the same file")
+  "fatigue|${IN}/small_fatigue.ini|--N|300|--points|${IN}/cycle_points.csv|--out|${IN}/cycle_points.csv"
+  STDERR "--points ${IN}/cycle_points.csv and --out ${IN}/cycle_points.csv are the same file")
 cli_expect(clash.stress_table 1
-  "stress|${DIR}/small_si_table.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${DIR}/small_pad_um.txt"
-  STDERR "the [profile] table ${DIR}/small_pad_um.txt and --out ${DIR}/small_pad_um.txt are the same file")
+  "stress|${IN}/small_si_table.ini|--N|0|--points|${IN}/cycle_points_si.csv|--out|${IN}/small_pad_um.txt"
+  STDERR "the [profile] table ${IN}/small_pad_um.txt and --out ${IN}/small_pad_um.txt are the same file")
 
 # symmetrize = yes on a trace of one side of the pad only: refused.
 cli_refused(half_trace "[profile] table = ../small_pad_cut.txt: symmetrize = yes folds a trace across the whole pad about its middle, but this one rises at one end only: f = -0.8 um at x = -0.8 mm (an end), -2 um at x = -2 mm (the middle), 11.2 um at x = -3.2 mm (the other end). It looks truncated (it stops inside the pad): export the trace from edge to edge, or, for a trace that starts at the pad's centre, leave out symmetrize")
