@@ -39,7 +39,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   memset(wk, 0, sizeof *wk);
   wk->M = mesh->M;
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
-                    &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->pc, &wk->qc,
+                    &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->rb, &wk->pc, &wk->qc,
                     &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
@@ -61,7 +61,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
 
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
-                   wk->row, wk->dws, wk->dwp, wk->pc, wk->qc, wk->wc, wk->sc,
+                   wk->row, wk->dws, wk->dwp, wk->rb, wk->pc, wk->qc, wk->wc, wk->sc,
                    wk->bhist, wk->kp, wk->gb, wk->ga, wk->G, wk->Kfix, wk->K,
                    wk->J};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
@@ -131,16 +131,18 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
   assemble_kernel(c, tr);
   fw_slip_sigma(c, n, wk->K, wk->kc, p, wk->qc, wk->sig);
   for (int i = 0; i < n; i++) {
-    double w = 0, s = 0, dws = 0, dwp = 0;
+    double w = 0, s = 0, dws = 0, dwp = 0, dwB = 0;
     if (i > ic) {
       double B = history(c, i, wk->t[i], m);
-      if (fw_wear_point(B, h, gkt, p[i], wk->sig[i], &w, &s, &dws, &dwp))
+      if (fw_wear_point(B, h, gkt, p[i], wk->sig[i], &w, &s, &dws, &dwp,
+                        &dwB))
         return -1;
     }
     wk->wc[i] = w;
     wk->sc[i] = s;
     wk->dws[i] = dws; /* dw_i/dsigma_i */
     wk->dwp[i] = dwp; /* dw_i/dp_i at fixed sigma */
+    wk->rb[i] = dwB;  /* dw_i/dB_i, times dR_i/dw_i below */
   }
   /* sum_j (ka_j - K_ij) p_j = ka . p - (K p)_i */
   const double unit = 1.0, zero = 0.0;
@@ -156,8 +158,9 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
            c->prof.ops->f(c->prof.data, a) + c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
+    double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
+    wk->rb[i] *= cw;
     if (J) {
-      double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma);
       for (int j = 0; j < n; j++) {
         double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
         double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
@@ -214,13 +217,14 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
   wk->pc[n] = 0;
   int k = m;
   for (; k <= c->mesh.M && X[k] < tr->a; k++) {
-    double sig = 0, w, s, dws, dwp, x = X[k];
+    double sig = 0, w, s, dws, dwp, dwB, x = X[k];
     kernel_row(c, m, x, wk->G + (size_t)k * (wk->M + 1), wk->row);
     for (int j = 0; j < n; j++) sig += (wk->row[j] - wk->kc[j]) * wk->qc[j];
     int e = x < wk->t[m] ? m - 1 : m; /* element of t holding x */
     double p = wk->pc[e] + (wk->pc[e + 1] - wk->pc[e]) * (x - wk->t[e]) /
                                (wk->t[e + 1] - wk->t[e]);
-    if (fw_wear_point(wk->bhist[k], h, gkt, p, sig, &w, &s, &dws, &dwp))
+    if (fw_wear_point(wk->bhist[k], h, gkt, p, sig, &w, &s, &dws, &dwp,
+                      &dwB))
       return -1;
     tr->p[k] = p;
     tr->w[k] = w;
@@ -392,7 +396,6 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
                      char *msg) {
   double a = tr->a;
   int m = tr->m, stale = 1;
-  c->wk.h = h;
   int st = newton(c, cs, tr, h, dN, tol, &stale, stats, msg);
   if (st == FW_ERR_NO_CONVERGENCE && stale) {
     tr->a = a;
@@ -403,25 +406,16 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
   return st;
 }
 
-/* R_i depends on the history term B_i through w_i, dw_i/dB_i = 1/D (wear.c);
- * J (dp, da) = -dR/dB dw, the load row unchanged. */
+/* R_i depends on the history term B_i through w_i (residual: rb); the
+ * change of B at b is interpolated from the fixed nodes'; J (dp, da) =
+ * -rb dw, the load row unchanged. */
 int fw_contact_response(fw_disc *c, const fw_fields *tr, double *dw,
                         double *da) {
   fw_work *wk = &c->wk;
-  const double *X = c->mesh.X;
-  int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic, one = 1, info = 0;
-  if (wk->lu_n != n1 || m >= c->mesh.M) return -1;
-  double gkt = c->gamma * c->kt, b = wk->t[m];
-  double dwb = dw[m - 1] + (dw[m] - dw[m - 1]) * (b - X[m - 1]) / (X[m] - X[m - 1]);
-  for (int i = 0; i < n; i++) {
-    double r = 0;
-    if (i > ic) {
-      double p = wk->pc[i], sg = wk->sc[i] >= 0 ? 1.0 : -1.0;
-      double D = 1.0 - sg * wk->h * gkt * p * p;
-      r = (c->kappa * c->gamma * p + 1 - c->gamma) * (i < m ? dw[i] : dwb) / D;
-    }
-    wk->rhs[i] = -r;
-  }
+  int m = tr->m, n = m + 1, n1 = n + 1, one = 1, info = 0;
+  if (wk->lu_n != n1) return -1;
+  double dwb = fw_fields_interp(c->mesh.M + 1, c->mesh.X, dw, wk->t[m]);
+  for (int i = 0; i < n; i++) wk->rhs[i] = -wk->rb[i] * (i < m ? dw[i] : dwb);
   wk->rhs[n] = 0;
   dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
   for (int i = 0; i <= c->mesh.M; i++) dw[i] = i < m ? wk->rhs[i] : 0;

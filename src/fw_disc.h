@@ -84,6 +84,7 @@ typedef struct {
   double *J;    /* (n+1)^2 Jacobian, column-major */
   double *rhs, *r0, *sig;  /* residual, difference-quotient residual, (6.4) */
   double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
+  double *rb;    /* dR_i/dB_i: the residual's dependence on the history */
   double *pc, *qc, *wc, *sc; /* p, q, w, s at the collocation points */
   double *kp;   /* K p at the collocation points */
   double *bhist; /* history term B of the stage at the fixed nodes */
@@ -95,7 +96,6 @@ typedef struct {
                     lu_age solves since (contact.c) */
   double lu_h;
   int lu_age;
-  double h;      /* stage coefficient of the last solve */
   int K_m;       /* K holds the fixed columns of Kfix for m = K_m (0: none) */
 } fw_work;
 
@@ -172,11 +172,13 @@ void fw_slip_sigma(const fw_disc *d, int n, const double *K, const double *kc,
 
 /* ---- wear.c: (6.3) solved pointwise for w given p and sigma */
 /* w = B + h |s| p with s = sigma + gamma kt p w (B, h from the time scheme).
- * Returns w, and in *dw_dsig and *dw_dp the partial derivatives; *s the slip.
+ * Returns w, and in *dw_dsig, *dw_dp and *dw_dB the partial derivatives; *s
+ * the slip.
  * Returns 0, or -1 when the pointwise equation has no solution (block too
  * large for the third-body term). */
 int fw_wear_point(double B, double h, double gkt, double p, double sig,
-                  double *w, double *s, double *dw_dsig, double *dw_dp);
+                  double *w, double *s, double *dw_dsig, double *dw_dp,
+                  double *dw_dB);
 
 /* ---- stage.c: the stage equation of a time step */
 /* The wear after a step of a multistep scheme is w = B + h |s| p (2.3) with

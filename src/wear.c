@@ -9,7 +9,8 @@
 #include "fw_disc.h"
 
 int fw_wear_point(double B, double h, double gkt, double p, double sig,
-                  double *w, double *s, double *dw_dsig, double *dw_dp) {
+                  double *w, double *s, double *dw_dsig, double *dw_dp,
+                  double *dw_dB) {
   for (int sg = 1; sg >= -1; sg -= 2) {
     double D = 1.0 - sg * h * gkt * p * p;
     if (!(D > 0)) continue; /* no solution with this sign of s */
@@ -20,6 +21,7 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
       *s = sv;
       *dw_dsig = sg * h * p / D;
       *dw_dp = sg * h * (sig + 2.0 * gkt * p * wv) / D;
+      *dw_dB = 1.0 / D;
       return 0;
     }
   }
@@ -28,5 +30,6 @@ int fw_wear_point(double B, double h, double gkt, double p, double sig,
   *w = B;
   *s = 0;
   *dw_dsig = *dw_dp = 0;
+  *dw_dB = 1.0;
   return 0;
 }
