@@ -32,6 +32,7 @@
 #include "plausibility.h"
 #include "number_format.h"
 #include "plot.h"
+#include "profile_set.h"
 #include "run.h"
 #include "stress_cmd.h"
 #include "summary.h"
@@ -336,15 +337,18 @@ static const char *earlier(const char *path) {
 }
 
 /* After a failed run: the history up to the failure to o's history file
- * (its last line "# the run failed at N = ...: ..."), and which outputs
- * were written and which not, to stderr. */
+ * (its last line "# the run failed at N = ...: ..."), an earlier JSON of
+ * o's name removed if this run wrote any file (so that the files on disk
+ * are of one run), and which outputs were written, removed and not, to
+ * stderr. */
 static void failed_outputs(const char *path, const case_file *cf,
                            const run_result *res, const run_options *opt,
                            run_outputs *o, const char *why) {
   char err[CLI_ERR_LEN] = "", at[32];
   const run_record *last = res->n_history > 0
                                ? &res->history[res->n_history - 1] : NULL;
-  int history = 0;
+  int history = 0, profiles = opt->csv_dir != NULL && last != NULL;
+  int json_removed = 0;
   if (o->history != NULL && last != NULL) {
     number_format_cycles(at, sizeof at, last->N);
     summary_write_history(cf, res, o->history_out.fp);
@@ -352,8 +356,12 @@ static void failed_outputs(const char *path, const case_file *cf,
             interrupt_caught() ? "was interrupted" : "failed", at, why);
     history = out_commit(&o->history_out, err, sizeof err) == 0;
   }
+  if (o->json != NULL && strcmp(o->json, "-") != 0 &&
+      (history || profiles || res->profiles_removed > 0) &&
+      access(o->json, F_OK) == 0)
+    json_removed = unlink(o->json) == 0;
   fprintf(stderr, "fretwear: %s: written:", path);
-  if (opt->csv_dir != NULL && last != NULL) {
+  if (profiles) {
     number_format_cycles(at, sizeof at, last->N);
     fprintf(stderr, " the profiles in %s up to N = %s (%zu file%s);",
             opt->csv_dir, at, res->n_history, res->n_history == 1 ? "" : "s");
@@ -363,16 +371,73 @@ static void failed_outputs(const char *path, const case_file *cf,
             "last line says the run %s);", o->history, res->n_history,
             interrupt_caught() ? "interruption" : "failure",
             interrupt_caught() ? "was interrupted" : "failed");
-  if ((opt->csv_dir == NULL || last == NULL) && !history)
+  if (!profiles && !history)
     fprintf(stderr, " nothing;");
+  if (res->profiles_removed > 0 || json_removed) {
+    fprintf(stderr, " removed, as of an earlier run:");
+    if (res->profiles_removed > 0)
+      fprintf(stderr, " its %zu profile file%s of %s in %s (before this "
+              "run's first);", res->profiles_removed,
+              res->profiles_removed == 1 ? "" : "s", cf->name, opt->csv_dir);
+    if (json_removed)
+      fprintf(stderr, " its JSON %s;", o->json);
+  }
   fprintf(stderr, " not written:");
   if (o->json != NULL)
-    fprintf(stderr, " the JSON %s%s;", o->json, earlier(o->json));
+    fprintf(stderr, " the JSON %s%s;", o->json,
+            json_removed ? "" : earlier(o->json));
   if (o->history != NULL && !history && err[0] != '\0')
     fprintf(stderr, " the history %s (%s);", o->history, err);
   else if (o->history != NULL && !history)
     fprintf(stderr, " the history %s%s;", o->history, earlier(o->history));
   fprintf(stderr, " the table row\n");
+}
+
+/* Before a run into a CSV directory that holds profiles of an earlier run
+ * of the case: say that they go as one set, on stderr. */
+static void note_earlier_profiles(const char *path, const case_file *cf,
+                                  const char *dir) {
+  size_t n = profile_set_count(dir, cf->name);
+  if (n == 0)
+    return;
+  fprintf(stderr, "fretwear: %s: note: %s holds %zu profile file%s of an "
+          "earlier run of %s (%s_N*.csv, %s_steady.csv, %s_inf.csv); this "
+          "run replaces them as one set: they are removed when it writes its "
+          "first profile (N = 0), also if it is then interrupted or fails\n",
+          path, dir, n, n == 1 ? "" : "s", cf->name, cf->name, cf->name,
+          cf->name);
+}
+
+/* After a complete run: the files written (and the earlier profiles
+ * removed), one line on stderr; nothing if every output went to stdout
+ * or there was none. */
+static void written_outputs(const char *path, const case_file *cf,
+                            const run_result *res, const run_options *opt,
+                            const run_outputs *o) {
+  const char *sep = "";
+  int json = o->json != NULL && strcmp(o->json, "-") != 0;
+  int history = o->history != NULL && strcmp(o->history, "-") != 0;
+  if (!json && !history && opt->csv_dir == NULL)
+    return;
+  fprintf(stderr, "fretwear: %s: written:", path);
+  if (json) {
+    fprintf(stderr, " the JSON %s", o->json);
+    sep = ";";
+  }
+  if (history) {
+    fprintf(stderr, "%s the history %s (%zu rows)", sep, o->history,
+            res->n_history);
+    sep = ";";
+  }
+  if (opt->csv_dir != NULL)
+    fprintf(stderr, "%s the profiles in %s (%zu file%s)", sep, opt->csv_dir,
+            res->n_history, res->n_history == 1 ? "" : "s");
+  if (res->profiles_removed > 0)
+    fprintf(stderr, "; removed, as of an earlier run: its %zu profile "
+            "file%s of %s in %s (before this run's first)",
+            res->profiles_removed,
+            res->profiles_removed == 1 ? "" : "s", cf->name, opt->csv_dir);
+  fputc('\n', stderr);
 }
 
 /* The outputs of run, checked before the run: none the same file as
@@ -393,6 +458,8 @@ static int open_outputs(const char *path, const case_file *cf,
     out_abort(&o->history_out);
     return EXIT_REFUSED;
   }
+  if (opt->csv_dir != NULL)
+    note_earlier_profiles(path, cf, opt->csv_dir);
   return 0;
 }
 
@@ -473,8 +540,9 @@ static int is_help(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
-static int finish_run(const char *path, run_outputs *o, case_file *cf,
-                      run_result *res, char *warnings) {
+static int finish_run(const char *path, run_outputs *o,
+                      const run_options *opt, case_file *cf, run_result *res,
+                      char *warnings) {
   char err[CLI_ERR_LEN] = "";
   int rc = 0;
   if (o->json != NULL &&
@@ -491,6 +559,8 @@ static int finish_run(const char *path, run_outputs *o, case_file *cf,
       rc = EXIT_REFUSED;
     }
   }
+  if (rc == 0)
+    written_outputs(path, cf, res, opt, o);
   if (rc == 0 && (o->json == NULL || strcmp(o->json, "-") != 0) &&
       (o->history == NULL || strcmp(o->history, "-") != 0) &&
       print_table(cf, res, &warnings, 1) != 0) {
@@ -558,7 +628,7 @@ static int cmd_run(int argc, char **argv) {
     out_abort(&o.history_out);
     return rc;
   }
-  return finish_run(path, &o, &cf, &res, warnings);
+  return finish_run(path, &o, &opt, &cf, &res, warnings);
 }
 
 /* Run every case; the table shows those that ran. */

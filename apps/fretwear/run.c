@@ -22,6 +22,7 @@
 
 #include "interrupt.h"
 #include "output.h"
+#include "profile_set.h"
 
 /* A rejected block is halved down to this size, then the run gives up. */
 #define MIN_DN 1e-3
@@ -380,6 +381,13 @@ static int state_points(runner *r, const run_record *rec, double **xs,
   return profile_points(r, rec->a, xs, n);
 }
 
+/* Before the first profile of a run: the profile CSVs of an earlier run
+ * of the case in the CSV directory removed, so that it holds one run's. */
+static int remove_earlier(runner *r) {
+  return profile_set_remove(r->opt->csv_dir, r->cf->name,
+                            &r->res->profiles_removed, r->err, r->errlen);
+}
+
 /* The fields at the current state: the wear scar into rec, and the
  * profile CSV if asked for. */
 static int write_profile(runner *r, run_record *rec) {
@@ -396,7 +404,8 @@ static int write_profile(runner *r, run_record *rec) {
            profile_errors(r, n, x, values + n * n_columns(r)) == 0) {
     scar(rec, n, x, values + 3 * n); /* COLUMNS[3]: w */
     rc = r->opt->csv_dir == NULL ? 0
-         : csv_path(r, rec, path, sizeof path) != 0
+         : csv_path(r, rec, path, sizeof path) != 0 ||
+                 (rec->kind == RECORD_START && remove_earlier(r) != 0)
              ? -1
              : write_csv_file(r, path, n, x, values,
                               values + n * n_columns(r));

@@ -42,6 +42,9 @@ typedef struct {
   size_t n_history;
   size_t steps;      /* accepted cycle blocks */
   size_t rejections; /* blocks rejected and retried smaller */
+  size_t profiles_removed; /* profile CSVs of an earlier run of the case
+                              removed from the CSV directory when this run
+                              wrote its first */
 } run_result;
 
 typedef struct {
@@ -52,7 +55,8 @@ typedef struct {
 
 /* Run cf through its report list. Returns 0 and fills *res, or -1 with
  * the reason in err and in *res the records up to the failure (with
- * csv_dir, the profile CSV of each was written). Free *res with
+ * csv_dir, the profile CSV of each was written; before the first, the
+ * profile CSVs of the case already in csv_dir were removed). Free *res with
  * run_result_free in both cases. */
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen);

@@ -679,6 +679,13 @@ foreach(sig INT TERM)
   set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+# An interrupted run into the outputs of an earlier complete run: the files
+# left are all of the interrupted run.
+add_test(NAME cli.interrupt.earlier_run
+  COMMAND sh ${DIR}/check_interrupt.sh ${CLI} ${DIR}/slow_growing.ini
+          ${WORK}/interrupt_earlier INT 130 earlier)
+set_tests_properties(cli.interrupt.earlier_run PROPERTIES LABELS cli
+  TIMEOUT 120 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # Ctrl-C during the search of nodes = auto: the program ends at once.
 add_test(NAME cli.interrupt.nodes_auto

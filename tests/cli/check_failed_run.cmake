@@ -1,7 +1,7 @@
 # A run that fails part of the way: the history holds the rows up to the
 # failure and a last line saying so, the profiles so far are written, the
-# JSON is not (an earlier file of its name stays), and the message names
-# what was written and what not, in words.
+# JSON is not (an earlier file of its name, of another run, is removed),
+# and the message names what was written, removed and not, in words.
 #   cmake -DCLI=... -DCASE=failing.ini -DWORKDIR=dir -P check_failed_run.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -18,7 +18,7 @@ foreach(want "the stepping could not go on beyond N = "
              "written: the profiles in ${WORKDIR}/csv up to N = "
              "the history ${WORKDIR}/h.csv with the "
              "rows up to the failure (its last line says the run failed)"
-             "not written: the JSON ${WORKDIR}/x.json (an earlier file of that name is unchanged); the table row")
+             "removed, as of an earlier run: its JSON ${WORKDIR}/x.json; not written: the JSON ${WORKDIR}/x.json; the table row")
   string(FIND "${err}" "${want}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr lacks '${want}':\n${err}")
@@ -27,9 +27,8 @@ endforeach()
 if(err MATCHES "stepping: fw_advance" OR err MATCHES ": fw_")
   message(FATAL_ERROR "C-API wording in the message:\n${err}")
 endif()
-file(READ "${WORKDIR}/x.json" json)
-if(NOT json STREQUAL "old\n")
-  message(FATAL_ERROR "the earlier JSON was changed: ${json}")
+if(EXISTS "${WORKDIR}/x.json")
+  message(FATAL_ERROR "the earlier JSON is kept beside this run's files")
 endif()
 file(STRINGS "${WORKDIR}/h.csv" lines)
 list(LENGTH lines n)

@@ -1,12 +1,27 @@
 #!/bin/sh
 # A run interrupted by a signal: usage check_interrupt.sh CLI CASE WORKDIR
-# INT|TERM STATUS. The signal is sent once the progress line shows N = 316
-# (after the report N = 100); the run must stop with status STATUS, leave
-# no temporary file, keep the profiles up to N = 100 and write the history
-# up to N = 100 with its last line saying the run was interrupted.
+# INT|TERM STATUS [earlier]. The signal is sent once the progress line
+# shows N = 316 (after the report N = 100); the run must stop with status
+# STATUS, leave no temporary file, keep the profiles up to N = 100 and
+# write the history up to N = 100 with its last line saying the run was
+# interrupted. With earlier, WORKDIR first holds the files of an earlier
+# complete run into the same outputs (profiles to N = inf, a JSON, a
+# history): the interrupted run must leave one run's files, its own (the
+# earlier profiles and JSON removed, another case's profile and a file not
+# named as a profile kept), and say so.
 set -u
-cli=$1 case=$2 work=$3 sig=$4 want=$5
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+cli=$1 case=$2 work=$3 sig=$4 want=$5 earlier=${6:-}
+name=$(basename "$case" .ini)
+rm -rf "$work" && mkdir -p "$work/prof" && cd "$work" || exit 1
+if [ -n "$earlier" ]; then
+  for f in N0 N100 N10000 N10000000 steady inf; do
+    echo "x,p,q,s,w,sigma_xx,p_err,w_err" > "prof/${name}_$f.csv"
+  done
+  echo "x,p" > "prof/other_N100.csv"
+  echo "x,p" > "prof/${name}_notes.csv"
+  echo '{"case": "earlier"}' > s.json
+  echo "earlier" > h.csv
+fi
 "$cli" run "$case" --json s.json --history h.csv --csv-dir prof --progress \
   2>err.txt &
 pid=$!
@@ -20,11 +35,21 @@ rc=$?
 fail() { echo "$1"; cat err.txt; ls -a . prof; exit 1; }
 [ "$rc" -eq "$want" ] || fail "exit status $rc, expected $want"
 ls -a . prof | grep -q tmp- && fail "a temporary file is left"
-[ -e s.json ] && fail "s.json was written"
-[ -e prof/slow_growing_N100.csv ] || fail "the profile at N = 100 is missing"
+[ -e s.json ] && fail "s.json was written or kept"
+[ -e "prof/${name}_N100.csv" ] || fail "the profile at N = 100 is missing"
 grep -q '^100,.*,report$' h.csv || fail "the history lacks the row of N = 100"
 tail -n 1 h.csv | grep -q '^# the run was interrupted after N = 100: interrupted by ' ||
   fail "the history's last line does not say the run was interrupted"
-grep -q "written: the profiles in prof up to N = 100 (2 files); the history h.csv with the 2 rows up to the interruption (its last line says the run was interrupted); not written: the JSON s.json; the table row" err.txt ||
+summary="written: the profiles in prof up to N = 100 (2 files); the history h.csv with the 2 rows up to the interruption (its last line says the run was interrupted);"
+[ -z "$earlier" ] || summary="$summary removed, as of an earlier run: its 6 profile files of $name in prof (before this run's first); its JSON s.json;"
+grep -qF "$summary not written: the JSON s.json; the table row" err.txt ||
   fail "the stderr summary is missing"
+if [ -n "$earlier" ]; then
+  left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
+  [ "$left" = "other_N100.csv ${name}_N0.csv ${name}_N100.csv ${name}_notes.csv " ] ||
+    fail "prof holds: $left"
+  grep -q '^earlier' h.csv && fail "the earlier history is kept"
+  grep -qF "note: prof holds 6 profile files of an earlier run of $name" err.txt ||
+    fail "the note before the run is missing"
+fi
 exit 0

@@ -1,0 +1,67 @@
+/*
+ * The profile CSVs of one case in a directory, found and removed
+ * (profile_set.h).
+ */
+#include "profile_set.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+int profile_set_member(const char *name, const char *file) {
+  size_t len = strlen(name);
+  const char *rest;
+  if (strncmp(file, name, len) != 0 || file[len] != '_')
+    return 0;
+  rest = file + len + 1;
+  if (strcmp(rest, "steady.csv") == 0 || strcmp(rest, "inf.csv") == 0)
+    return 1;
+  if (*rest++ != 'N' || *rest < '0' || *rest > '9')
+    return 0;
+  while (*rest >= '0' && *rest <= '9')
+    rest++;
+  return strcmp(rest, ".csv") == 0;
+}
+
+/* Visit the profile CSVs of name in dir: count them, and with remove
+ * unlink them (stopping at the first that cannot be). */
+static int visit(const char *dir, const char *name, int remove, size_t *n,
+                 char *err, size_t errlen) {
+  DIR *d = opendir(dir);
+  struct dirent *e;
+  int rc = 0;
+  *n = 0;
+  if (d == NULL)
+    return 0; /* nothing there to be stale */
+  while (rc == 0 && (e = readdir(d)) != NULL) {
+    char path[4096];
+    if (!profile_set_member(name, e->d_name))
+      continue;
+    if (remove) {
+      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+      if (unlink(path) != 0 && errno != ENOENT) {
+        snprintf(err, errlen, "%s: cannot remove this profile of an earlier "
+                 "run: %s", path, strerror(errno));
+        rc = -1;
+        continue;
+      }
+    }
+    (*n)++;
+  }
+  closedir(d);
+  return rc;
+}
+
+size_t profile_set_count(const char *dir, const char *name) {
+  size_t n;
+  char err[8];
+  visit(dir, name, 0, &n, err, sizeof err);
+  return n;
+}
+
+int profile_set_remove(const char *dir, const char *name, size_t *removed,
+                       char *err, size_t errlen) {
+  return visit(dir, name, 1, removed, err, errlen);
+}

@@ -1,0 +1,25 @@
+/*
+ * The profile CSVs of one case in a --csv-dir, as one set: the files named
+ * as run_csv_path names them (<case>_N<N>.csv, <case>_steady.csv,
+ * <case>_inf.csv), found and removed so that the directory never holds
+ * the profiles of two runs of a case at once.
+ */
+#ifndef FRETWEAR_CLI_PROFILE_SET_H
+#define FRETWEAR_CLI_PROFILE_SET_H
+
+#include <stddef.h>
+
+/* Whether file (a name without directory) is a profile CSV of the case
+ * named name. */
+int profile_set_member(const char *name, const char *file);
+
+/* How many profile CSVs of the case named name dir holds (0 if dir cannot
+ * be read). */
+size_t profile_set_count(const char *dir, const char *name);
+
+/* Remove the profile CSVs of the case named name from dir; how many were
+ * removed goes to *removed. 0, or -1 with "DIR/FILE: reason" in err. */
+int profile_set_remove(const char *dir, const char *name, size_t *removed,
+                       char *err, size_t errlen);
+
+#endif /* FRETWEAR_CLI_PROFILE_SET_H */
