@@ -408,16 +408,16 @@ static void note_earlier_profiles(const char *path, const case_file *cf,
           cf->name);
 }
 
-/* After a complete run: the files written (and the earlier profiles
- * removed), one line on stderr; nothing if every output went to stdout
- * or there was none. */
+/* After a complete run that removed an earlier run's profiles: the files
+ * written and those removed, one line on stderr (a run that replaced
+ * nothing is quiet on stderr: its table row says it is done). */
 static void written_outputs(const char *path, const case_file *cf,
                             const run_result *res, const run_options *opt,
                             const run_outputs *o) {
   const char *sep = "";
   int json = o->json != NULL && strcmp(o->json, "-") != 0;
   int history = o->history != NULL && strcmp(o->history, "-") != 0;
-  if (!json && !history && opt->csv_dir == NULL)
+  if (res->profiles_removed == 0)
     return;
   fprintf(stderr, "fretwear: %s: written:", path);
   if (json) {

@@ -4,7 +4,10 @@
 # 1. A JSON path under an existing file: refused at once, the CSV
 #    directory is not even made. 2. A case refused after the outputs were
 #    opened: no file, no temporary file left. 3. A good run: the files and
-#    nothing else.
+#    nothing else. 4. A good run into a CSV directory with an earlier run's
+#    profiles of the case (to N = inf): only this run's are left (another
+#    case's profile and a file not named as a profile kept), said before
+#    the run and after it.
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${WORKDIR}")
@@ -33,4 +36,31 @@ file(GLOB left RELATIVE "${WORKDIR}/out" "${WORKDIR}/out/*")
 list(SORT left)
 if(NOT rc EQUAL 0 OR NOT left STREQUAL "h.csv;x.json")
   message(FATAL_ERROR "good run: status ${rc}, files: ${left}\n${err}")
+endif()
+
+get_filename_component(name "${GOOD}" NAME_WLE)
+file(MAKE_DIRECTORY "${WORKDIR}/prof")
+foreach(f N0 N1000 N10000 steady inf)
+  file(WRITE "${WORKDIR}/prof/${name}_${f}.csv" "earlier\n")
+endforeach()
+file(WRITE "${WORKDIR}/prof/other_N10000.csv" "other\n")
+file(WRITE "${WORKDIR}/prof/${name}_N1e4.csv" "not a profile name\n")
+execute_process(COMMAND ${CLI} run ${GOOD} --csv-dir ${WORKDIR}/prof
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(GLOB left RELATIVE "${WORKDIR}/prof" "${WORKDIR}/prof/*")
+list(SORT left)
+set(want "other_N10000.csv;${name}_N0.csv;${name}_N100.csv;${name}_N1000.csv;${name}_N1e4.csv")
+if(NOT rc EQUAL 0 OR NOT left STREQUAL want)
+  message(FATAL_ERROR "earlier profiles: status ${rc}, files: ${left}\n${err}")
+endif()
+foreach(say "note: ${WORKDIR}/prof holds 5 profile files of an earlier run of ${name}"
+            "written: the profiles in ${WORKDIR}/prof (3 files); removed, as of an earlier run: its 5 profile files of ${name} in ${WORKDIR}/prof (before this run's first)")
+  string(FIND "${err}" "${say}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "stderr lacks '${say}':\n${err}")
+  endif()
+endforeach()
+file(READ "${WORKDIR}/prof/${name}_N1000.csv" n1000)
+if(n1000 MATCHES "^earlier")
+  message(FATAL_ERROR "the earlier N = 1000 profile was not replaced")
 endif()
