@@ -2,8 +2,8 @@
  * fretwear: the command-line tool of the fretwear library.
  *
  *   fretwear run CASE.ini [--json FILE] [--history FILE] [--csv-dir DIR]
- *                         [--progress]
- *   fretwear table CASE.ini...
+ *                         [--progress] [--strict]
+ *   fretwear table [--strict] CASE.ini...
  *   fretwear init si|dimensionless
  *   fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless] [--p-max P]
  *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv
@@ -43,7 +43,8 @@ enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 static const char USAGE[] =
     "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
     "[--csv-dir DIR] [--progress]\n"
-    "       fretwear table CASE.ini...\n"
+    "             [--strict]\n"
+    "       fretwear table [--strict] CASE.ini...\n"
     "       fretwear init si|dimensionless\n"
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
     "             [--p-max P] [--x-range XMIN:XMAX]\n"
@@ -55,7 +56,8 @@ static const char USAGE[] =
 
 static const char RUN_USAGE[] =
     "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
-    "[--csv-dir DIR] [--progress]\n";
+    "[--csv-dir DIR] [--progress]\n"
+    "             [--strict]\n";
 
 static const char PLOT_USAGE[] =
     "usage: fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
@@ -110,8 +112,9 @@ static const char TABLE_HELP[] =
     "stderr): - CASE: line L: what.\n"
     "Units (SI cases): lengths in m; W in m^2 (volume per metre of contact\n"
     "length, one side: m^3/m). Dimensionless: lengths in R, W in R^2.\n"
-    "Options: none (fretwear run CASE.ini --json, --history, --csv-dir for\n"
-    "the files of one case).\n";
+    "Options: --strict: every warning refuses its case (exit status 1; the\n"
+    "others are still tabulated). fretwear run CASE.ini --json, --history,\n"
+    "--csv-dir give the files of one case.\n";
 
 static const char RUN_HELP[] =
     "\n"
@@ -125,6 +128,8 @@ static const char RUN_HELP[] =
     "                   with its parents)\n"
     "  --progress       the progress line (N, a(N), time) on stderr also when\n"
     "                   it is not a terminal, one line per stretch\n"
+    "  --strict         every warning (a value that looks like a unit slip)\n"
+    "                   refuses the case, exit status 1, nothing run\n"
     "Every output path is checked before the run (two outputs that would be\n"
     "one file are refused); files appear when complete. Ctrl-C or SIGTERM\n"
     "stops the run between stretches of cycles, keeping the profiles and the\n"
@@ -463,19 +468,55 @@ static int open_outputs(const char *path, const case_file *cf,
   return 0;
 }
 
+/* The warnings of a case once its contact is known (run_options'
+ * on_contact): to stderr and to mem (if not NULL); with strict, any of them
+ * stops the run. */
+typedef struct {
+  const char *path;
+  const case_file *cf;
+  FILE *mem;
+  int strict, refused; /* refused: stopped by strict */
+} contact_check;
+
+static int check_contact(void *ctx, double a0, double c_star, char *err,
+                         size_t errlen) {
+  contact_check *k = ctx;
+  int n = plausibility_warn_contact(k->path, k->cf, a0, c_star, stderr);
+  if (k->mem != NULL)
+    plausibility_warn_contact(k->path, k->cf, a0, c_star, k->mem);
+  if (k->strict && n > 0) {
+    plausibility_refusal(n, 0, err, errlen);
+    k->refused = 1;
+    return -1;
+  }
+  return 0;
+}
+
 /* Read and run one case file; on failure print why and return nonzero.
  * Its warnings go to stderr as they come and, if warnings is not NULL, to
- * *warnings (warning_lines; free it). */
-static int run_file(const char *path, const run_options *opt, case_file *cf,
-                    run_result *res, char **warnings, run_outputs *o) {
+ * *warnings (warning_lines; free it); with strict, a warning refuses the
+ * case before its run. */
+static int run_file(const char *path, const run_options *opt, int strict,
+                    case_file *cf, run_result *res, char **warnings,
+                    run_outputs *o) {
   char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
   char *buf = NULL;
   size_t len = 0;
   FILE *mem = NULL;
+  run_options ro = *opt;
+  contact_check check = {path, cf, NULL, strict, 0};
+  int n_warned;
   if (warnings != NULL)
     *warnings = NULL;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    return EXIT_REFUSED;
+  }
+  n_warned = plausibility_warn_inputs(path, cf, stderr);
+  if (strict && n_warned > 0) { /* before any output is made */
+    plausibility_refusal(n_warned, 0, err, sizeof err);
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    case_file_free(cf);
     return EXIT_REFUSED;
   }
   if (o != NULL && open_outputs(path, cf, o, opt) != 0) {
@@ -484,18 +525,20 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
   }
   if (warnings != NULL)
     mem = open_memstream(&buf, &len);
-  plausibility_warn_inputs(path, cf, stderr);
   if (mem != NULL)
     plausibility_warn_inputs(path, cf, mem);
-  if (run_case(cf, opt, res, err, sizeof err) != 0) {
-    if (!interrupt_caught()) {
+  check.mem = mem;
+  ro.on_contact = check_contact;
+  ro.ctx = &check;
+  if (check.refused || run_case(cf, &ro, res, err, sizeof err) != 0) {
+    if (!check.refused && !interrupt_caught()) {
       case_file_locate(cf, err, sizeof err);
       plausibility_mesh_hint(cf, err, sizeof err);
       table_hint(cf, err, sizeof err);
     }
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
-    if (o != NULL && (o->json != NULL || o->history != NULL ||
-                      opt->csv_dir != NULL))
+    if (!check.refused && o != NULL &&
+        (o->json != NULL || o->history != NULL || opt->csv_dir != NULL))
       failed_outputs(path, cf, res, opt, o, err);
     run_result_free(res);
     case_file_free(cf);
@@ -510,12 +553,8 @@ static int run_file(const char *path, const run_options *opt, case_file *cf,
     fprintf(stderr, "fretwear: %s: nodes = auto chose n = %.0f (mesh_tol = "
             "%g at N = %s)\n", path, res->nodes, cf->mesh_tol, label);
   }
-  plausibility_warn_contact(path, cf, res->a0, res->c_star, stderr);
-  if (mem != NULL) {
-    plausibility_warn_contact(path, cf, res->a0, res->c_star, mem);
-    if (fclose(mem) == 0)
-      *warnings = warning_lines(buf);
-  }
+  if (mem != NULL && fclose(mem) == 0)
+    *warnings = warning_lines(buf);
   free(buf);
   return 0;
 }
@@ -578,11 +617,11 @@ static int finish_run(const char *path, run_outputs *o,
 static int cmd_run(int argc, char **argv) {
   const char *path = NULL;
   run_outputs o;
-  run_options opt = {NULL, 0};
+  run_options opt = {NULL, 0, NULL, NULL};
   case_file cf;
   run_result res;
   char *warnings = NULL;
-  int i, rc, forced = 0;
+  int i, rc, forced = 0, strict = 0;
   memset(&o, 0, sizeof o);
   for (i = 2; i < argc; i++) {
     if (is_help(argv[i])) {
@@ -600,9 +639,12 @@ static int cmd_run(int argc, char **argv) {
         return usage_error("--csv-dir needs a directory");
     } else if (strcmp(argv[i], "--progress") == 0) {
       forced = 1;
+    } else if (strcmp(argv[i], "--strict") == 0) {
+      strict = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       static const char *const RUN_OPTIONS[] = {
-          "--json", "--history", "--csv-dir", "--progress", "--help", NULL};
+          "--json", "--history", "--csv-dir", "--progress", "--strict",
+          "--help", NULL};
       option_unknown(stderr, NULL, argv[i], RUN_OPTIONS);
       fputs(RUN_USAGE, stderr);
       return EXIT_USAGE;
@@ -622,7 +664,7 @@ static int cmd_run(int argc, char **argv) {
     return EXIT_USAGE;
   }
   opt.progress = forced ? 2 : isatty(2);
-  rc = run_file(path, &opt, &cf, &res, &warnings, &o);
+  rc = run_file(path, &opt, strict, &cf, &res, &warnings, &o);
   if (rc != 0) {
     out_abort(&o.json_out);
     out_abort(&o.history_out);
@@ -633,21 +675,36 @@ static int cmd_run(int argc, char **argv) {
 
 /* Run every case; the table shows those that ran. */
 static int cmd_table(int argc, char **argv) {
-  size_t n = argc > 2 ? (size_t)(argc - 2) : 0, done = 0, i;
-  run_options opt = {NULL, 0};
+  size_t n = 0, done = 0, i;
+  run_options opt = {NULL, 0, NULL, NULL};
   case_file *cf;
   run_result *res;
   char **warnings;
-  int rc = 0;
-  if (n == 1 && is_help(argv[2])) {
-    printf("usage: fretwear table CASE.ini...\n%s", TABLE_HELP);
-    return 0;
+  const char **files = calloc((size_t)argc, sizeof *files);
+  int rc = 0, strict = 0, a;
+  if (files == NULL) {
+    fprintf(stderr, "fretwear: out of memory\n");
+    return EXIT_REFUSED;
   }
-  if (n == 0)
+  for (a = 2; a < argc; a++) {
+    if (is_help(argv[a]) && argc == 3) {
+      printf("usage: fretwear table [--strict] CASE.ini...\n%s", TABLE_HELP);
+      free(files);
+      return 0;
+    }
+    if (strcmp(argv[a], "--strict") == 0) {
+      strict = 1;
+    } else if (argv[a][0] == '-') {
+      free(files);
+      return usage_error("table takes no options but --strict");
+    } else {
+      files[n++] = argv[a];
+    }
+  }
+  if (n == 0) {
+    free(files);
     return usage_error("table needs case files");
-  for (i = 0; i < n; i++)
-    if (argv[i + 2][0] == '-')
-      return usage_error("table takes no options");
+  }
   cf = calloc(n, sizeof *cf);
   res = calloc(n, sizeof *res);
   warnings = calloc(n, sizeof *warnings);
@@ -655,13 +712,14 @@ static int cmd_table(int argc, char **argv) {
     free(cf);
     free(res);
     free(warnings);
+    free(files);
     fprintf(stderr, "fretwear: out of memory\n");
     return EXIT_REFUSED;
   }
   opt.progress = isatty(2);
   for (i = 0; i < n && !interrupt_caught(); i++) {
-    if (run_file(argv[i + 2], &opt, &cf[done], &res[done], &warnings[done],
-                 NULL) != 0)
+    if (run_file(files[i], &opt, strict, &cf[done], &res[done],
+                 &warnings[done], NULL) != 0)
       rc = EXIT_REFUSED;
     else
       done++;
@@ -678,6 +736,7 @@ static int cmd_table(int argc, char **argv) {
   free(warnings);
   free(res);
   free(cf);
+  free(files);
   return rc;
 }
 

@@ -59,7 +59,11 @@ static double input(const case_file *cf, const char *name, int *line) {
   return NAN;
 }
 
+/* The warnings written since the last public function began. */
+static int n_warned;
+
 static void warn(FILE *fp, const char *path, int line, const char *what) {
+  n_warned++;
   if (line > 0)
     fprintf(fp, "fretwear: %s: warning: line %d: %s\n", path, line, what);
   else
@@ -144,8 +148,9 @@ static int mu_percent(const case_file *cf, char *text, size_t cap,
   return 1;
 }
 
-void plausibility_warn_inputs(const char *path, const case_file *cf,
+int plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp) {
+  n_warned = 0;
   char what[CLI_ERR_LEN];
   int line = 0;
   double v;
@@ -154,7 +159,7 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
   if (mu_percent(cf, what, sizeof what, &line))
     warn(fp, path, line, what);
   if (cf->units != FW_UNITS_SI)
-    return;
+    return n_warned;
   if (!cf->profile_table) {
     v = input(cf, "R", &line);
     if (v < R_MIN) {
@@ -204,6 +209,7 @@ void plausibility_warn_inputs(const char *path, const case_file *cf,
              cf->table.f_rise, what);
     warn(fp, path, case_file_key_line(cf, "profile", "table"), text);
   }
+  return n_warned;
 }
 
 /* The contact that P makes, in SI cases: narrower than 50 um, or a mean
@@ -270,31 +276,34 @@ static void warn_smooth(const char *path, const case_file *cf, double a0,
   warn(fp, path, case_file_key_line(cf, "profile", "smooth"), what);
 }
 
-void plausibility_warn_contact(const char *path, const case_file *cf,
+int plausibility_warn_contact(const char *path, const case_file *cf,
                                double a0, double c_star, FILE *fp) {
+  n_warned = 0;
   char what[CLI_ERR_LEN];
   int line = 0;
   double R, d;
   warn_load(path, cf, a0, fp);
   warn_smooth(path, cf, a0, c_star, fp);
   if (cf->units != FW_UNITS_SI || cf->profile_table)
-    return;
+    return n_warned;
   d = input(cf, "d", &line);
   R = input(cf, "R", &line);
   if (!(a0 - d > EDGE_REACH * R))
-    return;
+    return n_warned;
   snprintf(what, sizeof what, "the contact reaches a(0) - d = %g m over "
            "the rounded edge, more than 0.3 R = %g m: slopes of the edge "
            "above 0.3 are beyond the half-space theory of the model; check "
            "the units of R (m), P (N per metre of contact length) and E "
            "(Pa)", a0 - d, EDGE_REACH * R);
   warn(fp, path, line, what);
+  return n_warned;
 }
 
-void plausibility_warn_fatigue(const char *path, const case_file *cf,
+int plausibility_warn_fatigue(const char *path, const case_file *cf,
                                double L, double a0, const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp) {
+  n_warned = 0;
   char what[CLI_ERR_LEN];
   int si = cf->units == FW_UNITS_SI;
   const char *unit = si ? " m" : " R";
@@ -321,6 +330,7 @@ void plausibility_warn_fatigue(const char *path, const case_file *cf,
              a0, unit, si ? " m" : " R");
     warn(fp, path, 0, what);
   }
+  return n_warned;
 }
 
 /* The wider of the flat's half-width d and the Hertz contact's of R
@@ -415,4 +425,12 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
   k = strlen(text);
   snprintf(text + k, sizeof text - k, ", which would explain this: ");
   prepend(msg, cap, text);
+}
+
+void plausibility_refusal(int n, int ran, char *err, size_t errlen) {
+  snprintf(err, errlen, "--strict: the %s above %s a refusal: fix the value "
+           "%s, or run without --strict to accept %s (nothing was %s)",
+           n == 1 ? "warning" : "warnings", n == 1 ? "is" : "are each",
+           n == 1 ? "it names" : "each names", n == 1 ? "it" : "them",
+           ran ? "written" : "run");
 }

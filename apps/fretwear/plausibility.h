@@ -15,22 +15,25 @@
 
 #include "case_file.h"
 
+/* Each of the plausibility_warn_ functions returns how many warnings it
+ * wrote. */
+
 /* The warnings on the values of the file (before the run):
  * "fretwear: <path>: warning: line L: ...", one a line, to fp. */
-void plausibility_warn_inputs(const char *path, const case_file *cf,
+int plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp);
 
 /* The warnings once a(0) and c* are known: the contact's reach over the
  * rounded edge, a(0) - d (flat_rounded SI cases); a contact narrower than
  * 50 um or a mean pressure above E/20 (the unit of P; SI cases); a
  * smoothing cutoff wider than 3 times the slip zone (table cases). */
-void plausibility_warn_contact(const char *path, const case_file *cf,
+int plausibility_warn_contact(const char *path, const case_file *cf,
                                double a0, double c_star, FILE *fp);
 
 /* The warnings of fretwear stress and fatigue: [fatigue] L (NAN: not
  * given) above 5 a(0); every point of the file points (x, z, n of them)
  * farther than 10 a(0) from the contact. */
-void plausibility_warn_fatigue(const char *path, const case_file *cf,
+int plausibility_warn_fatigue(const char *path, const case_file *cf,
                                double L, double a0, const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp);
@@ -43,5 +46,10 @@ void plausibility_warn_fatigue(const char *path, const case_file *cf,
  * appended as a possible cause (not when R or a table's unit looks wrong:
  * that is named). */
 void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap);
+
+/* The refusal of --strict after n warnings (n > 0), to err: "--strict:
+ * the warning above is a refusal: ... (nothing was run)", or with ran
+ * "(nothing was written)". */
+void plausibility_refusal(int n, int ran, char *err, size_t errlen);
 
 #endif /* FRETWEAR_CLI_PLAUSIBILITY_H */

@@ -655,6 +655,10 @@ static int run_created(runner *r) {
   size_t k;
   if (interrupted(r) || case_scalars(r) != 0 || make_csv_dir(r) != 0)
     return -1;
+  if (r->opt->on_contact != NULL &&
+      r->opt->on_contact(r->opt->ctx, r->res->a0, r->res->c_star, r->err,
+                         r->errlen) != 0)
+    return -1;
   if (record(r, RECORD_START) != 0)
     return -1;
   r->t0 = now_s(); /* stepping starts */

@@ -51,6 +51,11 @@ typedef struct {
   const char *csv_dir; /* write profiles there; NULL: none */
   int progress;        /* 1: a progress line on stderr (a terminal) after
                           1 s; 2: always, from the start, one a line */
+  /* Called once a(0) and c* are known, before the first record (NULL:
+   * nothing): a nonzero return stops the run, with err as it left it. */
+  int (*on_contact)(void *ctx, double a0, double c_star, char *err,
+                    size_t errlen);
+  void *ctx;
 } run_options;
 
 /* Run cf through its report list. Returns 0 and fills *res, or -1 with

@@ -191,12 +191,14 @@ typedef struct {
   double N;
   int has_N;
   int progress; /* --progress: the progress line also off a terminal */
+  int strict;   /* --strict: a warning refuses the case */
   long instants;
 } cycle_options;
 
 static int usage(const char *cmd, const char *what) {
   fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
-          "--points POINTS.csv --out OUT.csv [--instants M] [--progress]\n",
+          "--points POINTS.csv --out OUT.csv [--instants M] [--progress] "
+          "[--strict]\n",
           cmd, what, cmd);
   return EXIT_USAGE;
 }
@@ -218,7 +220,7 @@ static int option_value(int argc, char **argv, int *i, const char *name,
 static const char STRESS_HELP[] =
     "usage: fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv "
     "[--instants M]\n"
-    "       [--progress]\n"
+    "       [--progress] [--strict]\n"
     "\n"
     "Runs the case to N cycles (a whole number; 0: the unworn contact; inf:\n"
     "the closed-form asymptote) and writes the stresses at the points of POINTS.csv (header\n"
@@ -231,11 +233,14 @@ static const char STRESS_HELP[] =
     "(syy = nu (sxx + szz); nu is an SI case's nu, or [fatigue] nu in a\n"
     "dimensionless case).\n"
     "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
-    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n"
+    "--strict: every warning (a value that looks like a unit slip) refuses\n"
+    "the case, exit status 1, nothing written. On success one line on\n"
+    "stderr names the file written and its rows.\n";
 
 static const char FATIGUE_HELP[] =
     "usage: fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "       [--instants M] [--progress]\n"
+    "       [--instants M] [--progress] [--strict]\n"
     "\n"
     "Runs the case to N cycles (a whole number; 0: the unworn contact; inf:\n"
     "the closed-form asymptote) and evaluates, at each point of POINTS.csv\n"
@@ -257,7 +262,10 @@ static const char FATIGUE_HELP[] =
     "dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m, the\n"
     "*_angle_deg in degrees; the averages with L in the unit of theirs.\n"
     "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
-    "a(N), time) on stderr; --progress shows it also off a terminal.\n";
+    "a(N), time) on stderr; --progress shows it also off a terminal.\n"
+    "--strict: every warning (a value that looks like a unit slip) refuses\n"
+    "the case, exit status 1, nothing written. On success one line on\n"
+    "stderr names the file written and its rows.\n";
 
 static int is_help_option(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
@@ -302,10 +310,12 @@ static int parse_options(int argc, char **argv, int stress,
         return usage(cmd, "--instants: a whole number from 2 to 100000");
     } else if (strcmp(argv[i], "--progress") == 0) {
       o->progress = 1;
+    } else if (strcmp(argv[i], "--strict") == 0) {
+      o->strict = 1;
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       static const char *const OPTIONS[] = {"--N", "--points", "--out",
                                             "--instants", "--progress",
-                                            "--help", NULL};
+                                            "--strict", "--help", NULL};
       option_unknown(stderr, cmd, argv[i], OPTIONS);
       return usage(cmd, "see the usage");
     } else if (o->path != NULL) {
@@ -359,7 +369,13 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
-  plausibility_warn_inputs(o->path, &r->cf, stderr);
+  int warned = plausibility_warn_inputs(o->path, &r->cf, stderr);
+  if (o->strict && warned > 0) {
+    plausibility_refusal(warned, 0, err, sizeof err);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
   clash_outputs outs = {NULL, NULL, NULL, o->out};
   if (output_clash(&r->cf, o->path, o->points, &outs, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", o->path, err);
@@ -389,11 +405,17 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   double a0 = NAN, c_star = NAN;
   if (fw_get_scalar(r->c, FW_SCALAR_A0, &a0) == FW_OK &&
       fw_get_scalar(r->c, FW_SCALAR_C_STAR, &c_star) == FW_OK) {
-    plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr);
-    plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, o->points, r->n,
-                              r->x, r->z, stderr);
+    warned = plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr) +
+             plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, o->points,
+                                       r->n, r->x, r->z, stderr);
   }
-  run_options ro = {NULL, o->progress ? 2 : isatty(2)};
+  if (o->strict && warned > 0) {
+    plausibility_refusal(warned, 0, err, sizeof err);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  run_options ro = {NULL, o->progress ? 2 : isatty(2), NULL, NULL};
   if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", err);
@@ -503,6 +525,10 @@ int cmd_stress(int argc, char **argv) {
           fputc('\n', fp);
         }
     rc = commit(&r.out);
+    if (rc == 0 && strcmp(o.out, "-") != 0)
+      fprintf(stderr, "fretwear: %s: written: %s (%zu rows: %zu points x 2 "
+              "branches x %zu instants)\n", o.path, o.out, r.n * 2 * M, r.n,
+              M);
   }
   free(out);
   cycle_run_free(&r);
@@ -512,10 +538,10 @@ int cmd_stress(int argc, char **argv) {
 /* The criteria whose constants [fatigue] gives (SWT needs none): their
  * FW_FATIGUE_* bits, or 0 (printed) for k_fs without sigma_y or the other
  * way round. A sigma_y below SIGMA_Y_MPA_HINT Pa in an SI case looks like
- * MPa: a warning. */
+ * MPa: a warning (with strict a refusal: 0). */
 #define SIGMA_Y_MPA_HINT 1e5
 static unsigned fatigue_criteria(const char *path, const case_file *cf,
-                                 const fatigue_section *fs) {
+                                 const fatigue_section *fs, int strict) {
   unsigned which = FW_FATIGUE_SWT;
   if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
   char msg[2 * CLI_ERR_LEN];
@@ -537,6 +563,11 @@ static unsigned fatigue_criteria(const char *path, const case_file *cf,
              fs->sigma_y, SIGMA_Y_MPA_HINT);
     case_file_locate(cf, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: warning: %s\n", path, msg);
+    if (strict) {
+      plausibility_refusal(1, 1, msg, sizeof msg);
+      fprintf(stderr, "fretwear: %s: %s\n", path, msg);
+      return 0;
+    }
   }
   return which;
 }
@@ -588,7 +619,7 @@ int cmd_fatigue(int argc, char **argv) {
   int rc = parse_options(argc, argv, 0, &o);
   if (rc != 0) return rc < 0 ? 0 : rc;
   if ((rc = prepare(&o, &r)) != 0) return rc;
-  unsigned which = fatigue_criteria(o.path, &r.cf, &r.fs);
+  unsigned which = fatigue_criteria(o.path, &r.cf, &r.fs, o.strict);
   if (which == 0) {
     cycle_run_free(&r);
     return EXIT_REFUSED;
@@ -644,6 +675,9 @@ int cmd_fatigue(int argc, char **argv) {
       fprintf(fp, "\n");
     }
     rc = commit(&r.out);
+    if (rc == 0 && strcmp(o.out, "-") != 0)
+      fprintf(stderr, "fretwear: %s: written: %s (%zu rows, one a point)\n",
+              o.path, o.out, r.n);
   }
   free(out);
   free(xs);

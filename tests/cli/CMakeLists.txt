@@ -750,6 +750,25 @@ cli_refused(table_close "[profile] table = table_close.txt, line 6: profile tabl
 cli_expect(slip.mu_percent 1 "run|${DIR}/slips/mu_percent.ini"
   STDERR "warning: line 9: mu = 50 is above 2, more than the friction coefficient of any metal pair (0.1 to 1.5): if it is a percentage, write mu = 0.5|mu_percent.ini: line 9: mu = 50 is above 2, |write mu = 0.5, which would explain this: line 16: nodes = 60 is too few"
   NOT_STDERR "Q*/(mu P)")
+# --strict: a warning refuses the case (status 1, nothing run or written);
+# without it the same case runs (status 0, above).
+cli_expect(strict.input 1 "run|${DIR}/slips/R_mm.ini|--strict|--json|${WORK}/strict_input/s.json"
+  STDERR "warning: line 5: R = 50 m|R_mm.ini: --strict: the warning above is a refusal: fix the value it names, or run without --strict to accept it (nothing was run)"
+  NOT_STDOUT " R_mm ")
+cli_expect(strict.contact 1 "run|${DIR}/slips/P_large.ini|--strict"
+  STDERR "warning: line 5: the contact reaches a(0) - d|P_large.ini: --strict: the warnings above are each a refusal: fix the value each names, or run without --strict to accept them (nothing was run)"
+  NOT_STDOUT " P_large ")
+cli_expect(strict.clean 0 "run|${DIR}/small_si.ini|--strict" STDOUT " small_si ")
+cli_expect(strict.table 1 "table|--strict|${DIR}/small_si.ini|${DIR}/slips/Kw_k.ini"
+  STDOUT " small_si " NOT_STDOUT " Kw_k "
+  STDERR "Kw_k.ini: --strict: the warning above is a refusal")
+cli_expect(strict.fatigue 1
+  "fatigue|${DIR}/slips/fatigue_L_mm.ini|--strict|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/strict/f.csv|--instants|2"
+  STDERR "fatigue_L_mm.ini: --strict: the warning above is a refusal: fix the value it names, or run without --strict to accept it (nothing was run)")
+add_test(NAME cli.strict.nothing_written
+  COMMAND sh -c "! ls -a '${WORK}/strict' 2>/dev/null | grep -q 'f.csv' && ! test -e '${WORK}/strict_input'")
+set_tests_properties(cli.strict.nothing_written PROPERTIES LABELS cli
+  DEPENDS "cli.strict.input;cli.strict.fatigue")
 # A table case's contact metres wide names the table's units, not R.
 cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
   STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
