@@ -769,6 +769,13 @@ add_test(NAME cli.strict.nothing_written
   COMMAND sh -c "! ls -a '${WORK}/strict' 2>/dev/null | grep -q 'f.csv' && ! test -e '${WORK}/strict_input'")
 set_tests_properties(cli.strict.nothing_written PROPERTIES LABELS cli
   DEPENDS "cli.strict.input;cli.strict.fatigue")
+# stress and fatigue name the file they wrote.
+cli_expect(written.stress 0
+  "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/written/s.csv|--instants|2"
+  STDERR "small_si.ini: written: ${WORK}/written/s.csv (12 rows: 3 points x 2 branches x 2 instants)")
+cli_expect(written.fatigue 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/written/f.csv|--instants|2"
+  STDERR "small_fatigue.ini: written: ${WORK}/written/f.csv (4 rows, one a point)")
 # A table case's contact metres wide names the table's units, not R.
 cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
   STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
