@@ -532,6 +532,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
   ro.ctx = &check;
   if (check.refused || run_case(cf, &ro, res, err, sizeof err) != 0) {
     if (!check.refused && !interrupt_caught()) {
+      plausibility_derived_refusal(cf, err, sizeof err);
       case_file_locate(cf, err, sizeof err);
       plausibility_mesh_hint(cf, err, sizeof err);
       table_hint(cf, err, sizeof err);

@@ -20,6 +20,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "keys.h"
 #include "table_hint.h"
 
 #ifndef M_PI
@@ -148,6 +149,26 @@ static int mu_percent(const case_file *cf, char *text, size_t cap,
   return 1;
 }
 
+/* An E below E_MIN Pa read in the unit it looks like: "115 GPa is
+ * E = 115e9" (below E_GPA_BELOW), "210000 MPa is E = 210000e6" (else). */
+#define E_GPA_BELOW 1e4
+static void e_fix(double E, char *text, size_t cap) {
+  if (E > 0)
+    snprintf(text, cap, E < E_GPA_BELOW ? "%g GPa is E = %ge9"
+                                        : "%g MPa is E = %ge6", E, E);
+}
+
+/* Kw above KW_MAX read as a specific wear rate k in mm^3/(N m): "if 3e-05
+ * is k in mm^3/(N m), it is Kw = 6e-14"; 0 if that is no wear coefficient
+ * either. */
+static int kw_fix(double Kw, char *text, size_t cap) {
+  if (!(Kw > KW_MAX && 2e-9 * Kw <= KW_MAX))
+    return 0;
+  snprintf(text, cap, "if %g is k in mm^3/(N m), it is Kw = %g", Kw,
+           2e-9 * Kw);
+  return 1;
+}
+
 int plausibility_warn_inputs(const char *path, const case_file *cf,
                               FILE *fp) {
   n_warned = 0;
@@ -184,10 +205,13 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
   }
   v = input(cf, "E", &line);
   if (v < E_MIN || v > E_MAX) {
-    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa%s)", v,
+    char fix[64] = "";
+    if (v < E_MIN)
+      e_fix(v, fix, sizeof fix);
+    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa%s%s)", v,
              v < E_MIN ? "below 1e8 Pa, the modulus of soft polymers"
                        : "above 1.2e12 Pa, the modulus of diamond",
-             v < E_MIN ? ": 210 GPa is E = 210e9" : "");
+             fix[0] != '\0' ? ": " : "", fix);
     warn(fp, path, line, what);
   }
   v = input(cf, "Kw", &line);
@@ -197,9 +221,9 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
              "1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) "
              "= 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k", v,
              v > KW_MAX ? "above" : "below");
-    if (v > KW_MAX && 2e-9 * v <= KW_MAX && n < sizeof what)
-      snprintf(what + n, sizeof what - n, ": if %g is k in mm^3/(N m), it "
-               "is Kw = %g", v, 2e-9 * v);
+    char fix[96];
+    if (kw_fix(v, fix, sizeof fix) && n < sizeof what)
+      snprintf(what + n, sizeof what - n, ": %s", fix);
     warn(fp, path, line, what);
   }
   if (table_unit_fix(cf, 1, what, sizeof what)) {
@@ -433,4 +457,79 @@ void plausibility_refusal(int n, int ran, char *err, size_t errlen) {
            n == 1 ? "warning" : "warnings", n == 1 ? "is" : "are each",
            n == 1 ? "it names" : "each names", n == 1 ? "it" : "them",
            ran ? "written" : "run");
+}
+
+/* The SI keys each derived dimensionless value of the library is made of,
+ * with its formula. */
+static const struct {
+  const char *derived, *formula, *keys[4];
+} DERIVED[] = {
+    {"P_bar", "2 P / (pi R E*)", {"P", "R", "E", NULL}},
+    {"Kw_bar", "pi mu E* Kw / 2", {"Kw", "mu", "E", NULL}},
+    {"d_bar", "d / R", {"d", "R", NULL, NULL}},
+    {"kappa_bar", "pi E* / (2 kappa)", {"kappa", "E", NULL, NULL}},
+    {"kt_bar", "pi E* / (2 kt)", {"kt", "E", NULL, NULL}},
+};
+
+/* The fix of an SI key whose value is implausible for its unit (E or Kw,
+ * as the warnings say), to text; its line to *line; 0 if none is. */
+static int culprit(const case_file *cf, const char *const *keys, char *text,
+                   size_t cap, int *line) {
+  for (size_t i = 0; i < 4 && keys[i] != NULL; i++) {
+    double v = input(cf, keys[i], line);
+    char fix[96] = "";
+    if (strcmp(keys[i], "E") == 0 && v < E_MIN) {
+      e_fix(v, fix, sizeof fix);
+      snprintf(text, cap, "E = %g Pa looks like %s (the warning above): E "
+               "is in Pa: %s", v, v < E_GPA_BELOW ? "GPa" : "MPa", fix);
+      return 1;
+    }
+    if (strcmp(keys[i], "Kw") == 0 && kw_fix(v, fix, sizeof fix)) {
+      snprintf(text, cap, "Kw = %g 1/Pa looks like a specific wear rate k "
+               "in mm^3/(N m) (the warning above): Kw = 2 k with k in "
+               "m^3/(N m) = 1/Pa; %s", v, fix);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+void plausibility_derived_refusal(const case_file *cf, char *msg,
+                                  size_t cap) {
+  char name[32], bounds[96], values[CLI_ERR_LEN] = "", fix[CLI_ERR_LEN];
+  const char *at = strstr(msg, "the SI values give ");
+  double v;
+  size_t k, n = 0;
+  int line = 0, fix_line = 0;
+  if (cf->units != FW_UNITS_SI || at == NULL ||
+      sscanf(at, "the SI values give %31[A-Za-z_] = %lg, and %*[A-Za-z_] "
+             "must be %95[^(]", name, &v, bounds) != 3)
+    return;
+  for (k = 0; k < sizeof DERIVED / sizeof DERIVED[0]; k++)
+    if (strcmp(DERIVED[k].derived, name) == 0)
+      break;
+  if (k == sizeof DERIVED / sizeof DERIVED[0])
+    return;
+  n = strlen(bounds);
+  while (n > 0 && bounds[n - 1] == ' ')
+    bounds[--n] = '\0';
+  n = 0;
+  for (size_t i = 0; i < 4 && DERIVED[k].keys[i] != NULL && n < sizeof values;
+       i++) {
+    const char *key = DERIVED[k].keys[i];
+    const char *unit = key_unit(key, KEY_SI);
+    double x = input(cf, key, &line);
+    n += (size_t)snprintf(values + n, sizeof values - n, "%s%s = %g%s%s "
+                          "(line %d)", i == 0 ? "" : ", ", key, x,
+                          strcmp(unit, "-") == 0 ? "" : " ",
+                          strcmp(unit, "-") == 0 ? "" : unit, line);
+  }
+  if (culprit(cf, DERIVED[k].keys, fix, sizeof fix, &fix_line))
+    snprintf(msg, cap, "line %d: %s. The values %s give %s = %s = %.6g, and "
+             "it must be %s", fix_line, fix, values, name, DERIVED[k].formula,
+             v, bounds);
+  else
+    snprintf(msg, cap, "the values %s give %s = %s = %.6g (E* = E / (2 (1 - "
+             "nu^2))), and it must be %s: check their units", values, name,
+             DERIVED[k].formula, v, bounds);
 }

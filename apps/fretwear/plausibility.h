@@ -47,6 +47,16 @@ int plausibility_warn_fatigue(const char *path, const case_file *cf,
  * that is named). */
 void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap);
 
+/* The library's refusal of a derived dimensionless value of an SI case
+ * (msg: "the SI values give P_bar = ..., and P_bar must be ..."), put in
+ * the case's SI keys, with their values and lines, and the fix of the one
+ * whose value looks like another unit (E in GPa, Kw given as k in
+ * mm^3/(N m)) first: "line 9: E = 115 Pa is in GPa or MPa, likely (...): E
+ * is in Pa, and 115 GPa is E = 115e9. The values ... give P_bar = ...".
+ * Other messages are left as they are. */
+void plausibility_derived_refusal(const case_file *cf, char *msg,
+                                  size_t cap);
+
 /* The refusal of --strict after n warnings (n > 0), to err: "--strict:
  * the warning above is a refusal: ... (nothing was run)", or with ran
  * "(nothing was written)". */

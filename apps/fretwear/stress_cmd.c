@@ -395,6 +395,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if ((st = fw_case_create(r->cf.prm, &r->c)) != FW_OK) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", fw_params_errmsg(r->cf.prm));
+    plausibility_derived_refusal(&r->cf, msg, sizeof msg);
     case_file_locate(&r->cf, msg, sizeof msg);
     plausibility_mesh_hint(&r->cf, msg, sizeof msg);
     table_hint(&r->cf, msg, sizeof msg);

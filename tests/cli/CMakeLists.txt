@@ -509,6 +509,13 @@ cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit o
 cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
 cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
+# The refusals they cause speak of the SI keys, the fix first.
+cli_expect(slip.E_GPa_refusal 1 "run|${DIR}/slips/E_GPa.ini"
+  STDERR "E_GPa.ini: line 3: E = 210 Pa looks like GPa (the warning above): E is in Pa: 210 GPa is E = 210e9. The values P = 600000 N/m (line 7), R = 0.05 m (line 5), E = 210 Pa (line 3) give P_bar = 2 P / (pi R E*) = 66208.5, and it must be > 0 and <= 1"
+  NOT_STDERR "SI values give")
+cli_expect(slip.Kw_k_refusal 1 "run|${DIR}/slips/Kw_k_refused.ini"
+  STDERR "Kw_k_refused.ini: line 11: Kw = 3e-05 1/Pa looks like a specific wear rate k in mm^3/(N m) (the warning above): Kw = 2 k with k in m^3/(N m) = 1/Pa; if 3e-05 is k in mm^3/(N m), it is Kw = 6e-14. The values Kw = 3e-05 1/Pa (line 11), mu = 0.5 (line 10), E = 2.1e+11 Pa (line 4) give Kw_bar = pi mu E* Kw / 2 = "
+  NOT_STDERR "SI values give")
 cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
 cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
