@@ -3,7 +3,7 @@
  *
  *   fretwear run CASE.ini [--json FILE] [--history FILE] [--csv-dir DIR]
  *                         [--progress] [--strict]
- *   fretwear table [--strict] CASE.ini...
+ *   fretwear table CASE.ini... [--strict]
  *   fretwear init si|dimensionless
  *   fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless] [--p-max P]
  *   fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv
@@ -44,7 +44,7 @@ static const char USAGE[] =
     "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
     "[--csv-dir DIR] [--progress]\n"
     "             [--strict]\n"
-    "       fretwear table [--strict] CASE.ini...\n"
+    "       fretwear table CASE.ini... [--strict]\n"
     "       fretwear init si|dimensionless\n"
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
     "             [--p-max P] [--x-range XMIN:XMAX]\n"
@@ -689,7 +689,7 @@ static int cmd_table(int argc, char **argv) {
   }
   for (a = 2; a < argc; a++) {
     if (is_help(argv[a]) && argc == 3) {
-      printf("usage: fretwear table [--strict] CASE.ini...\n%s", TABLE_HELP);
+      printf("usage: fretwear table CASE.ini... [--strict]\n%s", TABLE_HELP);
       free(files);
       return 0;
     }
