@@ -189,6 +189,21 @@ static int add_output_units(cJSON *root, const case_file *cf) {
          add_units(h, hist, sizeof hist / sizeof *hist, cf->units);
 }
 
+/* "notes": what a number of the JSON is not, in words. */
+static int add_notes(cJSON *root) {
+  cJSON *obj = cJSON_AddObjectToObject(root, "notes");
+  return obj == NULL ||
+                 cJSON_AddStringToObject(
+                     obj, "p_max",
+                     "the largest nodal pressure: mesh-dependent once the "
+                     "peak at the stick-slip boundary c* forms (the "
+                     "pressure there becomes singular as wear goes on), so "
+                     "it grows with nodes and does not converge; compare "
+                     "p_max of two meshes only at N = 0") == NULL
+             ? -1
+             : 0;
+}
+
 static cJSON *summary_json(const case_file *cf, const run_result *res,
                           const char *warnings) {
   static const char *const names[] = {
@@ -214,6 +229,7 @@ static cJSON *summary_json(const case_file *cf, const run_result *res,
       (cf->nodes_auto &&
        cJSON_AddNumberToObject(root, "mesh_tol", cf->mesh_tol) == NULL) ||
       add_history(root, res) != 0 || add_output_units(root, cf) != 0 ||
+      add_notes(root) != 0 ||
       add_warnings(root, warnings) != 0) {
     cJSON_Delete(root);
     return NULL;

@@ -109,6 +109,11 @@ cli_expect(usage.table_none 2 "table" STDERR "table needs case files")
 
 cli_expect(version 0 "--version" STDOUT "fretwear ${PROJECT_VERSION} (library ")
 cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
+# p_max is said to be mesh-dependent where it is given.
+cli_expect(p_max_note 0 "run|${DIR}/small_nomu.ini|--json|-"
+  STDOUT "\"notes\":|the largest nodal pressure: mesh-dependent once the peak at the stick-slip boundary c* forms")
+cli_expect(p_max_help 0 "run|--help"
+  STDOUT "(p_max, the largest nodal pressure, is mesh-dependent")
 cli_expect(json_stdout 0 "run|${DIR}/small_nomu.ini|--json|-"
   STDOUT "\"case\":|\"history\":|\"W_removed_inf\":")
 cli_expect(table 0 "table|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
