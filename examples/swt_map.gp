@@ -50,9 +50,10 @@ set yrange [*:*] reverse
 set autoscale xfix
 set autoscale yfix
 set palette rgbformulae 33,13,10
-set cblabel column.(cbunit ne "" ? " (".cbunit.")" : "")
+# the label clear of the tick labels (up to 6 characters: "0.0012")
+set cblabel column.(cbunit ne "" ? " (".cbunit.")" : "") offset 3,0
 set format cb "%.3g"
-set rmargin 12
+set rmargin 15
 positive(c) = column(c) > 0 ? cbscale * column(c) : 0
 # one colour scale for both maps: the larger maximum
 stats file using (positive(column)) nooutput

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "fretwear.h"
@@ -279,12 +280,28 @@ static void reference_label(FILE *gp, double v, const char *name,
 }
 
 /* The name of a file without its directory and .csv, quoted for gnuplot
- * after "fretwear <version>: ". */
-static void title_of(FILE *gp, const char *name, size_t len) {
-  char text[512];
-  snprintf(text, sizeof text, "fretwear %s: %.*s", fw_version_string(),
-           (int)len, name);
+ * after "fretwear <version>: ", and then note (if not ""). */
+static void title_of(FILE *gp, const char *name, size_t len,
+                     const char *note) {
+  char text[800];
+  snprintf(text, sizeof text, "fretwear %s: %.*s%s", fw_version_string(),
+           (int)len, name, note);
   quoted(gp, text);
+}
+
+/* A history CSV of a run that failed or was interrupted ends with "# the
+ * run was interrupted after N = 100: ..." (or "failed"): " (partial: the
+ * run was interrupted after N = 100)" to note, else "". */
+static void history_partial(const char *file, char *note, size_t cap) {
+  char line[1024];
+  FILE *fp = fopen(file, "r");
+  note[0] = '\0';
+  while (fp != NULL && fgets(line, sizeof line, fp) != NULL)
+    if (strncmp(line, "# the run ", 10) == 0)
+      snprintf(note, cap, " (partial: %.*s)", (int)strcspn(line + 2, ":\n"),
+               line + 2);
+  if (fp != NULL)
+    fclose(fp);
 }
 
 static const char *base_name(const char *path);
@@ -293,6 +310,7 @@ static void history_script(FILE *gp, const char *png, const char *file,
                            const axis_units *u) {
   int lo, hi, step;
   double a0, a_inf, W_inf, a_lo, a_hi;
+  char partial[256];
   const char *base = base_name(file);
   size_t len = strlen(base);
   if (len > 4 && strcmp(base + len - 4, ".csv") == 0)
@@ -307,7 +325,8 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fputs("set terminal pngcairo noenhanced size 1000,450\nset output ", gp);
   quoted(gp, png);
   fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
-  title_of(gp, base, len);
+  history_partial(file, partial, sizeof partial);
+  title_of(gp, base, len, partial);
   fputs("\nset logscale x\nset xlabel 'N [cycles]'\nset grid\nunset key\n"
         "set rmargin 6\nset tmargin 3\nset offsets 0, 0, graph 0.05, graph 0.05\n"
         "finite(v) = (v > 0 && v < 1e300) ? v : NaN\n", gp);
@@ -317,8 +336,9 @@ static void history_script(FILE *gp, const char *png, const char *file,
           step == 1 ? 10 : step);
   fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n"
           "set format y '%%.%dg'\n", u->a, axis_digits(a_lo, a_hi));
-  reference_label(gp, a0, "a(0)", !(a0 <= a_inf));
-  reference_label(gp, a_inf, "a_inf", a0 <= a_inf || isnan(a0));
+  /* without a_inf, a(0) is the lower line: a(N) grows from it */
+  reference_label(gp, a0, "a(0)", a0 > a_inf);
+  reference_label(gp, a_inf, "a_inf", !(a0 > a_inf));
   fputs("plot ", gp);
   quoted(gp, file);
   fprintf(gp, " skip 1 using (finite($1)):($2*%g) with linespoints pt 7",
@@ -445,7 +465,7 @@ static void profile_script(FILE *gp, const char *png,
   fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
   quoted(gp, png);
   fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
-  title_of(gp, cases, strlen(cases));
+  title_of(gp, cases, strlen(cases), "");
   fprintf(gp, "\nset xlabel 'x [%s]'\nset grid\n"
           "set key outside below horizontal maxcols 2 height 1.5\nset rmargin 8\nset tmargin 3\n"
           "set xlabel offset 0,0.5\n", u->x);
@@ -619,6 +639,15 @@ static void profiles_png(const char *const *files, const int *kind, size_t n,
            i < n ? files[i] : "", cases);
 }
 
+/* The length of --out's PREFIX without a ".png" it ends with (x.png
+ * gives x-history.png, not x.png-history.png). */
+static int prefix_length(const char *prefix) {
+  size_t len = strlen(prefix);
+  if (len > 4 && strcasecmp(prefix + len - 4, ".png") == 0)
+    len -= 4;
+  return (int)len;
+}
+
 int plot_files(const char *const *files, size_t n, const plot_options *opt,
                char *err, size_t errlen) {
   const char *prefix = opt->prefix;
@@ -645,14 +674,16 @@ int plot_files(const char *const *files, size_t n, const plot_options *opt,
   }
   if (rc == 0 && history < n) {
     if (prefix != NULL)
-      snprintf(png, sizeof png, "%s-history.png", prefix);
+      snprintf(png, sizeof png, "%.*s-history.png", prefix_length(prefix),
+               prefix);
     else
       history_png(files[history], png, sizeof png);
     rc = run_gnuplot(png, 1, files, kind, n, history, opt, err, errlen);
   }
   if (rc == 0 && profiles > 0) {
     if (prefix != NULL)
-      snprintf(png, sizeof png, "%s-profiles.png", prefix);
+      snprintf(png, sizeof png, "%.*s-profiles.png", prefix_length(prefix),
+               prefix);
     else
       profiles_png(files, kind, n, png, sizeof png);
     rc = run_gnuplot(png, 0, files, kind, n, history, opt, err, errlen);

@@ -51,3 +51,12 @@ execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv --out ${WORKDIR}/new/deep/p
 if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/new/deep/p-history.png")
   message(FATAL_ERROR "plot --out new/deep/p: status ${rc}\n${out}\n${err}")
 endif()
+# --out x.png: the plots are x-history.png and x-profiles.png (the .png of
+# the prefix not doubled).
+execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv
+                        ${WORKDIR}/csv/${name}_N0.csv --out ${WORKDIR}/x.png
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/x-history.png" OR
+   NOT EXISTS "${WORKDIR}/x-profiles.png" OR EXISTS "${WORKDIR}/x.png-history.png")
+  message(FATAL_ERROR "plot --out x.png: status ${rc}\n${out}\n${err}")
+endif()
