@@ -405,7 +405,9 @@ static void failed_outputs(const char *path, const case_file *cf,
  * of the case: say that they go as one set, on stderr. */
 static void note_earlier_profiles(const char *path, const case_file *cf,
                                   const char *dir) {
-  size_t n = profile_set_count(dir, cf->name);
+  const char *keep[3] = {path, cf->profile_table ? cf->table.file : NULL,
+                         NULL}; /* the inputs, as run_case keeps them */
+  size_t n = profile_set_count(dir, cf->name, keep);
   if (n == 0)
     return;
   fprintf(stderr, "fretwear: %s: note: %s holds %zu profile file%s of an "

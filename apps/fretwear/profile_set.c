@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int profile_set_member(const char *name, const char *file) {
@@ -25,10 +26,21 @@ int profile_set_member(const char *name, const char *file) {
   return strcmp(rest, ".csv") == 0;
 }
 
-/* Visit the profile CSVs of name in dir: count them, and with remove
- * unlink them (stopping at the first that cannot be). */
-static int visit(const char *dir, const char *name, int remove, size_t *n,
-                 char *err, size_t errlen) {
+/* Whether path is the same file as one of keep (NULL: none). */
+static int kept(const char *path, const char *const *keep) {
+  struct stat a, b;
+  if (keep == NULL || stat(path, &a) != 0)
+    return 0;
+  for (; *keep != NULL; keep++)
+    if (stat(*keep, &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
+      return 1;
+  return 0;
+}
+
+/* Visit the profile CSVs of name in dir but those of keep: count them,
+ * and with remove unlink them (stopping at the first that cannot be). */
+static int visit(const char *dir, const char *name, const char *const *keep,
+                 int remove, size_t *n, char *err, size_t errlen) {
   DIR *d = opendir(dir);
   struct dirent *e;
   int rc = 0;
@@ -39,8 +51,10 @@ static int visit(const char *dir, const char *name, int remove, size_t *n,
     char path[4096];
     if (!profile_set_member(name, e->d_name))
       continue;
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    if (kept(path, keep))
+      continue;
     if (remove) {
-      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
       if (unlink(path) != 0 && errno != ENOENT) {
         snprintf(err, errlen, "%s: cannot remove this profile of an earlier "
                  "run: %s", path, strerror(errno));
@@ -54,14 +68,16 @@ static int visit(const char *dir, const char *name, int remove, size_t *n,
   return rc;
 }
 
-size_t profile_set_count(const char *dir, const char *name) {
+size_t profile_set_count(const char *dir, const char *name,
+                         const char *const *keep) {
   size_t n;
   char err[8];
-  visit(dir, name, 0, &n, err, sizeof err);
+  visit(dir, name, keep, 0, &n, err, sizeof err);
   return n;
 }
 
-int profile_set_remove(const char *dir, const char *name, size_t *removed,
-                       char *err, size_t errlen) {
-  return visit(dir, name, 1, removed, err, errlen);
+int profile_set_remove(const char *dir, const char *name,
+                       const char *const *keep, size_t *removed, char *err,
+                       size_t errlen) {
+  return visit(dir, name, keep, 1, removed, err, errlen);
 }

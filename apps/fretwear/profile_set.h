@@ -13,13 +13,17 @@
  * named name. */
 int profile_set_member(const char *name, const char *file);
 
-/* How many profile CSVs of the case named name dir holds (0 if dir cannot
- * be read). */
-size_t profile_set_count(const char *dir, const char *name);
+/* How many profile CSVs of the case named name dir holds, not counting
+ * those of keep (as profile_set_remove; 0 if dir cannot be read). */
+size_t profile_set_count(const char *dir, const char *name,
+                         const char *const *keep);
 
-/* Remove the profile CSVs of the case named name from dir; how many were
- * removed goes to *removed. 0, or -1 with "DIR/FILE: reason" in err. */
-int profile_set_remove(const char *dir, const char *name, size_t *removed,
-                       char *err, size_t errlen);
+/* Remove the profile CSVs of the case named name from dir, but none that
+ * is one of the files keep (NULL-terminated: the inputs of the run, such
+ * as its case file and profile table); how many were removed goes to
+ * *removed. 0, or -1 with "DIR/FILE: reason" in err. */
+int profile_set_remove(const char *dir, const char *name,
+                       const char *const *keep, size_t *removed, char *err,
+                       size_t errlen);
 
 #endif /* FRETWEAR_CLI_PROFILE_SET_H */

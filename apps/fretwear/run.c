@@ -384,7 +384,10 @@ static int state_points(runner *r, const run_record *rec, double **xs,
 /* Before the first profile of a run: the profile CSVs of an earlier run
  * of the case in the CSV directory removed, so that it holds one run's. */
 static int remove_earlier(runner *r) {
-  return profile_set_remove(r->opt->csv_dir, r->cf->name,
+  const char *keep[3] = {r->cf->path, NULL, NULL}; /* the run's inputs */
+  if (r->cf->profile_table)
+    keep[1] = r->cf->table.file;
+  return profile_set_remove(r->opt->csv_dir, r->cf->name, keep,
                             &r->res->profiles_removed, r->err, r->errlen);
 }
 

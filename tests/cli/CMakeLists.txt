@@ -259,6 +259,7 @@ add_test(NAME cli.outputs
 add_test(NAME cli.nothing_lost
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
           -DREFUSED=${DIR}/refused/edge_element.ini
+          -DTABLE_CASE=${DIR}/small_si_table.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
 add_test(NAME cli.failed_run
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini

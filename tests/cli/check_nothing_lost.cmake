@@ -7,7 +7,8 @@
 #    nothing else. 4. A good run into a CSV directory with an earlier run's
 #    profiles of the case (to N = inf): only this run's are left (another
 #    case's profile and a file not named as a profile kept), said before
-#    the run and after it.
+#    the run and after it. 5. A table case whose profile table is in the
+#    CSV directory, named as a profile of the case: kept (an input).
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${WORKDIR}")
@@ -63,4 +64,20 @@ endforeach()
 file(READ "${WORKDIR}/prof/${name}_N1000.csv" n1000)
 if(n1000 MATCHES "^earlier")
   message(FATAL_ERROR "the earlier N = 1000 profile was not replaced")
+endif()
+
+file(MAKE_DIRECTORY "${WORKDIR}/tab/prof")
+file(READ "${TABLE_CASE}" text)
+get_filename_component(table_dir "${TABLE_CASE}" DIRECTORY)
+string(REGEX MATCH "table = ([^\n]*)" m "${text}")
+file(COPY_FILE "${table_dir}/${CMAKE_MATCH_1}" "${WORKDIR}/tab/prof/t_N7.csv")
+string(REPLACE "table = ${CMAKE_MATCH_1}" "table = prof/t_N7.csv" text "${text}")
+file(WRITE "${WORKDIR}/tab/t.ini" "${text}")
+file(WRITE "${WORKDIR}/tab/prof/t_N5.csv" "earlier\n")
+execute_process(COMMAND ${CLI} run ${WORKDIR}/tab/t.ini --csv-dir ${WORKDIR}/tab/prof
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/tab/prof/t_N7.csv"
+   OR EXISTS "${WORKDIR}/tab/prof/t_N5.csv"
+   OR NOT err MATCHES "prof holds 1 profile file of an earlier run of t ")
+  message(FATAL_ERROR "table in the CSV directory: status ${rc}\n${err}")
 endif()
