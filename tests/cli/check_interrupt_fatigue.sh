@@ -1,17 +1,23 @@
 #!/bin/sh
 # Ctrl-C during fatigue's points: usage check_interrupt_fatigue.sh CLI CASE
 # WORKDIR. 20000 points (far more than can be done before the signal) are
-# made; the signal is sent once the command runs. It must end with status
-# 130, say after how many points it was interrupted and that nothing was
-# written, and leave neither the output nor its temporary file.
+# made; the signal is sent once the run to --N 300 is over (its progress
+# line says N = 300 of 300), while the points are computed, with no fixed
+# wait. It must end with status 130, say after how many points it was
+# interrupted and that nothing was written, and leave neither the output
+# nor its temporary file.
 set -u
 cli=$1 case=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 awk 'BEGIN { print "x,z"; for (i = 0; i < 20000; i++)
   printf "%.6g,%.6g\n", -0.004 + 0.008 * (i % 200) / 200, 1e-5 * (1 + int(i / 200)) }' > points.csv
-"$cli" fatigue "$case" --N 0 --points points.csv --out f.csv 2>err.txt &
+"$cli" fatigue "$case" --N 300 --points points.csv --out f.csv --progress \
+  2>err.txt &
 pid=$!
-sleep 0.5
+while ! grep -q "N = 300 of 300" err.txt 2>/dev/null; do
+  kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
+  sleep 0.1
+done
 kill -INT "$pid"
 wait "$pid"
 rc=$?
