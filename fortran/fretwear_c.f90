@@ -19,7 +19,7 @@ module fretwear_c
     FW_D_BAR = 3, FW_KAPPA_BAR = 4, FW_KT_BAR = 5, FW_GAMMA = 16, FW_MU = 17, &
     FW_E = 32, FW_NU = 33, FW_R = 34, FW_D = 35, FW_P = 36, FW_Q_STAR = 37, &
     FW_KW = 38, FW_KAPPA = 39, FW_KT = 40, FW_NODES = 64, FW_SCHEME = 65, &
-    FW_RTOL = 66, FW_ATOL = 67
+    FW_RTOL = 66, FW_ATOL = 67, FW_MESH_REFINE = 68
   ! time schemes (fw_scheme)
   integer(c_int), parameter :: FW_SCHEME_TRAPEZOID = 0, FW_SCHEME_BDF2 = 1
   ! fields (fw_field)

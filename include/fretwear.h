@@ -128,8 +128,14 @@ typedef enum {
                      block, default 1e-4; below about 1e-5 the edge's
                      discrete events (nodes joining the contact) set the
                      floor */
-  FW_ATOL = 67    /* absolute tolerance on the wear w, in the case's wear
+  FW_ATOL = 67,   /* absolute tolerance on the wear w, in the case's wear
                      units, default 0 (purely relative) */
+  FW_MESH_REFINE = 68 /* an integer k >= 0, default 0: the mesh of FW_NODES
+                     with every element split into 2^k equal ones in its
+                     segment's spacing (2^k n elements), so that k = 0, 1,
+                     2, ... are nested meshes of one family, as the
+                     mesh-error companions are (a convergence study of
+                     one's own) */
 } fw_param;
 
 /* Time schemes for blocks of cycles (values of FW_SCHEME). */
@@ -365,8 +371,9 @@ typedef enum {
                                   until it has been detected */
   FW_SCALAR_STEPS = 15,        /* accepted steps (cycles or blocks) so far */
   FW_SCALAR_REJECTED = 16,     /* blocks fw_advance rejected so far */
-  FW_SCALAR_NODES = 19,        /* mesh elements n (FW_NODES, or the n
-                                  fw_case_create_for_mesh_tol chose) */
+  FW_SCALAR_NODES = 19,        /* mesh elements (FW_NODES, or the n
+                                  fw_case_create_for_mesh_tol chose,
+                                  times 2^FW_MESH_REFINE) */
   /* ---- diagnostic keys: values fixed, meaning may change */
   FW_SCALAR_P_MIN_RAW = 10,    /* min(0, min nodal p before clipping) over the
                                   unknown nodes (< 0 shows the
@@ -401,12 +408,14 @@ FW_API int fw_get_removed_volume(fw_case *c, double *W_removed);
  *                  asymptote); 0 at N = 0 and at N = infinity;
  *   FW_ERROR_MESH  the discretisation error of the mesh of n elements,
  *                  by Richardson extrapolation against a companion run on
- *                  2n elements brought to the same N (fw_estimate_mesh_error;
+ *                  the same mesh with every element split in two (2n
+ *                  elements, nested) brought to the same N
+ *                  (fw_estimate_mesh_error;
  *                  first order assumed: 2 |y(n) - y(2n)|, which also bounds
  *                  a second-order error, by 1.5x); for the scalars the
  *                  larger of that and |y(n/2) - y(n)| / 3 from a second
- *                  companion on n/2 elements (where n/2 can mesh and run
- *                  the case), which sees an error that y(n) and y(2n)
+ *                  companion with the elements joined in pairs (n/2; where
+ *                  it can run the case), which sees an error that y(n) and y(2n)
  *                  share by chance;
  *   FW_ERROR_TOTAL their sum.
  * Estimates are absolute, in the units of the result. */
@@ -416,11 +425,14 @@ typedef enum {
   FW_ERROR_TOTAL = 2
 } fw_error_kind;
 
-/* Bring the mesh-error companions (2n and n/2 elements, same tolerances)
- * to the case's N; they are kept and continued by later calls, so
- * estimating along a run costs one run on 2n elements and one on n/2. Needed before FW_ERROR_MESH or
- * FW_ERROR_TOTAL is asked for at this N (FW_ERR_DOMAIN otherwise). Memory:
- * about 4x that of the case. */
+/* Bring the mesh-error companions (the case's mesh with every element split
+ * in two, and with pairs joined; same tolerances) to the case's current N.
+ * fw_advance does not move them: call this after each fw_advance whose N
+ * the mesh error is wanted at, before FW_ERROR_MESH or FW_ERROR_TOTAL is
+ * asked for (FW_ERR_DOMAIN otherwise). The companions are kept in the case
+ * and continue from where the last call left them, so estimating at
+ * several N along a run costs one run on 2n elements and one on n/2 in
+ * all. Memory: about 4x that of the case. */
 FW_API int fw_estimate_mesh_error(fw_case *c);
 /* Error estimate of a scalar: FW_SCALAR_A, FW_SCALAR_W, FW_SCALAR_W_REMOVED,
  * FW_SCALAR_P_MAX (FW_ERR_DOMAIN at N = infinity, as its value); the closed

@@ -113,7 +113,7 @@ static int setup(fw_case *c, const fw_gprofile *gp, char *msg) {
                     "to x = %.6g (%.6g a_inf; a_inf = %.6g)",
                     end * L * m->Lx, d->xmax * L * m->Lx, d->xmax / d->a_inf,
                     d->a_inf * L * m->Lx);
-  if ((st = fw_mesh_build(&d->mesh, m->nodes, dmesh, d->cstar, d->xmax, msg)))
+  if ((st = fw_mesh_build(&d->mesh, m->nodes, m->refine, dmesh, d->cstar, d->xmax, msg)))
     return st;
   if ((st = nodal(d, msg))) return st;
   fw_integ *ig = &c->integ;

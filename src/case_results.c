@@ -212,7 +212,7 @@ int fw_get_scalar(fw_case *c, fw_scalar key, double *value) {
     *value = c->integ.steady.N_steady;
     break;
   case FW_SCALAR_STEPS: *value = (double)c->integ.work.steps; break;
-  case FW_SCALAR_NODES: *value = c->model.nodes; break;
+  case FW_SCALAR_NODES: *value = c->disc.mesh.M; break;
   case FW_SCALAR_REJECTED: *value = (double)c->integ.work.rejected; break;
   case FW_SCALAR_ITERATIONS:
     *value = (double)c->integ.work.solver.iterations;

@@ -1,38 +1,46 @@
 /* Error estimates of the results (fretwear.h, "errors"): the time part
  * carried by the step control (step_error.c), the mesh part by Richardson
- * extrapolation against a companion case on 2n elements brought to the same
- * N. With y(n) - y = C h^k, the error of y(n) is (y(n) - y(2n)) / (1 - 2^-k):
- * 2 |y(n) - y(2n)| for k = 1, 4/3 of it for k = 2 (a(0), W(N), a(N) near
- * steady state); the first-order factor bounds both, and a(N) during the
- * running-in, whose mesh error converges irregularly while the edge
- * travels (README, "How good the error estimates are").
+ * extrapolation against a companion case on the same mesh with every
+ * element split in two (2n elements, nested: FW_MESH_REFINE + 1) brought to
+ * the same N. With y(n) - y = C h^k, the error of y(n) is
+ * (y(n) - y(2n)) / (1 - 2^-k): 2 |y(n) - y(2n)| for k = 1, 4/3 of it for
+ * k = 2 (a(0), W(N), a(N) near steady state). The estimate is the
+ * first-order one times a factor of safety SAFETY = 1.5, as Roache's grid
+ * convergence index puts one on Richardson's estimate (1.25 for three
+ * meshes, 3 for two): the mesh errors of the running-in are not yet in
+ * their asymptotic range at n = 50 to 100 (the observed order of p, q, w
+ * on the nested meshes goes down to about 0.6). Measured over the estimate
+ * table (README, "How good the error estimates are"): with 1.5 the mesh
+ * parts of p, q, w and max p are within [1, 10] in every resolved pair;
+ * with 1 they were below 1 in 59, 5, 17 and 6 pairs of 235, 235, 240, 120,
+ * with 2 max p was above 10 in 15.
  *
  * Where y(n) and y(2n) agree by chance (an error that changes sign with n:
  * a(N) while the edge travels its first spacings, and a, W near steady
  * state when Q* nears mu P), that difference says nothing; the scalars
- * also take the difference to a second companion on n/2 elements (an
- * eighth of the run's cost), with the second-order factor,
- * |y(n/2) - y(n)| / 3, and the larger of the two estimates. Measured over
- * the estimate table: the mesh part of a was below its true error in 111
- * of 240 pairs with 2n alone (down to 0.0095), W in 71. Where n/2 elements
- * cannot mesh or run the case, the 2n estimate stands alone. */
+ * also take the difference to a second companion with the elements joined
+ * in pairs (n/2, FW_MESH_REFINE - 1; an eighth of the run's cost), with
+ * the second-order factor, |y(n/2) - y(n)| / 3, and the larger of the two
+ * estimates. Where n/2 cannot run the case, the 2n estimate stands
+ * alone. */
 #include <math.h>
 #include "fw_case.h"
 
-#define RICHARDSON 2.0 /* 1 / (1 - 2^-1) */
-#define RICHARDSON_COARSE (1.0 / 3.0) /* 1 / (2^2 - 1) */
+#define SAFETY 1.5
+#define RICHARDSON (SAFETY * 2.0)                /* 1 / (1 - 2^-1) */
+#define RICHARDSON_COARSE (SAFETY * (1.0 / 3.0)) /* 1 / (2^2 - 1) */
 
 int fw_estimate_mesh_error(fw_case *c) {
   if (!c) return FW_ERR_NULL;
   if (c->at_infinity) return FW_OK; /* closed forms: nothing to estimate */
   if (!c->fine) {
     fw_model m = c->model;
-    if (2 * m.nodes > FW_NODES_MAX)
+    if (2 * c->disc.mesh.M > FW_NODES_MAX)
       return fw_error(c->msg, FW_ERR_BAD_ARGUMENT,
                       "the mesh-error companion needs 2n = %d elements, more "
                       "than %d; estimate at nodes <= %d",
-                      2 * m.nodes, FW_NODES_MAX, FW_NODES_MAX / 2);
-    m.nodes *= 2;
+                      2 * c->disc.mesh.M, FW_NODES_MAX, FW_NODES_MAX / 2);
+    m.refine++; /* every element split in two: nested */
     const fw_profile *pr = &c->disc.prof;
     int st = fw_case_from_model(&m, pr->ops->definition(pr->data), &c->fine,
                                 c->msg);
@@ -42,9 +50,9 @@ int fw_estimate_mesh_error(fw_case *c) {
   if (st)
     return fw_error(c->msg, st, "mesh-error companion (2n elements): %s",
                     c->fine->msg);
-  if (!c->coarse && c->model.nodes / 2 >= FW_NODES_MIN) {
+  if (!c->coarse && c->disc.mesh.M / 2 >= FW_NODES_MIN) {
     fw_model m = c->model;
-    m.nodes /= 2;
+    m.refine--; /* pairs of elements joined */
     const fw_profile *pr = &c->disc.prof;
     char msg[FW_MSG_LEN];
     if (fw_case_from_model(&m, pr->ops->definition(pr->data), &c->coarse,

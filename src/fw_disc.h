@@ -29,8 +29,12 @@ typedef struct {
  * (mesh.c); FW_NODES_MAX (fw_base.h) is the largest accepted nodes. */
 #define FW_MESH_RESOLVE_SLIP 1.5
 #define FW_MESH_RESOLVE_EDGE 2
-int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
-                  char *msg);
+/* The mesh of n elements (see mesh.c), its segments' element counts then
+ * scaled by 2^refine (refine < 0: divided, rounding up): refine = 1 splits
+ * every element in two in its segment's spacing, so that the meshes of
+ * one n are nested. More than FW_NODES_MAX elements: FW_ERR_MESH. */
+int fw_mesh_build(fw_mesh *mesh, int n, int refine, double d, double c,
+                  double xmax, char *msg);
 void fw_mesh_free(fw_mesh *mesh);
 /* Linear interpolation of nodal v on the fixed mesh at x in [0, X_M], with
  * one extra node (xb, vb) (a state's moving node b with its own value). */

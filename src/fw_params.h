@@ -10,6 +10,9 @@ typedef struct {
   double mu;                            /* NAN when not given */
   int has_mu;
   int nodes;
+  int refine; /* the mesh of nodes, each element split into 2^refine
+                 (refine < 0: 2^-refine joined, rounding up; the coarse
+                 mesh-error companion) */
   int scheme; /* fw_scheme of fw_step_block */
   double rtol, atol; /* fw_advance's tolerances (atol in the caller's w units) */
   fw_units units;

@@ -98,8 +98,21 @@ static int resolves(int n, double d, double c, double xmax) {
          (c == 1.0 || h_c <= (1.0 - c) / FW_MESH_RESOLVE_SLIP);
 }
 
-int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
-                  char *msg) {
+/* The counts scaled by 2^refine (see fw_mesh_build); returns their sum. */
+static int scaled(int *cnt, int refine) {
+  int sum = 0;
+  for (int s = 0; s < NSEG; s++) {
+    if (refine >= 0)
+      cnt[s] <<= refine;
+    else
+      cnt[s] = (cnt[s] + (1 << -refine) - 1) >> -refine;
+    sum += cnt[s];
+  }
+  return sum;
+}
+
+int fw_mesh_build(fw_mesh *mesh, int n, int refine, double d, double c,
+                  double xmax, char *msg) {
   if (!resolves(n, d, c, xmax)) {
     int need = n + 1;
     while (need <= FW_NODES_MAX && !resolves(need, d, c, xmax)) need++;
@@ -120,7 +133,11 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
   int cnt[NSEG];
   segments(n, d, c, xmax, seg);
   counts(seg, n, cnt);
-  mesh->M = n;
+  if (refine > 0 && (long)n << refine > FW_NODES_MAX)
+    return fw_error(msg, FW_ERR_MESH,
+                    "nodes = %d refined %d times is %ld elements, more than "
+                    "%d", n, refine, (long)n << refine, FW_NODES_MAX);
+  mesh->M = scaled(cnt, refine);
   mesh->h_travel = (xmax - 1.0) / cnt[3];
   mesh->X = malloc((size_t)(mesh->M + 1) * sizeof *mesh->X);
   if (!mesh->X) return fw_error(msg, FW_ERR_NOMEM, "out of memory (mesh)");

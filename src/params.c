@@ -51,6 +51,7 @@ static const key_info KEYS[] = {
     {FW_SCHEME, "scheme", SYS_BOTH, FW_SCHEME_TRAPEZOID, FW_SCHEME_BDF2, 1},
     {FW_RTOL, "rtol", SYS_BOTH, 1e-12, 0.5, 0},
     {FW_ATOL, "atol", SYS_BOTH, 0, HUGE_VAL, 0},
+    {FW_MESH_REFINE, "mesh_refine", SYS_BOTH, 0, 4, 1},
 };
 #define NKEYS ((int)(sizeof KEYS / sizeof KEYS[0]))
 #define DEFAULT_NODES 200
@@ -290,6 +291,8 @@ int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg) {
   m->has_mu = prm->set[imu];
   m->mu = m->has_mu ? prm->value[imu] : NAN;
   m->nodes = prm->set[in] ? (int)prm->value[in] : DEFAULT_NODES;
+  int irf = key_index(FW_MESH_REFINE);
+  m->refine = prm->set[irf] ? (int)prm->value[irf] : 0;
   int isch = key_index(FW_SCHEME);
   m->scheme = prm->set[isch] ? (int)prm->value[isch] : FW_SCHEME_TRAPEZOID;
   int irt = key_index(FW_RTOL), iat = key_index(FW_ATOL);

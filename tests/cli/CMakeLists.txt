@@ -196,12 +196,12 @@ cli_expect(json_report 0 "run|${DIR}/small_report.ini|--json|-"
   STDOUT "\"report\":\t{|\"value\":\t[100, 1000, 10000, 100000, \"steady\", \"inf\"],|\"unit\":\t\"cycles\"")
 # nodes = auto says the n it chose, on stderr and in the units cell.
 cli_expect(nodes_auto_said 0 "table|${DIR}/small_auto.ini"
-  STDOUT "err: stepping + mesh, nodes = auto: n = 75 (mesh_tol = 0.01 at N = 1e3) |"
-  STDERR "small_auto.ini: nodes = auto chose n = 75 (mesh_tol = 0.01 at N = 1e3)")
+  STDOUT "err: stepping + mesh, nodes = auto: n = 77 (mesh_tol = 0.01 at N = 1e3) |"
+  STDERR "small_auto.ini: nodes = auto chose n = 77 (mesh_tol = 0.01 at N = 1e3)")
 # ...and says before the search (one library call) what it does, also
 # off a terminal without --progress.
 cli_expect(nodes_auto_progress 0 "run|${DIR}/small_auto.ini"
-  STDERR "fretwear: ${DIR}/small_auto.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 75")
+  STDERR "fretwear: ${DIR}/small_auto.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 1e3; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...\nfretwear: ${DIR}/small_auto.ini: nodes = auto chose n = 77")
 # Help of table and fatigue; the nearest option.
 cli_expect(table_help 0 "table|--help"
   STDOUT "usage: fretwear table CASE.ini|err a, err (1-gamma)W|W in m^2 (volume per metre of contact|length, one side: m^3/m)|warnings:")
@@ -424,10 +424,10 @@ cli_expect(fatigue.decimal_comma 1
 cli_refused(mu_bound "line 9: mu = 2000: mu must be > 0 and <= 1000")
 cli_expect(run_help_mu 0 "run|--help" STDOUT "friction coefficient, > 0 and <= 1000")
 cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
-# nodes = auto: n chosen for mesh_tol at the last report N (75 for 1 % at
+# nodes = auto: n chosen for mesh_tol at the last report N (77 for 1 % at
 # N = 1e3), with the mesh error in every estimate; its refusals.
 cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
-  STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|75,")
+  STDOUT "\"mesh_tol\":|\"error_kind\":|\"total\"|\"nodes\":|77,")
 cli_expect(stress.nodes_auto_progress 0
   "stress|${DIR}/small_auto_fatigue.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.auto.csv|--instants|2"
   STDERR "fretwear: ${DIR}/small_auto_fatigue.ini: nodes = auto: choosing n from mesh_tol = 0.01 at N = 100; this runs the case about 2 to 3 times before the run itself (Ctrl-C ends the program at once)...")

@@ -71,6 +71,7 @@ static const key_row KEYS[] = {
     {FW_E, 0, 1},      {FW_NU, 0, 1},    {FW_R, 0, 1},      {FW_D, 0, 1},
     {FW_P, 0, 1},      {FW_Q_STAR, 0, 1}, {FW_KW, 0, 1},    {FW_KAPPA, 0, 1},
     {FW_KT, 0, 1},     {FW_NODES, 1, 1}, {FW_SCHEME, 1, 1},
+    {FW_MESH_REFINE, 1, 1},
 };
 #define NKEYS (sizeof KEYS / sizeof KEYS[0])
 
@@ -107,7 +108,8 @@ static void test_every_key_every_bad_value(void **state) {
                             lo + 0.5};
       for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
         double v = bad[b];
-        int integer = k->key == FW_NODES || k->key == FW_SCHEME;
+        int integer = k->key == FW_NODES || k->key == FW_SCHEME ||
+                      k->key == FW_MESH_REFINE;
         int admitted = v >= lo && v <= hi && isfinite(v) &&
                        (!integer || v == floor(v));
         quiet q = quiet_begin();
@@ -145,7 +147,7 @@ static void test_params_api_bad_arguments(void **state) {
   fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, 40, FW_SCHEME_BDF2);
   assert_non_null(p);
   double v = 0, lo, hi;
-  const int unknown[] = {-1, 6, 15, 18, 31, 41, 63, 68, 1 << 30};
+  const int unknown[] = {-1, 6, 15, 18, 31, 41, 63, 69, 1 << 30};
   quiet q = quiet_begin();
   for (size_t i = 0; i < sizeof unknown / sizeof unknown[0]; i++) {
     fw_param k = (fw_param)unknown[i];
@@ -444,7 +446,7 @@ static void test_scalar_nodes_step(void **state) {
 }
 
 /* The capture would see output (so "nothing printed" means something), and
- * the tables ran in full: 478 bad calls (a shorter count means rows were
+ * the tables ran in full: 500 bad calls (a shorter count means rows were
  * skipped). */
 static void test_capture_and_count(void **state) {
   (void)state;
@@ -454,7 +456,7 @@ static void test_capture_and_count(void **state) {
   assert_int_equal(quiet_end(q), 3);
   print_message("%d bad calls, each refused with its status and a message, "
                 "nothing printed, the handle unchanged and usable\n", CALLS);
-  assert_int_equal(CALLS, 478);
+  assert_int_equal(CALLS, 500);
 }
 
 int main(void) {

@@ -1,5 +1,5 @@
 /* The mesh-error estimates (estimate.c): Richardson against the companion
- * on 2n elements, checked against the closed form a(0) and against a run
+ * on 2n elements (nested), checked against the closed form a(0) and against a run
  * on 4n elements, and the argument checks of the error getters. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -29,10 +29,12 @@ static double mesh_error(fw_case *c, fw_scalar key) {
 }
 
 /* At N = 0 the true error of a(0) is known (closed form): the estimate
- * 2 |a(n) - a(2n)| bounds it within 3x (second order: 1.5x; measured
- * 1.45). FW_SCALAR_A0_DISCRETE reports that true error itself. Later the
- * estimate matches the error against a run on 4n elements (whose own error
- * is 1/4 to 1/16 of it) within 3x at N = 1e3 and 1e4 (measured 1.1 to 2.5). */
+ * 1.5 x 2 |a(n) - a(2n)| bounds it within 3x (second order: 2.25x;
+ * measured 2.23). FW_SCALAR_A0_DISCRETE reports that true error itself.
+ * Later the estimate bounds the difference to a run on 4n elements, e,
+ * and is at most 4 e: for an error of order 1 or more, e is 3/4 to 15/16
+ * of the true error, which the estimate puts at 2.25 to 3 times (measured
+ * 1.75 to 3.75 at N = 1e3 and 1e4). */
 static void test_mesh_error_bounds(void **state) {
   (void)state;
   const int n = 60;
@@ -54,7 +56,7 @@ static void test_mesh_error_bounds(void **state) {
       double s = mesh_error(c, keys[q]);
       printf("N = %g, %s: error %.3e, estimate %.3e (%.2f)\n", Ns[k],
              q ? "W" : "a", e, s, s / e);
-      assert_true(e <= 3 * s && s <= 3 * e);
+      assert_true(e <= s && s <= 4 * e);
     }
   }
   fw_case_destroy(ref);

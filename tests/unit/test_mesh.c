@@ -31,7 +31,7 @@ static geom paper_geom(double Q, double d) {
 static void check_mesh(geom g, int n) {
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
-  assert_int_equal(fw_mesh_build(&mesh, n, g.d, g.c, g.xmax, msg), FW_OK);
+  assert_int_equal(fw_mesh_build(&mesh, n, 0, g.d, g.c, g.xmax, msg), FW_OK);
   assert_non_null(mesh.X);
   /* n elements: M = n (the leftover of the rounding goes to [c*, a(0)]) */
   assert_int_equal(mesh.M, n);
@@ -109,7 +109,7 @@ static void test_mesh_hertz_and_unit_cases(void **state) {
 static int refused_needs(int n, geom g) {
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
-  assert_int_equal(fw_mesh_build(&mesh, n, g.d, g.c, g.xmax, msg), FW_ERR_MESH);
+  assert_int_equal(fw_mesh_build(&mesh, n, 0, g.d, g.c, g.xmax, msg), FW_ERR_MESH);
   assert_null(mesh.X);
   char num[32];
   snprintf(num, sizeof num, "nodes = %d ", n);
@@ -118,9 +118,9 @@ static int refused_needs(int n, geom g) {
   assert_non_null(r);
   int need = atoi(r + strlen("raise nodes to "));
   assert_true(need > n);
-  assert_int_equal(fw_mesh_build(&mesh, need, g.d, g.c, g.xmax, msg), FW_OK);
+  assert_int_equal(fw_mesh_build(&mesh, need, 0, g.d, g.c, g.xmax, msg), FW_OK);
   fw_mesh_free(&mesh);
-  assert_int_equal(fw_mesh_build(&mesh, need - 1, g.d, g.c, g.xmax, msg),
+  assert_int_equal(fw_mesh_build(&mesh, need - 1, 0, g.d, g.c, g.xmax, msg),
                    FW_ERR_MESH);
   return need;
 }
@@ -149,7 +149,7 @@ static void test_mesh_thin_slip_zone(void **state) {
   for (int k = 0; k < 3; k++) {
     char msg[FW_MSG_LEN] = "";
     fw_mesh mesh = {0};
-    assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg), FW_OK);
+    assert_int_equal(fw_mesh_build(&mesh, ns[k], 0, g.d, g.c, g.xmax, msg), FW_OK);
     int i1 = 0, want = ns[k] / FW_MESH_WEAR_SHARE;
     while (mesh.X[i1] < 1.0) i1++;
     if (want < FW_MESH_MIN_WEAR) want = FW_MESH_MIN_WEAR;
@@ -161,10 +161,51 @@ static void test_mesh_thin_slip_zone(void **state) {
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
   geom f = paper_geom(0.31e-5, 1.0);
-  assert_int_equal(fw_mesh_build(&mesh, 4000, f.d, f.c, f.xmax, msg),
+  assert_int_equal(fw_mesh_build(&mesh, 4000, 0, f.d, f.c, f.xmax, msg),
                    FW_ERR_MESH);
   assert_null(mesh.X);
   assert_non_null(strstr(msg, "no mesh up to nodes = 4000"));
+}
+
+/* refine = 1 splits every element of the n-mesh in two in its segment's
+ * spacing: 2n elements whose even nodes are the n-mesh's (to the rounding
+ * of the spacing's argument, 2 eps), d, c* and a(0) at twice the indices;
+ * refine = -1 joins pairs, rounding a segment's odd count up, so that its
+ * refine = 1 is the n-mesh itself where the counts are even. More than
+ * FW_NODES_MAX elements are refused naming them. */
+static void test_mesh_refine_nests(void **state) {
+  (void)state;
+  const geom gs[3] = {paper_geom(0.31e-5, 0.002), paper_geom(0.631e-7, 0.002),
+                      paper_geom(0.31e-5, 0.0)};
+  for (int k = 0; k < 3; k++) {
+    char msg[FW_MSG_LEN] = "";
+    fw_mesh m0 = {0}, m1 = {0}, mc = {0};
+    geom g = gs[k];
+    assert_int_equal(fw_mesh_build(&m0, 200, 0, g.d, g.c, g.xmax, msg), FW_OK);
+    assert_int_equal(fw_mesh_build(&m1, 200, 1, g.d, g.c, g.xmax, msg), FW_OK);
+    assert_int_equal(fw_mesh_build(&mc, 200, -1, g.d, g.c, g.xmax, msg), FW_OK);
+    assert_int_equal(m1.M, 2 * m0.M);
+    assert_int_equal(m1.ic, 2 * m0.ic);
+    assert_int_equal(m1.id, 2 * m0.id);
+    for (int i = 0; i <= m0.M; i++)
+      assert_close(m1.X[2 * i], m0.X[i], 0, 2 * FW_EPS * g.xmax);
+    for (int i = 0; i < m1.M; i++) assert_true(m1.X[i + 1] > m1.X[i]);
+    assert_close(m1.h_travel, 0.5 * m0.h_travel, 4 * FW_EPS, 0);
+    /* the coarse one: about n/2 elements, the same features as nodes */
+    assert_true(mc.M >= m0.M / 2 && mc.M <= m0.M / 2 + 4);
+    assert_true(mc.X[mc.ic] == g.c && mc.X[mc.id] == g.d);
+    assert_true(mc.X[mc.M] == g.xmax);
+    fw_mesh_free(&m0);
+    fw_mesh_free(&m1);
+    fw_mesh_free(&mc);
+  }
+  char msg[FW_MSG_LEN] = "";
+  fw_mesh m = {0};
+  geom g = gs[0];
+  assert_int_equal(fw_mesh_build(&m, 1001, 2, g.d, g.c, g.xmax, msg),
+                   FW_ERR_MESH);
+  assert_null(m.X);
+  assert_non_null(strstr(msg, "nodes = 1001 refined 2 times is 4004 elements"));
 }
 
 int main(void) {
@@ -173,6 +214,7 @@ int main(void) {
       cmocka_unit_test(test_mesh_hertz_and_unit_cases),
       cmocka_unit_test(test_mesh_refuses_too_few_nodes),
       cmocka_unit_test(test_mesh_thin_slip_zone),
+      cmocka_unit_test(test_mesh_refine_nests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -36,7 +36,7 @@ static const key_row KEYS[] = {
     {FW_KW, "Kw", 0, 1},               {FW_KAPPA, "kappa", 0, 1},
     {FW_KT, "kt", 0, 1},               {FW_NODES, "nodes", 1, 1},
     {FW_SCHEME, "scheme", 1, 1},       {FW_RTOL, "rtol", 1, 1},
-    {FW_ATOL, "atol", 1, 1},
+    {FW_ATOL, "atol", 1, 1},           {FW_MESH_REFINE, "mesh_refine", 1, 1},
 };
 #define NKEYS (sizeof KEYS / sizeof KEYS[0])
 
@@ -113,7 +113,7 @@ static void test_bounds_enforced_for_every_key(void **state) {
   }
 }
 
-/* Integer keys (nodes, scheme) refuse a non-integer inside their bounds. */
+/* Integer keys (nodes, scheme, mesh_refine) refuse a non-integer inside their bounds. */
 static void test_integer_keys_refuse_fractions(void **state) {
   (void)state;
   fw_params *p = new_set(FW_UNITS_DIMENSIONLESS);
@@ -124,6 +124,10 @@ static void test_integer_keys_refuse_fractions(void **state) {
   expect_refused(p, &nodes, nextafter(41.0, 0.0), 40);
   assert_int_equal(fw_params_set(p, FW_SCHEME, FW_SCHEME_BDF2), FW_OK);
   expect_refused(p, &scheme, 0.5, FW_SCHEME_BDF2);
+  const key_row refine = {FW_MESH_REFINE, "mesh_refine", 1, 1};
+  assert_int_equal(fw_params_set(p, FW_MESH_REFINE, 1), FW_OK);
+  expect_refused(p, &refine, 1.5, 1);
+  expect_refused(p, &refine, 5, 1);
   fw_params_destroy(p);
 }
 
@@ -153,7 +157,7 @@ static void test_wrong_unit_system_key(void **state) {
     }
   }
   /* numbers that are no key at all */
-  const int bad[] = {-1, 6, 15, 18, 31, 41, 63, 68, 1000};
+  const int bad[] = {-1, 6, 15, 18, 31, 41, 63, 69, 1000};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     double lo, hi, v;
     assert_int_equal(fw_params_set(pd, (fw_param)bad[i], 1.0),

@@ -9,8 +9,9 @@
  * of the fields p, q, w (the maximum over 40 points of [0, 0.98 a(0)],
  * 0.03 a(0) away from c*) against the true errors:
  *   time  against the same n at FW_RTOL = 1e-8;
- *   mesh  against the Richardson limit of the runs at n, 2n, 4n (FW_RTOL =
- *         1e-8) with their observed order (clipped to [1, 2]);
+ *   mesh  against the Richardson limit of the runs on the mesh of n refined
+ *         0, 1, 2 times (FW_MESH_REFINE: 2n and 4n elements nested in it;
+ *         FW_RTOL = 1e-8) with their observed order (clipped to [1, 2]);
  *   total against that limit.
  * One line per (case, n, rtol, N, quantity, kind): estimate, true error,
  * ratio; "-" where the true error is below the references' resolution
@@ -40,7 +41,7 @@ static const tcase CASES[] = {
     {"soft layer g.9", 0.31e-5, 0.002, 0.9, 300, 300},
 };
 
-static fw_case *make(const tcase *t, int n, double rtol) {
+static fw_case *make(const tcase *t, int n, int refine, double rtol) {
   fw_params *p = NULL;
   fw_params_create(FW_UNITS_DIMENSIONLESS, &p);
   fw_params_set(p, FW_P_BAR, 0.631e-5);
@@ -51,6 +52,7 @@ static fw_case *make(const tcase *t, int n, double rtol) {
   fw_params_set(p, FW_KAPPA_BAR, t->kappa);
   fw_params_set(p, FW_KT_BAR, t->kt);
   fw_params_set(p, FW_NODES, n);
+  fw_params_set(p, FW_MESH_REFINE, refine);
   fw_params_set(p, FW_RTOL, rtol);
   fw_params_set(p, FW_SCHEME, FW_SCHEME_BDF2);
   fw_case *c = NULL;
@@ -115,7 +117,7 @@ int main(int argc, char **argv) {
     const tcase *t = &CASES[ic];
     for (int n = 50; n <= max_n; n *= 2) {
       for (int r = 0; r < 3; r++) {
-        fw_case *c = make(t, n << r, 1e-8);
+        fw_case *c = make(t, n, r, 1e-8);
         if (r == 0) points(c, x, use);
         for (int j = 0; j < NN; j++) {
           if (fw_advance(c, NS[j])) { fprintf(stderr, "ref failed\n"); exit(1); }
@@ -124,7 +126,7 @@ int main(int argc, char **argv) {
         fw_case_destroy(c);
       }
       for (size_t ir = 0; ir < sizeof rtols / sizeof rtols[0]; ir++) {
-        fw_case *c = make(t, n, rtols[ir]);
+        fw_case *c = make(t, n, 0, rtols[ir]);
         for (int j = 0; j < NN; j++) {
           if (fw_advance(c, NS[j]) || fw_estimate_mesh_error(c)) {
             printf("%s | %d | %g | %g | run failed: %s\n", t->what, n,

@@ -5,14 +5,15 @@
  * (gamma = 0, Q-bar = 0.31e-5) and the Hertz cylinder, n = 50, BDF2,
  * FW_RTOL = 1e-3 and 1e-5, N = 1e3 and 1e4; and the trapezoid rule on the
  * paper's case (time part only). True errors: time against the same n at
- * FW_RTOL = 1e-8, mesh and total against the Richardson limit of n, 2n, 4n
- * at FW_RTOL = 1e-8 (observed order clipped to [1, 2]). Fields: the maximum
+ * FW_RTOL = 1e-8, mesh and total against the Richardson limit of the n-mesh
+ * refined 0, 1, 2 times (FW_MESH_REFINE: 2n, 4n nested) at FW_RTOL = 1e-8
+ * (observed order clipped to [1, 2]). Fields: the maximum
  * over 40 points of [0, 0.98 a(0)], 0.03 a(0) away from c*; max p only
  * at N = 1e3 (it has no mesh limit once the peak at c* forms).
  *
  * Asserted: estimate / true in [1, 10] for the mesh and total parts of
- * W, p, q, w (and max p on the Hertz case), [0.8, 10] where a ratio of the
- * rows came within 10 % of 1; for the others the measured band of these
+ * a, W, p, q, w and max p, [0.8, 10] where a ratio of the rows came within
+ * 10 % of 1 (a on the Hertz case); for the others the measured band of these
  * rows, as the exceptions (all printed; the bands at the tests):
  *   time part of w (each node's own estimate, carried at the node's own
  *     rate): in [1, 10] on the punch, 2.5 to 12.6 on the Hertz case; it was
@@ -26,11 +27,13 @@
  *     of a sees the edge's jumps), and of max p 18.3 on the punch; of W up to 56
  *     (the trapezoid rule: 34) at N = 1e3, where the true time error is
  *     10^-3 to 10^-4 of the mesh error;
- *   mesh part of a at N = 1e3: 0.75 to 1.5 (the mesh error of a converges
- *     irregularly while the edge travels its first spacings at n = 50);
- *   (the mesh part of max p on the punch was 0.165 to 0.18 while the
+ *   (the mesh part of a at N = 1e3 was 0.75 to 1.5 with the first-order
+ *     estimate alone and 2n, 4n meshes of their own, not nested; the
+ *     estimate's factor of safety 1.5 and the nested meshes give 1.04 to
+ *     2.15 here, and the table's remaining exceptions are the README's;
+ *     the mesh part of max p on the punch was 0.165 to 0.18 while the
  *     estimate was 2n's alone: max p is not mesh-convergent once the peak
- *     at c* forms; with the n/2 companion, 2.68). */
+ *     at c* forms; with the n/2 companion, 2.99). */
 #include "fw_verify.h"
 
 #define NPT 40
@@ -41,10 +44,11 @@ static const char *KN[3] = {"time", "mesh", "total"};
 
 typedef struct { double v[NQ][NPT]; } vals;
 
-static fw_case *make(double d, int n, double rtol, int scheme) {
+static fw_case *make(double d, int refine, double rtol, int scheme) {
   const fwv_kv kv[] = {{FW_P_BAR, 0.631e-5}, {FW_Q_BAR, 0.31e-5},
                        {FW_KW_BAR, 0.0495},  {FW_D_BAR, d},
-                       {FW_GAMMA, 0},        {FW_NODES, n},
+                       {FW_GAMMA, 0},        {FW_NODES, 50},
+                       {FW_MESH_REFINE, refine},
                        {FW_RTOL, rtol},      {FW_SCHEME, scheme}};
   return fwv_case(kv, sizeof kv / sizeof kv[0]);
 }
@@ -100,7 +104,7 @@ static int rows(double d, int scheme, int kinds, const band bands[NQ][3]) {
   int use[NPT], bad = 0;
   for (int r = 0; r < 3; r++) {
     if (kinds == 1 && r > 0) break;
-    fw_case *c = make(d, 50 << r, 1e-8, scheme);
+    fw_case *c = make(d, r, 1e-8, scheme);
     if (r == 0) points(c, x, use);
     for (int j = 0; j < NNS; j++) {
       assert_int_equal(fw_advance(c, NS[j]), FW_OK);
@@ -110,7 +114,7 @@ static int rows(double d, int scheme, int kinds, const band bands[NQ][3]) {
   }
   const double rtols[2] = {1e-3, 1e-5};
   for (int ir = 0; ir < 2; ir++) {
-    fw_case *c = make(d, 50, rtols[ir], scheme);
+    fw_case *c = make(d, 0, rtols[ir], scheme);
     for (int j = 0; j < NNS; j++) {
       assert_int_equal(fw_advance(c, NS[j]), FW_OK);
       if (kinds == 3) assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
@@ -169,24 +173,23 @@ static void test_paper_case(void **state) {
   (void)state;
   /* rows a, W, W_rem, p_max, p, q, w; columns time, mesh, total */
   const band b[NQ][3] = {
-      {{3.2, 51} /* 6.5 - 25.4 */, {0.37, 10} /* 0.75 - 1.52 */,
-       {0.41, 10} /* 0.82 - 2.91 */},
-      {{2, 111} /* 4.04 - 55.5 */, NEAR /* 0.99 - 1.58 */, IN},
-      {{2, 111}, NEAR, IN},
-      {{9, 37} /* 18.3 */, IN /* 2.68 */, IN /* 2.68 - 2.7 */},
-      {IN /* 1.4 - 4.08 */, IN, IN},
-      {IN, IN, IN},
-      {IN /* 1.71 - 6.31 */, IN, IN}};
+      {{3.2, 51} /* 6.5 - 25.4 */, IN /* 1.43 - 2.15 */, IN /* 1.49 - 3.23 */},
+      {{2, 111} /* 4.04 - 55.5 */, IN /* 2.19 - 2.64 */, IN /* 2.4 - 4.65 */},
+      {{2, 111}, IN, IN},
+      {{9, 37} /* 18.3 */, IN /* 2.99 */, IN /* 2.99 - 3 */},
+      {IN /* 1.4 - 4.08 */, IN /* 2.71 */, IN},
+      {IN, IN /* 2.47 - 2.54 */, IN},
+      {IN /* 1.71 - 6.31 */, IN /* 1.25 - 3.37 */, IN}};
   assert_int_equal(rows(0.002, FW_SCHEME_BDF2, 3, b), 0);
 }
 
 static void test_hertz(void **state) {
   (void)state;
   const band b[NQ][3] = {
-      {{1.5, 60} /* 3.15 - 23.2 */, {0.38, 10} /* 0.76 - 1.52 */, {0.38, 10} /* 0.78 - 3.31 */},
-      {{0.8, 40} /* 1.61 - 6.69 */, {0.41, 10} /* 0.82 - 1.66 */, IN},
-      {{0.8, 40}, {0.41, 10}, IN},
-      {IN /* 3.07 */, IN, IN},
+      {{1.5, 60} /* 3.15 - 23.2 */, NEAR /* 1.04 - 1.39 */, NEAR /* 1.09 - 2.61 */},
+      {{0.8, 40} /* 1.61 - 6.69 */, IN /* 2.1 - 4.19 */, IN /* 2.1 - 4.67 */},
+      {{0.8, 40}, IN, IN},
+      {IN /* 3.07 */, IN /* 2.23 */, IN},
       {{1, 21} /* 2.13 - 10.4 */, IN, IN},
       {{1, 21}, IN, IN},
       {{1.25, 25} /* 2.5 - 12.6 */, IN, IN /* 1.41 - 2.16 */}};
