@@ -58,7 +58,13 @@ int fw_get_field(fw_case *c, fw_field field, size_t n, const double *x,
     case FW_FIELD_PRESSURE:
       out[i] = fmax(0.0, fw_fields_interp(nn, t, v, X)) * L * md->Lp;
       break;
-    case FW_FIELD_SHEAR: out[i] = fw_fields_interp(nn, t, v, X) * L * md->Lq; break;
+    case FW_FIELD_SHEAR: { /* Coulomb's |q| <= mu p with p as clipped:
+                               nodal q = p in the slip zone, so a raw
+                               p < 0 near the edge would give q < 0 */
+      double pc = fmax(0.0, fw_fields_interp(nn, t, p, X));
+      out[i] = fmax(-pc, fmin(pc, fw_fields_interp(nn, t, v, X))) * L * md->Lq;
+      break;
+    }
     case FW_FIELD_SLIP:
       /* the stick zone by the c* the caller sees, so s(+-c*) = 0 exactly */
       out[i] = fabs(x[i]) <= cs ? 0.0 : fw_fields_interp(nn, t, v, X) * L * L * md->Ls;

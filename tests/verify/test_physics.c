@@ -177,13 +177,12 @@ static void check_balance(const si_case *s) {
     double pmax = 0, over = 0, slip = 0;
     for (int k = 0; k <= K; k++) pmax = fmax(pmax, V[k]);
     /* the getters clip the slip-zone undershoot of p (FW_SCALAR_P_MIN_RAW)
-     * to 0 but not q = p there: that much |q| > mu p is documented */
-    double under = -fwt_scalar(c, FW_SCALAR_P_MIN_RAW) * s->mu;
+     * to 0, and q with it: Coulomb holds to rounding wherever p does */
     for (int k = 0; k <= K; k++) {
       double lim = s->mu * V[k];
-      over = fmax(over, (fabs(U[k]) - lim - under) / (s->mu * pmax));
+      over = fmax(over, (fabs(U[k]) - lim) / (s->mu * pmax));
       if (fabs(X[k]) >= cs)
-        slip = fmax(slip, (fabs(fabs(U[k]) - lim) - under) / (s->mu * pmax));
+        slip = fmax(slip, fabs(fabs(U[k]) - lim) / (s->mu * pmax));
     }
     /* the load to the quadrature's error (its measured change from half
      * the points) plus what fw_advance's Newton leaves: it stops at 1e-3
