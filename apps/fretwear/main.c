@@ -386,10 +386,11 @@ static int run_file(const char *path, const run_options *opt, int strict,
     case_file_free(cf);
     return EXIT_REFUSED;
   }
-  if (o != NULL && run_outputs_open(o, path, cf, opt) != 0) {
+  if (o != NULL && run_outputs_open(o, path, cf, opt, &ro.csv_dir) != 0) {
     case_file_free(cf);
     return EXIT_REFUSED;
   }
+  interrupt_who(path);
   if (warnings != NULL)
     mem = open_memstream(&buf, &len);
   if (mem != NULL)
@@ -452,7 +453,12 @@ static int finish_run(const char *path, run_outputs *o,
                       char *warnings) {
   char err[CLI_ERR_LEN] = "";
   int rc = 0;
-  if (o->json != NULL &&
+  if (opt->csv_dir != NULL &&
+      run_outputs_keep_profiles(o, path, cf, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    rc = EXIT_REFUSED;
+  }
+  if (rc == 0 && o->json != NULL &&
       (summary_write_json(cf, res, warnings, o->json_out.fp) != 0 ||
        out_commit(&o->json_out, err, sizeof err) != 0)) {
     fprintf(stderr, "fretwear: %s: %s\n", path,
@@ -474,8 +480,7 @@ static int finish_run(const char *path, run_outputs *o,
     fprintf(stderr, "fretwear: %s: cannot print the table\n", path);
     rc = EXIT_REFUSED;
   }
-  out_abort(&o->json_out);
-  out_abort(&o->history_out);
+  run_outputs_close(o);
   run_result_free(res);
   case_file_free(cf);
   free(warnings);
@@ -534,8 +539,7 @@ static int cmd_run(int argc, char **argv) {
   opt.progress = forced ? 2 : isatty(2);
   rc = run_file(path, &opt, strict, &cf, &res, &warnings, &o);
   if (rc != 0) {
-    out_abort(&o.json_out);
-    out_abort(&o.history_out);
+    run_outputs_close(&o);
     return rc;
   }
   return finish_run(path, &o, &opt, &cf, &res, warnings);

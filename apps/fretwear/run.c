@@ -22,7 +22,7 @@
 
 #include "interrupt.h"
 #include "output.h"
-#include "profile_set.h"
+#include "profile_staging.h"
 
 /* A rejected block is halved down to this size, then the run gives up. */
 #define MIN_DN 1e-3
@@ -87,6 +87,7 @@ static void progress_clear(runner *r) {
   if (r->progress_width > 0)
     fprintf(stderr, "\r%*s\r", r->progress_width, "");
   r->progress_width = 0;
+  interrupt_line_open(0);
 }
 
 /* The N the progress line of a run counts to: the last report N (NAN
@@ -125,6 +126,7 @@ static void progress_show(runner *r, double N) {
       r->progress_width = n;
   }
   fflush(stderr);
+  interrupt_line_open(!forced);
 }
 
 /* ------------------------------------------------------------ CSV */
@@ -314,7 +316,10 @@ static int write_csv_file(runner *r, const char *path, size_t n,
   if (out_open(&o, path, r->err, r->errlen) != 0)
     return -1;
   write_rows(r, o.fp, n, x, values, errors);
-  return out_commit(&o, r->err, r->errlen);
+  if (out_commit(&o, r->err, r->errlen) != 0)
+    return -1;
+  profile_staging_note(path);
+  return 0;
 }
 
 /* The wear-scar depth (max w) and width: 2 x the largest x where w is
@@ -381,16 +386,6 @@ static int state_points(runner *r, const run_record *rec, double **xs,
   return profile_points(r, rec->a, xs, n);
 }
 
-/* Before the first profile of a run: the profile CSVs of an earlier run
- * of the case in the CSV directory removed, so that it holds one run's. */
-static int remove_earlier(runner *r) {
-  const char *keep[3] = {r->cf->path, NULL, NULL}; /* the run's inputs */
-  if (r->cf->profile_table)
-    keep[1] = r->cf->table.file;
-  return profile_set_remove(r->opt->csv_dir, r->cf->name, keep,
-                            &r->res->profiles_removed, r->err, r->errlen);
-}
-
 /* The fields at the current state: the wear scar into rec, and the
  * profile CSV if asked for. */
 static int write_profile(runner *r, run_record *rec) {
@@ -407,8 +402,7 @@ static int write_profile(runner *r, run_record *rec) {
            profile_errors(r, n, x, values + n * n_columns(r)) == 0) {
     scar(rec, n, x, values + 3 * n); /* COLUMNS[3]: w */
     rc = r->opt->csv_dir == NULL ? 0
-         : csv_path(r, rec, path, sizeof path) != 0 ||
-                 (rec->kind == RECORD_START && remove_earlier(r) != 0)
+         : csv_path(r, rec, path, sizeof path) != 0
              ? -1
              : write_csv_file(r, path, n, x, values,
                               values + n * n_columns(r));
@@ -589,8 +583,15 @@ static int step_to(runner *r, double target, int until_steady) {
     return -1;
   while (N < target && !(until_steady && steady(r))) {
     double next = fmin(target, ladder_after(N));
+    char where[96], at[32];
     if (interrupted(r))
       return -1;
+    number_format_cycles(at, sizeof at, next);
+    snprintf(where, sizeof where, r->cf->adaptive
+             ? "at N = %s, where the current stretch of stepping ends"
+             : "after the current block of cycles (at N = %s at the latest)",
+             at);
+    interrupt_stopping_at(where);
     if (r->cf->adaptive && until_steady) {
       int st = fw_advance_to_steady_state(r->c, next);
       double reached;

@@ -42,13 +42,11 @@ typedef struct {
   size_t n_history;
   size_t steps;      /* accepted cycle blocks */
   size_t rejections; /* blocks rejected and retried smaller */
-  size_t profiles_removed; /* profile CSVs of an earlier run of the case
-                              removed from the CSV directory when this run
-                              wrote its first */
 } run_result;
 
 typedef struct {
-  const char *csv_dir; /* write profiles there; NULL: none */
+  const char *csv_dir; /* write profiles there (the staging directory of
+                          profile_staging.h); NULL: none */
   int progress;        /* 1: a progress line on stderr (a terminal) after
                           1 s; 2: always, from the start, one a line */
   /* Called once a(0) and c* are known, before the first record (NULL:
@@ -60,9 +58,8 @@ typedef struct {
 
 /* Run cf through its report list. Returns 0 and fills *res, or -1 with
  * the reason in err and in *res the records up to the failure (with
- * csv_dir, the profile CSV of each was written; before the first, the
- * profile CSVs of the case already in csv_dir were removed). Free *res with
- * run_result_free in both cases. */
+ * csv_dir, the profile CSV of each was written there and noted with
+ * profile_staging_note). Free *res with run_result_free in both cases. */
 int run_case(const case_file *cf, const run_options *opt, run_result *res,
              char *err, size_t errlen);
 

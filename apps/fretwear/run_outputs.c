@@ -11,27 +11,36 @@
 #include "number_format.h"
 #include "output_clash.h"
 #include "profile_set.h"
+#include "profile_staging.h"
 #include "summary.h"
 
-/* " (an earlier file of that name is unchanged)" if path is a file. */
-static const char *earlier(const char *path) {
-  return strcmp(path, "-") != 0 && access(path, F_OK) == 0
-             ? " (an earlier file of that name is unchanged)" : "";
+/* Whether path names a file (not standard output). */
+static int exists(const char *path) {
+  return path != NULL && strcmp(path, "-") != 0 && access(path, F_OK) == 0;
 }
 
-/* After a failed run: the history up to the failure to o's history file
- * (its last line "# the run failed at N = ...: ..."), an earlier JSON of
- * o's name removed if this run wrote any file (so that the files on disk
- * are of one run), and which outputs were written, removed and not, to
- * stderr. */
-void run_outputs_failed(run_outputs *o, const char *path,
-                        const case_file *cf, const run_result *res,
-                        const run_options *opt, const char *why) {
+/* The run's inputs, which a CSV directory's earlier profiles never
+ * include (NULL-terminated, in keep[3]). */
+static void inputs(const char *path, const case_file *cf, const char **keep) {
+  keep[0] = path;
+  keep[1] = cf->profile_table ? cf->table.file : NULL;
+  keep[2] = NULL;
+}
+
+/* After a failed run that replaces no earlier file: the history up to the
+ * failure (its last line "# the run failed after N = ...: ..."), the
+ * profiles so far moved into the CSV directory, and what was written and
+ * not, to stderr. */
+static void keep_partial(run_outputs *o, const char *path,
+                         const case_file *cf, const run_result *res,
+                         const run_options *opt, const char *why) {
   char err[CLI_ERR_LEN] = "", at[32];
   const run_record *last = res->n_history > 0
                                ? &res->history[res->n_history - 1] : NULL;
-  int history = 0, profiles = opt->csv_dir != NULL && last != NULL;
-  int json_removed = 0;
+  const char *keep[3];
+  int history = 0, profiles = 0;
+  size_t removed;
+  inputs(path, cf, keep);
   if (o->history != NULL && last != NULL) {
     number_format_cycles(at, sizeof at, last->N);
     summary_write_history(cf, res, o->history_out.fp);
@@ -39,10 +48,12 @@ void run_outputs_failed(run_outputs *o, const char *path,
             interrupt_caught() ? "was interrupted" : "failed", at, why);
     history = out_commit(&o->history_out, err, sizeof err) == 0;
   }
-  if (o->json != NULL && strcmp(o->json, "-") != 0 &&
-      (history || profiles || res->profiles_removed > 0) &&
-      access(o->json, F_OK) == 0)
-    json_removed = unlink(o->json) == 0;
+  if (opt->csv_dir != NULL && last != NULL) {
+    char perr[CLI_ERR_LEN] = "";
+    profiles = profile_staging_commit(keep, &removed, perr, sizeof perr) == 0;
+    if (!profiles)
+      fprintf(stderr, "fretwear: %s: %s\n", path, perr);
+  }
   fprintf(stderr, "fretwear: %s: written:", path);
   if (profiles) {
     number_format_cycles(at, sizeof at, last->N);
@@ -56,41 +67,100 @@ void run_outputs_failed(run_outputs *o, const char *path,
             interrupt_caught() ? "was interrupted" : "failed");
   if (!profiles && !history)
     fprintf(stderr, " nothing;");
-  if (res->profiles_removed > 0 || json_removed) {
-    fprintf(stderr, " removed, as of an earlier run:");
-    if (res->profiles_removed > 0)
-      fprintf(stderr, " its %zu profile file%s of %s in %s (before this "
-              "run's first);", res->profiles_removed,
-              res->profiles_removed == 1 ? "" : "s", cf->name, opt->csv_dir);
-    if (json_removed)
-      fprintf(stderr, " its JSON %s;", o->json);
-  }
   fprintf(stderr, " not written:");
   if (o->json != NULL)
-    fprintf(stderr, " the JSON %s%s;", o->json,
-            json_removed ? "" : earlier(o->json));
+    fprintf(stderr, " the JSON %s;", o->json);
   if (o->history != NULL && !history && err[0] != '\0')
     fprintf(stderr, " the history %s (%s);", o->history, err);
   else if (o->history != NULL && !history)
-    fprintf(stderr, " the history %s%s;", o->history, earlier(o->history));
+    fprintf(stderr, " the history %s;", o->history);
   fprintf(stderr, " the table row\n");
 }
 
+/* After a failed run into outputs that hold an earlier run's files: those
+ * kept as they were, this run's partial ones not, said on stderr. */
+static void keep_earlier(run_outputs *o, const char *path,
+                         const case_file *cf, const run_result *res,
+                         const run_options *opt) {
+  char at[32];
+  const char *sep = "";
+  fprintf(stderr, "fretwear: %s: kept as they were, the files of an earlier "
+          "run:", path);
+  if (exists(o->json)) {
+    fprintf(stderr, " the JSON %s", o->json);
+    sep = ";";
+  }
+  if (exists(o->history)) {
+    fprintf(stderr, "%s the history %s", sep, o->history);
+    sep = ";";
+  }
+  if (o->earlier_profiles > 0)
+    fprintf(stderr, "%s the %zu profile file%s of %s in %s", sep,
+            o->earlier_profiles, o->earlier_profiles == 1 ? "" : "s",
+            cf->name, opt->csv_dir);
+  fprintf(stderr, ";");
+  if (res->n_history > 0) {
+    number_format_cycles(at, sizeof at, res->history[res->n_history - 1].N);
+    fprintf(stderr, " not kept, so that the files of these names stay one "
+            "run's: this run's %s%s%s up to N = %s (to keep a partial "
+            "run, give outputs that hold no earlier files);",
+            o->history != NULL ? "history" : "",
+            o->history != NULL && opt->csv_dir != NULL ? " and " : "",
+            opt->csv_dir != NULL ? "profiles" : "", at);
+  }
+  fprintf(stderr, " not written: %sthe table row\n",
+          o->json != NULL ? "this run's JSON, " : "");
+}
+
+void run_outputs_failed(run_outputs *o, const char *path,
+                        const case_file *cf, const run_result *res,
+                        const run_options *opt, const char *why) {
+  if (o->earlier)
+    keep_earlier(o, path, cf, res, opt);
+  else
+    keep_partial(o, path, cf, res, opt, why);
+  run_outputs_close(o);
+}
+
 /* Before a run into a CSV directory that holds profiles of an earlier run
- * of the case: say that they go as one set, on stderr. */
+ * of the case: say that they go as one set when the run completes, on
+ * stderr. */
 static void note_earlier_profiles(const char *path, const case_file *cf,
-                                  const char *dir) {
-  const char *keep[3] = {path, cf->profile_table ? cf->table.file : NULL,
-                         NULL}; /* the inputs, as run_case keeps them */
-  size_t n = profile_set_count(dir, cf->name, keep);
-  if (n == 0)
-    return;
+                                  const char *dir, size_t n) {
   fprintf(stderr, "fretwear: %s: note: %s holds %zu profile file%s of an "
           "earlier run of %s (%s_N*.csv, %s_steady.csv, %s_inf.csv); this "
-          "run replaces them as one set: they are removed when it writes its "
-          "first profile (N = 0), also if it is then interrupted or fails\n",
+          "run replaces them as one set when it completes; if it fails or "
+          "is interrupted, they and the earlier JSON and history are kept "
+          "as they are\n",
           path, dir, n, n == 1 ? "" : "s", cf->name, cf->name, cf->name,
           cf->name);
+}
+
+/* Refuse a CSV directory whose profiles of the case's name came from
+ * another case file (as its <name>_source.txt says): -1 with the fix in
+ * err, or 0. */
+static int other_source(const char *path, const case_file *cf,
+                        const char *dir, char *err, size_t errlen) {
+  char was[1024], is[1024];
+  if (profile_staging_source(dir, cf->name, was, sizeof was) != 0)
+    return 0; /* no record: the set of an earlier run of this case */
+  profile_staging_absolute(path, is, sizeof is);
+  if (strcmp(was, is) == 0)
+    return 0;
+  snprintf(err, errlen, "%s holds the profiles of another case file of the "
+           "name %s, %.300s (as %s/%s_source.txt says), which this run would "
+           "replace: give this case another --csv-dir (or, if that file is "
+           "this one moved, remove %s/%s_source.txt)", dir, cf->name, was,
+           dir, cf->name, dir, cf->name);
+  return -1;
+}
+
+int run_outputs_keep_profiles(run_outputs *o, const char *path,
+                              const case_file *cf, char *err,
+                              size_t errlen) {
+  const char *keep[3];
+  inputs(path, cf, keep);
+  return profile_staging_commit(keep, &o->profiles_removed, err, errlen);
 }
 
 /* After a complete run that removed an earlier run's profiles: the files
@@ -102,7 +172,7 @@ void run_outputs_written(const run_outputs *o, const char *path,
   const char *sep = "";
   int json = o->json != NULL && strcmp(o->json, "-") != 0;
   int history = o->history != NULL && strcmp(o->history, "-") != 0;
-  if (res->profiles_removed == 0)
+  if (o->profiles_removed == 0)
     return;
   fprintf(stderr, "fretwear: %s: written:", path);
   if (json) {
@@ -114,37 +184,48 @@ void run_outputs_written(const run_outputs *o, const char *path,
             res->n_history);
     sep = ";";
   }
-  if (opt->csv_dir != NULL)
-    fprintf(stderr, "%s the profiles in %s (%zu file%s)", sep, opt->csv_dir,
-            res->n_history, res->n_history == 1 ? "" : "s");
-  if (res->profiles_removed > 0)
-    fprintf(stderr, "; removed, as of an earlier run: its %zu profile "
-            "file%s of %s in %s (before this run's first)",
-            res->profiles_removed,
-            res->profiles_removed == 1 ? "" : "s", cf->name, opt->csv_dir);
-  fputc('\n', stderr);
+  fprintf(stderr, "%s the profiles in %s (%zu file%s); removed, as of an "
+          "earlier run: its %zu profile file%s of %s in %s\n", sep,
+          opt->csv_dir, res->n_history, res->n_history == 1 ? "" : "s",
+          o->profiles_removed, o->profiles_removed == 1 ? "" : "s", cf->name,
+          opt->csv_dir);
 }
 
-/* The outputs of run, checked before the run: none the same file as
- * another, each one writable (its temporary file made, the CSV directory
- * made). */
+void run_outputs_close(run_outputs *o) {
+  out_abort(&o->json_out);
+  out_abort(&o->history_out);
+  profile_staging_discard();
+}
+
 int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
-                     const run_options *opt) {
+                     const run_options *opt, const char **stage) {
   char err[CLI_ERR_LEN] = "";
+  const char *keep[3];
   clash_outputs outs = {o->json, o->history, opt->csv_dir, NULL};
+  *stage = NULL;
+  inputs(path, cf, keep);
+  o->earlier_profiles =
+      opt->csv_dir != NULL ? profile_set_count(opt->csv_dir, cf->name, keep)
+                           : 0;
+  o->earlier = exists(o->json) || exists(o->history) ||
+               o->earlier_profiles > 0;
   if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
       (o->json != NULL &&
        out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
       (o->history != NULL &&
        out_open(&o->history_out, o->history, err, sizeof err) != 0) ||
-      (opt->csv_dir != NULL && out_make_dir(opt->csv_dir, err, sizeof err))) {
+      (opt->csv_dir != NULL &&
+       (out_make_dir(opt->csv_dir, err, sizeof err) != 0 ||
+        (o->earlier_profiles > 0 &&
+         other_source(path, cf, opt->csv_dir, err, sizeof err) != 0) ||
+        profile_staging_open(opt->csv_dir, cf->name, path,
+                             case_file_n_records(cf), stage, err,
+                             sizeof err) != 0))) {
     fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", path, err);
-    out_abort(&o->json_out);
-    out_abort(&o->history_out);
+    run_outputs_close(o);
     return -1;
   }
-  if (opt->csv_dir != NULL)
-    note_earlier_profiles(path, cf, opt->csv_dir);
+  if (o->earlier_profiles > 0)
+    note_earlier_profiles(path, cf, opt->csv_dir, o->earlier_profiles);
   return 0;
 }
-

@@ -697,13 +697,21 @@ foreach(sig INT TERM)
   set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
-# An interrupted run into the outputs of an earlier complete run: the files
-# left are all of the interrupted run.
+# An interrupted run into the outputs of an earlier complete run: the
+# earlier files are left as they were, none of the interrupted run's.
 add_test(NAME cli.interrupt.earlier_run
   COMMAND sh ${DIR}/check_interrupt.sh ${CLI} ${DIR}/slow_growing.ini
           ${WORK}/interrupt_earlier INT 130 earlier)
 set_tests_properties(cli.interrupt.earlier_run PROPERTIES LABELS cli
   TIMEOUT 120 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
+# A second Ctrl-C during a long stretch of stepping: the program ends at
+# once, the earlier run's files as they were.
+add_test(NAME cli.interrupt.twice
+  COMMAND sh ${DIR}/check_interrupt_twice.sh ${CLI} ${DIR}/slow_adaptive.ini
+          ${WORK}/interrupt_twice)
+set_tests_properties(cli.interrupt.twice PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # Ctrl-C during the search of nodes = auto: the program ends at once.
 add_test(NAME cli.interrupt.nodes_auto

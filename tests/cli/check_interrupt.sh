@@ -1,14 +1,13 @@
 #!/bin/sh
 # A run interrupted by a signal: usage check_interrupt.sh CLI CASE WORKDIR
 # INT|TERM STATUS [earlier]. The signal is sent once the progress line
-# shows N = 316 (after the report N = 100); the run must stop with status
-# STATUS, leave no temporary file, keep the profiles up to N = 100 and
-# write the history up to N = 100 with its last line saying the run was
-# interrupted. With earlier, WORKDIR first holds the files of an earlier
-# complete run into the same outputs (profiles to N = inf, a JSON, a
-# history): the interrupted run must leave one run's files, its own (the
-# earlier profiles and JSON removed, another case's profile and a file not
-# named as a profile kept), and say so.
+# shows N = 316 (after the report N = 100); the run must say at once that
+# it stops, then stop with status STATUS, leave no temporary file, keep
+# the profiles up to N = 100 and write the history up to N = 100 with its
+# last line saying the run was interrupted. With earlier, WORKDIR first
+# holds the files of an earlier complete run into the same outputs
+# (profiles to N = inf, a JSON, a history): the interrupted run must leave
+# them all as they were and none of its own, and say so.
 set -u
 cli=$1 case=$2 work=$3 sig=$4 want=$5 earlier=${6:-}
 name=$(basename "$case" .ini)
@@ -35,21 +34,29 @@ rc=$?
 fail() { echo "$1"; cat err.txt; ls -a . prof; exit 1; }
 [ "$rc" -eq "$want" ] || fail "exit status $rc, expected $want"
 ls -a . prof | grep -q tmp- && fail "a temporary file is left"
-[ -e s.json ] && fail "s.json was written or kept"
+said="Ctrl-C (SIGINT)"
+[ "$sig" = INT ] || said=SIGTERM
+grep -q "^fretwear: $case: $said: stopping after the current block of cycles (at N = [0-9]* at the latest); ${said%% *} again stops at once, keeping none of this run's files (earlier files of their names unchanged)$" err.txt ||
+  fail "the signal is not answered at once"
+if [ -n "$earlier" ]; then
+  left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
+  [ "$left" = "other_N100.csv ${name}_N0.csv ${name}_N100.csv ${name}_N10000.csv ${name}_N10000000.csv ${name}_inf.csv ${name}_notes.csv ${name}_steady.csv " ] ||
+    fail "prof holds: $left"
+  grep -q '^x,p,q,s,w,sigma_xx,p_err,w_err$' "prof/${name}_N100.csv" ||
+    fail "the earlier profile at N = 100 was changed"
+  [ "$(cat h.csv)" = earlier ] || fail "the earlier history was changed"
+  [ "$(cat s.json)" = '{"case": "earlier"}' ] || fail "the earlier JSON was changed"
+  grep -qF "note: prof holds 6 profile files of an earlier run of $name" err.txt ||
+    fail "the note before the run is missing"
+  grep -qF "kept as they were, the files of an earlier run: the JSON s.json; the history h.csv; the 6 profile files of $name in prof; not kept, so that the files of these names stay one run's: this run's history and profiles up to N = 100 (to keep a partial run, give outputs that hold no earlier files); not written: this run's JSON, the table row" err.txt ||
+    fail "the stderr summary is missing"
+  exit 0
+fi
+[ -e s.json ] && fail "s.json was written"
 [ -e "prof/${name}_N100.csv" ] || fail "the profile at N = 100 is missing"
 grep -q '^100,.*,report$' h.csv || fail "the history lacks the row of N = 100"
 tail -n 1 h.csv | grep -q '^# the run was interrupted after N = 100: interrupted by ' ||
   fail "the history's last line does not say the run was interrupted"
-summary="written: the profiles in prof up to N = 100 (2 files); the history h.csv with the 2 rows up to the interruption (its last line says the run was interrupted);"
-[ -z "$earlier" ] || summary="$summary removed, as of an earlier run: its 6 profile files of $name in prof (before this run's first); its JSON s.json;"
-grep -qF "$summary not written: the JSON s.json; the table row" err.txt ||
+grep -qF "written: the profiles in prof up to N = 100 (2 files); the history h.csv with the 2 rows up to the interruption (its last line says the run was interrupted); not written: the JSON s.json; the table row" err.txt ||
   fail "the stderr summary is missing"
-if [ -n "$earlier" ]; then
-  left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
-  [ "$left" = "other_N100.csv ${name}_N0.csv ${name}_N100.csv ${name}_notes.csv " ] ||
-    fail "prof holds: $left"
-  grep -q '^earlier' h.csv && fail "the earlier history is kept"
-  grep -qF "note: prof holds 6 profile files of an earlier run of $name" err.txt ||
-    fail "the note before the run is missing"
-fi
 exit 0

@@ -6,8 +6,9 @@
 #    opened: no file, no temporary file left. 3. A good run: the files and
 #    nothing else. 4. A good run into a CSV directory with an earlier run's
 #    profiles of the case (to N = inf): only this run's are left (another
-#    case's profile and a file not named as a profile kept), said before
-#    the run and after it. 5. A table case whose profile table is in the
+#    case's profile and a file not named as a profile kept) with the file
+#    naming the case file they came from, said before the run and after
+#    it. 5. A table case whose profile table is in the
 #    CSV directory, named as a profile of the case: kept (an input).
 cmake_minimum_required(VERSION 3.25)
 
@@ -50,12 +51,13 @@ execute_process(COMMAND ${CLI} run ${GOOD} --csv-dir ${WORKDIR}/prof
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(GLOB left RELATIVE "${WORKDIR}/prof" "${WORKDIR}/prof/*")
 list(SORT left)
-set(want "other_N10000.csv;${name}_N0.csv;${name}_N100.csv;${name}_N1000.csv;${name}_N1e4.csv")
+set(want "other_N10000.csv;${name}_N0.csv;${name}_N100.csv;${name}_N1000.csv;${name}_N1e4.csv;${name}_source.txt")
 if(NOT rc EQUAL 0 OR NOT left STREQUAL want)
   message(FATAL_ERROR "earlier profiles: status ${rc}, files: ${left}\n${err}")
 endif()
 foreach(say "note: ${WORKDIR}/prof holds 5 profile files of an earlier run of ${name}"
-            "written: the profiles in ${WORKDIR}/prof (3 files); removed, as of an earlier run: its 5 profile files of ${name} in ${WORKDIR}/prof (before this run's first)")
+            "this run replaces them as one set when it completes; if it fails or is interrupted, they and the earlier JSON and history are kept as they are"
+            "written: the profiles in ${WORKDIR}/prof (3 files); removed, as of an earlier run: its 5 profile files of ${name} in ${WORKDIR}/prof\n")
   string(FIND "${err}" "${say}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr lacks '${say}':\n${err}")

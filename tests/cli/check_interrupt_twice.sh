@@ -1,0 +1,46 @@
+#!/bin/sh
+# A second Ctrl-C: usage check_interrupt_twice.sh CLI CASE WORKDIR. WORKDIR
+# first holds the files of an earlier complete run into the same outputs
+# (profiles, a JSON, a history). The first Ctrl-C is sent once the
+# progress line shows N = 1000, the second once the run has said that it
+# stops at the end of its stretch of stepping (the stretches of CASE take
+# seconds). The program must end at once with status 130, say that none
+# of this run's files were kept, and leave the earlier files as they were
+# and no temporary file or directory.
+set -u
+cli=$1 case=$2 work=$3
+name=$(basename "$case" .ini)
+rm -rf "$work" && mkdir -p "$work/prof" && cd "$work" || exit 1
+for f in N0 N100 inf; do
+  echo "x,p,q,s,w,sigma_xx,p_err,w_err" > "prof/${name}_$f.csv"
+done
+echo '{"case": "earlier"}' > s.json
+echo "earlier" > h.csv
+"$cli" run "$case" --json s.json --history h.csv --csv-dir prof --progress \
+  2>err.txt &
+pid=$!
+wait_for() {
+  while ! grep -q "$1" err.txt 2>/dev/null; do
+    kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
+    sleep 0.1
+  done
+}
+wait_for "N = 1000 of"
+kill -INT "$pid"
+wait_for "Ctrl-C (SIGINT): stopping at N = [0-9]*, where the current stretch of stepping ends; Ctrl-C again stops at once"
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+fail() { echo "$1"; cat err.txt; ls -a . prof; exit 1; }
+[ "$rc" -eq 130 ] || fail "exit status $rc, expected 130"
+ls -a . prof | grep -q tmp- && fail "a temporary file is left"
+grep -qF "fretwear: $case: stopped at once by a second signal (Ctrl-C (SIGINT)): none of this run's files were kept (their temporary files removed); any earlier files of their names are as they were before the run" err.txt ||
+  fail "the second signal is not answered"
+grep -q "interrupted by Ctrl-C (SIGINT) at N =" err.txt &&
+  fail "the run went on to the end of its stretch"
+left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
+[ "$left" = "${name}_N0.csv ${name}_N100.csv ${name}_inf.csv " ] ||
+  fail "prof holds: $left"
+[ "$(cat h.csv)" = earlier ] || fail "the earlier history was changed"
+[ "$(cat s.json)" = '{"case": "earlier"}' ] || fail "the earlier JSON was changed"
+exit 0
