@@ -36,6 +36,7 @@
 #include "stress_cmd.h"
 #include "summary.h"
 #include "table_hint.h"
+#include "table_names.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
@@ -239,10 +240,11 @@ static double auto_N(const case_file *cf) {
   return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
 }
 
-static void print_row(const case_file *cf, const run_result *res,
-                      const double *cols, size_t n_cols, int steady) {
+static void print_row(const char *name, const case_file *cf,
+                      const run_result *res, const double *cols,
+                      size_t n_cols, int steady) {
   size_t j, k = 0;
-  printf("| %s | %#.5g | %#.5g |", cf->name, res->a0, res->c_star);
+  printf("| %s | %#.5g | %#.5g |", name, res->a0, res->c_star);
   for (j = 0; j < n_cols; j++) {
     while (k < cf->n_report && cf->report[k] < cols[j])
       k++;
@@ -277,7 +279,7 @@ static void print_row(const case_file *cf, const run_result *res,
 }
 
 /* The warnings of the cases under the table, each with its case. */
-static void print_warnings(const case_file *cf, char *const *warnings,
+static void print_warnings(char *const *names, char *const *warnings,
                            size_t n_cases) {
   size_t i;
   int any = 0;
@@ -288,25 +290,31 @@ static void print_warnings(const case_file *cf, char *const *warnings,
       if (!any)
         printf("\nwarnings:\n");
       any = 1;
-      printf("- %s: %.*s\n", cf[i].name, (int)len, at);
+      printf("- %s: %.*s\n", names[i], (int)len, at);
       at += len + (at[len] == '\n');
     }
   }
 }
 
-/* The Markdown table of the cases that ran; -1 if out of memory. */
+/* The Markdown table of the cases that ran, named as table_names names
+ * them; -1 if out of memory. */
 static int print_table(const case_file *cf, const run_result *res,
                        char *const *warnings, size_t n_cases) {
   size_t n_cols = 0, i;
   double *cols = report_union(cf, n_cases, &n_cols);
+  char **names = table_names(cf, n_cases);
   int steady = any_steady(cf, n_cases);
-  if (cols == NULL)
+  if (cols == NULL || names == NULL) {
+    free(cols);
+    table_names_free(names, n_cases);
     return -1;
+  }
   print_header(cols, n_cols, steady);
   for (i = 0; i < n_cases; i++)
-    print_row(&cf[i], &res[i], cols, n_cols, steady);
-  print_warnings(cf, warnings, n_cases);
+    print_row(names[i], &cf[i], &res[i], cols, n_cols, steady);
+  print_warnings(names, warnings, n_cases);
   free(cols);
+  table_names_free(names, n_cases);
   return fflush(stdout) == 0 ? 0 : -1;
 }
 

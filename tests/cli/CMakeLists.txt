@@ -261,10 +261,13 @@ add_test(NAME cli.nothing_lost
           -DREFUSED=${DIR}/refused/edge_element.ini
           -DTABLE_CASE=${DIR}/small_si_table.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
+add_test(NAME cli.same_name
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_g0.ini
+          -DWORKDIR=${WORK}/same_name -P ${DIR}/check_same_name.cmake)
 add_test(NAME cli.failed_run
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini
           -DWORKDIR=${WORK}/failed_run -P ${DIR}/check_failed_run.cmake)
-set_tests_properties(cli.outputs cli.nothing_lost cli.failed_run PROPERTIES LABELS cli
+set_tests_properties(cli.outputs cli.nothing_lost cli.same_name cli.failed_run PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
