@@ -36,7 +36,7 @@ fail() { echo "$1"; cat err.txt; ls -a . prof; exit 1; }
 ls -a . prof | grep -q tmp- && fail "a temporary file is left"
 said="Ctrl-C (SIGINT)"
 [ "$sig" = INT ] || said=SIGTERM
-grep -q "^fretwear: $case: $said: stopping after the current block of cycles (at N = [0-9]* at the latest); ${said%% *} again stops at once, keeping none of this run's files (earlier files of their names unchanged)$" err.txt ||
+grep -q "^fretwear: $case: $said: stopping after the current block of cycles (at N = [0-9e.]* at the latest); ${said%% *} again stops at once, keeping none of this run's files (earlier files of their names unchanged)$" err.txt ||
   fail "the signal is not answered at once"
 if [ -n "$earlier" ]; then
   left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')

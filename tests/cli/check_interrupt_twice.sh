@@ -27,7 +27,7 @@ wait_for() {
 }
 wait_for "N = 1000 of"
 kill -INT "$pid"
-wait_for "Ctrl-C (SIGINT): stopping at N = [0-9]*, where the current stretch of stepping ends; Ctrl-C again stops at once"
+wait_for "Ctrl-C (SIGINT): stopping at N = [0-9e.]*, where the current stretch of stepping ends; Ctrl-C again stops at once"
 kill -INT "$pid"
 wait "$pid"
 rc=$?
