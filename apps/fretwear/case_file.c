@@ -752,6 +752,16 @@ static const char *length_unit(const parser *ps, double scale) {
   return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
 }
 
+/* "0.97 mm = 0.00097 m": a length x of the table in the unit of its x
+ * (and in m), or "0.00097 m", or "0.3 R", into buf. */
+static void x_length(const parser *ps, double x, char *buf, size_t cap) {
+  const char *xu = length_unit(ps, ps->x_scale);
+  if (ps->x_scale != 1.0) /* in the file's unit, then in m */
+    snprintf(buf, cap, "%.15g %s = %.15g m", x / ps->x_scale, xu, x);
+  else
+    snprintf(buf, cap, "%.15g %s", x, xu);
+}
+
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
  * as many digits as show A below B, in the unit of f, into buf; its
  * "point K has x = A, not above x = B of point J" in the unit of x (and
@@ -767,17 +777,9 @@ static const char *decrease_digits(const parser *ps, const char *msg,
       sscanf(at, "point %lu has x = %*g, not above x = %*g of point %lu%n",
              &k, &j, &len) == 2 &&
       k >= 1 && k <= ps->px.n && j >= 1 && j <= ps->px.n) {
-    const char *xu = length_unit(ps, ps->x_scale);
     char ta[64], tb[64];
-    a = ps->px.v[k - 1];
-    b = ps->px.v[j - 1];
-    if (ps->x_scale != 1.0) { /* in the file's unit, then in m */
-      snprintf(ta, sizeof ta, "%.15g %s = %.15g m", a / ps->x_scale, xu, a);
-      snprintf(tb, sizeof tb, "%.15g %s = %.15g m", b / ps->x_scale, xu, b);
-    } else {
-      snprintf(ta, sizeof ta, "%.15g %s", a, xu);
-      snprintf(tb, sizeof tb, "%.15g %s", b, xu);
-    }
+    x_length(ps, ps->px.v[k - 1], ta, sizeof ta);
+    x_length(ps, ps->px.v[j - 1], tb, sizeof tb);
     snprintf(buf, cap, "%.*spoint %lu has x = %s, not above x = %s of point "
              "%lu%s", (int)(at - msg), msg, k, ta, tb, j, at + len);
     return buf;
@@ -916,17 +918,18 @@ static int fix_profile(parser *ps) {
       return -1;
     }
     if (bad > 0) {
+      char xa[64], xb[64];
+      x_length(ps, ps->px.v[bad - 1], xa, sizeof xa);
+      x_length(ps, ps->px.v[bad - 2], xb, sizeof xb);
       if (ps->table_line && (size_t)bad <= ps->plines.n)
         snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: "
-                 "point %ld has x = %.15g, not above x = %.15g of point %ld "
+                 "point %ld has x = %s, not above x = %s of point %ld "
                  "(symmetrize = yes needs x increasing across the trace)",
-                 ps->table, ps->plines.v[bad - 1], bad, ps->px.v[bad - 1],
-                 ps->px.v[bad - 2], bad - 1);
+                 ps->table, ps->plines.v[bad - 1], bad, xa, xb, bad - 1);
       else
-        snprintf(ps->err, ps->errlen, "[profile]: point %ld has x = %.15g, "
-                 "not above x = %.15g of point %ld (symmetrize = yes needs x "
-                 "increasing across the trace)", bad, ps->px.v[bad - 1],
-                 ps->px.v[bad - 2], bad - 1);
+        snprintf(ps->err, ps->errlen, "[profile]: point %ld has x = %s, "
+                 "not above x = %s of point %ld (symmetrize = yes needs x "
+                 "increasing across the trace)", bad, xa, xb, bad - 1);
       return -1;
     }
   }

@@ -207,10 +207,18 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
     }
     why = number_of(field, l, tok, sizeof tok, j == 0 ? vx : vf);
     if (why != NULL) {
-      char shown[96];
+      char shown[96], whole[160];
+      size_t end = strcspn(line, "\r\n");
+      snprintf(comma, sizeof comma, "%.*s", (int)(end < 60 ? end : 60),
+               line);
       readable(tok, shown, sizeof shown);
-      snprintf(err, errlen, "column %d ('%.90s'): %s%s", col, shown, why,
-               decimal_comma(line) ? " (the numbers seem to have decimal "
+      readable(comma, whole, sizeof whole);
+      snprintf(err, errlen, "column %d ('%.90s') of the line '%.100s%s': "
+               "%s%s", col, shown, whole, end > 60 ? "..." : "", why,
+               decimal ? "; the file's decimal commas are read as such (3,217 is "
+               "3.217): give that cell a number, or make the line a "
+               "comment (# at its start)"
+               : decimal_comma(line) ? " (the numbers seem to have decimal "
                "commas, as 3,217: write decimal points, 3.217; columns are "
                "separated by commas, tabs or blanks, or by semicolons or tabs "
                "with decimal commas)" : "");

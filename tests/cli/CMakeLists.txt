@@ -152,7 +152,8 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
-cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
           -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
@@ -218,7 +219,12 @@ cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
   NOT_STDERR "No such file")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
   STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
-cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
+cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
+# A tab-separated table with decimal commas (a format read as such): the
+# hint is about the cell that is no number, not about decimal points.
+cli_expect(refused.table_tab_dash 1 "run|${DIR}/refused/table_tab_dash.ini"
+  STDERR "${DIR}/refused/table_tab_dash.txt, line 4: column 2 ('--') of the line '3,200<tab>--': not a number; the file's decimal commas are read as such (3,217 is 3.217): give that cell a number, or make the line a comment (# at its start)"
+  NOT_STDERR "decimal points")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
@@ -334,7 +340,7 @@ add_test(NAME cli.stress.points_semicolon
 set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
-  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0'): not a number|or by semicolons or tabs with decimal commas")
+  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
