@@ -292,11 +292,21 @@ static void warn_smooth(const char *path, const case_file *cf, double a0,
   double cutoff = t->smooth * (si ? t->x_scale : 1.0), slip = a0 - c_star;
   if (!cf->profile_table || !(t->smooth > 0) || !(cutoff > SMOOTH_SLIP * slip))
     return;
-  snprintf(what, sizeof what, "[profile] smooth = %g is %.2g times the slip "
-           "zone's width a(0) - c* = %.3g%s: a cutoff that wide changes the "
-           "contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 %% "
-           "too large, 1.7 times 1.7 %%); a shorter one, as short as the "
-           "noise allows", t->smooth, cutoff / slip, slip, si ? " m" : " R");
+  /* slip in the unit of smooth (x_unit; R) */
+  double width = si ? slip / t->x_scale : slip;
+  const char *unit = !si ? "R" : t->x_scale == 1e-3 ? "mm"
+                     : t->x_scale == 1e-6 ? "um" : "m";
+  char in_m[48] = "";
+  if (si && t->x_scale != 1.0)
+    snprintf(in_m, sizeof in_m, " = %.3g m", slip);
+  snprintf(what, sizeof what, "[profile] smooth = %g %s is %.2g times the "
+           "slip zone's width a(0) - c* = %.3g %s%s: a cutoff that wide "
+           "changes the contact (on si_steel.ini's pad, 5.5 times it made "
+           "W(1e6) 26 %% too large, 1.7 times 1.7 %%); give a shorter "
+           "cutoff, at most smooth = %.2g (%g times the slip zone's width) "
+           "and as short as the noise of the trace allows", t->smooth, unit,
+           cutoff / slip, width, unit, in_m, SMOOTH_SLIP * width,
+           SMOOTH_SLIP);
   warn(fp, path, case_file_key_line(cf, "profile", "smooth"), what);
 }
 

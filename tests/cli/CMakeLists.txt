@@ -598,7 +598,7 @@ cli_expect(slip.coarse_mesh_estimated 0 "run|${DIR}/slips/coarse_mesh_estimated.
 cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
-cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 is 4.8 times the slip zone's width a(0) - c* = 0.000168 m: a cutoff that wide changes the contact")
+cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 mm is 4.8 times the slip zone's width a(0) - c* = 0.168 mm = 0.000168 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); give a shorter cutoff, at most smooth = 0.5 (3 times the slip zone's width) and as short as the noise of the trace allows\n")
 cli_slip(third_body_g0 0 "warning: line 12: kappa and kt are given with gamma = 0 (line 11): ignored, the third body's moduli act only with gamma > 0")
 cli_expect(slip.fatigue_L_mm 0
   "fatigue|${DIR}/slips/fatigue_L_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.L_mm.csv|--instants|2"
