@@ -43,6 +43,8 @@
 #define A0_MIN 50e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
 #define PRESSURE_OVER_E 20.0
 #define SMOOTH_SLIP 3.0
+/* The points near +-c* named in its warning, at most. */
+#define SINGULAR_SHOWN 5
 #define L_OVER_A0 5.0
 #define POINTS_OVER_A0 10.0
 /* Below this many nodes W(N) is more than about 3 % off (W(1e6) against
@@ -333,8 +335,43 @@ int plausibility_warn_contact(const char *path, const case_file *cf,
   return n_warned;
 }
 
+/* The points of points within h of (+-c*, 0), named (at most
+ * SINGULAR_SHOWN of them) in one warning. */
+static void warn_singular(const char *path, const case_file *cf,
+                          double c_star, double h, const char *points,
+                          size_t n, const double *x, const double *z,
+                          FILE *fp) {
+  char what[CLI_ERR_LEN], list[CLI_ERR_LEN / 2] = "";
+  const char *unit = cf->units == FW_UNITS_SI ? " m" : " R";
+  size_t near = 0, used = 0, i;
+  if (!(h > 0) || !(c_star > 0))
+    return;
+  for (i = 0; i < n; i++) {
+    if (!(hypot(fabs(x[i]) - c_star, z[i]) <= h))
+      continue;
+    if (++near <= SINGULAR_SHOWN && used < sizeof list)
+      used += (size_t)snprintf(list + used, sizeof list - used,
+                               "%spoint %zu (x = %.6g%s, z = %.3g%s)",
+                               near == 1 ? "" : ", ", i + 1, x[i], unit,
+                               z[i], unit);
+  }
+  if (near == 0)
+    return;
+  snprintf(what, sizeof what, "%s: %s%s %s within an element (%.3g%s) of "
+           "the stick-slip boundary x = +-c* = +-%.6g%s at the surface, "
+           "where the stresses are singular: the values there grow as the "
+           "mesh is refined (more nodes) and are no limit; read them an "
+           "element or more away, or use the point and line methods "
+           "([fatigue] L)", points, list,
+           near > SINGULAR_SHOWN ? ", ..." : "",
+           near == 1 ? "is" : near > SINGULAR_SHOWN ? "and more are" : "are",
+           h, unit, c_star, unit);
+  warn(fp, path, 0, what);
+}
+
 int plausibility_warn_fatigue(const char *path, const case_file *cf,
-                               double L, double a0, const char *points,
+                               double L, double a0, double c_star, double h,
+                               const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp) {
   n_warned = 0;
@@ -364,6 +401,7 @@ int plausibility_warn_fatigue(const char *path, const case_file *cf,
              a0, unit, si ? " m" : " R");
     warn(fp, path, 0, what);
   }
+  warn_singular(path, cf, c_star, h, points, n, x, z, fp);
   return n_warned;
 }
 

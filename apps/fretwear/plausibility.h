@@ -32,9 +32,12 @@ int plausibility_warn_contact(const char *path, const case_file *cf,
 
 /* The warnings of fretwear stress and fatigue: [fatigue] L (NAN: not
  * given) above 5 a(0); every point of the file points (x, z, n of them)
- * farther than 10 a(0) from the contact. */
+ * farther than 10 a(0) from the contact; points nearer to (+-c*, 0) than
+ * the mesh element h there (the stick-slip boundary, where the stresses
+ * are singular and grow with the mesh). */
 int plausibility_warn_fatigue(const char *path, const case_file *cf,
-                               double L, double a0, const char *points,
+                               double L, double a0, double c_star, double h,
+                               const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp);
 

@@ -353,6 +353,22 @@ static void cycle_run_free(cycle_run *r) {
   memset(r, 0, sizeof *r);
 }
 
+/* The length of the mesh element at x (on a node: the longer of its
+ * two); 0 if the nodes cannot be had or x is outside them. */
+static double element_at(fw_case *c, double x) {
+  size_t n = 0, i;
+  double *nodes, h = 0.0;
+  if (fw_get_nodes(c, 0, NULL, &n) != FW_OK || n < 2 ||
+      (nodes = malloc(n * sizeof *nodes)) == NULL)
+    return 0.0;
+  if (fw_get_nodes(c, n, nodes, &n) == FW_OK)
+    for (i = 0; i + 1 < n; i++)
+      if (nodes[i] <= x && x <= nodes[i + 1])
+        h = fmax(h, nodes[i + 1] - nodes[i]);
+  free(nodes);
+  return h;
+}
+
 /* Read everything and run the case to N; 0, or the exit status. */
 static int prepare(const cycle_options *o, cycle_run *r) {
   char err[CLI_ERR_LEN] = "";
@@ -407,7 +423,8 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if (fw_get_scalar(r->c, FW_SCALAR_A0, &a0) == FW_OK &&
       fw_get_scalar(r->c, FW_SCALAR_C_STAR, &c_star) == FW_OK) {
     warned = plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr) +
-             plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, o->points,
+             plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, c_star,
+                                       element_at(r->c, c_star), o->points,
                                        r->n, r->x, r->z, stderr);
   }
   if (o->strict && warned > 0) {

@@ -341,6 +341,12 @@ set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
   STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
+# Points on or within an element of +-c* (where the stresses are
+# singular): warned of, the CSV's columns unchanged.
+cli_expect(fatigue.near_cstar 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|100|--points|${DIR}/cstar_points.csv|--out|-"
+  STDERR "warning: ${DIR}/cstar_points.csv: point 1 (x = 0.0039895 R, z = 0 R), point 2 (x = -0.00399 R, z = 1e-05 R) are within an element (1.27e-05 R) of the stick-slip boundary x = +-c* = +-0.00398947 R at the surface, where the stresses are singular: the values there grow as the mesh is refined (more nodes) and are no limit; read them an element or more away, or use the point and line methods ([fatigue] L)\n"
+  STDOUT "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg,ruiz,swt_point,findley_point,fatemi_socie_point,swt_line,findley_line,fatemi_socie_line\n")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
