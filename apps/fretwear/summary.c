@@ -189,8 +189,9 @@ static int add_output_units(cJSON *root, const case_file *cf) {
          add_units(h, hist, sizeof hist / sizeof *hist, cf->units);
 }
 
-/* "notes": what a number of the JSON is not, in words. */
-static int add_notes(cJSON *root) {
+/* "notes": what a number of the JSON is not, in words (of the inf
+ * state only with report entry inf). */
+static int add_notes(cJSON *root, const case_file *cf) {
   cJSON *obj = cJSON_AddObjectToObject(root, "notes");
   return obj == NULL ||
                  cJSON_AddStringToObject(
@@ -199,7 +200,26 @@ static int add_notes(cJSON *root) {
                      "peak at the stick-slip boundary c* forms (the "
                      "pressure there becomes singular as wear goes on), so "
                      "it grows with nodes and does not converge; compare "
-                     "p_max of two meshes only at N = 0") == NULL
+                     "p_max of two meshes only at N = 0") == NULL ||
+                 (cf->report_inf &&
+                  (cJSON_AddStringToObject(
+                       obj, "inf_profile",
+                       "the profile CSV of inf samples p_inf at points that "
+                       "leave out x = +-c*, where p_inf is infinite (a 1/sqrt "
+                       "singularity that carries part of the load): "
+                       "integrating its p column does not give the load P "
+                       "back (a few per cent off); a_inf, W_inf and "
+                       "W_removed_inf are of the closed form (by quadrature for a profile "
+                       "table)") ==
+                       NULL ||
+                   cJSON_AddStringToObject(
+                       obj, "inf_errors",
+                       "the history entry of inf is the closed-form state "
+                       "(by quadrature for a profile table), not a stepped "
+                       "one: its errors are 0 (no stepping, and no mesh "
+                       "error is estimated for it, whatever error_kind "
+                       "says), its p_max null (p_inf has no maximum)") ==
+                       NULL))
              ? -1
              : 0;
 }
@@ -229,7 +249,7 @@ static cJSON *summary_json(const case_file *cf, const run_result *res,
       (cf->nodes_auto &&
        cJSON_AddNumberToObject(root, "mesh_tol", cf->mesh_tol) == NULL) ||
       add_history(root, res) != 0 || add_output_units(root, cf) != 0 ||
-      add_notes(root) != 0 ||
+      add_notes(root, cf) != 0 ||
       add_warnings(root, warnings) != 0) {
     cJSON_Delete(root);
     return NULL;

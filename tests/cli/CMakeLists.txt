@@ -112,6 +112,12 @@ cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
 # p_max is said to be mesh-dependent where it is given.
 cli_expect(p_max_note 0 "run|${DIR}/small_nomu.ini|--json|-"
   STDOUT "\"notes\":|the largest nodal pressure: mesh-dependent once the peak at the stick-slip boundary c* forms")
+# With inf: the profile of inf does not integrate to the load, and the
+# inf entry's errors are of no stepping; said in the notes, only then.
+cli_expect(inf_notes 0 "run|${DIR}/small_report.ini|--json|-"
+  STDOUT "\"inf_profile\":\t\"the profile CSV of inf samples p_inf at points that leave out x = +-c*, where p_inf is infinite|integrating its p column does not give the load P back|\"inf_errors\":\t\"the history entry of inf is the closed-form state")
+cli_expect(inf_notes_only_with_inf 0 "run|${DIR}/small_nomu.ini|--json|-"
+  NOT_STDOUT "inf_profile|inf_errors")
 cli_expect(p_max_help 0 "run|--help"
   STDOUT "(p_max, the largest nodal pressure, is mesh-dependent")
 cli_expect(json_stdout 0 "run|${DIR}/small_nomu.ini|--json|-"
