@@ -49,15 +49,21 @@ static const char USAGE[] =
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
     "             [--p-max P] [--x-range XMIN:XMAX]\n"
     "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "             [--instants M] [--progress]\n"
+    "             [--instants M] [--progress] [--strict]\n"
     "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "             [--instants M] [--progress]\n"
+    "             [--instants M] [--progress] [--strict]\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
 static const char RUN_USAGE[] =
     "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
     "[--csv-dir DIR] [--progress]\n"
     "             [--strict]\n";
+
+static const char TABLE_USAGE[] =
+    "usage: fretwear table CASE.ini... [--strict]\n";
+
+static const char INIT_USAGE[] =
+    "usage: fretwear init si|dimensionless > case.ini\n";
 
 static const char PLOT_USAGE[] =
     "usage: fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
@@ -148,8 +154,9 @@ static const char RUN_HELP[] =
     "\n"
     "Keys of a case file (SI: units = si only; dim.: dimensionless only):\n";
 
-static int usage_error(const char *what) {
-  fprintf(stderr, "fretwear: %s\n%s", what, USAGE);
+/* A usage error: what, then the usage of the command (USAGE: all). */
+static int usage_error(const char *what, const char *usage) {
+  fprintf(stderr, "fretwear: %s\n%s", what, usage);
   return EXIT_USAGE;
 }
 
@@ -511,13 +518,13 @@ static int cmd_run(int argc, char **argv) {
       return 0;
     } else if (option_value(argc, argv, &i, "--json", &o.json)) {
       if (o.json == NULL || o.json[0] == '\0')
-        return usage_error("--json needs a file name");
+        return usage_error("--json needs a file name", RUN_USAGE);
     } else if (option_value(argc, argv, &i, "--history", &o.history)) {
       if (o.history == NULL || o.history[0] == '\0')
-        return usage_error("--history needs a file name");
+        return usage_error("--history needs a file name", RUN_USAGE);
     } else if (option_value(argc, argv, &i, "--csv-dir", &opt.csv_dir)) {
       if (opt.csv_dir == NULL || opt.csv_dir[0] == '\0')
-        return usage_error("--csv-dir needs a directory");
+        return usage_error("--csv-dir needs a directory", RUN_USAGE);
     } else if (strcmp(argv[i], "--progress") == 0) {
       forced = 1;
     } else if (strcmp(argv[i], "--strict") == 0) {
@@ -530,13 +537,14 @@ static int cmd_run(int argc, char **argv) {
       fputs(RUN_USAGE, stderr);
       return EXIT_USAGE;
     } else if (path != NULL) {
-      return usage_error("run takes one case file");
+      return usage_error("run takes one case file (use `fretwear table` for "
+                         "several)", RUN_USAGE);
     } else {
       path = argv[i];
     }
   }
   if (path == NULL)
-    return usage_error("run needs a case file");
+    return usage_error("run needs a case file", RUN_USAGE);
   if (o.json != NULL && o.history != NULL && strcmp(o.json, "-") == 0 &&
       strcmp(o.history, "-") == 0) {
     fprintf(stderr, "fretwear: run: --json - and --history -: only one "
@@ -568,7 +576,7 @@ static int cmd_table(int argc, char **argv) {
   }
   for (a = 2; a < argc; a++) {
     if (is_help(argv[a]) && argc == 3) {
-      printf("usage: fretwear table CASE.ini... [--strict]\n%s", TABLE_HELP);
+      printf("%s%s", TABLE_USAGE, TABLE_HELP);
       free(files);
       return 0;
     }
@@ -576,14 +584,14 @@ static int cmd_table(int argc, char **argv) {
       strict = 1;
     } else if (argv[a][0] == '-') {
       free(files);
-      return usage_error("table takes no options but --strict");
+      return usage_error("table takes no options but --strict", TABLE_USAGE);
     } else {
       files[n++] = argv[a];
     }
   }
   if (n == 0) {
     free(files);
-    return usage_error("table needs case files");
+    return usage_error("table needs case files", TABLE_USAGE);
   }
   cf = calloc(n, sizeof *cf);
   res = calloc(n, sizeof *res);
@@ -623,16 +631,17 @@ static int cmd_table(int argc, char **argv) {
 static int cmd_init(int argc, char **argv) {
   const char *text;
   if (argc == 3 && is_help(argv[2])) {
-    printf("usage: fretwear init si|dimensionless > case.ini\n\n"
-           "Prints a commented case file that runs as it is.\n");
+    printf("%s\nPrints a commented case file that runs as it is.\n",
+           INIT_USAGE);
     return 0;
   }
   if (argc != 3)
-    return usage_error("init needs one unit system: si or dimensionless");
+    return usage_error("init needs one unit system: si or dimensionless",
+                       INIT_USAGE);
   text = init_template(argv[2]);
   if (text == NULL) {
     fprintf(stderr, "fretwear: init '%s': expected si or dimensionless\n%s",
-            argv[2], USAGE);
+            argv[2], INIT_USAGE);
     return EXIT_USAGE;
   }
   fputs(text, stdout);
@@ -684,20 +693,20 @@ static int cmd_plot(int argc, char **argv) {
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
       if (po.prefix == NULL || po.prefix[0] == '\0')
-        rc = usage_error("--out needs a prefix");
+        rc = usage_error("--out needs a prefix", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--units", &v)) {
       if (v != NULL && strcasecmp(v, "si") == 0)
         po.units = FW_UNITS_SI;
       else if (v != NULL && strcasecmp(v, "dimensionless") == 0)
         po.units = FW_UNITS_DIMENSIONLESS;
       else
-        rc = usage_error("--units needs si or dimensionless");
+        rc = usage_error("--units needs si or dimensionless", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--p-max", &v)) {
       char *end = NULL;
       po.p_max = v != NULL ? strtod(v, &end) : 0.0;
       if (v == NULL || end == v || *end != '\0' || !(po.p_max > 0) ||
           !isfinite(po.p_max))
-        rc = usage_error("--p-max needs a pressure > 0");
+        rc = usage_error("--p-max needs a pressure > 0", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--x-range", &v)) {
       char *mid = NULL, *end = NULL;
       po.x_min = v != NULL ? strtod(v, &mid) : NAN;
@@ -708,7 +717,8 @@ static int cmd_plot(int argc, char **argv) {
           !(po.x_max > po.x_min))
         rc = usage_error("--x-range needs XMIN:XMAX, XMIN < XMAX, in the "
                          "unit of x (m in SI cases, R in dimensionless "
-                         "ones), e.g. --x-range 0.0015:0.0025");
+                         "ones), e.g. --x-range 0.0015:0.0025",
+                         PLOT_USAGE);
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       static const char *const PLOT_OPTIONS[] = {
           "--out", "--units", "--p-max", "--x-range", "--help", NULL};
@@ -720,7 +730,7 @@ static int cmd_plot(int argc, char **argv) {
     }
   }
   if (rc == 0 && n == 0)
-    rc = usage_error("plot needs CSV files (from run --history, --csv-dir)");
+    rc = usage_error("plot needs CSV files (from run --history, --csv-dir)", PLOT_USAGE);
   if (rc == 0 && plot_files(files, n, &po, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: plot: %s\n", err);
     rc = EXIT_REFUSED;
@@ -763,7 +773,7 @@ int main(int argc, char **argv) {
   single_threaded_blas(argv);
   interrupt_install();
   if (argc < 2)
-    return usage_error("no command");
+    return usage_error("no command", USAGE);
   for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++)
     if (strcmp(argv[1], COMMANDS[i].name) == 0)
       return interrupt_status(COMMANDS[i].run(argc, argv));

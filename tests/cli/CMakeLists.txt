@@ -89,7 +89,7 @@ cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
 cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
-cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
+cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7') of the line '0.002, 0.5e-6 7': not a number")
 cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002 R, not above x = 0.004 R of point 2")
 cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
@@ -242,9 +242,20 @@ cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|gives DIR/h.png,
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
 cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
-cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
 cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"
   STDERR "--history needs a file name")
+# A wrong call of one command: that command's usage, not every one's.
+cli_expect(usage.run_two_files 2 "run|a.ini|b.ini"
+  STDERR "fretwear: run takes one case file (use `fretwear table` for several)\nusage: fretwear run CASE.ini [--json FILE]"
+  NOT_STDERR "fretwear table CASE.ini...")
+cli_expect(usage.init_none 2 "init"
+  STDERR "fretwear: init needs one unit system: si or dimensionless\nusage: fretwear init si"
+  NOT_STDERR "fretwear run CASE.ini")
+cli_expect(usage.table_option 2 "table|--json|x"
+  STDERR "usage: fretwear table CASE.ini... [--strict]\n"
+  NOT_STDERR "fretwear run CASE.ini")
+cli_expect(usage.help_strict 0 "--help"
+  STDOUT "fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress] [--strict]\n       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress] [--strict]\n")
 cli_expect(usage.both_stdout 2 "run|${DIR}/small_g0.ini|--json|-|--history|-"
   STDERR "fretwear: run: --json - and --history -: only one output can go to stdout|give the other a file name|usage: fretwear run CASE.ini"
   NOT_STDERR "fretwear table")
@@ -664,8 +675,6 @@ cli_cycle(stress.rigid_layer 16 ${STRESS_HEADER}
   "stress|${DIR}/small_g05_rigid.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.rigid_layer.csv|--instants|2")
 # Help: [fatigue] keys in run --help, --progress and --instants in the usage.
 cli_expect(run_help_fatigue 0 "run|--help" STDOUT "[fatigue]|k_findley|sigma_y|critical distance")
-cli_expect(help_usage_cycle 0 "--help"
-  STDOUT "fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]\n       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]")
 # A profile data file given as the case file.
 cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.csv"
   STDERR "no [section] or key = value before it: this is not a fretwear case file")
