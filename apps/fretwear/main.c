@@ -669,7 +669,7 @@ static int cmd_plot(int argc, char **argv) {
              "Without --out the plots are named after their files: DIR/h.csv\n"
              "gives DIR/h.png, DIR/case_N0.csv, ... give DIR/case-profiles.png\n"
              "(files of two cases: DIR/a+b-profiles.png). Missing directories\n"
-             "of PREFIX are made; a PREFIX ending in .png loses it (--out\n"
+             "of PREFIX are made; a PREFIX's extension is left out (--out\n"
              "x.png: x-history.png). The history of a run that failed or was\n"
              "interrupted is marked partial in the title.\n"
              "--units: the case's unit system, for the units on the axes\n"

@@ -2,6 +2,7 @@
  * Output files written to a temporary name and renamed when complete
  * (output.h).
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "output.h"
 
 #include <errno.h>
@@ -24,6 +25,26 @@ int out_rename(const char *tmp, const char *path) {
   return rename(tmp, path);
 }
 
+/* Whether the directory dir (its first dlen characters) is, resolved, in
+ * /proc or /sys: kernel file systems that take no new files (whatever the
+ * permissions say, also to root). */
+static int system_dir(const char *dir, int dlen) {
+  static const char *const SYSTEM[] = {"/proc", "/sys"};
+  char part[4096], *real;
+  size_t i;
+  int in = 0;
+  snprintf(part, sizeof part, "%.*s", dlen, dir);
+  real = realpath(part, NULL);
+  for (i = 0; real != NULL && i < sizeof SYSTEM / sizeof *SYSTEM; i++) {
+    size_t len = strlen(SYSTEM[i]);
+    if (strncmp(real, SYSTEM[i], len) == 0 &&
+        (real[len] == '\0' || real[len] == '/'))
+      in = 1;
+  }
+  free(real);
+  return in;
+}
+
 void out_cannot_make(const char *path, int is_dir, int e, char *err,
                      size_t errlen) {
   const char *slash = strrchr(path, '/');
@@ -32,6 +53,8 @@ void out_cannot_make(const char *path, int is_dir, int e, char *err,
              : slash == path ? 1 : (int)(slash - path);
   const char *dir = is_dir || slash != NULL ? path : ".";
   const char *what = is_dir ? "files in it" : "the file";
+  if (system_dir(dir, dlen))
+    e = ENOENT; /* said as the system directory it is */
   switch (e) {
   case EACCES:
   case EPERM:
@@ -161,8 +184,14 @@ int out_make_parents(const char *path, char *err, size_t errlen) {
       memcpy(part, path, i);
       part[i] = '\0';
       if (mkdir(part, 0777) != 0 && errno != EEXIST) {
-        snprintf(err, errlen, "%s: cannot make the directory %s: %s", path,
-                 part, strerror(errno));
+        if (system_dir(part, strrchr(part, '/') == part
+                                 ? 1 : (int)(strrchr(part, '/') - part)))
+          snprintf(err, errlen, "%s: cannot make the directory %s: a system "
+                   "directory such as /proc or /sys takes no new files",
+                   path, part);
+        else
+          snprintf(err, errlen, "%s: cannot make the directory %s: %s", path,
+                   part, strerror(errno));
         return -1;
       }
     }
@@ -173,8 +202,14 @@ int out_make_dir(const char *dir, char *err, size_t errlen) {
   if (out_make_parents(dir, err, errlen) != 0)
     return -1;
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-    snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
-             strerror(errno));
+    const char *slash = strrchr(dir, '/');
+    if (slash != NULL &&
+        system_dir(dir, slash == dir ? 1 : (int)(slash - dir)))
+      snprintf(err, errlen, "%s: cannot make the directory: a system "
+               "directory such as /proc or /sys takes no new files", dir);
+    else
+      snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
+               strerror(errno));
     return -1;
   }
   struct stat st;

@@ -639,13 +639,15 @@ static void profiles_png(const char *const *files, const int *kind, size_t n,
            i < n ? files[i] : "", cases);
 }
 
-/* The length of --out's PREFIX without a ".png" it ends with (x.png
- * gives x-history.png, not x.png-history.png). */
+/* The length of --out's PREFIX without the extension of its last part
+ * (x.png and x.csv give x-history.png, not x.png-history.png; a name
+ * that starts with its only '.', as .plots, keeps it). */
 static int prefix_length(const char *prefix) {
-  size_t len = strlen(prefix);
-  if (len > 4 && strcasecmp(prefix + len - 4, ".png") == 0)
-    len -= 4;
-  return (int)len;
+  const char *slash = strrchr(prefix, '/');
+  const char *base = slash != NULL ? slash + 1 : prefix;
+  const char *dot = strrchr(base, '.');
+  return (int)(dot != NULL && dot != base ? (size_t)(dot - prefix)
+                                          : strlen(prefix));
 }
 
 int plot_files(const char *const *files, size_t n, const plot_options *opt,

@@ -223,6 +223,15 @@ cli_expect(usage.plot_option_nearest 2 "plot|x.csv|--ot|p"
 cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
   STDERR "/proc/x.json: the file cannot be written: the directory /proc takes no new files (a system directory such as /proc or /sys) (nothing was run)"
   NOT_STDERR "No such file")
+# /sys as /proc, also to root (whom its permissions refuse), and a
+# directory to be made in either.
+cli_expect(output.sys 1 "run|${DIR}/small_g0.ini|--json|/sys/x.json"
+  STDERR "/sys/x.json: the file cannot be written: the directory /sys takes no new files (a system directory such as /proc or /sys) (nothing was run)"
+  NOT_STDERR "permission")
+cli_expect(output.sys_dir 1 "run|${DIR}/small_g0.ini|--csv-dir|/sys/prof"
+  STDERR "/sys/prof: cannot make the directory: a system directory such as /proc or /sys takes no new files (nothing was run)")
+cli_expect(output.proc_parent 1 "run|${DIR}/small_g0.ini|--json|/proc/x/y.json"
+  STDERR "/proc/x/y.json: cannot make the directory /proc/x: a system directory such as /proc or /sys takes no new files (nothing was run)")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
   STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
 cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")

@@ -60,3 +60,10 @@ if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/x-history.png" OR
    NOT EXISTS "${WORKDIR}/x-profiles.png" OR EXISTS "${WORKDIR}/x.png-history.png")
   message(FATAL_ERROR "plot --out x.png: status ${rc}\n${out}\n${err}")
 endif()
+# --out h.csv (any extension): h-history.png, not h.csv-history.png.
+execute_process(COMMAND ${CLI} plot ${WORKDIR}/h.csv --out ${WORKDIR}/y.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/y-history.png" OR
+   EXISTS "${WORKDIR}/y.csv-history.png")
+  message(FATAL_ERROR "plot --out y.csv: status ${rc}\n${out}\n${err}")
+endif()
