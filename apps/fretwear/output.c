@@ -184,6 +184,7 @@ int out_make_parents(const char *path, char *err, size_t errlen) {
       memcpy(part, path, i);
       part[i] = '\0';
       if (mkdir(part, 0777) != 0 && errno != EEXIST) {
+        int e = errno;
         if (system_dir(part, strrchr(part, '/') == part
                                  ? 1 : (int)(strrchr(part, '/') - part)))
           snprintf(err, errlen, "%s: cannot make the directory %s: a system "
@@ -191,7 +192,7 @@ int out_make_parents(const char *path, char *err, size_t errlen) {
                    path, part);
         else
           snprintf(err, errlen, "%s: cannot make the directory %s: %s", path,
-                   part, strerror(errno));
+                   part, strerror(e));
         return -1;
       }
     }
@@ -203,13 +204,14 @@ int out_make_dir(const char *dir, char *err, size_t errlen) {
     return -1;
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
     const char *slash = strrchr(dir, '/');
+    int e = errno;
     if (slash != NULL &&
         system_dir(dir, slash == dir ? 1 : (int)(slash - dir)))
       snprintf(err, errlen, "%s: cannot make the directory: a system "
                "directory such as /proc or /sys takes no new files", dir);
     else
       snprintf(err, errlen, "%s: cannot make the directory: %s", dir,
-               strerror(errno));
+               strerror(e));
     return -1;
   }
   struct stat st;
