@@ -246,6 +246,8 @@ cli_expect(help_commands 0 "--help"
   STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Kw = 2e-9 k with k in mm^3/(N m)|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
+cli_expect(run_help_one_run 0 "run|--help"
+  STDOUT "is answered at once and stops the run at the end of its stretch of|a second one stops it at once, keeping\nnone of its files.|are replaced only when this run completes|a case file of the same name from elsewhere is refused.")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
 cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|gives DIR/h.png, DIR/case_N0.csv, ... give DIR/case-profiles.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
