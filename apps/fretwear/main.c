@@ -36,6 +36,7 @@
 #include "stress_cmd.h"
 #include "summary.h"
 #include "table_hint.h"
+#include "table_names.h"
 
 enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
@@ -48,15 +49,21 @@ static const char USAGE[] =
     "       fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
     "             [--p-max P] [--x-range XMIN:XMAX]\n"
     "       fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "             [--instants M] [--progress]\n"
+    "             [--instants M] [--progress] [--strict]\n"
     "       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n"
-    "             [--instants M] [--progress]\n"
+    "             [--instants M] [--progress] [--strict]\n"
     "       fretwear --version | --help;  fretwear COMMAND --help\n";
 
 static const char RUN_USAGE[] =
     "usage: fretwear run CASE.ini [--json FILE] [--history FILE] "
     "[--csv-dir DIR] [--progress]\n"
     "             [--strict]\n";
+
+static const char TABLE_USAGE[] =
+    "usage: fretwear table CASE.ini... [--strict]\n";
+
+static const char INIT_USAGE[] =
+    "usage: fretwear init si|dimensionless > case.ini\n";
 
 static const char PLOT_USAGE[] =
     "usage: fretwear plot FILE.csv... [--out PREFIX] [--units si|dimensionless]\n"
@@ -134,12 +141,16 @@ static const char RUN_HELP[] =
     "                   refuses the case, exit status 1, nothing run\n"
     "Every output path is checked before the run (two outputs that would be\n"
     "one file are refused); files appear when complete. Ctrl-C or SIGTERM\n"
-    "stops the run between stretches of cycles, keeping the profiles and the\n"
-    "history up to the last report N (exit status 130 or 143).\n"
-    "The files on disk are of one run: an earlier run's profiles of the case\n"
-    "in DIR are removed when this run writes its first (a note says so before\n"
-    "the run), and a run that fails or is interrupted after writing files\n"
-    "removes an earlier JSON of its --json name.\n"
+    "is answered at once and stops the run at the end of its stretch of\n"
+    "cycles (exit status 130 or 143); a second one stops it at once, keeping\n"
+    "none of its files.\n"
+    "The files on disk are of one run: an earlier run's JSON, history and\n"
+    "profiles of the case in DIR are replaced only when this run completes\n"
+    "(a note says so before the run). A run that fails or is interrupted\n"
+    "keeps its history and profiles up to the last report N only if its\n"
+    "output names held no earlier file; else the earlier files stay as\n"
+    "they were. DIR/<case>_source.txt names the case file of the profiles:\n"
+    "a case file of the same name from elsewhere is refused.\n"
     "Units (SI cases): x, a, c*, s, w in m; p, q, sigma_xx in Pa; W in m^2\n"
     "(volume per metre of contact length, one side: m^3/m; the area of the\n"
     "worn profile).\n"
@@ -147,8 +158,9 @@ static const char RUN_HELP[] =
     "\n"
     "Keys of a case file (SI: units = si only; dim.: dimensionless only):\n";
 
-static int usage_error(const char *what) {
-  fprintf(stderr, "fretwear: %s\n%s", what, USAGE);
+/* A usage error: what, then the usage of the command (USAGE: all). */
+static int usage_error(const char *what, const char *usage) {
+  fprintf(stderr, "fretwear: %s\n%s", what, usage);
   return EXIT_USAGE;
 }
 
@@ -239,10 +251,11 @@ static double auto_N(const case_file *cf) {
   return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
 }
 
-static void print_row(const case_file *cf, const run_result *res,
-                      const double *cols, size_t n_cols, int steady) {
+static void print_row(const char *name, const case_file *cf,
+                      const run_result *res, const double *cols,
+                      size_t n_cols, int steady) {
   size_t j, k = 0;
-  printf("| %s | %#.5g | %#.5g |", cf->name, res->a0, res->c_star);
+  printf("| %s | %#.5g | %#.5g |", name, res->a0, res->c_star);
   for (j = 0; j < n_cols; j++) {
     while (k < cf->n_report && cf->report[k] < cols[j])
       k++;
@@ -277,7 +290,7 @@ static void print_row(const case_file *cf, const run_result *res,
 }
 
 /* The warnings of the cases under the table, each with its case. */
-static void print_warnings(const case_file *cf, char *const *warnings,
+static void print_warnings(char *const *names, char *const *warnings,
                            size_t n_cases) {
   size_t i;
   int any = 0;
@@ -288,25 +301,31 @@ static void print_warnings(const case_file *cf, char *const *warnings,
       if (!any)
         printf("\nwarnings:\n");
       any = 1;
-      printf("- %s: %.*s\n", cf[i].name, (int)len, at);
+      printf("- %s: %.*s\n", names[i], (int)len, at);
       at += len + (at[len] == '\n');
     }
   }
 }
 
-/* The Markdown table of the cases that ran; -1 if out of memory. */
+/* The Markdown table of the cases that ran, named as table_names names
+ * them; -1 if out of memory. */
 static int print_table(const case_file *cf, const run_result *res,
                        char *const *warnings, size_t n_cases) {
   size_t n_cols = 0, i;
   double *cols = report_union(cf, n_cases, &n_cols);
+  char **names = table_names(cf, n_cases);
   int steady = any_steady(cf, n_cases);
-  if (cols == NULL)
+  if (cols == NULL || names == NULL) {
+    free(cols);
+    table_names_free(names, n_cases);
     return -1;
+  }
   print_header(cols, n_cols, steady);
   for (i = 0; i < n_cases; i++)
-    print_row(&cf[i], &res[i], cols, n_cols, steady);
-  print_warnings(cf, warnings, n_cases);
+    print_row(names[i], &cf[i], &res[i], cols, n_cols, steady);
+  print_warnings(names, warnings, n_cases);
   free(cols);
+  table_names_free(names, n_cases);
   return fflush(stdout) == 0 ? 0 : -1;
 }
 
@@ -386,10 +405,11 @@ static int run_file(const char *path, const run_options *opt, int strict,
     case_file_free(cf);
     return EXIT_REFUSED;
   }
-  if (o != NULL && run_outputs_open(o, path, cf, opt) != 0) {
+  if (o != NULL && run_outputs_open(o, path, cf, opt, &ro.csv_dir) != 0) {
     case_file_free(cf);
     return EXIT_REFUSED;
   }
+  interrupt_who(path);
   if (warnings != NULL)
     mem = open_memstream(&buf, &len);
   if (mem != NULL)
@@ -452,7 +472,12 @@ static int finish_run(const char *path, run_outputs *o,
                       char *warnings) {
   char err[CLI_ERR_LEN] = "";
   int rc = 0;
-  if (o->json != NULL &&
+  if (opt->csv_dir != NULL &&
+      run_outputs_keep_profiles(o, path, cf, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    rc = EXIT_REFUSED;
+  }
+  if (rc == 0 && o->json != NULL &&
       (summary_write_json(cf, res, warnings, o->json_out.fp) != 0 ||
        out_commit(&o->json_out, err, sizeof err) != 0)) {
     fprintf(stderr, "fretwear: %s: %s\n", path,
@@ -474,8 +499,7 @@ static int finish_run(const char *path, run_outputs *o,
     fprintf(stderr, "fretwear: %s: cannot print the table\n", path);
     rc = EXIT_REFUSED;
   }
-  out_abort(&o->json_out);
-  out_abort(&o->history_out);
+  run_outputs_close(o);
   run_result_free(res);
   case_file_free(cf);
   free(warnings);
@@ -498,13 +522,13 @@ static int cmd_run(int argc, char **argv) {
       return 0;
     } else if (option_value(argc, argv, &i, "--json", &o.json)) {
       if (o.json == NULL || o.json[0] == '\0')
-        return usage_error("--json needs a file name");
+        return usage_error("--json needs a file name", RUN_USAGE);
     } else if (option_value(argc, argv, &i, "--history", &o.history)) {
       if (o.history == NULL || o.history[0] == '\0')
-        return usage_error("--history needs a file name");
+        return usage_error("--history needs a file name", RUN_USAGE);
     } else if (option_value(argc, argv, &i, "--csv-dir", &opt.csv_dir)) {
       if (opt.csv_dir == NULL || opt.csv_dir[0] == '\0')
-        return usage_error("--csv-dir needs a directory");
+        return usage_error("--csv-dir needs a directory", RUN_USAGE);
     } else if (strcmp(argv[i], "--progress") == 0) {
       forced = 1;
     } else if (strcmp(argv[i], "--strict") == 0) {
@@ -517,13 +541,14 @@ static int cmd_run(int argc, char **argv) {
       fputs(RUN_USAGE, stderr);
       return EXIT_USAGE;
     } else if (path != NULL) {
-      return usage_error("run takes one case file");
+      return usage_error("run takes one case file (use `fretwear table` for "
+                         "several)", RUN_USAGE);
     } else {
       path = argv[i];
     }
   }
   if (path == NULL)
-    return usage_error("run needs a case file");
+    return usage_error("run needs a case file", RUN_USAGE);
   if (o.json != NULL && o.history != NULL && strcmp(o.json, "-") == 0 &&
       strcmp(o.history, "-") == 0) {
     fprintf(stderr, "fretwear: run: --json - and --history -: only one "
@@ -534,8 +559,7 @@ static int cmd_run(int argc, char **argv) {
   opt.progress = forced ? 2 : isatty(2);
   rc = run_file(path, &opt, strict, &cf, &res, &warnings, &o);
   if (rc != 0) {
-    out_abort(&o.json_out);
-    out_abort(&o.history_out);
+    run_outputs_close(&o);
     return rc;
   }
   return finish_run(path, &o, &opt, &cf, &res, warnings);
@@ -556,7 +580,7 @@ static int cmd_table(int argc, char **argv) {
   }
   for (a = 2; a < argc; a++) {
     if (is_help(argv[a]) && argc == 3) {
-      printf("usage: fretwear table CASE.ini... [--strict]\n%s", TABLE_HELP);
+      printf("%s%s", TABLE_USAGE, TABLE_HELP);
       free(files);
       return 0;
     }
@@ -564,14 +588,14 @@ static int cmd_table(int argc, char **argv) {
       strict = 1;
     } else if (argv[a][0] == '-') {
       free(files);
-      return usage_error("table takes no options but --strict");
+      return usage_error("table takes no options but --strict", TABLE_USAGE);
     } else {
       files[n++] = argv[a];
     }
   }
   if (n == 0) {
     free(files);
-    return usage_error("table needs case files");
+    return usage_error("table needs case files", TABLE_USAGE);
   }
   cf = calloc(n, sizeof *cf);
   res = calloc(n, sizeof *res);
@@ -611,16 +635,17 @@ static int cmd_table(int argc, char **argv) {
 static int cmd_init(int argc, char **argv) {
   const char *text;
   if (argc == 3 && is_help(argv[2])) {
-    printf("usage: fretwear init si|dimensionless > case.ini\n\n"
-           "Prints a commented case file that runs as it is.\n");
+    printf("%s\nPrints a commented case file that runs as it is.\n",
+           INIT_USAGE);
     return 0;
   }
   if (argc != 3)
-    return usage_error("init needs one unit system: si or dimensionless");
+    return usage_error("init needs one unit system: si or dimensionless",
+                       INIT_USAGE);
   text = init_template(argv[2]);
   if (text == NULL) {
     fprintf(stderr, "fretwear: init '%s': expected si or dimensionless\n%s",
-            argv[2], USAGE);
+            argv[2], INIT_USAGE);
     return EXIT_USAGE;
   }
   fputs(text, stdout);
@@ -648,7 +673,7 @@ static int cmd_plot(int argc, char **argv) {
              "Without --out the plots are named after their files: DIR/h.csv\n"
              "gives DIR/h.png, DIR/case_N0.csv, ... give DIR/case-profiles.png\n"
              "(files of two cases: DIR/a+b-profiles.png). Missing directories\n"
-             "of PREFIX are made; a PREFIX ending in .png loses it (--out\n"
+             "of PREFIX are made; a PREFIX's extension is left out (--out\n"
              "x.png: x-history.png). The history of a run that failed or was\n"
              "interrupted is marked partial in the title.\n"
              "--units: the case's unit system, for the units on the axes\n"
@@ -672,20 +697,20 @@ static int cmd_plot(int argc, char **argv) {
       return 0;
     } else if (option_value(argc, argv, &i, "--out", &po.prefix)) {
       if (po.prefix == NULL || po.prefix[0] == '\0')
-        rc = usage_error("--out needs a prefix");
+        rc = usage_error("--out needs a prefix", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--units", &v)) {
       if (v != NULL && strcasecmp(v, "si") == 0)
         po.units = FW_UNITS_SI;
       else if (v != NULL && strcasecmp(v, "dimensionless") == 0)
         po.units = FW_UNITS_DIMENSIONLESS;
       else
-        rc = usage_error("--units needs si or dimensionless");
+        rc = usage_error("--units needs si or dimensionless", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--p-max", &v)) {
       char *end = NULL;
       po.p_max = v != NULL ? strtod(v, &end) : 0.0;
       if (v == NULL || end == v || *end != '\0' || !(po.p_max > 0) ||
           !isfinite(po.p_max))
-        rc = usage_error("--p-max needs a pressure > 0");
+        rc = usage_error("--p-max needs a pressure > 0", PLOT_USAGE);
     } else if (option_value(argc, argv, &i, "--x-range", &v)) {
       char *mid = NULL, *end = NULL;
       po.x_min = v != NULL ? strtod(v, &mid) : NAN;
@@ -696,7 +721,8 @@ static int cmd_plot(int argc, char **argv) {
           !(po.x_max > po.x_min))
         rc = usage_error("--x-range needs XMIN:XMAX, XMIN < XMAX, in the "
                          "unit of x (m in SI cases, R in dimensionless "
-                         "ones), e.g. --x-range 0.0015:0.0025");
+                         "ones), e.g. --x-range 0.0015:0.0025",
+                         PLOT_USAGE);
     } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
       static const char *const PLOT_OPTIONS[] = {
           "--out", "--units", "--p-max", "--x-range", "--help", NULL};
@@ -708,7 +734,7 @@ static int cmd_plot(int argc, char **argv) {
     }
   }
   if (rc == 0 && n == 0)
-    rc = usage_error("plot needs CSV files (from run --history, --csv-dir)");
+    rc = usage_error("plot needs CSV files (from run --history, --csv-dir)", PLOT_USAGE);
   if (rc == 0 && plot_files(files, n, &po, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: plot: %s\n", err);
     rc = EXIT_REFUSED;
@@ -751,7 +777,7 @@ int main(int argc, char **argv) {
   single_threaded_blas(argv);
   interrupt_install();
   if (argc < 2)
-    return usage_error("no command");
+    return usage_error("no command", USAGE);
   for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++)
     if (strcmp(argv[1], COMMANDS[i].name) == 0)
       return interrupt_status(COMMANDS[i].run(argc, argv));

@@ -43,6 +43,8 @@
 #define A0_MIN 50e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
 #define PRESSURE_OVER_E 20.0
 #define SMOOTH_SLIP 3.0
+/* The points near +-c* named in its warning, at most. */
+#define SINGULAR_SHOWN 5
 #define L_OVER_A0 5.0
 #define POINTS_OVER_A0 10.0
 /* Below this many nodes W(N) is more than about 3 % off (W(1e6) against
@@ -292,11 +294,21 @@ static void warn_smooth(const char *path, const case_file *cf, double a0,
   double cutoff = t->smooth * (si ? t->x_scale : 1.0), slip = a0 - c_star;
   if (!cf->profile_table || !(t->smooth > 0) || !(cutoff > SMOOTH_SLIP * slip))
     return;
-  snprintf(what, sizeof what, "[profile] smooth = %g is %.2g times the slip "
-           "zone's width a(0) - c* = %.3g%s: a cutoff that wide changes the "
-           "contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 %% "
-           "too large, 1.7 times 1.7 %%); a shorter one, as short as the "
-           "noise allows", t->smooth, cutoff / slip, slip, si ? " m" : " R");
+  /* slip in the unit of smooth (x_unit; R) */
+  double width = si ? slip / t->x_scale : slip;
+  const char *unit = !si ? "R" : t->x_scale == 1e-3 ? "mm"
+                     : t->x_scale == 1e-6 ? "um" : "m";
+  char in_m[48] = "";
+  if (si && t->x_scale != 1.0)
+    snprintf(in_m, sizeof in_m, " = %.3g m", slip);
+  snprintf(what, sizeof what, "[profile] smooth = %g %s is %.2g times the "
+           "slip zone's width a(0) - c* = %.3g %s%s: a cutoff that wide "
+           "changes the contact (on si_steel.ini's pad, 5.5 times it made "
+           "W(1e6) 26 %% too large, 1.7 times 1.7 %%); give a shorter "
+           "cutoff, at most smooth = %.2g (%g times the slip zone's width) "
+           "and as short as the noise of the trace allows", t->smooth, unit,
+           cutoff / slip, width, unit, in_m, SMOOTH_SLIP * width,
+           SMOOTH_SLIP);
   warn(fp, path, case_file_key_line(cf, "profile", "smooth"), what);
 }
 
@@ -323,8 +335,43 @@ int plausibility_warn_contact(const char *path, const case_file *cf,
   return n_warned;
 }
 
+/* The points of points within h of (+-c*, 0), named (at most
+ * SINGULAR_SHOWN of them) in one warning. */
+static void warn_singular(const char *path, const case_file *cf,
+                          double c_star, double h, const char *points,
+                          size_t n, const double *x, const double *z,
+                          FILE *fp) {
+  char what[CLI_ERR_LEN], list[CLI_ERR_LEN / 2] = "";
+  const char *unit = cf->units == FW_UNITS_SI ? " m" : " R";
+  size_t near = 0, used = 0, i;
+  if (!(h > 0) || !(c_star > 0))
+    return;
+  for (i = 0; i < n; i++) {
+    if (!(hypot(fabs(x[i]) - c_star, z[i]) <= h))
+      continue;
+    if (++near <= SINGULAR_SHOWN && used < sizeof list)
+      used += (size_t)snprintf(list + used, sizeof list - used,
+                               "%spoint %zu (x = %.6g%s, z = %.3g%s)",
+                               near == 1 ? "" : ", ", i + 1, x[i], unit,
+                               z[i], unit);
+  }
+  if (near == 0)
+    return;
+  snprintf(what, sizeof what, "%s: %s%s %s within an element (%.3g%s) of "
+           "the stick-slip boundary x = +-c* = +-%.6g%s at the surface, "
+           "where the stresses are singular: the values there grow as the "
+           "mesh is refined (more nodes) and are no limit; read them an "
+           "element or more away, or use the point and line methods "
+           "([fatigue] L)", points, list,
+           near > SINGULAR_SHOWN ? ", ..." : "",
+           near == 1 ? "is" : near > SINGULAR_SHOWN ? "and more are" : "are",
+           h, unit, c_star, unit);
+  warn(fp, path, 0, what);
+}
+
 int plausibility_warn_fatigue(const char *path, const case_file *cf,
-                               double L, double a0, const char *points,
+                               double L, double a0, double c_star, double h,
+                               const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp) {
   n_warned = 0;
@@ -354,6 +401,7 @@ int plausibility_warn_fatigue(const char *path, const case_file *cf,
              a0, unit, si ? " m" : " R");
     warn(fp, path, 0, what);
   }
+  warn_singular(path, cf, c_star, h, points, n, x, z, fp);
   return n_warned;
 }
 

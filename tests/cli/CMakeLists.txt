@@ -89,7 +89,7 @@ cli_refused(bound "line 8: gamma = 1.5: gamma must be >= 0 and < 1")
 # Tabulated profiles ([profile]).
 cli_refused(table_no_section "line 3: profile = table needs [profile] table = FILE")
 cli_refused(table_with_d "line 8: d_bar = 0.002 is set, and so is a general profile")
-cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7'): not a number")
+cli_refused(table_csv "${DIR}/refused/bad_table.csv, line 4: column 2 ('0.5e-6 7') of the line '0.002, 0.5e-6 7': not a number")
 cli_refused(table_order "[profile]: profile table: point 3 has x = 0.002 R, not above x = 0.004 R of point 2")
 cli_refused(profile_section "line 11: [profile] needs profile = table")
 cli_expect(refused.no_file 1 "run|${DIR}/no_such_case.ini"
@@ -112,6 +112,12 @@ cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
 # p_max is said to be mesh-dependent where it is given.
 cli_expect(p_max_note 0 "run|${DIR}/small_nomu.ini|--json|-"
   STDOUT "\"notes\":|the largest nodal pressure: mesh-dependent once the peak at the stick-slip boundary c* forms")
+# With inf: the profile of inf does not integrate to the load, and the
+# inf entry's errors are of no stepping; said in the notes, only then.
+cli_expect(inf_notes 0 "run|${DIR}/small_report.ini|--json|-"
+  STDOUT "\"inf_profile\":\t\"the profile CSV of inf samples p_inf at points that leave out x = +-c*, where p_inf is infinite|integrating its p column does not give the load P back|\"inf_errors\":\t\"the history entry of inf is the closed-form state")
+cli_expect(inf_notes_only_with_inf 0 "run|${DIR}/small_nomu.ini|--json|-"
+  NOT_STDOUT "inf_profile|inf_errors")
 cli_expect(p_max_help 0 "run|--help"
   STDOUT "(p_max, the largest nodal pressure, is mesh-dependent")
 cli_expect(json_stdout 0 "run|${DIR}/small_nomu.ini|--json|-"
@@ -152,7 +158,8 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
-cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002, not above x = 0.0025 of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
           -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
@@ -216,23 +223,50 @@ cli_expect(usage.plot_option_nearest 2 "plot|x.csv|--ot|p"
 cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
   STDERR "/proc/x.json: the file cannot be written: the directory /proc takes no new files (a system directory such as /proc or /sys) (nothing was run)"
   NOT_STDERR "No such file")
+# /sys as /proc, also to root (whom its permissions refuse), and a
+# directory to be made in either.
+cli_expect(output.sys 1 "run|${DIR}/small_g0.ini|--json|/sys/x.json"
+  STDERR "/sys/x.json: the file cannot be written: the directory /sys takes no new files (a system directory such as /proc or /sys) (nothing was run)"
+  NOT_STDERR "permission")
+cli_expect(output.sys_dir 1 "run|${DIR}/small_g0.ini|--csv-dir|/sys/prof"
+  STDERR "/sys/prof: cannot make the directory: a system directory such as /proc or /sys takes no new files (nothing was run)")
+cli_expect(output.proc_parent 1 "run|${DIR}/small_g0.ini|--json|/proc/x/y.json"
+  STDERR "/proc/x/y.json: cannot make the directory /proc/x: a system directory such as /proc or /sys takes no new files (nothing was run)")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
   STDERR "fretwear fatigue: unknown option --pionts (did you mean --points?)")
-cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000|not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
+cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number (the numbers seem to have decimal commas, as 3,217: write decimal points, 3.217")
+# A tab-separated table with decimal commas (a format read as such): the
+# hint is about the cell that is no number, not about decimal points.
+cli_expect(refused.table_tab_dash 1 "run|${DIR}/refused/table_tab_dash.ini"
+  STDERR "${DIR}/refused/table_tab_dash.txt, line 4: column 2 ('--') of the line '3,200<tab>--': not a number; the file's decimal commas are read as such (3,217 is 3.217): give that cell a number, or make the line a comment (# at its start)"
+  NOT_STDERR "decimal points")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
   STDOUT "fretwear init si|dimensionless|fretwear plot FILE.csv|dw/dN = 2 Kw |s| p per cycle|Kw = 2 k|Kw = 2e-9 k with k in mm^3/(N m)|Q_star     SI|[N/m]|(default 200)")
 cli_expect(run_help 0 "run|--help"
   STDOUT "--history FILE|--progress|Q_star|[N/m]|Kw |[1/Pa]|(default 200)|logspace(FROM, TO, COUNT)|W in m^2|x_unit|symmetrize|isotonic regression|smooth |ISO 16610-21")
+cli_expect(run_help_one_run 0 "run|--help"
+  STDOUT "is answered at once and stops the run at the end of its stretch of|a second one stops it at once, keeping\nnone of its files.|are replaced only when this run completes|a case file of the same name from elsewhere is refused.")
 cli_expect(init_help 0 "init|--help" STDOUT "usage: fretwear init si|dimensionless")
 cli_expect(plot_help 0 "plot|--help" STDOUT "PREFIX-history.png|gives DIR/h.png, DIR/case_N0.csv, ... give DIR/case-profiles.png|--units si|dimensionless|--p-max P|99th percentile|--x-range XMIN:XMAX: the x range of the profile plot|The legend names each profile by its N")
 cli_expect(usage.plot_units 2 "plot|--units|imperial" STDERR "--units needs si or dimensionless")
 cli_expect(usage.plot_p_max 2 "plot|--p-max|-1" STDERR "--p-max needs a pressure > 0")
 cli_expect(usage.init_units 2 "init|imperial" STDERR "init 'imperial': expected si or dimensionless")
-cli_expect(usage.init_none 2 "init" STDERR "init needs one unit system")
 cli_expect(usage.history_value 2 "run|${DIR}/small_g0.ini|--history"
   STDERR "--history needs a file name")
+# A wrong call of one command: that command's usage, not every one's.
+cli_expect(usage.run_two_files 2 "run|a.ini|b.ini"
+  STDERR "fretwear: run takes one case file (use `fretwear table` for several)\nusage: fretwear run CASE.ini [--json FILE]"
+  NOT_STDERR "fretwear table CASE.ini...")
+cli_expect(usage.init_none 2 "init"
+  STDERR "fretwear: init needs one unit system: si or dimensionless\nusage: fretwear init si"
+  NOT_STDERR "fretwear run CASE.ini")
+cli_expect(usage.table_option 2 "table|--json|x"
+  STDERR "usage: fretwear table CASE.ini... [--strict]\n"
+  NOT_STDERR "fretwear run CASE.ini")
+cli_expect(usage.help_strict 0 "--help"
+  STDOUT "fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress] [--strict]\n       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress] [--strict]\n")
 cli_expect(usage.both_stdout 2 "run|${DIR}/small_g0.ini|--json|-|--history|-"
   STDERR "fretwear: run: --json - and --history -: only one output can go to stdout|give the other a file name|usage: fretwear run CASE.ini"
   NOT_STDERR "fretwear table")
@@ -261,10 +295,13 @@ add_test(NAME cli.nothing_lost
           -DREFUSED=${DIR}/refused/edge_element.ini
           -DTABLE_CASE=${DIR}/small_si_table.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
+add_test(NAME cli.same_name
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_g0.ini
+          -DWORKDIR=${WORK}/same_name -P ${DIR}/check_same_name.cmake)
 add_test(NAME cli.failed_run
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini
           -DWORKDIR=${WORK}/failed_run -P ${DIR}/check_failed_run.cmake)
-set_tests_properties(cli.outputs cli.nothing_lost cli.failed_run PROPERTIES LABELS cli
+set_tests_properties(cli.outputs cli.nothing_lost cli.same_name cli.failed_run PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
@@ -331,7 +368,13 @@ add_test(NAME cli.stress.points_semicolon
 set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
-  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0'): not a number|or by semicolons or tabs with decimal commas")
+  STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
+# Points on or within an element of +-c* (where the stresses are
+# singular): warned of, the CSV's columns unchanged.
+cli_expect(fatigue.near_cstar 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|100|--points|${DIR}/cstar_points.csv|--out|-"
+  STDERR "warning: ${DIR}/cstar_points.csv: point 1 (x = 0.0039895 R, z = 0 R), point 2 (x = -0.00399 R, z = 1e-05 R) are within an element (1.27e-05 R) of the stick-slip boundary x = +-c* = +-0.00398947 R at the surface, where the stresses are singular: the values there grow as the mesh is refined (more nodes) and are no limit; read them an element or more away, or use the point and line methods ([fatigue] L)\n"
+  STDOUT "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg,ruiz,swt_point,findley_point,fatemi_socie_point,swt_line,findley_line,fatemi_socie_line\n")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
@@ -589,7 +632,7 @@ cli_expect(slip.coarse_mesh_estimated 0 "run|${DIR}/slips/coarse_mesh_estimated.
 cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
-cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 is 4.8 times the slip zone's width a(0) - c* = 0.000168 m: a cutoff that wide changes the contact")
+cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 mm is 4.8 times the slip zone's width a(0) - c* = 0.168 mm = 0.000168 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); give a shorter cutoff, at most smooth = 0.5 (3 times the slip zone's width) and as short as the noise of the trace allows\n")
 cli_slip(third_body_g0 0 "warning: line 12: kappa and kt are given with gamma = 0 (line 11): ignored, the third body's moduli act only with gamma > 0")
 cli_expect(slip.fatigue_L_mm 0
   "fatigue|${DIR}/slips/fatigue_L_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.L_mm.csv|--instants|2"
@@ -643,8 +686,6 @@ cli_cycle(stress.rigid_layer 16 ${STRESS_HEADER}
   "stress|${DIR}/small_g05_rigid.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.rigid_layer.csv|--instants|2")
 # Help: [fatigue] keys in run --help, --progress and --instants in the usage.
 cli_expect(run_help_fatigue 0 "run|--help" STDOUT "[fatigue]|k_findley|sigma_y|critical distance")
-cli_expect(help_usage_cycle 0 "--help"
-  STDOUT "fretwear stress CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]\n       fretwear fatigue CASE.ini --N N --points POINTS.csv --out OUT.csv\n             [--instants M] [--progress]")
 # A profile data file given as the case file.
 cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.csv"
   STDERR "no [section] or key = value before it: this is not a fretwear case file")
@@ -697,13 +738,21 @@ foreach(sig INT TERM)
   set_tests_properties(cli.interrupt.${sig} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
-# An interrupted run into the outputs of an earlier complete run: the files
-# left are all of the interrupted run.
+# An interrupted run into the outputs of an earlier complete run: the
+# earlier files are left as they were, none of the interrupted run's.
 add_test(NAME cli.interrupt.earlier_run
   COMMAND sh ${DIR}/check_interrupt.sh ${CLI} ${DIR}/slow_growing.ini
           ${WORK}/interrupt_earlier INT 130 earlier)
 set_tests_properties(cli.interrupt.earlier_run PROPERTIES LABELS cli
   TIMEOUT 120 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
+# A second Ctrl-C during a long stretch of stepping: the program ends at
+# once, the earlier run's files as they were.
+add_test(NAME cli.interrupt.twice
+  COMMAND sh ${DIR}/check_interrupt_twice.sh ${CLI} ${DIR}/slow_adaptive.ini
+          ${WORK}/interrupt_twice)
+set_tests_properties(cli.interrupt.twice PROPERTIES LABELS cli TIMEOUT 120
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # Ctrl-C during the search of nodes = auto: the program ends at once.
 add_test(NAME cli.interrupt.nodes_auto
