@@ -147,11 +147,15 @@ static int other_source(const char *path, const case_file *cf,
   profile_staging_absolute(path, is, sizeof is);
   if (strcmp(was, is) == 0)
     return 0;
-  snprintf(err, errlen, "%s holds the profiles of another case file of the "
-           "name %s, %.300s (as %s/%s_source.txt says), which this run would "
-           "replace: give this case another --csv-dir (or, if that file is "
-           "this one moved, remove %s/%s_source.txt)", dir, cf->name, was,
-           dir, cf->name, dir, cf->name);
+  char msg[2048]; /* room for every part: err may then cut it short */
+  snprintf(msg, sizeof msg, "%s holds the profiles of another case file of "
+           "the name %s, %.300s (as %s/%s_source.txt says), which this run "
+           "would replace: give this case another --csv-dir (or, if that "
+           "file is this one moved, remove %s/%s_source.txt)", dir, cf->name,
+           was, dir, cf->name, dir, cf->name);
+  size_t len = strlen(msg) < errlen ? strlen(msg) : errlen - 1;
+  memcpy(err, msg, len);
+  err[len] = '\0';
   return -1;
 }
 
