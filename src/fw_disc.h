@@ -24,6 +24,8 @@ typedef struct {
  * FW_MESH_WEAR_SHARE; nodes below the sum of the minimums: FW_ERR_MESH. */
 #define FW_MESH_MIN_WEAR 6
 #define FW_MESH_WEAR_SHARE 8
+/* ... and the stick zone [d, c*] the larger of 2 and n / FW_MESH_STICK_SHARE */
+#define FW_MESH_STICK_SHARE 16
 /* Stick-side elements next to c* and d at most 1/FW_MESH_RESOLVE_SLIP of
  * the slip zone and 1/FW_MESH_RESOLVE_EDGE of the rounded edge a(0) - d
  * (mesh.c); FW_NODES_MAX (fw_base.h) is the largest accepted nodes. */

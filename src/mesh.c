@@ -12,12 +12,26 @@
  * The n elements are shared in proportion to length times weight. Each
  * segment that exists then gets a minimum count, taken from the segment with
  * the most elements above its own minimum: the slip zone and the travel
- * segment max(FW_MESH_MIN_WEAR, n / FW_MESH_WEAR_SHARE) each, the others 2.
- * The wear and the moving edge live in those two; a thin slip zone (Q* ->
- * 0), whose proportional share would be a fraction of an element, thus
- * still converges as n grows. The paper's cases get more than the minimum
- * from their lengths (a fifth of n or more) and are not affected. When the slip zone is Q* = 0's empty one, only
- * [0, d], [d, a(0)] and the travel segment are built. A mesh that cannot
+ * segment max(FW_MESH_MIN_WEAR, n / FW_MESH_WEAR_SHARE) each, [d, c*]
+ * max(2, n / FW_MESH_STICK_SHARE), [0, d] 2. The wear and the moving edge
+ * live in the first two; a thin slip zone (Q* -> 0), whose proportional
+ * share would be a fraction of an element, thus still converges as n grows,
+ * and so does a thin stick zone (Q* -> mu P) or a thin rounded edge (d ->
+ * a(0)). The paper's cases get more than the minimum from their lengths (a
+ * twelfth of n or more) and are not affected.
+ * The stick side then follows the features next to it (grade_ends): the
+ * elements within half the slip zone's width of c* at most SIZE_RATIO times
+ * the slip zone's element at the same distance from c*; the elements of
+ * [0, d] within a(0) - d of d at most SIZE_RATIO times the largest element
+ * of [d, a(0)], the last one at most SIZE_RATIO times the first of [d, c*]
+ * and the share of the rounded edge that resolves asks. Where a segment's
+ * own spacing misses these, its end next to the feature is graded further
+ * (end_map) over the least share of it that meets them. That happens where
+ * c* nears d (Q* -> mu P), the slip zone is thin (Q* -> 0) or the rounded
+ * edge is (d -> a(0)). The paper's cases and the Hertz cylinder meet them
+ * with their plain spacings (their ratios are 2 or less at every n) and
+ * keep them. When the slip zone is Q* = 0's empty one, only [0, d],
+ * [d, a(0)] and the travel segment are built, ungraded. A mesh that cannot
  * resolve the slip zone or the rounded edge (see resolves) is refused with
  * the nodes that would. */
 #include <math.h>
@@ -25,15 +39,92 @@
 #include "fw_disc.h"
 
 enum { UNIFORM, TO_END, TO_BOTH };
-typedef struct { double x0, x1, weight; int kind, min; } segment;
+/* kind, the minimum count, and the end grading (see end_map): the power k
+ * and the fraction e of the segment's xi next to x1 it acts on (0: none) */
+typedef struct { double x0, x1, weight; int kind, min; double k, e; } segment;
 #define NSEG 4
+/* The stick side's elements near a feature at most SIZE_RATIO times the
+ * feature's own (see the top). Measured at n = 200 against the closed
+ * forms: 2, 2.5, 3 and 4 give the steady states of Q* / (mu P) = 0.99,
+ * 0.999999, 1e-3 and d = R the same accuracy to 15 % (d = R's W 5.5e-3 at
+ * 2, 6.5e-3 above), 6 leaves the thin slip zone ungraded (its W 5.8e-2
+ * off); the paper's cases reach 1.75, so 3 keeps them ungraded with a
+ * margin. An end grading acts on at most END_SHARE_MAX of a segment's xi. */
+#define SIZE_RATIO 3.0
+#define END_SHARE_MAX 0.5
 
-static double spacing(int kind, double xi) {
-  switch (kind) {
-  case TO_END: return sin(0.5 * M_PI * xi);
-  case TO_BOTH: return 0.5 * (1.0 - cos(M_PI * xi));
-  default: return xi;
+/* The end grading psi(xi) on [0, 1]: psi' is constant up to 1 - e and
+ * falls like ((1 - xi) / e)^k beyond (continuous), so the last elements
+ * shrink towards the end; e = 0 is the identity. */
+static double end_map(double k, double e, double xi) {
+  if (e <= 0) return xi;
+  double tot = 1.0 - e * k / (k + 1);
+  double v = xi < 1.0 - e
+                 ? xi
+                 : tot - e / (k + 1) * pow((1.0 - xi) / e, k + 1);
+  return v / tot;
+}
+
+static double spacing(const segment *s, double xi) {
+  double u = end_map(s->k, s->e, xi);
+  switch (s->kind) {
+  case TO_END: return sin(0.5 * M_PI * u);
+  case TO_BOTH: return 0.5 * (1.0 - cos(M_PI * u));
+  default: return u;
   }
+}
+
+/* Element i of a segment of cnt elements. */
+static double element(const segment *s, int cnt, int i) {
+  return (s->x1 - s->x0) * (spacing(s, (i + 1.0) / cnt) -
+                            spacing(s, (double)i / cnt));
+}
+
+static double largest_element(const segment *s, int cnt) {
+  double h = 0;
+  for (int i = 0; i < cnt; i++) h = fmax(h, element(s, cnt, i));
+  return h;
+}
+
+/* What a stick-side segment's elements must match (see grade_ends): the
+ * slip zone [c, c + w] of cnt_slip elements; the last element at most
+ * h_end, and those that end within reach of x1 at most h_near. */
+typedef struct { double c, w; int cnt_slip; double h_end, reach, h_near; } match;
+
+/* Whether every element of segment s (cnt elements) whose midpoint lies
+ * within half the slip zone's width of c* is at most SIZE_RATIO times the
+ * slip zone's element at the same distance r from c* (pi sqrt(r (w - r)) /
+ * cnt_slip, its 1 - cos spacing), and the ones near x1 as m asks. */
+static int matches(const segment *s, int cnt, const match *m) {
+  if (element(s, cnt, cnt - 1) > m->h_end) return 0;
+  double L = s->x1 - s->x0, xb = s->x1;
+  for (int i = cnt - 1; i >= 0; i--) {
+    double xa = s->x0 + L * spacing(s, (double)i / cnt), h = xb - xa;
+    double r = m->c - 0.5 * (xa + xb);
+    int near_slip = r < 0.5 * m->w, near_end = s->x1 - xb < m->reach;
+    if (!near_slip && !near_end) break;
+    if (near_slip &&
+        h > SIZE_RATIO * M_PI * sqrt(r * (m->w - r)) / m->cnt_slip)
+      return 0;
+    if (near_end && h > m->h_near) return 0;
+    xb = xa;
+  }
+  return 1;
+}
+
+/* The least end grading e <= END_SHARE_MAX with which segment s (cnt > 0
+ * elements) matches m, by bisection; END_SHARE_MAX when none does. */
+static double end_share(segment s, int cnt, const match *m) {
+  s.e = 0;
+  if (matches(&s, cnt, m)) return 0;
+  double lo = 0, hi = END_SHARE_MAX;
+  s.e = hi;
+  if (!matches(&s, cnt, m)) return hi;
+  for (int it = 0; it < 50; it++) {
+    s.e = 0.5 * (lo + hi);
+    if (matches(&s, cnt, m)) hi = s.e; else lo = s.e;
+  }
+  return hi;
 }
 
 /* Element counts of the segments for n elements (see the top); returns the
@@ -69,11 +160,27 @@ static int counts(const segment *seg, int n, int *cnt) {
 static void segments(int n, double d, double c, double xmax, segment *seg) {
   int wmin = n / FW_MESH_WEAR_SHARE > FW_MESH_MIN_WEAR ? n / FW_MESH_WEAR_SHARE
                                                         : FW_MESH_MIN_WEAR;
-  const segment s[NSEG] = {{0, d, 0.5, UNIFORM, 2},
-                           {d, c, 1.0, TO_END, 2},
-                           {c, 1.0, 1.5, TO_BOTH, wmin},
-                           {1.0, xmax, 3.0, UNIFORM, wmin}};
+  int smin = n / FW_MESH_STICK_SHARE > 2 ? n / FW_MESH_STICK_SHARE : 2;
+  const segment s[NSEG] = {{0, d, 0.5, UNIFORM, 2, 2, 0},
+                           {d, c, 1.0, TO_END, smin, 0.5, 0},
+                           {c, 1.0, 1.5, TO_BOTH, wmin, 0, 0},
+                           {1.0, xmax, 3.0, UNIFORM, wmin, 0, 0}};
   for (int k = 0; k < NSEG; k++) seg[k] = s[k];
+}
+
+/* The end gradings of the stick side for the counts cnt (see the top). */
+static void grade_ends(segment *seg, const int *cnt, double d, double c) {
+  if (cnt[2] <= 0) return;
+  match m = {c, 1.0 - c, cnt[2], HUGE_VAL, 0, HUGE_VAL};
+  if (cnt[1] > 0) seg[1].e = end_share(seg[1], cnt[1], &m);
+  if (cnt[0] <= 0) return;
+  int k = cnt[1] > 0 ? 1 : 2; /* the segment after d */
+  m.h_end = fmin(SIZE_RATIO * element(&seg[k], cnt[k], 0),
+                 (1.0 - d) / FW_MESH_RESOLVE_EDGE);
+  m.reach = 1.0 - d;
+  m.h_near = SIZE_RATIO * fmax(largest_element(&seg[1], cnt[1]),
+                               largest_element(&seg[2], cnt[2]));
+  seg[0].e = end_share(seg[0], cnt[0], &m);
 }
 
 /* The mesh resolves the case when the minimums fit in n and the elements on
@@ -92,8 +199,9 @@ static int resolves(int n, double d, double c, double xmax) {
   int cnt[NSEG];
   segments(n, d, c, xmax, seg);
   if (counts(seg, n, cnt) > n) return 0;
-  double h_d = cnt[0] > 0 ? d / cnt[0] : 0;
-  double h_c = (c - d) * (1.0 - spacing(TO_END, 1.0 - 1.0 / cnt[1]));
+  grade_ends(seg, cnt, d, c);
+  double h_d = cnt[0] > 0 ? element(&seg[0], cnt[0], cnt[0] - 1) : 0;
+  double h_c = cnt[1] > 0 ? element(&seg[1], cnt[1], cnt[1] - 1) : 0;
   return h_d <= (1.0 - d) / FW_MESH_RESOLVE_EDGE &&
          (c == 1.0 || h_c <= (1.0 - c) / FW_MESH_RESOLVE_SLIP);
 }
@@ -120,6 +228,7 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
   int cnt[NSEG];
   segments(n, d, c, xmax, seg);
   counts(seg, n, cnt);
+  grade_ends(seg, cnt, d, c);
   mesh->M = n;
   mesh->h_travel = (xmax - 1.0) / cnt[3];
   mesh->X = malloc((size_t)(mesh->M + 1) * sizeof *mesh->X);
@@ -129,7 +238,7 @@ int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
   for (int s = 0; s < NSEG; s++) {
     for (int i = 1; i <= cnt[s]; i++)
       mesh->X[k++] =
-          seg[s].x0 + (seg[s].x1 - seg[s].x0) * spacing(seg[s].kind,
+          seg[s].x0 + (seg[s].x1 - seg[s].x0) * spacing(&seg[s],
                                                         (double)i / cnt[s]);
     if (cnt[s] > 0) mesh->X[k - 1] = seg[s].x1; /* exact segment ends */
     if (s == 0) mesh->id = k - 1;
