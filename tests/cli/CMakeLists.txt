@@ -80,7 +80,7 @@ cli_refused(no_report "[solver] report is missing: add for example report = ")
 cli_refused(nodes "line 11: nodes = 60.5")
 cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
 cli_refused(syntax "line 9: expected [section] or key = value")
-cli_refused(edge_element "the edge element (4.52 of a(0)) is as long as the contact at nodes = 60: raise nodes")
+cli_refused(edge_element "the edge element (4.61 of a(0)) is as long as the contact at nodes = 60: raise nodes")
 cli_refused(stepping "line 12: stepping = 'fast': expected adaptive or growing")
 cli_refused(mesh_error "line 12: mesh_error = 'maybe': expected yes or no")
 cli_refused(rtol "line 12: rtol = 0: rtol must be >= 1e-12 and <= 0.5")
@@ -139,7 +139,7 @@ cli_refused(table_line_mm "[profile] table = table_line.txt, line 6: profile tab
 # A refused table case speaks of the table: its span, the end of its flat
 # centre (no d), and the likely unit of x and of f, each on its own.
 cli_expect(refused.table_mm 1 "run|${DIR}/refused/table_mm.ini"
-  STDERR "the stretch from the end of the table's flat centre to a(0) is|(a larger P widens it)|the profile table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 m|for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
+  STDERR "the stretch from the end of the table's flat centre to a(0) is|: raise nodes to 87 or more|the profile table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 m|for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]")
 cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
   STDERR "the profile table spans x = 0 to 3.2 mm = 0.0032 m and f = 0 to 14.4 m above its centre, flat (f = f(0)) up to x = 2 mm = 0.002 m|for the size of a contact pad, f looks like um (write f_unit = um) in [profile]")
 # Measured traces: refused with the way out named, and with symmetrize or
@@ -417,7 +417,7 @@ cli_expect(fatigue.decimal_comma 1
   STDERR "line 19: [fatigue] L = '1,5e-4': not a finite number (write 1.5e-4: the decimal separator is a point)")
 cli_refused(mu_bound "line 9: mu = 2000: mu must be > 0 and <= 1000")
 cli_expect(run_help_mu 0 "run|--help" STDOUT "friction coefficient, > 0 and <= 1000")
-cli_refused(nodes_mesh "line 16: nodes = 20 is too few for this case")
+cli_refused(nodes_mesh "line 16: nodes = 16 is too few for this case: the slip zone is 0.0626 of a(0) wide, the rounded edge a(0) - d 0.14 of a(0): raise nodes to 17 or more")
 # nodes = auto: n chosen for mesh_tol at the last report N (75 for 1 % at
 # N = 1e3), with the mesh error in every estimate; its refusals.
 cli_expect(nodes_auto 0 "run|${DIR}/small_auto.ini|--json|-"
@@ -497,16 +497,20 @@ function(cli_slip name rc what)
 endfunction()
 cli_slip(R_mm 0 "warning: line 5: R = 50 m is above 1 m, more than a fretting contact's radius; if R is in mm, it is R = 0.05 (m)")
 cli_slip(Q_Nmm_runs 0 "warning: line 9: Q*/(mu P) = 0.00063 is tiny: a thin slip zone that hardly wears; if Q_star is in N/mm, it is Q_star = 100000 (N per metre of contact length, like P = 200000 N/m)")
-cli_slip(d_mm 1 "warning: line 6: d = 2 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 4 m wide); if d is in mm, it is d = 0.002 (m)")
-# d = 0.5 meant as mm: warned of, and named first in the mesh's refusal
+# d = 2 meant as mm: warned of, and named first in the mesh's refusal
 # (not P: the contact is wide, not narrow).
-cli_expect(slip.d_half_mm 1 "run|${DIR}/slips/d_half_mm.ini"
-  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)|d_half_mm.ini: line 6: d looks like mm given as m (the warning above), which would explain this: no mesh up to nodes = 4000"
+cli_expect(slip.d_mm 1 "run|${DIR}/slips/d_mm.ini"
+  STDERR "warning: line 6: d = 2 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 4 m wide); if d is in mm, it is d = 0.002 (m)|d_mm.ini: line 6: d looks like mm given as m (the warning above), which would explain this: line 16: nodes = 60 is too few for this case"
+  NOT_STDERR "unit of P")
+# d = 0.5 meant as mm: warned of; the mesh resolves its rounded edge at the
+# given nodes = 60, so it runs.
+cli_expect(slip.d_half_mm 0 "run|${DIR}/slips/d_half_mm.ini"
+  STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)"
   NOT_STDERR "unit of P")
 # Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
 # before the advice on nodes.
 cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
-cli_slip(R_small 1 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
+cli_slip(R_small 0 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
 cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
 cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coefficients")
@@ -514,7 +518,7 @@ cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m 
 cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
 cli_slip(a_wide_d 0 "warning: line 7: the contact half-width a(0) = 0.119518 m is above 0.1 m, wider than any contact pad: check the units of R (m) and d (m; if d = 0.1 is in mm, it is d = 0.0001) and of P (N per metre of contact length, P = 1e+08 N/m)")
 # P and Q_star in N/mm: their units first, then the advice on nodes.
-cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 60 is too few for this case: ")
+cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 20 is too few for this case: ")
 # The R that looks like mm is named, not P.
 cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
 cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
@@ -601,7 +605,7 @@ cli_expect(csv_dir_file 1 "run|${DIR}/small_g0.ini|--csv-dir|${DIR}/small_g0.ini
 # Profile tables: f constant (the wrong column), the unit fix first.
 cli_refused(table_constant "[profile] table = ../small_pad_um.txt: profile table: f is constant (1e-06): a flat punch with sharp edges has no bounded contact; f does not vary: check columns in [profile] (column 2 of the file was read as f)")
 cli_expect(refused.table_f_unit_first 1 "run|${DIR}/refused/table_f_unit.ini"
-  STDERR "table_f_unit.ini: for the size of a contact pad, f looks like um (write f_unit = um) in [profile], which would explain this: no mesh up to nodes = 4000")
+  STDERR "table_f_unit.ini: for the size of a contact pad, f looks like um (write f_unit = um) in [profile], which would explain this: line 22: nodes = 60 is too few for this case")
 # Key typos: the nearest key, case, comments after any value.
 cli_refused(typo_near "line 8: unknown key 'Qstar' in [case] (did you mean Q_star?)")
 cli_refused(key_case "line 9: unknown key 'Mu' in [case] (keys are case-sensitive: did you mean mu?)")
