@@ -31,6 +31,15 @@ typedef struct {
  * (mesh.c); FW_NODES_MAX (fw_base.h) is the largest accepted nodes. */
 #define FW_MESH_RESOLVE_SLIP 1.5
 #define FW_MESH_RESOLVE_EDGE 2
+/* The stick side's elements near c* (and near d, of the rounded edge) at
+ * most FW_MESH_SIZE_RATIO times the slip zone's at the same distance from
+ * c* (the rounded edge's), graded further where the plain spacing is not
+ * (mesh.c). Measured at n = 200 against the closed forms: 2, 2.5, 3 and 4
+ * give the steady states of Q* / (mu P) = 0.99, 0.999999, 1e-3 and d = R
+ * the same accuracy to 15 % (d = R's W 5.5e-3 off at 2, 6.5e-3 above), 6
+ * leaves the thin slip zone ungraded (its W 5.8e-2 off); the paper's cases
+ * reach 1.75, so 3 keeps them ungraded with a margin. */
+#define FW_MESH_SIZE_RATIO 3.0
 int fw_mesh_build(fw_mesh *mesh, int n, double d, double c, double xmax,
                   char *msg);
 void fw_mesh_free(fw_mesh *mesh);

@@ -20,20 +20,21 @@
  * a(0)). The paper's cases get more than the minimum from their lengths (a
  * twelfth of n or more) and are not affected.
  * The stick side then follows the features next to it (grade_ends): the
- * elements within half the slip zone's width of c* at most SIZE_RATIO times
- * the slip zone's element at the same distance from c*; the elements of
- * [0, d] within a(0) - d of d at most SIZE_RATIO times the largest element
- * of [d, a(0)], the last one at most SIZE_RATIO times the first of [d, c*]
- * and the share of the rounded edge that resolves asks. Where a segment's
- * own spacing misses these, its end next to the feature is graded further
- * (end_map) over the least share of it that meets them. That happens where
- * c* nears d (Q* -> mu P), the slip zone is thin (Q* -> 0) or the rounded
- * edge is (d -> a(0)). The paper's cases and the Hertz cylinder meet them
- * with their plain spacings (their ratios are 2 or less at every n) and
- * keep them. When the slip zone is Q* = 0's empty one, only [0, d],
- * [d, a(0)] and the travel segment are built, ungraded. A mesh that cannot
- * resolve the slip zone or the rounded edge (see resolves) is refused with
- * the nodes that would. */
+ * elements within half the slip zone's width of c* at most
+ * FW_MESH_SIZE_RATIO times the slip zone's element at the same distance
+ * from c*; the elements of [0, d] within a(0) - d of d at most
+ * FW_MESH_SIZE_RATIO times the largest element of [d, a(0)], the last one
+ * at most FW_MESH_SIZE_RATIO times the first of [d, c*] and the share of
+ * the rounded edge that resolves asks. Where a segment's own spacing misses
+ * these, its end next to the feature is graded further (end_map) over the
+ * least share of it that meets them. That happens where c* nears d (Q* ->
+ * mu P), the slip zone is thin (Q* -> 0) or the rounded edge is (d ->
+ * a(0)). The paper's cases and the Hertz cylinder meet them with their
+ * plain spacings (their ratios are below 2 at every n) and keep them.
+ * When the slip zone is Q* = 0's empty one, only [0, d], [d, a(0)] and the
+ * travel segment are built, ungraded. A mesh that cannot resolve the slip
+ * zone or the rounded edge (see resolves) is refused with the nodes that
+ * would. */
 #include <math.h>
 #include <stdlib.h>
 #include "fw_disc.h"
@@ -43,14 +44,7 @@ enum { UNIFORM, TO_END, TO_BOTH };
  * and the fraction e of the segment's xi next to x1 it acts on (0: none) */
 typedef struct { double x0, x1, weight; int kind, min; double k, e; } segment;
 #define NSEG 4
-/* The stick side's elements near a feature at most SIZE_RATIO times the
- * feature's own (see the top). Measured at n = 200 against the closed
- * forms: 2, 2.5, 3 and 4 give the steady states of Q* / (mu P) = 0.99,
- * 0.999999, 1e-3 and d = R the same accuracy to 15 % (d = R's W 5.5e-3 at
- * 2, 6.5e-3 above), 6 leaves the thin slip zone ungraded (its W 5.8e-2
- * off); the paper's cases reach 1.75, so 3 keeps them ungraded with a
- * margin. An end grading acts on at most END_SHARE_MAX of a segment's xi. */
-#define SIZE_RATIO 3.0
+/* An end grading acts on at most END_SHARE_MAX of a segment's xi. */
 #define END_SHARE_MAX 0.5
 
 /* The end grading psi(xi) on [0, 1]: psi' is constant up to 1 - e and
@@ -89,12 +83,17 @@ static double largest_element(const segment *s, int cnt) {
 /* What a stick-side segment's elements must match (see grade_ends): the
  * slip zone [c, c + w] of cnt_slip elements; the last element at most
  * h_end, and those that end within reach of x1 at most h_near. */
-typedef struct { double c, w; int cnt_slip; double h_end, reach, h_near; } match;
+typedef struct {
+  double c, w;
+  int cnt_slip;
+  double h_end, reach, h_near;
+} match;
 
 /* Whether every element of segment s (cnt elements) whose midpoint lies
- * within half the slip zone's width of c* is at most SIZE_RATIO times the
- * slip zone's element at the same distance r from c* (pi sqrt(r (w - r)) /
- * cnt_slip, its 1 - cos spacing), and the ones near x1 as m asks. */
+ * within half the slip zone's width of c* is at most FW_MESH_SIZE_RATIO
+ * times the slip zone's element at the same distance r from c* (pi sqrt(r
+ * (w - r)) / cnt_slip, its 1 - cos spacing), and the ones near x1 as m
+ * asks. */
 static int matches(const segment *s, int cnt, const match *m) {
   if (element(s, cnt, cnt - 1) > m->h_end) return 0;
   double L = s->x1 - s->x0, xb = s->x1;
@@ -104,7 +103,7 @@ static int matches(const segment *s, int cnt, const match *m) {
     int near_slip = r < 0.5 * m->w, near_end = s->x1 - xb < m->reach;
     if (!near_slip && !near_end) break;
     if (near_slip &&
-        h > SIZE_RATIO * M_PI * sqrt(r * (m->w - r)) / m->cnt_slip)
+        h > FW_MESH_SIZE_RATIO * M_PI * sqrt(r * (m->w - r)) / m->cnt_slip)
       return 0;
     if (near_end && h > m->h_near) return 0;
     xb = xa;
@@ -156,7 +155,10 @@ static int counts(const segment *seg, int n, int *cnt) {
   return need;
 }
 
-/* The segments for n elements. */
+/* The segments for n elements. The end gradings' powers: 2 on [0, d]'s
+ * uniform spacing and 0.5 on [d, c*]'s sine, which clusters by itself; in
+ * both the distance to the graded end then goes like (1 - xi)^3 (element
+ * sizes like the distance^(2/3)). */
 static void segments(int n, double d, double c, double xmax, segment *seg) {
   int wmin = n / FW_MESH_WEAR_SHARE > FW_MESH_MIN_WEAR ? n / FW_MESH_WEAR_SHARE
                                                         : FW_MESH_MIN_WEAR;
@@ -172,14 +174,13 @@ static void segments(int n, double d, double c, double xmax, segment *seg) {
 static void grade_ends(segment *seg, const int *cnt, double d, double c) {
   if (cnt[2] <= 0) return;
   match m = {c, 1.0 - c, cnt[2], HUGE_VAL, 0, HUGE_VAL};
-  if (cnt[1] > 0) seg[1].e = end_share(seg[1], cnt[1], &m);
+  seg[1].e = end_share(seg[1], cnt[1], &m); /* cnt[1] >= 2: c* > d */
   if (cnt[0] <= 0) return;
-  int k = cnt[1] > 0 ? 1 : 2; /* the segment after d */
-  m.h_end = fmin(SIZE_RATIO * element(&seg[k], cnt[k], 0),
+  m.h_end = fmin(FW_MESH_SIZE_RATIO * element(&seg[1], cnt[1], 0),
                  (1.0 - d) / FW_MESH_RESOLVE_EDGE);
   m.reach = 1.0 - d;
-  m.h_near = SIZE_RATIO * fmax(largest_element(&seg[1], cnt[1]),
-                               largest_element(&seg[2], cnt[2]));
+  m.h_near = FW_MESH_SIZE_RATIO * fmax(largest_element(&seg[1], cnt[1]),
+                                       largest_element(&seg[2], cnt[2]));
   seg[0].e = end_share(seg[0], cnt[0], &m);
 }
 

@@ -28,7 +28,35 @@ static geom paper_geom(double Q, double d) {
   return g;
 }
 
-static void check_mesh(geom g, int n) {
+/* The stick side's elements whose midpoints lie within half the slip
+ * zone's width w of c* are at most ratio times the slip zone's element at
+ * the same distance r from c*, pi sqrt(r (w - r)) / k for its k elements
+ * of 1 - cos spacing (to rounding). */
+static void check_matches_slip(const fw_mesh *mesh, geom g, int i1,
+                               double ratio) {
+  const double *X = mesh->X, w = 1.0 - g.c;
+  int k = i1 - mesh->ic;
+  for (int i = mesh->ic - 1; i >= 0; i--) {
+    double r = g.c - 0.5 * (X[i] + X[i + 1]);
+    if (r >= 0.5 * w) break;
+    assert_true(X[i + 1] - X[i] <=
+                ratio * M_PI * sqrt(r * (w - r)) / k * (1 + 1e-12));
+  }
+}
+
+/* Where the plain spacings miss FW_MESH_SIZE_RATIO, the end grading over
+ * its largest share comes close: measured at Q* / (mu P) = 1e-3, 0.99 and
+ * 0.999999 and n = 60 to 2000, the stick side's elements near c* are at
+ * most 3.3 to 4.12 times the slip zone's (the plain spacings up to 5.2 to
+ * 14.8 at n = 200 and 1000). */
+#define GRADED_RATIO_MAX 4.5
+
+/* plain: the paper's spacings ([0, d] uniform, [d, c*] sine), which match
+ * the slip zone (FW_MESH_SIZE_RATIO), and the travel segment finer than the
+ * middle of [c*, 1]; else the stick side graded towards d and c* (sizes
+ * that do not grow towards them) and matching the slip zone to
+ * GRADED_RATIO_MAX. */
+static void check_mesh(geom g, int n, int plain) {
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
   assert_int_equal(fw_mesh_build(&mesh, n, g.d, g.c, g.xmax, msg), FW_OK);
@@ -58,16 +86,27 @@ static void check_mesh(geom g, int n) {
   for (int i = i1; i < mesh.M; i++)
     assert_close(X[i + 1] - X[i], mesh.h_travel, 0,
                  4 * FW_EPS * g.xmax + 2 * FW_EPS * mesh.h_travel);
-  /* [0, d] uniform (when present) */
-  if (mesh.id > 0) {
-    double h0 = g.d / mesh.id;
-    for (int i = 0; i < mesh.id; i++)
-      assert_close(X[i + 1] - X[i], h0, 0, 4 * FW_EPS * g.d);
+  if (plain) {
+    /* [0, d] uniform (when present), [d, c*] at d + (c* - d) sin(pi i /
+     * (2 m)) (each node to 2 eps c*) */
+    if (mesh.id > 0) {
+      double h0 = g.d / mesh.id;
+      for (int i = 0; i < mesh.id; i++)
+        assert_close(X[i + 1] - X[i], h0, 0, 4 * FW_EPS * g.d);
+    }
+    int m = mesh.ic - mesh.id;
+    for (int i = 0; i <= m; i++)
+      assert_close(X[mesh.id + i], g.d + (g.c - g.d) * sin(0.5 * M_PI * i / m),
+                   0, 2 * FW_EPS * g.c);
+    check_matches_slip(&mesh, g, i1, FW_MESH_SIZE_RATIO);
+  } else {
+    for (int i = 0; i + 1 < mesh.id; i++) /* sizes do not grow towards d */
+      assert_true(X[i + 2] - X[i + 1] <= X[i + 1] - X[i] + 4 * FW_EPS * g.d);
+    check_matches_slip(&mesh, g, i1, GRADED_RATIO_MAX);
   }
   /* grading: [d, c*] clusters towards c* (element sizes decrease), [c*, 1]
    * towards both ends (the first and the last element are the smallest of
-   * the segment, the sizes rise to the middle); the travel segment is finer
-   * than the middle of [c*, 1] */
+   * the segment, the sizes rise to the middle) */
   for (int i = mesh.id; i + 1 < mesh.ic; i++) /* sizes decrease (to rounding) */
     assert_true(X[i + 2] - X[i + 1] <= X[i + 1] - X[i] + 4 * FW_EPS * g.c);
   assert_true(X[mesh.ic] - X[mesh.ic - 1] < X[mesh.id + 1] - X[mesh.id]);
@@ -75,7 +114,7 @@ static void check_mesh(geom g, int n) {
   for (int i = mesh.ic; i < i1; i++) hmid = fmax(hmid, X[i + 1] - X[i]);
   assert_true(X[mesh.ic + 1] - X[mesh.ic] < hmid);
   assert_true(X[i1] - X[i1 - 1] < hmid);
-  assert_true(mesh.h_travel < hmid);
+  if (plain) assert_true(mesh.h_travel < hmid);
   fw_mesh_free(&mesh);
   assert_null(mesh.X);
 }
@@ -88,7 +127,7 @@ static void test_mesh_paper_cases(void **state) {
     /* the scaled geometry is as expected: d < c* < a(0) = 1 < xmax */
     assert_true(0 < g.d && g.d < g.c && g.c < 1.0 && 1.0 < g.xmax);
     const int ns[3] = {200, 60, 1000};
-    for (int k = 0; k < 3; k++) check_mesh(g, ns[k]);
+    for (int k = 0; k < 3; k++) check_mesh(g, ns[k], 1);
   }
 }
 
@@ -96,11 +135,11 @@ static void test_mesh_hertz_and_unit_cases(void **state) {
   (void)state;
   geom h = paper_geom(0.31e-5, 0.0); /* Hertz, d = 0 */
   assert_true(h.d == 0.0);
-  check_mesh(h, 200);
-  check_mesh(h, 40);
+  check_mesh(h, 200, 1);
+  check_mesh(h, 40, 1);
   geom o = {0.3, 0.55, 1.4};
-  check_mesh(o, 200);
-  check_mesh(o, 25);
+  check_mesh(o, 200, 1);
+  check_mesh(o, 25, 1);
 }
 
 /* Too few elements for the minimums (2 + 2 + 6 + 6 = 16): FW_ERR_MESH with a
@@ -135,18 +174,21 @@ static void test_mesh_refuses_too_few_nodes(void **state) {
 /* A thin slip zone (Q* / (mu P) = 1e-3: a(0) - c* = 3.4e-4 a(0)) and its
  * travel segment still get max(FW_MESH_MIN_WEAR, n / FW_MESH_WEAR_SHARE)
  * elements each, where their lengths would give them less than one (they
- * used to be refused). A mesh too coarse on the stick side of c* is refused
- * with the nodes that resolve it (the element before c* at most
- * 1/FW_MESH_RESOLVE_SLIP of the slip zone), which are accepted. The nearly flat punch d = 1 (a(0) - d =
- * 4.8e-4 a(0)) needs more than FW_MESH_MAX_NODES: refused saying so. */
+ * used to be refused). The stick side is graded towards c* to match the
+ * slip zone (check_mesh). A mesh too coarse on the stick side of c* is
+ * refused with the nodes that resolve it (the element before c* at most
+ * 1/FW_MESH_RESOLVE_SLIP of the slip zone): 90 (109 before the stick side
+ * was graded), which are accepted. */
 static void test_mesh_thin_slip_zone(void **state) {
   (void)state;
   const double P = 0.631e-5;
   geom g = paper_geom(P * (1 - 1e-3), 0.002);
   assert_true(1 - g.c < 4e-4);
-  int need = refused_needs(100, g);
+  int need = refused_needs(60, g);
+  assert_int_equal(need, 90);
   const int ns[3] = {need, 400, 2000};
   for (int k = 0; k < 3; k++) {
+    check_mesh(g, ns[k], 0);
     char msg[FW_MSG_LEN] = "";
     fw_mesh mesh = {0};
     assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg), FW_OK);
@@ -158,10 +200,48 @@ static void test_mesh_thin_slip_zone(void **state) {
                 (1 - g.c) / FW_MESH_RESOLVE_SLIP);
     fw_mesh_free(&mesh);
   }
+}
+
+/* A thin stick zone (Q* / (mu P) = 0.99 and 0.999999: c* - d = 0.035 and
+ * 3.1e-5 a(0)) gets max(2, n / FW_MESH_STICK_SHARE) elements, and [0, d]
+ * is graded towards d, next to c*, to match the slip zone. */
+static void test_mesh_thin_stick_zone(void **state) {
+  (void)state;
+  const double P = 0.631e-5, r[2] = {0.99, 0.999999};
+  for (int q = 0; q < 2; q++) {
+    geom g = paper_geom(P * (1 - r[q]), 0.002);
+    const int ns[3] = {200, 60, 1000};
+    for (int k = 0; k < 3; k++) {
+      check_mesh(g, ns[k], 0);
+      char msg[FW_MSG_LEN] = "";
+      fw_mesh mesh = {0};
+      assert_int_equal(fw_mesh_build(&mesh, ns[k], g.d, g.c, g.xmax, msg),
+                       FW_OK);
+      int want = ns[k] / FW_MESH_STICK_SHARE;
+      assert_true(mesh.ic - mesh.id >= (want > 2 ? want : 2));
+      /* [0, d] graded: its last element below its first */
+      assert_true(mesh.X[mesh.id] - mesh.X[mesh.id - 1] <
+                  0.5 * (mesh.X[1] - mesh.X[0]));
+      fw_mesh_free(&mesh);
+    }
+  }
+}
+
+/* The nearly flat punch d = 1 (a(0) - d = 4.8e-4 a(0)): [0, d] graded
+ * towards d, it is meshed from 37 nodes (it used to need more than
+ * FW_NODES_MAX); d = 1e5 (a(0) - d = 1e-10 a(0)) is still refused, saying
+ * that no mesh up to FW_NODES_MAX resolves it. */
+static void test_mesh_flat_punch(void **state) {
+  (void)state;
+  geom f = paper_geom(0.31e-5, 1.0);
+  assert_true(1 - f.d < 5e-4);
+  assert_int_equal(refused_needs(20, f), 37);
+  const int ns[3] = {37, 200, 1000};
+  for (int k = 0; k < 3; k++) check_mesh(f, ns[k], 0);
   char msg[FW_MSG_LEN] = "";
   fw_mesh mesh = {0};
-  geom f = paper_geom(0.31e-5, 1.0);
-  assert_int_equal(fw_mesh_build(&mesh, 4000, f.d, f.c, f.xmax, msg),
+  geom e = paper_geom(0.31e-5, 1e5);
+  assert_int_equal(fw_mesh_build(&mesh, 4000, e.d, e.c, e.xmax, msg),
                    FW_ERR_MESH);
   assert_null(mesh.X);
   assert_non_null(strstr(msg, "no mesh up to nodes = 4000"));
@@ -173,6 +253,8 @@ int main(void) {
       cmocka_unit_test(test_mesh_hertz_and_unit_cases),
       cmocka_unit_test(test_mesh_refuses_too_few_nodes),
       cmocka_unit_test(test_mesh_thin_slip_zone),
+      cmocka_unit_test(test_mesh_thin_stick_zone),
+      cmocka_unit_test(test_mesh_flat_punch),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -72,8 +72,8 @@ static void test_steady_state_hertz(void **state) {
   fw_params_destroy(p);
 }
 
-/* N = 0 with a slip zone of 5e-4 of a(0) (Q* / (mu P) = 1e-3), too thin
- * for the first mesh of 50 elements (refused below 110): the search
+/* N = 0 with a slip zone of 3.4e-4 of a(0) (Q* / (mu P) = 1e-3), too thin
+ * for the first mesh of 50 elements (refused below 90): the search
  * doubles it, and a(0) meets the tolerance against its closed form. */
 static void test_thin_slip_zone_initial(void **state) {
   (void)state;
@@ -84,7 +84,7 @@ static void test_thin_slip_zone_initial(void **state) {
   assert_int_equal(fw_case_create_for_mesh_tol(p, 0, 1e-5, &c), FW_OK);
   double n = fwt_scalar(c, FW_SCALAR_NODES);
   print_message("thin slip zone: n = %g\n", n);
-  assert_true(n >= 110);
+  assert_true(n >= 90);
   check_bound(c, FW_SCALAR_A, FW_SCALAR_A0, 1e-5);
   fw_case_destroy(c);
   fw_params_destroy(p);
