@@ -68,11 +68,13 @@ typedef struct {
 static const row ROWS[] = {
     /* ---- Q* -> mu P: c* -> d, the c* equation ill-conditioned (its
      * residual is checked for every run). Finer run at N = 1e5, n = 100 vs
-     * 200: measured |da|/(a_inf - a0) 7.6e-5, 5.0e-3, 7.0e-3 and |dW|/W
-     * 3.0e-4, 1.0e-2, 1.4e-2; asserted 1e-2, 2e-2. The differences halve
-     * with n (0.999999: 7.0e-3, 3.8e-3, 1.9e-3 for a, 1.4e-2, 7.8e-3,
-     * 4.1e-3 for W at n = 100/200, 200/400, 400/800; 0.9999: 5.0e-3,
-     * 1.8e-3, 5.3e-4 and 1.0e-2, 3.7e-3, 1.1e-3) */
+     * 200: measured |da|/(a_inf - a0) 6.6e-4, 1.0e-3, 1.1e-3 and |dW|/W
+     * 1.8e-3, 2.6e-3, 2.8e-3 (with the stick side graded towards c* and d;
+     * before, with [0, d] uniform and 2 elements in [d, c*]: 7.6e-5,
+     * 5.0e-3, 7.0e-3 and 3.0e-4, 1.0e-2, 1.4e-2); asserted 1e-2, 2e-2.
+     * Against n = 1600, W(1e5) of 0.999999 is 3.7e-3, 8.2e-4, 1.7e-4 off
+     * at n = 100, 200, 400 (fw_advance's defaults; before: 2.9e-2, 1.5e-2,
+     * 7.0e-3) */
     {"Q*/(mu P) = 0.99", 0, {KV(FW_Q_BAR, 0.01 * P_BAR)}, RUNS, 0, 0,
      CK_FINER, 1e5, 0.05, 0, 1e-2, 2e-2},
     {"Q*/(mu P) = 0.9999", 0, {KV(FW_Q_BAR, 1e-4 * P_BAR)}, RUNS, 0, 0,
@@ -81,20 +83,23 @@ static const row ROWS[] = {
      CK_FINER, 1e5, 0.05, 0, 1e-2, 2e-2},
     /* Hertz with c* -> 0: a_inf = 2.95 a(0), beyond the log capacity of
      * the kernel ln|x^2 - t^2| (the difference form of (6.2) has none).
-     * Finer run at N = 1e5, n = 200 vs 400: measured 2.3e-2 (a), 5.7e-2
+     * Finer run at N = 1e5, n = 200 vs 400: measured 2.3e-2 (a), 6.1e-2
      * (W), halving with n (5.4e-2, 2.3e-2, 6.0e-3 and 0.135, 5.7e-2,
-     * 1.5e-2 at n = 100/200, 200/400, 400/800); asserted 5e-2, 0.1 */
+     * 1.5e-2 at n = 100/200, 200/400, 400/800 before [0, c*] got n / 16
+     * elements); asserted 5e-2, 0.1 */
     {"Hertz, Q*/(mu P) = 0.999999", 0,
      {KV(FW_Q_BAR, 1e-6 * P_BAR), KV(FW_D_BAR, 0.0), KV(FW_NODES, 200)}, RUNS,
      0, 0, CK_FINER, 1e5, 0.05, 0, 5e-2, 0.1},
-    /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3) */
-    {"Q*/(mu P) = 1e-3, n = 100", 0,
-     {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 100)}, CREATE_REFUSED,
-     FW_ERR_MESH, "raise nodes to 110", CK_CLOSED, 0, 0, 0, 0, 0},
+    /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3), meshed from 91
+     * nodes on (110 before the stick side was graded towards c*) */
+    {"Q*/(mu P) = 1e-3, n = 60", 0,
+     {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 60)}, CREATE_REFUSED,
+     FW_ERR_MESH, "raise nodes to 91", CK_CLOSED, 0, 0, 0, 0, 0},
     /* finer run at N = 1e3 (the running-in of the slip zone), n = 200 vs
-     * 400: measured |da|/(a_inf - a0) 3.3e-3, |dW|/W 5.7e-2; asserted 1e-2,
-     * 0.1 (against n = 1600, W is 8.5 % off at n = 200, 2.2 % at 400, 0.5 %
-     * at 800: mesh.c) */
+     * 400: measured |da|/(a_inf - a0) 2.6e-3, |dW|/W 1.3e-2 (5.7e-2 before
+     * the stick side was graded towards c*); asserted 1e-2, 0.1 (against
+     * n = 1600, W(1e3) is 1.7 % off at n = 200, 0.40 % at 400; before 8.6 %
+     * and 2.4 %) */
     {"Q*/(mu P) = 1e-3, n = 200", 0,
      {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 200)}, RUNS, 0, 0,
      CK_FINER, 1e3, 0.05, 0, 1e-2, 0.1},
@@ -128,7 +133,14 @@ static const row ROWS[] = {
      * a, non-monotone as during any running-in; 1.5e-3, 5.7e-4 for W) */
     {"nearly flat punch d = 0.02", 0, {KV(FW_D_BAR, 0.02)}, RUNS, 0, 0,
      CK_FINER, 1e4, 0.05, 0, 2e-2, 2e-2},
-    {"flat punch d = 1", 0, {KV(FW_D_BAR, 1.0)}, CREATE_REFUSED, FW_ERR_MESH,
+    /* the flat punch d = R (a(0) - d = 4.8e-4 a(0), the slip zone 1.8e-4
+     * a(0)): [0, d] graded towards d, it is meshed from 37 nodes on (it
+     * was refused up to FW_NODES_MAX); finer run at N = 1e4, n = 100 vs
+     * 200: measured 8.8e-3 (a), 1.75e-2 (W); asserted 2e-2, 3e-2. d = 1e5
+     * (a(0) - d = 1e-10 a(0)) is beyond every mesh */
+    {"flat punch d = 1", 0, {KV(FW_D_BAR, 1.0)}, RUNS, 0, 0,
+     CK_FINER, 1e4, 0.05, 0, 2e-2, 3e-2},
+    {"flat punch d = 1e5", 0, {KV(FW_D_BAR, 1e5)}, CREATE_REFUSED, FW_ERR_MESH,
      "no mesh up to nodes = 4000", CK_CLOSED, 0, 0, 0, 0, 0},
     /* R = 1e-7 m: the SI run agrees with its dimensionless twin to the
      * rounding of the unit conversions (measured 4.7e-15 and 1.3e-14);
