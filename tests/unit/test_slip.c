@@ -250,17 +250,19 @@ static void test_punch_initial_slip(void **state) {
 /* A thin slip zone, Q* / (mu P) = 1e-3 (a(0) - c* = 5e-4 a(0) for Hertz,
  * 3.4e-4 for the punch): the initial slip against its closed form, second
  * order in the mesh like the paper's cases (the slip zone gets n / 8
- * elements, mesh.c). Measured at n = 200, 400, 800, 1600: Hertz 2.48e-2,
- * 6.52e-3, 1.67e-3, 4.23e-4 (orders 1.93, 1.96, 1.98); punch 4.63e-2,
- * 1.25e-2, 3.26e-3, 8.32e-4 (1.89, 1.94, 1.97). Same assertions as above.
- * (Before the slip zone got its minimum of elements these cases were
- * refused at every n.) */
+ * elements, the stick side is graded towards c* to match it: mesh.c).
+ * Measured at n = 200, 400, 800, 1600: Hertz 5.65e-3, 1.47e-3, 3.61e-4,
+ * 8.51e-5 (orders 1.94, 2.02, 2.08); punch 1.07e-2, 2.74e-3, 6.95e-4,
+ * 1.76e-4 (1.97, 1.98, 1.98); with the plain sine on the stick side they
+ * were 4.4x and 4.3x larger at n = 200 (2.48e-2, 4.63e-2). Same assertions
+ * as above. (Before the slip zone got its minimum of elements these cases
+ * were refused at every n.) */
 static void test_thin_slip_zone_initial_slip(void **state) {
   (void)state;
   const int ns[NMESH] = {200, 400, 800, 1600};
   const double ds[2] = {0.0, FWT_D_BAR};
-  const double meas[2][NMESH] = {{2.48e-2, 6.52e-3, 1.67e-3, 4.23e-4},
-                                 {4.63e-2, 1.25e-2, 3.26e-3, 8.32e-4}};
+  const double meas[2][NMESH] = {{5.65e-3, 1.47e-3, 3.61e-4, 8.51e-5},
+                                 {1.07e-2, 2.74e-3, 6.95e-4, 1.76e-4}};
   for (int id = 0; id < 2; id++) {
     double e[NMESH];
     for (int k = 0; k < NMESH; k++)
