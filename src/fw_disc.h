@@ -24,11 +24,22 @@ typedef struct {
  * FW_MESH_WEAR_SHARE; nodes below the sum of the minimums: FW_ERR_MESH. */
 #define FW_MESH_MIN_WEAR 6
 #define FW_MESH_WEAR_SHARE 8
+/* ... and the stick zone [d, c*] the larger of 2 and n / FW_MESH_STICK_SHARE */
+#define FW_MESH_STICK_SHARE 16
 /* Stick-side elements next to c* and d at most 1/FW_MESH_RESOLVE_SLIP of
  * the slip zone and 1/FW_MESH_RESOLVE_EDGE of the rounded edge a(0) - d
  * (mesh.c); FW_NODES_MAX (fw_base.h) is the largest accepted nodes. */
 #define FW_MESH_RESOLVE_SLIP 1.5
 #define FW_MESH_RESOLVE_EDGE 2
+/* The stick side's elements near c* (and near d, of the rounded edge) at
+ * most FW_MESH_SIZE_RATIO times the slip zone's at the same distance from
+ * c* (the rounded edge's), graded further where the plain spacing is not
+ * (mesh.c). Measured at n = 200 against the closed forms: 2, 2.5, 3 and 4
+ * give the steady states of Q* / (mu P) = 0.99, 0.999999, 1e-3 and d = R
+ * the same accuracy to 15 % (d = R's W 5.5e-3 off at 2, 6.5e-3 above), 6
+ * leaves the thin slip zone ungraded (its W 5.8e-2 off); the paper's cases
+ * reach 1.75, so 3 keeps them ungraded with a margin. */
+#define FW_MESH_SIZE_RATIO 3.0
 /* The mesh of n elements (see mesh.c), its segments' element counts then
  * scaled by 2^refine (refine < 0: divided, rounding up): refine = 1 splits
  * every element in two in its segment's spacing, so that the meshes of
