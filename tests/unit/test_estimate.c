@@ -12,14 +12,17 @@
 #include "fw_test_cases.h"
 #include "fw_test_util.h"
 
-static fw_case *make(int nodes) {
+static fw_case *make_refined(int nodes, int refine) {
   fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, nodes, FW_SCHEME_BDF2);
   assert_non_null(p);
   assert_int_equal(fw_params_set(p, FW_RTOL, 1e-4), FW_OK);
+  assert_int_equal(fw_params_set(p, FW_MESH_REFINE, refine), FW_OK);
   fw_case *c = fwt_case_of(p);
   assert_non_null(c);
   return c;
 }
+
+static fw_case *make(int nodes) { return make_refined(nodes, 0); }
 
 static double mesh_error(fw_case *c, fw_scalar key) {
   double e = NAN;
@@ -114,9 +117,38 @@ static void test_error_getters(void **state) {
   fw_case_destroy(big);
 }
 
+/* The fields' mesh part is 1.5 x 2 |v(n) - v(2n)| against the companion on
+ * the case's mesh with every element split in two: the same as against a
+ * case made with FW_MESH_REFINE = 1 and brought to the same N, to
+ * rounding (both step alike). FW_SCALAR_NODES counts the refined mesh's
+ * elements. */
+static void test_companion_is_the_refined_mesh(void **state) {
+  (void)state;
+  fw_case *c = make(60), *r = make_refined(60, 1);
+  assert_true(fwt_scalar(r, FW_SCALAR_NODES) == 120);
+  assert_int_equal(fw_advance(c, 1e3), FW_OK);
+  assert_int_equal(fw_advance(r, 1e3), FW_OK);
+  assert_int_equal(fw_estimate_mesh_error(c), FW_OK);
+  double a = fwt_scalar(c, FW_SCALAR_A), x[8], m[8], v[8], vr[8];
+  for (int i = 0; i < 8; i++) x[i] = 0.95 * a * i / 7;
+  for (int f = FW_FIELD_PRESSURE; f <= FW_FIELD_WEAR; f++) {
+    assert_int_equal(fw_get_field_error(c, (fw_field)f, FW_ERROR_MESH, 8, x, m),
+                     FW_OK);
+    assert_int_equal(fw_get_field(c, (fw_field)f, 8, x, v), FW_OK);
+    assert_int_equal(fw_get_field(r, (fw_field)f, 8, x, vr), FW_OK);
+    double scale = 0;
+    for (int i = 0; i < 8; i++) scale = fmax(scale, fabs(v[i]));
+    for (int i = 0; i < 8; i++)
+      assert_close(m[i], 3.0 * fabs(v[i] - vr[i]), 0, 1e-10 * scale);
+  }
+  fw_case_destroy(r);
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mesh_error_bounds),
+      cmocka_unit_test(test_companion_is_the_refined_mesh),
       cmocka_unit_test(test_error_getters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
