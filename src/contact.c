@@ -40,7 +40,8 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->M = mesh->M;
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->rb, &wk->pc, &wk->qc,
-                    &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga};
+                    &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga,
+                    &wk->dsl};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -56,16 +57,18 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
     for (int j = 0; j < mesh->M; j++)
       wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi);
   }
-  return FW_OK;
+  return fw_newton_matrix_setup(wk, mesh);
 }
 
 void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->rb, wk->pc, wk->qc, wk->wc, wk->sc,
                    wk->bhist, wk->kp, wk->gb, wk->ga, wk->G, wk->Kfix, wk->K,
-                   wk->J};
+                   wk->J, wk->dsl, wk->F, wk->g, wk->C, wk->v, wk->T, wk->Y,
+                   wk->E, wk->Jsf, wk->kaS, wk->nmw};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
+  free(wk->fpiv);
   memset(wk, 0, sizeof *wk);
 }
 
@@ -119,13 +122,15 @@ static double history(const fw_disc *c, int i, double x, int m) {
                : fw_mesh_interp(&c->mesh, wk->bhist, wk->b_hist, wk->Bb, x);
 }
 
-/* Residual (and, if J is not NULL, the Jacobian columns in p) of the cycle
- * equations at the trial (pc, a); fills wc, sc at the collocation points.
- * Returns -1 if the pointwise wear equation has no solution. */
+/* Residual (and, if jac, the Jacobian columns in p as newton_matrix.c
+ * stores them, with d_i in dsl) of the cycle equations at the trial (pc,
+ * a); fills wc, sc at the collocation points. Returns -1 if the pointwise
+ * wear equation has no solution. */
 static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
-                    double *J) {
+                    int jac) {
   fw_work *wk = &c->wk;
-  int m = tr->m, n = m + 1, n1 = n + 1, ic = c->mesh.ic;
+  int m = tr->m, n = m + 1, ic = c->mesh.ic;
+  int s = fw_newton_matrix_stick(wk, m);
   double a = tr->a, gkt = c->gamma * c->kt;
   const double *p = wk->pc;
   assemble_kernel(c, tr);
@@ -160,15 +165,16 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
     load += 0.5 * hl * p[i];
     double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
     wk->rb[i] *= cw;
-    if (J) {
-      for (int j = 0; j < n; j++) {
+    if (jac) { /* the stick rows' own columns are the case's (J_SS) */
+      wk->dsl[i] = cw * wk->dws[i];
+      for (int j = i < s ? m - 1 : s; j < n; j++) {
         double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
         double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
-        J[i + (size_t)j * n1] = wk->ka[j] - wk->K[i + (size_t)j * n] +
-                                cw * dwdp +
-                                (i == j ? c->kappa * c->gamma * w : 0);
+        *fw_newton_matrix_entry(wk, m, s, i, j) =
+            wk->ka[j] - wk->K[i + (size_t)j * n] + cw * dwdp +
+            (i == j ? c->kappa * c->gamma * w : 0);
       }
-      J[n + (size_t)i * n1] = 0.5 * hl;
+      if (i >= s) *fw_newton_matrix_entry(wk, m, s, n, i) = 0.5 * hl;
     }
   }
   r[n] = load - 0.5 * c->P;
@@ -237,22 +243,24 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
   return 0;
 }
 
-/* Newton's direction: a fresh Jacobian factorised by dgesv (FRESH), or
- * the factors of an older one reused with dgetrs (CHORD). rhs holds the
+/* Newton's direction: a fresh Jacobian factorised (FRESH), or the factors
+ * of an older one reused (CHORD), both by newton_matrix.c. rhs holds the
  * residual on entry and the update on return. */
 enum { FRESH, CHORD };
 
-/* The residual into rhs and the Jacobian into J (the a-column by a
- * difference quotient of the exact residual). */
-static int jacobian(fw_disc *c, fw_fields *tr, double h, double *J) {
+/* The residual into rhs and the Jacobian (the a-column by a difference
+ * quotient of the exact residual); the work arrays are left at tr's point,
+ * where the Jacobian is factorised. */
+static int jacobian(fw_disc *c, fw_fields *tr, double h) {
   fw_work *wk = &c->wk;
-  int n = tr->m + 1, n1 = n + 1;
-  if (residual(c, tr, h, wk->rhs, J)) return -1;
+  int m = tr->m, n = m + 1, s = fw_newton_matrix_stick(wk, m);
   fw_fields ta = *tr;
   double da = 1e-7 * tr->a;
   ta.a += da;
-  if (residual(c, &ta, h, wk->r0, NULL)) return -1;
-  for (int i = 0; i < n1; i++) J[i + (size_t)n * n1] = (wk->r0[i] - wk->rhs[i]) / da;
+  if (residual(c, &ta, h, wk->r0, 0)) return -1;
+  if (residual(c, tr, h, wk->rhs, 1)) return -1;
+  for (int i = 0; i <= n; i++)
+    *fw_newton_matrix_entry(wk, m, s, i, n) = (wk->r0[i] - wk->rhs[i]) / da;
   return 0;
 }
 
@@ -260,27 +268,26 @@ static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,
                             fw_solver_stats *stats, char *msg) {
   fw_work *wk = &c->wk;
   int n1 = tr->m + 2, info = 0;
-  const int one = 1;
   if (mode == FRESH) {
-    if (jacobian(c, tr, h, wk->J)) return -1;
-  } else if (residual(c, tr, h, wk->rhs, NULL)) {
+    if (jacobian(c, tr, h)) return -1;
+  } else if (residual(c, tr, h, wk->rhs, 0)) {
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
   stats->iterations++;
   if (mode == FRESH) {
     stats->factorizations++;
-    dgesv_(&n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info);
+    wk->lu_s = fw_newton_matrix_stick(wk, tr->m);
+    info = fw_newton_matrix_factor(wk, tr->m, wk->lu_s);
     wk->lu_n = info == 0 ? n1 : 0;
     wk->lu_h = h;
     wk->lu_age = 0;
     if (info != 0)
       return fw_error(msg, FW_ERR_SINGULAR,
-                      "contact Jacobian singular (dgesv info = %d, n = %d)",
+                      "contact Jacobian singular (dgetrf info = %d, n = %d)",
                       info, n1);
-  } else {
-    dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
   }
+  fw_newton_matrix_solve(wk, wk->rhs);
   return 0;
 }
 
@@ -378,7 +385,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
     if (done && tr->m == m) {
       tr->newton_iters = it;
       /* w, s at the final (p, a) */
-      if (residual(c, tr, h, wk->rhs, NULL) || finish(c, cs, tr, h))
+      if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term: "
                         "use a smaller dN", dN);
@@ -412,12 +419,12 @@ int fw_contact_solve(fw_disc *c, const fw_fields *cs, fw_fields *tr,
 int fw_contact_response(fw_disc *c, const fw_fields *tr, double *dw,
                         double *da) {
   fw_work *wk = &c->wk;
-  int m = tr->m, n = m + 1, n1 = n + 1, one = 1, info = 0;
+  int m = tr->m, n = m + 1, n1 = n + 1;
   if (wk->lu_n != n1) return -1;
   double dwb = fw_fields_interp(c->mesh.M + 1, c->mesh.X, dw, wk->t[m]);
   for (int i = 0; i < n; i++) wk->rhs[i] = -wk->rb[i] * (i < m ? dw[i] : dwb);
   wk->rhs[n] = 0;
-  dgetrs_("N", &n1, &one, wk->J, &n1, wk->ipiv, wk->rhs, &n1, &info, 1);
+  fw_newton_matrix_solve(wk, wk->rhs);
   for (int i = 0; i <= c->mesh.M; i++) dw[i] = i < m ? wk->rhs[i] : 0;
   *da = wk->rhs[n];
   return 0;

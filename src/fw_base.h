@@ -43,10 +43,17 @@ void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
 void dgetrs_(const char *trans, const int *n, const int *nrhs,
              const double *a, const int *lda, const int *ipiv, double *b,
              const int *ldb, int *info, size_t trans_len);
+void dgetrf_(const int *m, const int *n, double *a, const int *lda,
+             int *ipiv, int *info);
 /* BLAS: y = alpha A x + beta y (A m x n, column-major). */
 void dgemv_(const char *trans, const int *m, const int *n,
             const double *alpha, const double *a, const int *lda,
             const double *x, const int *incx, const double *beta, double *y,
             const int *incy, size_t trans_len);
+/* BLAS: C = alpha A B + beta C (column-major; transa, transb "N"/"T"). */
+void dgemm_(const char *transa, const char *transb, const int *m,
+            const int *n, const int *k, const double *alpha, const double *a,
+            const int *lda, const double *b, const int *ldb, const double *beta,
+            double *c, const int *ldc, size_t transa_len, size_t transb_len);
 
 #endif

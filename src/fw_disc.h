@@ -97,6 +97,19 @@ typedef struct {
   double lu_h;
   int lu_age;
   int K_m;       /* K holds the fixed columns of Kfix for m = K_m (0: none) */
+  double *dsl;   /* d_i = dR_i/dw_i dw_i/dsigma_i at the collocation points */
+  /* The Newton matrix through its stick block (newton_matrix.c): J holds
+   * the LU of the Schur complement of the first lu_s unknowns (0: of the
+   * whole matrix), Jsf the stick rows of the last three columns before. */
+  int ns;        /* stick unknowns of the case's factors (0: none) */
+  int lu_s;
+  double *F;     /* LU of Kfix on the stick nodes (ns x ns), pivots fpiv */
+  int *fpiv;
+  double *g, *C, *v, *T; /* the case's -F^-1 1, F^-1 Kfix_SR, Kfix_RS g,
+                            Kfix_RS C */
+  double *Y, *E, *Jsf;   /* J_SS^-1 J_SR, J_RS, stick rows of J_SR's last 3 */
+  double *kaS, sm_den;   /* ka_S and 1 + ka_S . g of the factors */
+  double *nmw;   /* scratch */
 } fw_work;
 
 /* Newton's work, counted by the stage solves. */
@@ -232,6 +245,22 @@ int fw_contact_solve(fw_disc *d, const fw_fields *cs, fw_fields *trial,
  * untouched) when no factors of the state's size are at hand. */
 int fw_contact_response(fw_disc *d, const fw_fields *tr, double *dw,
                         double *da);
+
+/* ---- newton_matrix.c: contact.c's Newton matrix through its stick block */
+/* The case's factors of the stick block (after Kfix); FW_ERR_NOMEM, else
+ * FW_OK (a singular stick block leaves ns = 0: the plain LU). */
+int fw_newton_matrix_setup(fw_work *wk, const fw_mesh *mesh);
+/* Stick unknowns eliminated for m active fixed nodes (0: none). */
+int fw_newton_matrix_stick(const fw_work *wk, int m);
+/* Where the Jacobian entry (i, j) of the system of m active nodes with s
+ * stick unknowns is stored: J (rows and columns from s, leading dimension
+ * m + 2 - s) or, in the stick rows, Jsf (columns m - 1, m, m + 1 only). */
+double *fw_newton_matrix_entry(fw_work *wk, int m, int s, int i, int j);
+/* Factorise that Jacobian (ka, kc, K, dsl, t of its point in wk); returns
+ * dgetrf's info. */
+int fw_newton_matrix_factor(fw_work *wk, int m, int s);
+/* rhs (lu_n values) := J^-1 rhs with the factors. */
+void fw_newton_matrix_solve(const fw_work *wk, double *rhs);
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
 #define FW_EDGE0_FRACTION 0.5
