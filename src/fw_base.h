@@ -45,6 +45,8 @@ void dgetrs_(const char *trans, const int *n, const int *nrhs,
              const int *ldb, int *info, size_t trans_len);
 void dgetrf_(const int *m, const int *n, double *a, const int *lda,
              int *ipiv, int *info);
+void dgetri_(const int *n, double *a, const int *lda, const int *ipiv,
+             double *work, const int *lwork, int *info);
 /* BLAS: y = alpha A x + beta y (A m x n, column-major). */
 void dgemv_(const char *trans, const int *m, const int *n,
             const double *alpha, const double *a, const int *lda,

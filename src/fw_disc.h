@@ -103,8 +103,8 @@ typedef struct {
    * whole matrix), Jsf the stick rows of the last three columns before. */
   int ns;        /* stick unknowns of the case's factors (0: none) */
   int lu_s;
-  double *F;     /* LU of Kfix on the stick nodes (ns x ns), pivots fpiv */
-  int *fpiv;
+  double *F;     /* inverse of Kfix on the stick nodes (ns x ns) */
+  int *fpiv;     /* its pivots */
   double *g, *C, *v, *T; /* the case's -F^-1 1, F^-1 Kfix_SR, Kfix_RS g,
                             Kfix_RS C */
   double *Y, *E, *Jsf;   /* J_SS^-1 J_SR, J_RS, stick rows of J_SR's last 3 */
@@ -255,12 +255,16 @@ int fw_newton_matrix_stick(const fw_work *wk, int m);
 /* Where the Jacobian entry (i, j) of the system of m active nodes with s
  * stick unknowns is stored: J (rows and columns from s, leading dimension
  * m + 2 - s) or, in the stick rows, Jsf (columns m - 1, m, m + 1 only). */
-double *fw_newton_matrix_entry(fw_work *wk, int m, int s, int i, int j);
+static inline double *fw_newton_matrix_entry(fw_work *wk, int m, int s,
+                                             int i, int j) {
+  return i < s ? wk->Jsf + i + (size_t)(j - (m - 1)) * s
+               : wk->J + (i - s) + (size_t)(j - s) * (m + 2 - s);
+}
 /* Factorise that Jacobian (ka, kc, K, dsl, t of its point in wk); returns
  * dgetrf's info. */
 int fw_newton_matrix_factor(fw_work *wk, int m, int s);
 /* rhs (lu_n values) := J^-1 rhs with the factors. */
-void fw_newton_matrix_solve(const fw_work *wk, double *rhs);
+void fw_newton_matrix_solve(fw_work *wk, double *rhs);
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
 #define FW_EDGE0_FRACTION 0.5

@@ -8,8 +8,9 @@
  *   J_SS = 1 ka_S^T - Kfix_SS
  * with Kfix_SS the log kernel of the fixed nodes against their own hat
  * functions, a constant of the case (all of it inside the contact while the
- * node ic + 1 is active). Its LU is taken once; the rank-one change in ka is
- * Sherman-Morrison's,
+ * node ic + 1 is active). Its inverse is taken once (dgetrf, dgetri: the
+ * solves with it are products, dgemv's speed rather than the triangular
+ * solves' at these sizes); the rank-one change in ka is Sherman-Morrison's,
  *   J_SS^-1 z = B^-1 z - g (ka_S . B^-1 z) / (1 + ka_S . g),
  *   B = -Kfix_SS, g = B^-1 1,
  * and the matrix factorised per Newton refresh is the Schur complement
@@ -51,13 +52,15 @@ int fw_newton_matrix_setup(fw_work *wk, const fw_mesh *mesh) {
     memcpy(wk->F + (size_t)j * S, wk->Kfix + (size_t)j * nf, S * sizeof *wk->F);
   dgetrf_(&s, &s, wk->F, &s, wk->fpiv, &info);
   if (info != 0) return FW_OK; /* singular stick block: plain LU */
-  for (int i = 0; i < s; i++) wk->g[i] = -1.0; /* g = B^-1 1 = -F^-1 1 */
-  dgetrs_("N", &s, &one, wk->F, &s, wk->fpiv, wk->g, &s, &info, 1);
+  dgetri_(&s, wk->F, &s, wk->fpiv, wk->nmw, &s, &info);
+  if (info != 0) return FW_OK;
+  for (int i = 0; i < s; i++) { /* g = B^-1 1 = -F^-1 1 */
+    wk->g[i] = 0;
+    for (int j = 0; j < s; j++) wk->g[i] -= wk->F[i + (size_t)j * S];
+  }
   /* C = F^-1 Kfix_{S, j} for j = s..M-2: B^-1 (-Kfix_Sj) */
-  for (int j = 0; j < nc; j++)
-    memcpy(wk->C + (size_t)j * S, wk->Kfix + (size_t)(s + j) * nf,
-           S * sizeof *wk->C);
-  dgetrs_("N", &s, &nc, wk->F, &s, wk->fpiv, wk->C, &s, &info, 1);
+  dgemm_("N", "N", &s, &nc, &s, &unit, wk->F, &s, wk->Kfix + (size_t)s * nf,
+         &nf, &zero, wk->C, &s, 1, 1);
   /* v = Kfix_{R,S} g and T = Kfix_{R,S} C on the fixed rows s..M-1 */
   dgemv_("N", &nr, &s, &unit, wk->Kfix + s, &nf, wk->g, &one, &zero, wk->v,
          &one, 1);
@@ -71,18 +74,12 @@ int fw_newton_matrix_stick(const fw_work *wk, int m) {
   return wk->ns > 0 && wk->ns <= m - 1 ? wk->ns : 0;
 }
 
-double *fw_newton_matrix_entry(fw_work *wk, int m, int s, int i, int j) {
-  int r = m + 2 - s;
-  return i < s ? wk->Jsf + i + (size_t)(j - (m - 1)) * s
-               : wk->J + (i - s) + (size_t)(j - s) * r;
-}
-
 /* The Schur complement into J (holding J_RR), with Y, E = J_RS and the
  * Sherman-Morrison terms kept for the solves. */
 static void schur(fw_work *wk, int m, int s) {
   int n = m + 1, r = n + 1 - s, nf = wk->M + 1, nr = wk->M - s;
-  int nfix = m - s, three = 3, one = 1, info = 0;
-  const double unit = 1.0, zero = 0.0;
+  int nfix = m - s, three = 3, one = 1;
+  const double unit = 1.0, zero = 0.0, minus = -1.0;
   const double *ka = wk->ka, *kc = wk->kc, *t = wk->t, *g = wk->g;
   double *Y = wk->Y, *J = wk->J, *E = wk->E;
   double *beta = wk->nmw, *gam = beta + r, *kbY = gam + r, *lam = kbY + r;
@@ -93,9 +90,8 @@ static void schur(fw_work *wk, int m, int s) {
     for (int i = 0; i < s; i++)
       Y[i + (size_t)(j - s) * s] = ka[j] * g[i] + wk->C[i + (size_t)(j - s) * s];
   double *Y3 = Y + (size_t)(m - 1 - s) * s; /* X, then Y */
-  memcpy(Y3, wk->Jsf, 3 * (size_t)s * sizeof *Y3);
-  dgetrs_("N", &s, &three, wk->F, &s, wk->fpiv, Y3, &s, &info, 1);
-  for (int k = 0; k < 3 * s; k++) Y3[k] = -Y3[k];
+  dgemm_("N", "N", &s, &three, &s, &minus, wk->F, &s, wk->Jsf, &s, &zero, Y3,
+         &s, 1, 1);
   /* Y = X - g beta^T, beta = X^T ka_S / (1 + ka_S . g) = Y^T ka_S */
   double den = 1.0;
   for (int i = 0; i < s; i++) den += ka[i] * g[i];
@@ -151,15 +147,15 @@ int fw_newton_matrix_factor(fw_work *wk, int m, int s) {
   return info;
 }
 
-void fw_newton_matrix_solve(const fw_work *wk, double *rhs) {
+void fw_newton_matrix_solve(fw_work *wk, double *rhs) {
   int s = wk->lu_s, r = wk->lu_n - s, one = 1, info = 0;
-  const double unit = 1.0, minus = -1.0;
+  const double unit = 1.0, zero = 0.0, minus = -1.0;
   if (s > 0) { /* y_S = J_SS^-1 r_S; r_R -= J_RS y_S */
-    dgetrs_("N", &s, &one, wk->F, &s, wk->fpiv, rhs, &s, &info, 1);
-    double c = 0;
-    for (int i = 0; i < s; i++) c -= wk->kaS[i] * rhs[i];
+    double *z = wk->nmw, c = 0; /* z = B^-1 r_S */
+    dgemv_("N", &s, &s, &minus, wk->F, &s, rhs, &one, &zero, z, &one, 1);
+    for (int i = 0; i < s; i++) c += wk->kaS[i] * z[i];
     c /= wk->sm_den;
-    for (int i = 0; i < s; i++) rhs[i] = -rhs[i] - c * wk->g[i];
+    for (int i = 0; i < s; i++) rhs[i] = z[i] - c * wk->g[i];
     dgemv_("N", &r, &s, &minus, wk->E, &r, rhs, &one, &unit, rhs + s, &one, 1);
   }
   dgetrs_("N", &r, &one, wk->J, &r, wk->ipiv, rhs + s, &r, &info, 1);
