@@ -115,15 +115,16 @@ static void schur(fw_work *wk, int m, int s) {
   if (nfix > 0)
     dgemm_("N", "N", &nfix, &three, &s, &unit, wk->Kfix + s, &nf, Y3, &s,
            &zero, Pf, &nfix, 1, 1);
+  const double *dsl = wk->dsl + s, *v = wk->v;
   for (int j = 0; j < r; j++) {
     int jj = j + s, fixed = jj <= m - 2;
-    for (int i = s; i < m; i++) {
-      double P = fixed ? (ka[jj] - beta[j]) * wk->v[i - s] +
-                             wk->T[(i - s) + (size_t)(jj - s) * nr]
-                       : Pf[(i - s) + (size_t)(jj - (m - 1)) * nfix];
-      double d = wk->dsl[i];
-      J[(i - s) + (size_t)j * r] -= beta[j] - (1 - d) * P - d * gam[j];
-    }
+    /* Kfix_iS Y_j = cj v_i + Pj_i */
+    double cj = fixed ? ka[jj] - beta[j] : 0;
+    const double *Pj = fixed ? wk->T + (size_t)(jj - s) * nr
+                             : Pf + (size_t)(jj - (m - 1)) * nfix;
+    double *Jj = J + (size_t)j * r;
+    for (int i = 0; i < nfix; i++)
+      Jj[i] -= beta[j] - (1 - dsl[i]) * (cj * v[i] + Pj[i]) - dsl[i] * gam[j];
     double d = wk->dsl[m];
     J[(m - s) + (size_t)j * r] -= beta[j] - (1 - d) * kbY[j] - d * gam[j];
     J[(n - s) + (size_t)j * r] -= lam[j];
