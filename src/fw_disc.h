@@ -81,7 +81,8 @@ typedef struct {
   double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */
   double *ka;   /* the same row at x = a */
   double *kc;   /* the same row at x = c* */
-  double *J;    /* (n+1)^2 Jacobian, column-major */
+  double *J;    /* the Newton matrix (n+1)^2, column-major, or its Schur
+                   complement (newton_matrix.c) */
   double *rhs, *r0, *sig;  /* residual, difference-quotient residual, (6.4) */
   double *row, *dws, *dwp; /* a kernel row; dw/dsigma, dw/dp at the nodes */
   double *rb;    /* dR_i/dB_i: the residual's dependence on the history */
