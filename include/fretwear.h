@@ -443,9 +443,9 @@ FW_API int fw_estimate_mesh_error(fw_case *c);
 FW_API int fw_get_scalar_error(fw_case *c, fw_scalar key, fw_error_kind kind,
                                double *err);
 /* Error estimate of a field at x[0..n-1]: FW_FIELD_PRESSURE, FW_FIELD_SHEAR
- * and FW_FIELD_WEAR for every kind (the time part of p and q is the
- * estimate's maximum over the contact, that of w pointwise, as the mesh
- * part of all three); FW_FIELD_SLIP and
+ * and FW_FIELD_WEAR for every kind, point by point (the time part from
+ * each node's own estimate, interpolated between the nodes, 0 outside the
+ * contact; the mesh part from the companion at x); FW_FIELD_SLIP and
  * FW_FIELD_SIGMA_XX for FW_ERROR_MESH only. */
 FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
                               size_t n, const double *x, double *out);
