@@ -46,6 +46,7 @@ static void note(int sig) {
     caught = sig;
     out_remove_pending();
     profile_staging_discard_now();
+    out_remove_made_dirs();
     say_who(at_once_who);
     say("interrupted by ");
     say(name_of(sig));
@@ -57,6 +58,7 @@ static void note(int sig) {
   if (caught != 0) { /* the second signal */
     out_remove_pending();
     profile_staging_discard_now();
+    out_remove_made_dirs();
     say_who(who);
     say("stopped at once by a second signal (");
     say(name_of(sig));

@@ -425,7 +425,11 @@ static int run_file(const char *path, const run_options *opt, int strict,
       table_hint(cf, err, sizeof err);
     }
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    /* a case refused (by the library, or failing before its first
+     * report N) says only why, as every other refusal: nothing of it is
+     * written, and its directories are removed at exit */
     if (!check.refused && o != NULL &&
+        (res->n_history > 0 || interrupt_caught()) &&
         (o->json != NULL || o->history != NULL || opt->csv_dir != NULL))
       run_outputs_failed(o, path, cf, res, opt, err);
     run_result_free(res);

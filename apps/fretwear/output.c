@@ -171,6 +171,32 @@ void out_abort(out_file *o) {
   o->tmp[0] = '\0';
 }
 
+/* The directories this process made, in the order made, for
+ * out_remove_made_dirs (one beyond MADE_MAX is made but not recorded). */
+#define MADE_MAX 32
+static char made[MADE_MAX][4096];
+static volatile size_t n_made;
+
+void out_remove_made_dirs(void) {
+  size_t i;
+  for (i = n_made; i > 0; i--)
+    rmdir(made[i - 1]); /* fails, and keeps it, if anything is in it */
+}
+
+/* mkdir of dir, recorded if it made it (the first one recorded also has
+ * the record removed at exit); 0, or -1 with errno. */
+static int make_dir(const char *dir) {
+  if (mkdir(dir, 0777) != 0)
+    return errno == EEXIST ? 0 : -1;
+  if (n_made < MADE_MAX) {
+    if (n_made == 0)
+      atexit(out_remove_made_dirs);
+    snprintf(made[n_made], sizeof made[n_made], "%s", dir);
+    n_made++;
+  }
+  return 0;
+}
+
 int out_make_parents(const char *path, char *err, size_t errlen) {
   char part[4096];
   size_t i, len = strlen(path);
@@ -183,7 +209,7 @@ int out_make_parents(const char *path, char *err, size_t errlen) {
     if (path[i] == '/' && path[i - 1] != '/') {
       memcpy(part, path, i);
       part[i] = '\0';
-      if (mkdir(part, 0777) != 0 && errno != EEXIST) {
+      if (make_dir(part) != 0) {
         int e = errno;
         if (system_dir(part, strrchr(part, '/') == part
                                  ? 1 : (int)(strrchr(part, '/') - part)))
@@ -202,7 +228,7 @@ int out_make_parents(const char *path, char *err, size_t errlen) {
 int out_make_dir(const char *dir, char *err, size_t errlen) {
   if (out_make_parents(dir, err, errlen) != 0)
     return -1;
-  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+  if (make_dir(dir) != 0) {
     const char *slash = strrchr(dir, '/');
     int e = errno;
     if (slash != NULL &&

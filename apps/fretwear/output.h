@@ -37,6 +37,12 @@ void out_abort(out_file *o);
  * unlink: async-signal-safe). */
 void out_remove_pending(void);
 
+/* Remove the directories this process made (out_make_parents,
+ * out_make_dir) that are empty, the deepest first: a refused, failed or
+ * stopped run leaves none behind. Only rmdir: async-signal-safe. Also run
+ * at exit, once a directory was made. */
+void out_remove_made_dirs(void);
+
 /* The missing directories of path, every level before its last '/' (as
  * mkdir -p of its directory). 0, or -1 with "PATH: reason" in err. */
 int out_make_parents(const char *path, char *err, size_t errlen);

@@ -27,10 +27,27 @@ file(GLOB_RECURSE left "${WORKDIR}/*tmp-*")
 if(left)
   message(FATAL_ERROR "temporary files left: ${left}")
 endif()
-# A case refused before it runs makes no directory.
-execute_process(COMMAND ${CLI} run ${REFUSED} --csv-dir ${WORKDIR}/r/csv
-                --json ${WORKDIR}/r/j/x.json
-                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-if(NOT rc EQUAL 1 OR EXISTS "${WORKDIR}/r")
-  message(FATAL_ERROR "a refused case (status ${rc}) made ${WORKDIR}/r")
-endif()
+# A case refused makes no directory and says only why: refused for a bad
+# key as it is read, or by the library once its outputs are opened (nu
+# missing, Q_star = mu P, Kw too large), CASE so changed.
+file(READ "${CASE}" text)
+string(REGEX REPLACE "\nnu = [^\n]*" "" no_nu "${text}")
+string(REGEX REPLACE "Q_star = [^\n]*" "Q_star = 3e5" full_slip "${text}")
+string(REGEX REPLACE "Kw = [^\n]*" "Kw = 2.5e-5" big_kw "${text}")
+file(MAKE_DIRECTORY "${WORKDIR}/cases")
+foreach(c no_nu full_slip big_kw)
+  file(WRITE "${WORKDIR}/cases/${c}.ini" "${${c}}")
+endforeach()
+foreach(c ${REFUSED} ${WORKDIR}/cases/no_nu.ini ${WORKDIR}/cases/full_slip.ini
+        ${WORKDIR}/cases/big_kw.ini)
+  execute_process(COMMAND ${CLI} run ${c} --csv-dir ${WORKDIR}/r/csv
+                  --json ${WORKDIR}/r/j/x.json --history ${WORKDIR}/r/h/h.csv
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1 OR EXISTS "${WORKDIR}/r")
+    message(FATAL_ERROR "a refused case ${c} (status ${rc}) made "
+            "${WORKDIR}/r\n${err}")
+  endif()
+  if(err MATCHES "written:")
+    message(FATAL_ERROR "the refusal of ${c} lists files written:\n${err}")
+  endif()
+endforeach()
