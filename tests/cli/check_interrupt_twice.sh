@@ -6,7 +6,8 @@
 # stops at the end of its stretch of stepping (the stretches of CASE take
 # seconds). The program must end at once with status 130, say that none
 # of this run's files were kept, and leave the earlier files as they were
-# and no temporary file or directory.
+# and no temporary file or directory. Then the same into outputs in a
+# new directory: the directories the run made are removed.
 set -u
 cli=$1 case=$2 work=$3
 name=$(basename "$case" .ini)
@@ -16,22 +17,27 @@ for f in N0 N100 inf; do
 done
 echo '{"case": "earlier"}' > s.json
 echo "earlier" > h.csv
-"$cli" run "$case" --json s.json --history h.csv --csv-dir prof --progress \
-  2>err.txt &
-pid=$!
 wait_for() {
   while ! grep -q "$1" err.txt 2>/dev/null; do
     kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
     sleep 0.1
   done
 }
-wait_for "N = 1000 of"
-kill -INT "$pid"
-wait_for "Ctrl-C (SIGINT): stopping at N = [0-9e.]*, where the current stretch of stepping ends; Ctrl-C again stops at once"
-kill -INT "$pid"
-wait "$pid"
-rc=$?
-fail() { echo "$1"; cat err.txt; ls -a . prof; exit 1; }
+# run_twice JSON HISTORY CSV_DIR: the run, stopped by two Ctrl-C; its
+# status in rc
+run_twice() {
+  "$cli" run "$case" --json "$1" --history "$2" --csv-dir "$3" --progress \
+    2>err.txt &
+  pid=$!
+  wait_for "N = 1000 of"
+  kill -INT "$pid"
+  wait_for "Ctrl-C (SIGINT): stopping at N = [0-9e.]*, where the current stretch of stepping ends; Ctrl-C again stops at once"
+  kill -INT "$pid"
+  wait "$pid"
+  rc=$?
+}
+run_twice s.json h.csv prof
+fail() { echo "$1"; cat err.txt; ls -aR .; exit 1; }
 [ "$rc" -eq 130 ] || fail "exit status $rc, expected 130"
 ls -a . prof | grep -q tmp- && fail "a temporary file is left"
 grep -qF "fretwear: $case: stopped at once by a second signal (Ctrl-C (SIGINT)): none of this run's files were kept (their temporary files removed); any earlier files of their names are as they were before the run" err.txt ||
@@ -43,4 +49,7 @@ left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
   fail "prof holds: $left"
 [ "$(cat h.csv)" = earlier ] || fail "the earlier history was changed"
 [ "$(cat s.json)" = '{"case": "earlier"}' ] || fail "the earlier JSON was changed"
+run_twice new/s.json new/h/h.csv new/prof
+[ "$rc" -eq 130 ] || fail "exit status $rc into new directories, expected 130"
+[ -e new ] && fail "the new directories are left"
 exit 0
