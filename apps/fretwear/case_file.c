@@ -1054,6 +1054,26 @@ static int build_profile(parser *ps) {
   return 0;
 }
 
+static int missing_fix(const case_file *cf, char *msg, size_t cap,
+                       const char *also);
+
+/* The refusal of a case without report: with every [case] key it lacks
+ * (the library names them; cf's parameter set is refused anyway), "E is
+ * missing (...): add to [case] ...; also [solver] report is missing: ...",
+ * so that one message names every missing key. */
+static void report_missing(case_file *cf, char *err, size_t errlen) {
+  static const char REPORT[] = "[solver] report is missing: add for "
+                               "example report = 1e3, 1e4, 1e5, 1e6";
+  char also[sizeof REPORT + 8];
+  fw_case *c = NULL;
+  int st = fw_case_create(cf->prm, &c);
+  fw_case_destroy(c);
+  snprintf(err, errlen, "%s", st == FW_OK ? "" : fw_params_errmsg(cf->prm));
+  snprintf(also, sizeof also, "; also %s", REPORT);
+  if (!missing_fix(cf, err, errlen, also))
+    snprintf(err, errlen, "%s", REPORT);
+}
+
 /* Checks and defaults once the whole file is read. */
 static int finish(parser *ps) {
   case_file *cf = ps->cf;
@@ -1064,9 +1084,10 @@ static int finish(parser *ps) {
              "a fretwear case file (fretwear init si > case.ini writes one)");
     return -1;
   }
+  if (build_params(ps) != 0 || build_profile(ps) != 0)
+    return -1;
   if (cf->n_report == 0 && !cf->report_steady && !cf->report_inf) {
-    snprintf(ps->err, ps->errlen, "[solver] report is missing: add for "
-             "example report = 1e3, 1e4, 1e5, 1e6");
+    report_missing(cf, ps->err, ps->errlen);
     return -1;
   }
   if (case_file_key_line(cf, "solver", "mesh_tol") != 0 && !cf->nodes_auto) {
@@ -1083,8 +1104,6 @@ static int finish(parser *ps) {
     return -1;
   }
   cf->mesh_error |= cf->nodes_auto; /* its estimates are reported */
-  if (build_params(ps) != 0 || build_profile(ps) != 0)
-    return -1;
   if (fw_params_get(cf->prm, FW_NODES, &v) == FW_ERR_MISSING_PARAM) {
     st = fw_params_set(cf->prm, FW_NODES, DEFAULT_NODES);
     if (st != FW_OK) {
@@ -1300,8 +1319,11 @@ static void missing_others(const case_file *cf, const char *name,
 }
 
 /* "NAME is missing (...)" of a required [case] key: the line to add
- * appended, "...: add to [case]: mu = 0.5"; 1 if it was. */
-static int missing_fix(const case_file *cf, char *msg, size_t cap) {
+ * appended, "...: add to [case]: mu = 0.5", then the other missing keys
+ * and also (another missing key's message, "; also ...", or ""); 1 if it
+ * was. */
+static int missing_fix(const case_file *cf, char *msg, size_t cap,
+                       const char *also) {
   size_t len = strspn(msg, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                            "_"), k;
   char name[32];
@@ -1319,7 +1341,8 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap) {
   missing_others(cf, name, value, msg, cap);
   k = strlen(msg);
   if (k + 1 < cap)
-    snprintf(msg + k, cap - k, " (fretwear run --help lists every key)");
+    snprintf(msg + k, cap - k, "%s (fretwear run --help lists every key)",
+             also);
   return 1;
 }
 
@@ -1351,7 +1374,7 @@ void case_file_locate(const case_file *cf, char *msg, size_t cap) {
   size_t len;
   int line;
   gross_slip_hint(cf, msg, cap);
-  if (strncmp(msg, "line ", 5) == 0 || missing_fix(cf, msg, cap))
+  if (strncmp(msg, "line ", 5) == 0 || missing_fix(cf, msg, cap, ""))
     return;
   if (strncmp(msg, "report entry ", 13) == 0 &&
       (line = case_file_key_line(cf, "solver", "report")) != 0) {
