@@ -109,6 +109,10 @@ cli_expect(usage.two_files 2 "run|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
 cli_expect(usage.table_none 2 "table" STDERR "table needs case files")
 
 cli_expect(version 0 "--version" STDOUT "fretwear ${PROJECT_VERSION} (library ")
+add_test(NAME cli.citation
+  COMMAND ${CMAKE_COMMAND} -DCFF=${PROJECT_SOURCE_DIR}/CITATION.cff
+          -DVERSION=${PROJECT_VERSION} -P ${DIR}/check_citation.cmake)
+set_tests_properties(cli.citation PROPERTIES LABELS cli)
 cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
 # p_max is said to be mesh-dependent where it is given.
 cli_expect(p_max_note 0 "run|${DIR}/small_nomu.ini|--json|-"
