@@ -371,7 +371,7 @@ static double element_at(fw_case *c, double x) {
 
 /* Read everything and run the case to N; 0, or the exit status. */
 static int prepare(const cycle_options *o, cycle_run *r) {
-  char err[CLI_ERR_LEN] = "";
+  char err[2 * CLI_ERR_LEN] = ""; /* room for every missing key */
   int st;
   memset(r, 0, sizeof *r);
   if (case_file_read(o->path, &r->cf, err, sizeof err) != 0 ||
@@ -403,6 +403,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  interrupt_who(o->path);
   if (run_choose_nodes(&r->cf, isfinite(o->N) ? o->N : 0, err, sizeof err)) {
     fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
     cycle_run_free(r);
