@@ -11,19 +11,21 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-int profile_set_member(const char *name, const char *file) {
+unsigned profile_set_member(const char *name, const char *file) {
   size_t len = strlen(name);
   const char *rest;
   if (strncmp(file, name, len) != 0 || file[len] != '_')
     return 0;
   rest = file + len + 1;
-  if (strcmp(rest, "steady.csv") == 0 || strcmp(rest, "inf.csv") == 0)
-    return 1;
+  if (strcmp(rest, "steady.csv") == 0)
+    return PROFILE_SET_STEADY;
+  if (strcmp(rest, "inf.csv") == 0)
+    return PROFILE_SET_INF;
   if (*rest++ != 'N' || *rest < '0' || *rest > '9')
     return 0;
   while (*rest >= '0' && *rest <= '9')
     rest++;
-  return strcmp(rest, ".csv") == 0;
+  return strcmp(rest, ".csv") == 0 ? PROFILE_SET_N : 0;
 }
 
 /* Whether path is the same file as one of keep (NULL: none). */
@@ -37,19 +39,23 @@ static int kept(const char *path, const char *const *keep) {
   return 0;
 }
 
-/* Visit the profile CSVs of name in dir but those of keep: count them,
- * and with remove unlink them (stopping at the first that cannot be). */
+/* Visit the profile CSVs of name in dir but those of keep: count them
+ * and their kinds, and with remove unlink them (stopping at the first
+ * that cannot be). */
 static int visit(const char *dir, const char *name, const char *const *keep,
-                 int remove, size_t *n, char *err, size_t errlen) {
+                 int remove, size_t *n, unsigned *kinds, char *err,
+                 size_t errlen) {
   DIR *d = opendir(dir);
   struct dirent *e;
   int rc = 0;
   *n = 0;
+  *kinds = 0;
   if (d == NULL)
     return 0; /* nothing there to be stale */
   while (rc == 0 && (e = readdir(d)) != NULL) {
     char path[4096];
-    if (!profile_set_member(name, e->d_name))
+    unsigned kind = profile_set_member(name, e->d_name);
+    if (kind == 0)
       continue;
     snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
     if (kept(path, keep))
@@ -63,21 +69,23 @@ static int visit(const char *dir, const char *name, const char *const *keep,
       }
     }
     (*n)++;
+    *kinds |= kind;
   }
   closedir(d);
   return rc;
 }
 
 size_t profile_set_count(const char *dir, const char *name,
-                         const char *const *keep) {
+                         const char *const *keep, unsigned *kinds) {
   size_t n;
   char err[8];
-  visit(dir, name, keep, 0, &n, err, sizeof err);
+  visit(dir, name, keep, 0, &n, kinds, err, sizeof err);
   return n;
 }
 
 int profile_set_remove(const char *dir, const char *name,
                        const char *const *keep, size_t *removed, char *err,
                        size_t errlen) {
-  return visit(dir, name, keep, 1, removed, err, errlen);
+  unsigned kinds;
+  return visit(dir, name, keep, 1, removed, &kinds, err, errlen);
 }

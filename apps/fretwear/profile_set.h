@@ -9,14 +9,22 @@
 
 #include <stddef.h>
 
-/* Whether file (a name without directory) is a profile CSV of the case
- * named name. */
-int profile_set_member(const char *name, const char *file);
+/* The kinds of profile CSV, as bits. */
+enum {
+  PROFILE_SET_N = 1,      /* <case>_N<N>.csv */
+  PROFILE_SET_STEADY = 2, /* <case>_steady.csv */
+  PROFILE_SET_INF = 4     /* <case>_inf.csv */
+};
+
+/* Which kind of profile CSV of the case named name file (a name without
+ * directory) is: PROFILE_SET_N, _STEADY or _INF, or 0 if it is none. */
+unsigned profile_set_member(const char *name, const char *file);
 
 /* How many profile CSVs of the case named name dir holds, not counting
- * those of keep (as profile_set_remove; 0 if dir cannot be read). */
+ * those of keep (as profile_set_remove; 0 if dir cannot be read), and
+ * the kinds among them to *kinds (PROFILE_SET_* bits). */
 size_t profile_set_count(const char *dir, const char *name,
-                         const char *const *keep);
+                         const char *const *keep, unsigned *kinds);
 
 /* Remove the profile CSVs of the case named name from dir, but none that
  * is one of the files keep (NULL-terminated: the inputs of the run, such

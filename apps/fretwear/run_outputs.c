@@ -126,14 +126,25 @@ void run_outputs_failed(run_outputs *o, const char *path,
  * of the case: say that they go as one set when the run completes, on
  * stderr. */
 static void note_earlier_profiles(const char *path, const case_file *cf,
-                                  const char *dir, size_t n) {
+                                  const char *dir, size_t n, unsigned kinds) {
+  static const struct {
+    unsigned kind;
+    const char *suffix;
+  } KINDS[] = {{PROFILE_SET_N, "_N*.csv"},
+               {PROFILE_SET_STEADY, "_steady.csv"},
+               {PROFILE_SET_INF, "_inf.csv"}};
+  const char *sep = "";
+  size_t i;
   fprintf(stderr, "fretwear: %s: note: %s holds %zu profile file%s of an "
-          "earlier run of %s (%s_N*.csv, %s_steady.csv, %s_inf.csv); this "
-          "run replaces them as one set when it completes; if it fails or "
-          "is interrupted, they and the earlier JSON and history are kept "
-          "as they are\n",
-          path, dir, n, n == 1 ? "" : "s", cf->name, cf->name, cf->name,
-          cf->name);
+          "earlier run of %s (", path, dir, n, n == 1 ? "" : "s", cf->name);
+  for (i = 0; i < sizeof KINDS / sizeof *KINDS; i++)
+    if (kinds & KINDS[i].kind) {
+      fprintf(stderr, "%s%s%s", sep, cf->name, KINDS[i].suffix);
+      sep = ", ";
+    }
+  fprintf(stderr, "); this run replaces them as one set when it completes; "
+          "if it fails or is interrupted, they and the earlier JSON and "
+          "history are kept as they are\n");
 }
 
 /* Refuse a CSV directory whose profiles of the case's name came from
@@ -209,8 +220,9 @@ int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
   *stage = NULL;
   inputs(path, cf, keep);
   o->earlier_profiles =
-      opt->csv_dir != NULL ? profile_set_count(opt->csv_dir, cf->name, keep)
-                           : 0;
+      opt->csv_dir != NULL
+          ? profile_set_count(opt->csv_dir, cf->name, keep, &o->earlier_kinds)
+          : 0;
   o->earlier = exists(o->json) || exists(o->history) ||
                o->earlier_profiles > 0;
   if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
@@ -230,6 +242,7 @@ int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
     return -1;
   }
   if (o->earlier_profiles > 0)
-    note_earlier_profiles(path, cf, opt->csv_dir, o->earlier_profiles);
+    note_earlier_profiles(path, cf, opt->csv_dir, o->earlier_profiles,
+                          o->earlier_kinds);
   return 0;
 }

@@ -20,6 +20,7 @@ typedef struct {
   out_file json_out, history_out;
   int earlier;             /* a file of the outputs' names was there */
   size_t earlier_profiles; /* profiles of the case in the CSV directory */
+  unsigned earlier_kinds;  /* their kinds (PROFILE_SET_* bits) */
   size_t profiles_removed; /* of them, removed when the run completed */
 } run_outputs;
 

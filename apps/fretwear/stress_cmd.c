@@ -545,9 +545,9 @@ int cmd_stress(int argc, char **argv) {
         }
     rc = commit(&r.out);
     if (rc == 0 && strcmp(o.out, "-") != 0)
-      fprintf(stderr, "fretwear: %s: written: %s (%zu rows: %zu points x 2 "
-              "branches x %zu instants)\n", o.path, o.out, r.n * 2 * M, r.n,
-              M);
+      fprintf(stderr, "fretwear: %s: written: %s (%zu rows: %zu point%s x "
+              "2 branches x %zu instant%s)\n", o.path, o.out, r.n * 2 * M,
+              r.n, r.n == 1 ? "" : "s", M, M == 1 ? "" : "s");
   }
   free(out);
   cycle_run_free(&r);

@@ -849,6 +849,9 @@ set_tests_properties(cli.strict.nothing_written PROPERTIES LABELS cli
 cli_expect(written.stress 0
   "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/written/s.csv|--instants|2"
   STDERR "small_si.ini: written: ${WORK}/written/s.csv (12 rows: 3 points x 2 branches x 2 instants)")
+cli_expect(written.stress_one 0
+  "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/one_point_si.csv|--out|${WORK}/written/s1.csv|--instants|2"
+  STDERR "small_si.ini: written: ${WORK}/written/s1.csv (4 rows: 1 point x 2 branches x 2 instants)")
 cli_expect(written.fatigue 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/written/f.csv|--instants|2"
   STDERR "small_fatigue.ini: written: ${WORK}/written/f.csv (4 rows, one a point)")

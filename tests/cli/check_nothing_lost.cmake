@@ -55,7 +55,7 @@ set(want "other_N10000.csv;${name}_N0.csv;${name}_N100.csv;${name}_N1000.csv;${n
 if(NOT rc EQUAL 0 OR NOT left STREQUAL want)
   message(FATAL_ERROR "earlier profiles: status ${rc}, files: ${left}\n${err}")
 endif()
-foreach(say "note: ${WORKDIR}/prof holds 5 profile files of an earlier run of ${name}"
+foreach(say "note: ${WORKDIR}/prof holds 5 profile files of an earlier run of ${name} (${name}_N*.csv, ${name}_steady.csv, ${name}_inf.csv);"
             "this run replaces them as one set when it completes; if it fails or is interrupted, they and the earlier JSON and history are kept as they are"
             "written: the profiles in ${WORKDIR}/prof (3 files); removed, as of an earlier run: its 5 profile files of ${name} in ${WORKDIR}/prof\n")
   string(FIND "${err}" "${say}" at)
@@ -80,6 +80,6 @@ execute_process(COMMAND ${CLI} run ${WORKDIR}/tab/t.ini --csv-dir ${WORKDIR}/tab
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/tab/prof/t_N7.csv"
    OR EXISTS "${WORKDIR}/tab/prof/t_N5.csv"
-   OR NOT err MATCHES "prof holds 1 profile file of an earlier run of t ")
+   OR NOT err MATCHES "prof holds 1 profile file of an earlier run of t \\(t_N\\*\\.csv\\); ")
   message(FATAL_ERROR "table in the CSV directory: status ${rc}\n${err}")
 endif()
