@@ -10,6 +10,8 @@
 #include <string.h>
 
 void number_format(char *buf, size_t cap, double v) {
+  if (v == 0)
+    v = 0.0; /* -0 (a q of sign -1 times 0) written as 0 */
   snprintf(buf, cap, "%.15g", v);
   if (strtod(buf, NULL) != v)
     snprintf(buf, cap, "%.17g", v);

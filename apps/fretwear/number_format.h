@@ -7,7 +7,8 @@
 
 #include <stddef.h>
 
-/* The shorter of %.15g and %.17g that reads back as v (cap >= 32). */
+/* The shorter of %.15g and %.17g that reads back as v (cap >= 32); -0
+ * is written 0. */
 void number_format(char *buf, size_t cap, double v);
 
 /* A cycle count as the CLI's messages write it: "1e6" for 1000000, "200",

@@ -295,6 +295,11 @@ add_test(NAME cli.outputs
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_report.ini
           -DWORKDIR=${WORK}/outputs -DVERSION=${PROJECT_VERSION}
           -P ${DIR}/check_outputs.cmake)
+add_test(NAME cli.no_minus_zero
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
+          -DWORKDIR=${WORK}/no_minus_zero -P ${DIR}/check_no_minus_zero.cmake)
+set_tests_properties(cli.no_minus_zero PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 add_test(NAME cli.nothing_lost
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
           -DREFUSED=${DIR}/refused/edge_element.ini
