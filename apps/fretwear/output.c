@@ -183,8 +183,9 @@ void out_remove_made_dirs(void) {
     rmdir(made[i - 1]); /* fails, and keeps it, if anything is in it */
 }
 
-/* mkdir of dir, recorded if it made it (the first one recorded also has
- * the record removed at exit); 0, or -1 with errno. */
+/* mkdir of dir, recorded if it made it (with the first one recorded,
+ * out_remove_made_dirs is registered to run at exit); 0, or -1 with
+ * errno. */
 static int make_dir(const char *dir) {
   if (mkdir(dir, 0777) != 0)
     return errno == EEXIST ? 0 : -1;
