@@ -371,7 +371,7 @@ static double element_at(fw_case *c, double x) {
 
 /* Read everything and run the case to N; 0, or the exit status. */
 static int prepare(const cycle_options *o, cycle_run *r) {
-  char err[CLI_ERR_LEN] = "";
+  char err[2 * CLI_ERR_LEN] = ""; /* room for every missing key */
   int st;
   memset(r, 0, sizeof *r);
   if (case_file_read(o->path, &r->cf, err, sizeof err) != 0 ||
@@ -403,6 +403,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  interrupt_who(o->path);
   if (run_choose_nodes(&r->cf, isfinite(o->N) ? o->N : 0, err, sizeof err)) {
     fprintf(stderr, "fretwear: %s: %s\n", o->path, err);
     cycle_run_free(r);
@@ -544,9 +545,9 @@ int cmd_stress(int argc, char **argv) {
         }
     rc = commit(&r.out);
     if (rc == 0 && strcmp(o.out, "-") != 0)
-      fprintf(stderr, "fretwear: %s: written: %s (%zu rows: %zu points x 2 "
-              "branches x %zu instants)\n", o.path, o.out, r.n * 2 * M, r.n,
-              M);
+      fprintf(stderr, "fretwear: %s: written: %s (%zu rows: %zu point%s x "
+              "2 branches x %zu instant%s)\n", o.path, o.out, r.n * 2 * M,
+              r.n, r.n == 1 ? "" : "s", M, M == 1 ? "" : "s");
   }
   free(out);
   cycle_run_free(&r);

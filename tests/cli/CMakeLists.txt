@@ -60,6 +60,7 @@ cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
 cli_refused(missing_several "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also mu is missing (SI cases need the friction coefficient): add to [case] mu = 0.5; also Kw is missing (wear coefficient): add to [case] Kw = 5.5e-13 (fretwear run --help lists every key)")
+cli_refused(missing_and_report "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also [solver] report is missing: add for example report = 1e3, 1e4, 1e5, 1e6 (fretwear run --help lists every key)")
 cli_refused(typo_key "line 6: unknown key 'Kw_barr' in [case]")
 cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
@@ -108,6 +109,10 @@ cli_expect(usage.two_files 2 "run|${DIR}/small_g0.ini|${DIR}/small_g05.ini"
 cli_expect(usage.table_none 2 "table" STDERR "table needs case files")
 
 cli_expect(version 0 "--version" STDOUT "fretwear ${PROJECT_VERSION} (library ")
+add_test(NAME cli.citation
+  COMMAND ${CMAKE_COMMAND} -DCFF=${PROJECT_SOURCE_DIR}/CITATION.cff
+          -DVERSION=${PROJECT_VERSION} -P ${DIR}/check_citation.cmake)
+set_tests_properties(cli.citation PROPERTIES LABELS cli)
 cli_expect(help 0 "--help" STDOUT "usage: fretwear run|OPENBLAS_NUM_THREADS")
 # p_max is said to be mesh-dependent where it is given.
 cli_expect(p_max_note 0 "run|${DIR}/small_nomu.ini|--json|-"
@@ -290,6 +295,11 @@ add_test(NAME cli.outputs
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_report.ini
           -DWORKDIR=${WORK}/outputs -DVERSION=${PROJECT_VERSION}
           -P ${DIR}/check_outputs.cmake)
+add_test(NAME cli.no_minus_zero
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_si.ini
+          -DWORKDIR=${WORK}/no_minus_zero -P ${DIR}/check_no_minus_zero.cmake)
+set_tests_properties(cli.no_minus_zero PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 add_test(NAME cli.nothing_lost
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DGOOD=${DIR}/small_g0.ini
           -DREFUSED=${DIR}/refused/edge_element.ini
@@ -844,6 +854,9 @@ set_tests_properties(cli.strict.nothing_written PROPERTIES LABELS cli
 cli_expect(written.stress 0
   "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/written/s.csv|--instants|2"
   STDERR "small_si.ini: written: ${WORK}/written/s.csv (12 rows: 3 points x 2 branches x 2 instants)")
+cli_expect(written.stress_one 0
+  "stress|${DIR}/small_si.ini|--N|0|--points|${DIR}/one_point_si.csv|--out|${WORK}/written/s1.csv|--instants|2"
+  STDERR "small_si.ini: written: ${WORK}/written/s1.csv (4 rows: 1 point x 2 branches x 2 instants)")
 cli_expect(written.fatigue 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/written/f.csv|--instants|2"
   STDERR "small_fatigue.ini: written: ${WORK}/written/f.csv (4 rows, one a point)")
