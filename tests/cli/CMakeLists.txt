@@ -229,12 +229,15 @@ cli_expect(output.proc 1 "run|${DIR}/small_g0.ini|--json|/proc/x.json"
   STDERR "/proc/x.json: the file cannot be written: the directory /proc takes no new files (a system directory such as /proc or /sys) (nothing was run)"
   NOT_STDERR "No such file")
 # /sys as /proc, also to root (whom its permissions refuse), and a
-# directory to be made in either.
-cli_expect(output.sys 1 "run|${DIR}/small_g0.ini|--json|/sys/x.json"
-  STDERR "/sys/x.json: the file cannot be written: the directory /sys takes no new files (a system directory such as /proc or /sys) (nothing was run)"
-  NOT_STDERR "permission")
-cli_expect(output.sys_dir 1 "run|${DIR}/small_g0.ini|--csv-dir|/sys/prof"
-  STDERR "/sys/prof: cannot make the directory: a system directory such as /proc or /sys takes no new files (nothing was run)")
+# directory to be made in either; where sysfs is mounted (a container may
+# have a plain, writable /sys).
+if(EXISTS /sys/kernel)
+  cli_expect(output.sys 1 "run|${DIR}/small_g0.ini|--json|/sys/x.json"
+    STDERR "/sys/x.json: the file cannot be written: the directory /sys takes no new files (a system directory such as /proc or /sys) (nothing was run)"
+    NOT_STDERR "permission")
+  cli_expect(output.sys_dir 1 "run|${DIR}/small_g0.ini|--csv-dir|/sys/prof"
+    STDERR "/sys/prof: cannot make the directory: a system directory such as /proc or /sys takes no new files (nothing was run)")
+endif()
 cli_expect(output.proc_parent 1 "run|${DIR}/small_g0.ini|--json|/proc/x/y.json"
   STDERR "/proc/x/y.json: cannot make the directory /proc/x: a system directory such as /proc or /sys takes no new files (nothing was run)")
 cli_expect(usage.fatigue_option_nearest 2 "fatigue|x.ini|--pionts|p.csv"
