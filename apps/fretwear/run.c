@@ -114,12 +114,13 @@ static void progress_show(runner *r, double N) {
     a = NAN; /* only for the line */
   if (isfinite(r->of))
     snprintf(of, sizeof of, " of %.*g", r->of < 1e9 ? 9 : 3, r->of);
-  n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.0f s",
+  /* one a line with --progress: the line and its newline in one write,
+   * so that a signal's message never lands between them */
+  n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.0f s%s",
               forced ? "" : "\r", r->cf->name, N < 1e9 ? 9 : 3, N, of, a,
-              r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0);
-  if (forced) {
-    fputc('\n', stderr);
-  } else {
+              r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0,
+              forced ? "\n" : "");
+  if (!forced) {
     if (n < r->progress_width) /* wipe the rest of a longer line */
       fprintf(stderr, "%*s", r->progress_width - n, "");
     if (n > r->progress_width)
