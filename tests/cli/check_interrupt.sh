@@ -9,6 +9,7 @@
 # (profiles to N = inf, a JSON, a history): the interrupted run must leave
 # them all as they were and none of its own, and say so.
 set -u
+. "$(dirname "$0")/wait_for.sh"
 cli=$1 case=$2 work=$3 sig=$4 want=$5 earlier=${6:-}
 name=$(basename "$case" .ini)
 rm -rf "$work" && mkdir -p "$work/prof" && cd "$work" || exit 1
@@ -24,10 +25,7 @@ fi
 "$cli" run "$case" --json s.json --history h.csv --csv-dir prof --progress \
   2>err.txt &
 pid=$!
-while ! grep -q "N = 316 of" err.txt 2>/dev/null; do
-  kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
-  sleep 0.1
-done
+wait_for "N = 316 of"
 kill -"$sig" "$pid"
 wait "$pid"
 rc=$?

@@ -5,14 +5,12 @@
 # interrupted (not that the search failed), write nothing and leave no
 # temporary file.
 set -u
+. "$(dirname "$0")/wait_for.sh"
 cli=$1 case=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 "$cli" run "$case" --json s.json --history h.csv --csv-dir prof 2>err.txt &
 pid=$!
-while ! grep -q "nodes = auto: choosing n" err.txt 2>/dev/null; do
-  kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
-  sleep 0.1
-done
+wait_for "nodes = auto: choosing n"
 kill -INT "$pid"
 wait "$pid"
 rc=$?

@@ -7,6 +7,7 @@
 # after how many points it was interrupted and that nothing was written,
 # and leave neither the output nor its temporary file.
 set -u
+. "$(dirname "$0")/wait_for.sh"
 cli=$1 case=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 awk 'BEGIN { print "x,z"; for (i = 0; i < 20000; i++)
@@ -14,10 +15,7 @@ awk 'BEGIN { print "x,z"; for (i = 0; i < 20000; i++)
 "$cli" fatigue "$case" --N 300 --points points.csv --out f.csv --progress \
   2>err.txt &
 pid=$!
-while ! grep -q "N = 300 of 300" err.txt 2>/dev/null; do
-  kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
-  sleep 0.1
-done
+wait_for "N = 300 of 300"
 kill -INT "$pid"
 wait "$pid"
 rc=$?

@@ -9,6 +9,7 @@
 # and no temporary file or directory. Then the same into outputs in a
 # new directory: the directories the run made are removed.
 set -u
+. "$(dirname "$0")/wait_for.sh"
 cli=$1 case=$2 work=$3
 name=$(basename "$case" .ini)
 rm -rf "$work" && mkdir -p "$work/prof" && cd "$work" || exit 1
@@ -17,12 +18,6 @@ for f in N0 N100 inf; do
 done
 echo '{"case": "earlier"}' > s.json
 echo "earlier" > h.csv
-wait_for() {
-  while ! grep -q "$1" err.txt 2>/dev/null; do
-    kill -0 "$pid" 2>/dev/null || { echo "the run ended before the signal"; cat err.txt; exit 1; }
-    sleep 0.1
-  done
-}
 # run_twice JSON HISTORY CSV_DIR: the run, stopped by two Ctrl-C; its
 # status in rc
 run_twice() {
