@@ -475,6 +475,36 @@ static double load_ratio(int branch, long j, long M) {
   return branch == FW_BRANCH_UNLOAD ? r : -r;
 }
 
+/* A third body of finite shear modulus: the library cannot follow the
+ * load cycle (its message speaks of the superposition). Said for the
+ * user: what kt is, in the case's keys and units, and what to give. */
+static void third_body_refusal(const case_file *cf, char *msg, size_t cap) {
+  int si = cf->units == FW_UNITS_SI;
+  double kt = NAN, gamma = NAN;
+  fw_params_get(cf->prm, si ? FW_KT : FW_KT_BAR, &kt);
+  fw_params_get(cf->prm, FW_GAMMA, &gamma);
+  snprintf(msg, cap,
+           "line %d: %s = %g%s with gamma = %g (line %d): stress and fatigue "
+           "cannot be computed with a third body that yields in shear. %s "
+           "is the debris layer's %s, and under the shear q the layer "
+           "(gamma w thick) shears, which moves the stick-slip boundary "
+           "during the load cycle in a way the load-cycle solution does not "
+           "follow. Give instead %s",
+           case_file_key_line(cf, "case", si ? "kt" : "kt_bar"),
+           si ? "kt" : "kt_bar", kt, si ? " Pa" : "", gamma,
+           case_file_key_line(cf, "case", "gamma"), si ? "kt" : "kt_bar",
+           si ? "shear modulus (Pa)" : "shear compliance, pi E*/(2 k_t)",
+           si ? "gamma = 0 (at --N inf the same state: the limit does not "
+                "depend on gamma, kappa or kt), or, for a layer rigid in "
+                "shear, the case in dimensionless keys with kt_bar = 0 (an "
+                "SI case cannot say rigid: kt must be a number > 0 Pa; "
+                "fretwear run CASE.ini --json - prints the case's P_bar, "
+                "Q_bar, Kw_bar, d_bar and kappa_bar under \"derived\")"
+              : "kt_bar = 0 (a layer rigid in shear) or gamma = 0 (at --N "
+                "inf the same state: the limit does not depend on gamma, "
+                "kappa_bar or kt_bar)");
+}
+
 /* The library refused the fatigue or stress request: its message, at the
  * line of the key it is about ([fatigue] nu, ...); first > 0: it was
  * about the block of points from index first (0-based) of --points. */
@@ -482,26 +512,15 @@ static void cycle_refused(const cycle_options *o, const cycle_run *r,
                           size_t first) {
   char msg[2 * CLI_ERR_LEN];
   snprintf(msg, sizeof msg, "%s", fw_case_errmsg(r->c));
-  if (first > 0) {
-    size_t n = strlen(msg);
-    snprintf(msg + n, sizeof msg - n, " (the point numbers counted from "
-             "point %zu of --points, the first of its block)", first);
-  }
-  case_file_locate(&r->cf, msg, sizeof msg);
   if (strstr(msg, "breaks the superposition") != NULL) {
-    size_t n = strlen(msg);
-    snprintf(msg + n, sizeof msg - n, "%s",
-             r->cf.units == FW_UNITS_SI
-                 ? "; what can be computed: the case with gamma = 0 (at --N "
-                   "inf the same state: the asymptote does not depend on "
-                   "gamma, kappa or kt), or the case in dimensionless keys "
-                   "with kt_bar = 0, a layer rigid in shear (SI cases need "
-                   "kt > 0; fretwear run CASE.ini --json - gives its P_bar, "
-                   "Q_bar, Kw_bar, d_bar and kappa_bar under \"derived\")"
-                 : "; what can be computed: kt_bar = 0 (a layer rigid in "
-                   "shear), or gamma = 0 (at --N inf the same state: the "
-                   "asymptote does not depend on gamma, kappa_bar or "
-                   "kt_bar)");
+    third_body_refusal(&r->cf, msg, sizeof msg);
+  } else {
+    if (first > 0) {
+      size_t n = strlen(msg);
+      snprintf(msg + n, sizeof msg - n, " (the point numbers counted from "
+               "point %zu of --points, the first of its block)", first);
+    }
+    case_file_locate(&r->cf, msg, sizeof msg);
   }
   fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
 }

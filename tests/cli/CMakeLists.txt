@@ -464,7 +464,7 @@ cli_expect(stress.table_hint 1
 # only as the way out: a dimensionless case with kt_bar = 0).
 cli_expect(fatigue.third_body_si 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "tangential third-body stiffness (kt = 3.18e+11 Pa) is not computed" NOT_STDERR "stiffness (kt_bar")
+  STDERR "line 14: kt = 3.18e+11 Pa with gamma = 0.5 (line 12): stress and fatigue cannot be computed with a third body that yields in shear. kt is the debris layer's shear modulus (Pa)" NOT_STDERR "superposition|kt_bar is")
 
 # Every message about a key of the file names its line: the checks across
 # keys (Q_star against mu P), the mesh's (nodes), those of [fatigue]; a
@@ -698,7 +698,11 @@ cli_expect(fatigue.instants_bad 2
 # The third-body refusal names what can be computed, and that works.
 cli_expect(fatigue.third_body_way_out 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "breaks the superposition; what can be computed: the case with gamma = 0 (at --N inf the same state|with kt_bar = 0, a layer rigid in shear")
+  STDERR "Give instead gamma = 0 (at --N inf the same state|the case in dimensionless keys with kt_bar = 0 (an SI case cannot say rigid: kt must be a number > 0 Pa")
+# The same in a dimensionless case's keys: kt_bar, a compliance.
+cli_expect(fatigue.third_body_dimensionless 1
+  "fatigue|${DIR}/small_g05_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 11: kt_bar = 0.57 with gamma = 0.5 (line 9): stress and fatigue cannot be computed|kt_bar is the debris layer's shear compliance, pi E*/(2 k_t)|Give instead kt_bar = 0 (a layer rigid in shear) or gamma = 0" NOT_STDERR "superposition")
 cli_cycle(stress.rigid_layer 16 ${STRESS_HEADER}
   "stress|${DIR}/small_g05_rigid.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.rigid_layer.csv|--instants|2")
 # Help: [fatigue] keys in run --help, --progress and --instants in the usage.
