@@ -1011,7 +1011,7 @@ static int build_profile(parser *ps) {
     else
       snprintf(full, cap, "%.*s/%s", (int)(slash - ps->path), ps->path,
                ps->table);
-    if (profile_file_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
+    if (profile_file_read(full, ps->col_x, ps->col_f, 0, &ps->px, &ps->pf,
                           &ps->plines, ps->err, ps->errlen) != 0)
       return -1;
     if (ps->px.n == 0) {

@@ -178,10 +178,10 @@ static void readable(const char *text, char *out, size_t cap) {
   out[n] = '\0';
 }
 
-/* The numbers of columns col_x, col_f (from 1) of one point line; 0, or -1
- * with the reason in err. */
-static int point_of(const char *line, int col_x, int col_f, double *vx,
-                    double *vf, char *err, size_t errlen) {
+/* The numbers of columns col_x, col_f (from 1) of one point line (of at
+ * most max_cols columns, if > 0); 0, or -1 with the reason in err. */
+static int point_of(const char *line, int col_x, int col_f, int max_cols,
+                    double *vx, double *vf, char *err, size_t errlen) {
   const char *start[64];
   size_t len[64], n = split_fields(line, start, len, 64);
   int need = col_x > col_f ? col_x : col_f, j;
@@ -192,6 +192,21 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
     snprintf(err, errlen, "%zu column%s, column %d is needed (columns are "
              "separated by commas, semicolons, tabs or blanks)", n, n == 1 ? "" : "s",
              need);
+    return -1;
+  }
+  /* empty cells at the end of the line (a spreadsheet's "0,0,") are no
+   * columns */
+  while (n > 0 && strspn(start[n - 1], " \t") >= len[n - 1])
+    n--;
+  if (max_cols > 0 && n > (size_t)max_cols) {
+    char cut[64], whole[160];
+    size_t end = strcspn(line, "\r\n");
+    snprintf(cut, sizeof cut, "%.*s", (int)(end < 60 ? end : 60), line);
+    readable(cut, whole, sizeof whole);
+    snprintf(err, errlen, "%zu columns in the line '%.100s%s', where a "
+             "point has %d (the columns of the header): remove the others, "
+             "which would not be read, or make the line a comment (# at its "
+             "start)", n, whole, end > 60 ? "..." : "", max_cols);
     return -1;
   }
   for (j = 0; j < 2; j++) {
@@ -228,9 +243,9 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
   return 0;
 }
 
-int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
-                      number_list *f, number_list *lines, char *err,
-                      size_t errlen) {
+int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
+                      number_list *x, number_list *f, number_list *lines,
+                      char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[CSV_LINE], why[512];
   int lineno = 0, rc = 0;
@@ -261,7 +276,7 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
       p++;
     if (*p == '\0' || *p == '#' || (x->n == 0 && !starts_numeric(p)))
       continue; /* blank, comment or header */
-    if (point_of(p, col_x, col_f, &vx, &vf, why, sizeof why) != 0) {
+    if (point_of(p, col_x, col_f, max_cols, &vx, &vf, why, sizeof why) != 0) {
       snprintf(err, errlen, "%s, line %d: %s", path, lineno, why);
       rc = -1;
     } else if (push(x, vx) != 0 || push(f, vf) != 0 ||

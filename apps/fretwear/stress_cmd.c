@@ -159,7 +159,7 @@ static int read_points(const char *path, double **x, double **z, size_t *n,
   number_list px = {0}, pz = {0}, lines = {0};
   *x = *z = NULL;
   if (check_header(path, err, errlen) != 0 ||
-      profile_file_read(path, 1, 2, &px, &pz, &lines, err, errlen) != 0)
+      profile_file_read(path, 1, 2, 2, &px, &pz, &lines, err, errlen) != 0)
     goto fail;
   if (px.n == 0) {
     snprintf(err, errlen, "%s: no points after the header x,z", path);

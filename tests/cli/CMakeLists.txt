@@ -391,6 +391,17 @@ cli_expect(fatigue.near_cstar 0
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
+# A point line of more columns than the header's x,z is refused, by its
+# line (a third column would not be read); empty cells at the end of a
+# line (a spreadsheet's "0,0,") are no columns.
+foreach(cmd stress fatigue)
+  cli_expect(${cmd}.extra_column 1
+    "${cmd}|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/extra_column_points.csv|--out|${WORK}/x.csv"
+    STDERR "extra_column_points.csv, line 4: 3 columns in the line '0.001,0.0005,3.1e8', where a point has 2 (the columns of the header): remove the others")
+endforeach()
+cli_expect(fatigue.trailing_comma 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/trailing_comma_points.csv|--out|-"
+  STDOUT "\n0.001,0.0005,")
 cli_cycle(stress.blanks 16 ${STRESS_HEADER}
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points_blanks.csv|--out|${WORK}/stress.blanks.csv|--instants|2"
   CENTER)
