@@ -335,19 +335,21 @@ int plausibility_warn_contact(const char *path, const case_file *cf,
   return n_warned;
 }
 
-/* The points of points within h of (+-c*, 0), named (at most
- * SINGULAR_SHOWN of them) in one warning. */
+/* The points of points within the band (band_in inside, band_out
+ * outside) of (+-c*, 0), named (at most SINGULAR_SHOWN of them) in one
+ * warning. */
 static void warn_singular(const char *path, const case_file *cf,
-                          double c_star, double h, const char *points,
-                          size_t n, const double *x, const double *z,
-                          FILE *fp) {
-  char what[CLI_ERR_LEN], list[CLI_ERR_LEN / 2] = "";
+                          double c_star, double band_in, double band_out,
+                          const char *points, size_t n, const double *x,
+                          const double *z, FILE *fp) {
+  char what[2 * CLI_ERR_LEN], list[CLI_ERR_LEN / 2] = "";
   const char *unit = cf->units == FW_UNITS_SI ? " m" : " R";
   size_t near = 0, used = 0, i;
-  if (!(h > 0) || !(c_star > 0))
+  if (!(band_in > 0) || !(band_out > 0) || !(c_star > 0))
     return;
   for (i = 0; i < n; i++) {
-    if (!(hypot(fabs(x[i]) - c_star, z[i]) <= h))
+    double dx = fabs(x[i]) - c_star;
+    if (!(hypot(dx, z[i]) <= (dx < 0 ? band_in : band_out)))
       continue;
     if (++near <= SINGULAR_SHOWN && used < sizeof list)
       used += (size_t)snprintf(list + used, sizeof list - used,
@@ -357,20 +359,21 @@ static void warn_singular(const char *path, const case_file *cf,
   }
   if (near == 0)
     return;
-  snprintf(what, sizeof what, "%s: %s%s %s within an element (%.3g%s) of "
-           "the stick-slip boundary x = +-c* = +-%.6g%s at the surface, "
-           "where the stresses are singular: the values there grow as the "
-           "mesh is refined (more nodes) and are no limit; read them an "
-           "element or more away, or use the point and line methods "
-           "([fatigue] L)", points, list,
-           near > SINGULAR_SHOWN ? ", ..." : "",
+  snprintf(what, sizeof what, "%s: %s%s %s within %d mesh elements of the "
+           "stick-slip boundary x = +-c* = +-%.6g%s at the surface (%.3g%s "
+           "inside it, %.3g%s outside), where the stresses are singular and "
+           "the mesh does not resolve them: the values there change with "
+           "the mesh (more nodes) and are no limit; read them farther from "
+           "c*, or use the point and line methods ([fatigue] L)", points,
+           list, near > SINGULAR_SHOWN ? ", ..." : "",
            near == 1 ? "is" : near > SINGULAR_SHOWN ? "and more are" : "are",
-           h, unit, c_star, unit);
+           SINGULAR_ELEMENTS, c_star, unit, band_in, unit, band_out, unit);
   warn(fp, path, 0, what);
 }
 
 int plausibility_warn_fatigue(const char *path, const case_file *cf,
-                               double L, double a0, double c_star, double h,
+                               double L, double a0, double c_star,
+                               double band_in, double band_out,
                                const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp) {
@@ -401,7 +404,7 @@ int plausibility_warn_fatigue(const char *path, const case_file *cf,
              a0, unit, si ? " m" : " R");
     warn(fp, path, 0, what);
   }
-  warn_singular(path, cf, c_star, h, points, n, x, z, fp);
+  warn_singular(path, cf, c_star, band_in, band_out, points, n, x, z, fp);
   return n_warned;
 }
 

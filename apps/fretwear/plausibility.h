@@ -30,13 +30,24 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
 int plausibility_warn_contact(const char *path, const case_file *cf,
                                double a0, double c_star, FILE *fp);
 
+/* The mesh elements either side of the stick-slip boundary c* within
+ * which the stresses of fretwear stress and fatigue are not resolved:
+ * measured on the punch of examples/fatigue_punch_si.ini at N = 1e6
+ * (README, Fatigue), Findley beyond 3 elements of c* was within 2 % of
+ * its value on n = 800 at n = 100, 200 and 400, and up to 17 % off
+ * within them (more the nearer c*). */
+#define SINGULAR_ELEMENTS 3
+
 /* The warnings of fretwear stress and fatigue: [fatigue] L (NAN: not
  * given) above 5 a(0); every point of the file points (x, z, n of them)
  * farther than 10 a(0) from the contact; points nearer to (+-c*, 0) than
- * the mesh element h there (the stick-slip boundary, where the stresses
- * are singular and grow with the mesh). */
+ * the band the mesh does not resolve there, SINGULAR_ELEMENTS elements:
+ * band_in on the stick side (|x| < c*), band_out on the slip side (the
+ * stick-slip boundary, where the stresses are singular and grow with the
+ * mesh). */
 int plausibility_warn_fatigue(const char *path, const case_file *cf,
-                               double L, double a0, double c_star, double h,
+                               double L, double a0, double c_star,
+                               double band_in, double band_out,
                                const char *points,
                                size_t n, const double *x, const double *z,
                                FILE *fp);

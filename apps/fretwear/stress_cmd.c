@@ -353,20 +353,27 @@ static void cycle_run_free(cycle_run *r) {
   memset(r, 0, sizeof *r);
 }
 
-/* The length of the mesh element at x (on a node: the longer of its
- * two); 0 if the nodes cannot be had or x is outside them. */
-static double element_at(fw_case *c, double x) {
-  size_t n = 0, i;
-  double *nodes, h = 0.0;
+/* The distances from c* to the SINGULAR_ELEMENTS-th node below it
+ * (*in) and above it (*out): the band the mesh does not resolve; 0 if
+ * the nodes cannot be had or there are too few. */
+static void singular_band(fw_case *c, double c_star, double *in,
+                          double *out) {
+  size_t n = 0, i, below = 0;
+  double *nodes;
+  *in = *out = 0.0;
   if (fw_get_nodes(c, 0, NULL, &n) != FW_OK || n < 2 ||
       (nodes = malloc(n * sizeof *nodes)) == NULL)
-    return 0.0;
-  if (fw_get_nodes(c, n, nodes, &n) == FW_OK)
-    for (i = 0; i + 1 < n; i++)
-      if (nodes[i] <= x && x <= nodes[i + 1])
-        h = fmax(h, nodes[i + 1] - nodes[i]);
+    return;
+  if (fw_get_nodes(c, n, nodes, &n) == FW_OK) {
+    while (below < n && nodes[below] < c_star)
+      below++; /* nodes[below] is the first node at or above c* */
+    i = below + SINGULAR_ELEMENTS - (below < n && nodes[below] > c_star);
+    if (below >= SINGULAR_ELEMENTS && i < n) {
+      *in = c_star - nodes[below - SINGULAR_ELEMENTS];
+      *out = nodes[i] - c_star;
+    }
+  }
   free(nodes);
-  return h;
 }
 
 /* Read everything and run the case to N; 0, or the exit status. */
@@ -420,13 +427,14 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
-  double a0 = NAN, c_star = NAN;
+  double a0 = NAN, c_star = NAN, band_in, band_out;
   if (fw_get_scalar(r->c, FW_SCALAR_A0, &a0) == FW_OK &&
       fw_get_scalar(r->c, FW_SCALAR_C_STAR, &c_star) == FW_OK) {
+    singular_band(r->c, c_star, &band_in, &band_out);
     warned = plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr) +
              plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, c_star,
-                                       element_at(r->c, c_star), o->points,
-                                       r->n, r->x, r->z, stderr);
+                                       band_in, band_out, o->points, r->n,
+                                       r->x, r->z, stderr);
   }
   if (o->strict && warned > 0) {
     plausibility_refusal(warned, 0, err, sizeof err);

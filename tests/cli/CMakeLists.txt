@@ -382,11 +382,19 @@ set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
   STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
-# Points on or within an element of +-c* (where the stresses are
-# singular): warned of, the CSV's columns unchanged.
+# Points within 3 mesh elements of +-c* (where the stresses are singular
+# and the mesh does not resolve them): warned of, the CSV's columns
+# unchanged.
+# The band is 3 elements either side, not the one element at c*: points
+# 2e-5 R outside and 5e-5 R inside c* are warned of (the element at c* is
+# 1.3e-5 R), points 2e-4 R and 1.5e-4 R away are not.
+cli_expect(fatigue.near_cstar_band 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|100|--points|${DIR}/cstar_band_points.csv|--out|-"
+  STDERR "cstar_band_points.csv: point 1 (x = 0.00400947 R, z = 0 R), point 2 (x = -0.00393947 R, z = 0 R) are within 3 mesh elements"
+  NOT_STDERR "point 3|point 4")
 cli_expect(fatigue.near_cstar 0
   "fatigue|${DIR}/small_fatigue.ini|--N|100|--points|${DIR}/cstar_points.csv|--out|-"
-  STDERR "warning: ${DIR}/cstar_points.csv: point 1 (x = 0.0039895 R, z = 0 R), point 2 (x = -0.00399 R, z = 1e-05 R) are within an element (1.27e-05 R) of the stick-slip boundary x = +-c* = +-0.00398947 R at the surface, where the stresses are singular: the values there grow as the mesh is refined (more nodes) and are no limit; read them an element or more away, or use the point and line methods ([fatigue] L)\n"
+  STDERR "warning: ${DIR}/cstar_points.csv: point 1 (x = 0.0039895 R, z = 0 R), point 2 (x = -0.00399 R, z = 1e-05 R) are within 3 mesh elements of the stick-slip boundary x = +-c* = +-0.00398947 R at the surface (7.59e-05 R inside it, 0.00011 R outside), where the stresses are singular and the mesh does not resolve them: the values there change with the mesh (more nodes) and are no limit; read them farther from c*, or use the point and line methods ([fatigue] L)\n"
   STDOUT "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg,ruiz,swt_point,findley_point,fatemi_socie_point,swt_line,findley_line,fatemi_socie_line\n")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
