@@ -44,24 +44,28 @@ static int file_kind(const char *path, char *err, size_t errlen) {
   return kind;
 }
 
-/* Share of the pressures below the top of the pressure axis. */
+/* Share of the pressures (and of the shear tractions) below the top of
+ * the pressure (and shear) axis. */
 #define P_QUANTILE 0.99
-/* The top of the pressure axis over that quantile. */
+/* The top of those axes over that quantile. */
 #define P_HEADROOM 1.2
 
 /* The axis labels' units: [0] SI, [1] dimensionless, [2] not known; and
- * the factors from the CSV's units to the axes' (SI: x and a in mm, p in
- * MPa, w in um, W in um^2 = um^3 per um of contact length). */
+ * the factors from the CSV's units to the axes' (SI: x and a in mm, p and
+ * q in MPa, s and w in um, W in um^2 = um^3 per um of contact length;
+ * dimensionless: the scaling (6.1) of the profile CSV). */
 typedef struct {
-  const char *x, *p, *w, *a, *W;
-  double sx, sp, sw, sa, sW;
+  const char *x, *p, *q, *s, *w, *a, *W;
+  double sx, sp, sq, ss, sw, sa, sW;
 } axis_units;
 
 static const axis_units UNITS[3] = {
-    {"mm", "MPa", "um", "mm", "um^2", 1e3, 1e-6, 1e6, 1e3, 1e12},
-    {"x/R", "p/(pi E*/2)", "w/R", "a/R", "W/R^2", 1, 1, 1, 1, 1},
+    {"mm", "MPa", "MPa", "um", "um", "mm", "um^2", 1e3, 1e-6, 1e-6, 1e6,
+     1e6, 1e3, 1e12},
+    {"x/R", "p/(pi E*/2)", "q/(pi mu E*/2)", "s/(mu R)", "w/R", "a/R",
+     "W/R^2", 1, 1, 1, 1, 1, 1, 1},
     {"case units", "case units", "case units", "case units", "case units",
-     1, 1, 1, 1, 1},
+     "case units", "case units", 1, 1, 1, 1, 1, 1, 1},
 };
 
 static const axis_units *units_of(int units) {
@@ -75,10 +79,10 @@ static int by_value(const void *a, const void *b) {
   return (u > v) - (u < v);
 }
 
-/* The quantile q of the pressures p > 0 (column 2) of the profile files;
- * 0 if there are none, NAN if out of memory. */
-static double pressure_quantile(const char *const *files, const int *kind,
-                                size_t n, double q) {
+/* The quantile q of the values > 0 of column col (from 1: 2 is p, 3 is
+ * q) of the profile files; 0 if there are none, NAN if out of memory. */
+static double column_quantile(const char *const *files, const int *kind,
+                              size_t n, int col, double q) {
   double *p = NULL, v, res;
   size_t np = 0, cap = 0, i;
   for (i = 0; i < n; i++) {
@@ -87,8 +91,12 @@ static double pressure_quantile(const char *const *files, const int *kind,
     if (fp == NULL)
       continue;
     while (fgets(line, sizeof line, fp) != NULL) {
-      const char *comma = strchr(line, ',');
-      if (comma == NULL || sscanf(comma + 1, "%lf", &v) != 1 || !(v > 0))
+      const char *cell = line;
+      int k;
+      for (k = 1; k < col && cell != NULL; k++)
+        if ((cell = strchr(cell, ',')) != NULL)
+          cell++;
+      if (cell == NULL || sscanf(cell, "%lf", &v) != 1 || !(v > 0))
         continue;
       if (np == cap) {
         double *np_ = realloc(p, (cap = cap ? 2 * cap : 1024) * sizeof *p);
@@ -439,32 +447,82 @@ static int is_N0(const char *file) {
          strcmp(n_text, "0") == 0;
 }
 
-/* One curve of column col of profile file i, in its colour; the N = 0
+/* A panel of the profile plot: column col of the profile CSV, its axis
+ * label, unit and factor, the top of its axis (0: autoscaled). */
+typedef struct {
+  int col;
+  const char *label, *unit;
+  double scale, top;
+} profile_panel;
+
+/* One curve of panel pn of profile file i, in its colour; the N = 0
  * curve dashed. */
 static void profile_curve(FILE *gp, const char *const *files,
-                          const int *kind, size_t n, size_t i, int col,
-                          size_t colour, const axis_units *u) {
+                          const int *kind, size_t n, size_t i,
+                          const profile_panel *pn, size_t colour,
+                          const axis_units *u) {
   quoted(gp, files[i]);
   fprintf(gp, " skip 1 using ($1*%g):($%d*%g) with lines lw 2%s lc rgb "
-          "'%s' title ", u->sx, col, col == 2 ? u->sp : u->sw,
+          "'%s' title ", u->sx, pn->col, pn->scale,
           is_N0(files[i]) ? " dt 2" : "", COLOURS[colour % N_COLOURS]);
   profile_title(gp, files, kind, n, i);
 }
 
+/* The plot of one panel: every profile file, the N = 0 one last (on top
+ * of the later ones). */
+static void profile_panel_plot(FILE *gp, const char *const *files,
+                               const int *kind, size_t n,
+                               const profile_panel *pn, const axis_units *u) {
+  size_t i, line, n0 = n, n0_colour = 0;
+  int first = 1;
+  /* the label says the axis cuts the peaks only if some value is above
+   * its top */
+  int cut = pn->top > 0 &&
+            column_quantile(files, kind, n, pn->col, 1.0) > pn->top;
+  if (pn->top > 0)
+    fprintf(gp, "set yrange [0:%.17g]\n", pn->top * pn->scale);
+  else
+    fputs("set autoscale y\n", gp);
+  fprintf(gp, "set ylabel '%s [%s]%s'\nplot ", pn->label, pn->unit,
+          cut ? ", peaks above cut off" : "");
+  for (i = 0, line = 0; i < n; i++) {
+    if (kind[i] != FILE_PROFILE)
+      continue;
+    if (is_N0(files[i]) && n0 == n) { /* drawn last, on top */
+      n0 = i;
+      n0_colour = line++;
+      continue;
+    }
+    if (!first)
+      fputs(", ", gp);
+    first = 0;
+    profile_curve(gp, files, kind, n, i, pn, line++, u);
+  }
+  if (n0 < n) {
+    if (!first)
+      fputs(", ", gp);
+    profile_curve(gp, files, kind, n, n0, pn, n0_colour, u);
+  }
+  fputc('\n', gp);
+}
+
+/* p and q above, s and w below; the key (one entry per N) under the lower
+ * two. */
 static void profile_script(FILE *gp, const char *png,
                            const char *const *files, const int *kind,
                            size_t n, const axis_units *u, double p_top,
-                           const plot_options *opt) {
-  size_t i, line, n0 = n, n0_colour = 0;
-  int col, first;
+                           double q_top, const plot_options *opt) {
+  const profile_panel panels[4] = {
+      {2, "p, contact pressure", u->p, u->sp, p_top},
+      {3, "q, shear traction at Q = Q*", u->q, u->sq, q_top},
+      {4, "s, slip amplitude", u->s, u->ss, 0.0},
+      {5, "w, wear depth", u->w, u->sw, 0.0},
+  };
   char cases[512];
-  /* the label says the axis cuts the peaks only if some pressure is above
-   * its top */
-  int cut = p_top > 0 && pressure_quantile(files, kind, n, 1.0) > p_top;
   profile_cases(files, kind, n, cases, sizeof cases);
-  fputs("set terminal pngcairo noenhanced size 1000,560\nset output ", gp);
+  fputs("set terminal pngcairo noenhanced size 1000,1000\nset output ", gp);
   quoted(gp, png);
-  fputs("\nset datafile separator ','\nset multiplot layout 1,2 title ", gp);
+  fputs("\nset datafile separator ','\nset multiplot layout 2,2 title ", gp);
   title_of(gp, cases, strlen(cases), "");
   fprintf(gp, "\nset xlabel 'x [%s]'\nset grid\n"
           "set key outside below horizontal maxcols 2 height 1.5\nset rmargin 8\nset tmargin 3\n"
@@ -484,36 +542,9 @@ static void profile_script(FILE *gp, const char *png,
   fprintf(gp, "set xrange [%.10g:%.10g]\n", x_lo, x_hi);
   if ((step = x_tic_step(x_hi - x_lo)) > 0)
     fprintf(gp, "set xtics %.10g\n", step);
-  for (col = 2; col <= 5; col += 3) {
-    if (col == 2 && p_top > 0)
-      fprintf(gp, "set yrange [0:%.17g]\n", p_top * u->sp);
-    else
-      fputs("set autoscale y\n", gp);
-    fprintf(gp, col == 2 ? "set ylabel 'p, contact pressure [%s]%s'\nplot "
-                         : "set ylabel 'w, wear depth [%s]%s'\nplot ",
-            col == 2 ? u->p : u->w,
-            col == 2 && cut ? ", peaks above cut off" : "");
-    first = 1;
-    for (i = 0, line = 0; i < n; i++) {
-      if (kind[i] != FILE_PROFILE)
-        continue;
-      if (is_N0(files[i]) && n0 == n) { /* drawn last, on top */
-        n0 = i;
-        n0_colour = line++;
-        continue;
-      }
-      if (!first)
-        fputs(", ", gp);
-      first = 0;
-      profile_curve(gp, files, kind, n, i, col, line++, u);
-    }
-    if (n0 < n) {
-      if (!first)
-        fputs(", ", gp);
-      profile_curve(gp, files, kind, n, n0, col, n0_colour, u);
-      n0 = n;
-    }
-    fputc('\n', gp);
+  for (size_t k = 0; k < 4; k++) {
+    fputs(k < 2 ? "set key off\n" : "set key on\n", gp);
+    profile_panel_plot(gp, files, kind, n, &panels[k], u);
   }
   fputs("unset multiplot\n", gp);
 }
@@ -523,7 +554,7 @@ static void profile_script(FILE *gp, const char *png,
 #define P_MAX_FAR 10.0
 static void warn_p_max(const plot_options *opt, const char *const *files,
                        const int *kind, size_t n) {
-  double p_top = pressure_quantile(files, kind, n, 1.0);
+  double p_top = column_quantile(files, kind, n, 2, 1.0);
   if (!(opt->p_max > P_MAX_FAR * p_top) || !(p_top > 0))
     return;
   fprintf(stderr, "fretwear: plot: warning: --p-max %g is %.3g times the "
@@ -559,10 +590,12 @@ static int run_gnuplot(const char *png, int is_history,
     history_script(gp, tmp, files[history], units_of(opt->units));
   } else {
     double top = opt->p_max > 0 ? opt->p_max
-                 : P_HEADROOM * pressure_quantile(files, kind, n, P_QUANTILE);
+                 : P_HEADROOM * column_quantile(files, kind, n, 2, P_QUANTILE);
+    double q_top = P_HEADROOM * column_quantile(files, kind, n, 3, P_QUANTILE);
     warn_p_max(opt, files, kind, n);
     profile_script(gp, tmp, files, kind, n, units_of(opt->units),
-                   isfinite(top) ? top : 0.0, opt);
+                   isfinite(top) ? top : 0.0, isfinite(q_top) ? q_top : 0.0,
+                   opt);
   }
   rc = pclose(gp);
   if (rc != 0) {

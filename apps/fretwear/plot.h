@@ -1,7 +1,7 @@
 /*
  * `fretwear plot FILE.csv... [--out PREFIX]`: PNG plots of the CSV outputs
  * with gnuplot: a(N) and (1-gamma)W(N) against N from a history CSV
- * (PREFIX-history.png), and p(x) and w(x) from profile CSVs
+ * (PREFIX-history.png), and p(x), q(x), s(x) and w(x) from profile CSVs
  * (PREFIX-profiles.png).
  */
 #ifndef FRETWEAR_CLI_PLOT_H

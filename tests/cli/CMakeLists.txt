@@ -754,6 +754,13 @@ cli_plot_script(plot_narrow_a "${DIR}/plot/history_narrow.csv|--units|si"
 cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|--units|si"
   SCRIPT "set xrange [-2.789051674:2.789051674]|set xlabel 'x [mm]'|set ylabel 'p, contact pressure [MPa]|set ylabel 'w, wear depth [um]|using ($1*1000):($2*1e-06) with lines lw 2 lc rgb '#D55E00' title 'N = 1e6', '|pad_N0.csv' skip 1 using ($1*1000):($2*1e-06) with lines lw 2 dt 2 lc rgb '#0072B2' title 'N = 0'\n|title 'fretwear ${PROJECT_VERSION}: pad'"
   NOT_SCRIPT "set xrange [-3.48")
+# The profile plot has the shear q and the slip s too: p and q above, s
+# and w below, each in its unit (SI: q in MPa, s in um; dimensionless: the
+# profile CSV's scaling), the shear axis cut as the pressure's.
+cli_plot_script(plot_q_s_si "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|--units|si"
+  SCRIPT "set multiplot layout 2,2|set ylabel 'q, shear traction at Q = Q* [MPa]|using ($1*1000):($3*1e-06) with lines|set ylabel 's, slip amplitude [um]'|using ($1*1000):($4*1e+06) with lines|set key off\nset yrange|set key on\nset autoscale y\nset ylabel 's, slip")
+cli_plot_script(plot_q_s_dimensionless "${DIR}/profile_small.csv|--units|dimensionless"
+  SCRIPT "set ylabel 'q, shear traction at Q = Q* [q/(pi mu E*/2)]|set ylabel 's, slip amplitude [s/(mu R)]'|using ($1*1):($3*1) with lines|using ($1*1):($4*1) with lines")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
 # Every N of a legend in one format: 1000 as 1e3, as 1e6.
