@@ -68,8 +68,10 @@ static const key_doc KEYS[] = {
      "dN_ratio N), > 0"},
     {"solver", "dN_max", KEY_BOTH, "cycles", "none", "growing: largest "
      "block, > 0"},
-    {"solver", "scheme", KEY_BOTH, "", "bdf2", "bdf2 (L-stable) or "
-     "trapezoid (the paper's rule, rings for long blocks)"},
+    {"solver", "scheme", KEY_BOTH, "", "bdf2", "time scheme of the "
+     "blocks: bdf2 (L-stable) or trapezoid (the paper's rule, rings for "
+     "long blocks; the default of the C, C++ and Fortran library, which "
+     "thus differs from the CLI's)"},
     {"profile", "table", KEY_BOTH, "", "", "a text file of points, one a "
      "line, columns separated by commas, tabs or blanks (relative to the "
      "case file)"},

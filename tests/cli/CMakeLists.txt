@@ -725,6 +725,10 @@ cli_expect(fatigue.third_body_dimensionless 1
 cli_cycle(stress.rigid_layer 16 ${STRESS_HEADER}
   "stress|${DIR}/small_g05_rigid.ini|--N|100|--points|${DIR}/cycle_points.csv|--out|${WORK}/stress.rigid_layer.csv|--instants|2")
 # Help: [fatigue] keys in run --help, --progress and --instants in the usage.
+# The CLI's default scheme (bdf2) is not the library's (trapezoid): said
+# where the key is listed.
+cli_expect(run_help_scheme 0 "run|--help"
+  STDOUT "trapezoid (the paper's rule, rings for long blocks; the default of the C, C++ and Fortran library, which thus differs from the CLI's) (default bdf2)")
 cli_expect(run_help_fatigue 0 "run|--help" STDOUT "[fatigue]|k_findley|sigma_y|critical distance")
 # A profile data file given as the case file.
 cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.csv"
