@@ -34,8 +34,8 @@ int plausibility_warn_contact(const char *path, const case_file *cf,
  * which the stresses of fretwear stress and fatigue are not resolved:
  * measured on the punch of examples/fatigue_punch_si.ini at N = 1e6
  * (README, Fatigue), Findley beyond 3 elements of c* was within 2 % of
- * its value on n = 800 at n = 100, 200 and 400, and up to 17 % off
- * within them (more the nearer c*). */
+ * its value on n = 800 at n = 100, 200 and 400, and 0.5 to 19 % off
+ * within them at 1 to 10 um (more the nearer c*). */
 #define SINGULAR_ELEMENTS 3
 
 /* The warnings of fretwear stress and fatigue: [fatigue] L (NAN: not
