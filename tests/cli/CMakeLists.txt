@@ -287,6 +287,14 @@ cli_refused(unit_in_value "line 11: Kw = '5.5e-13 1/Pa': not a number (write the
 cli_expect(history_stdout 0 "run|${DIR}/small_nomu.ini|--history|-"
   STDOUT "N,a,W,W_removed,p_max,wear_depth,scar_width,a_err,W_err,W_removed_err,p_max_err,err_kind,state|,time,report")
 
+# The README documents every command, every key and every column of the
+# CSV files (as the commands write them), each in backquotes.
+add_test(NAME cli.readme_documents
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DCASE=${DIR}/small_si_fatigue.ini -DPOINTS=${DIR}/cycle_points_si.csv
+          -DWORKDIR=${WORK}/readme_documents -P ${DIR}/check_readme.cmake)
+set_tests_properties(cli.readme_documents PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 foreach(units si dimensionless)
   add_test(NAME cli.init.${units}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DUNITS=${units}
