@@ -123,8 +123,8 @@ void run_outputs_failed(run_outputs *o, const char *path,
 }
 
 /* Before a run into a CSV directory that holds profiles of an earlier run
- * of the case: say that they go as one set when the run completes, on
- * stderr. */
+ * of the case: say that they go as one set when the run completes, and
+ * that a failed or interrupted run keeps none of its own, on stderr. */
 static void note_earlier_profiles(const char *path, const case_file *cf,
                                   const char *dir, size_t n, unsigned kinds) {
   static const struct {
@@ -144,7 +144,9 @@ static void note_earlier_profiles(const char *path, const case_file *cf,
     }
   fprintf(stderr, "); this run replaces them as one set when it completes; "
           "if it fails or is interrupted, they and the earlier JSON and "
-          "history are kept as they are\n");
+          "history are kept as they are, and none of this run's results "
+          "(to keep those too, give this run another --csv-dir, --json and "
+          "--history)\n");
 }
 
 /* Refuse a CSV directory whose profiles of the case's name came from
