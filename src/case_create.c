@@ -63,7 +63,7 @@ static int initial_contact(fw_case *c, char *msg) {
   fw_fields *tr = ig->trial;
   int st;
   d->edge = FW_EDGE_FRACTION * d->mesh.h_travel;
-  d->edge0 = fmin(d->edge, fmax(FW_EDGE0_FRACTION * d->mesh.h_a0, FW_EDGE0_MIN));
+  d->edge0 = fmin(d->edge, FW_EDGE0_FRACTION * d->mesh.h_a0);
   double b = fw_disc_b(d, 1.0);
   tr->a = 1.0;
   tr->m = 0;

@@ -55,7 +55,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
     double *gi = wk->G + i * nf;
     for (size_t k = 0; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
     for (int j = 0; j < mesh->M; j++)
-      wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi);
+      wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi, mesh->X[i]);
   }
   return fw_newton_matrix_setup(wk, mesh);
 }
@@ -82,7 +82,7 @@ static void kernel_row(fw_disc *c, int m, double x, const double *gx,
   memcpy(wk->grow, gx, (size_t)m * sizeof *wk->grow);
   wk->grow[m] = fw_kernel_g(x, wk->t[m]);
   wk->grow[m + 1] = fw_kernel_g(x, wk->t[m + 1]);
-  fw_kernel_log_row(m + 1, wk->t, wk->grow, row);
+  fw_kernel_log_row(m + 1, wk->t, wk->grow, x, row);
 }
 
 /* K (n x n, column-major) at the collocation points, and the rows ka at a
@@ -106,7 +106,8 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
     wk->grow[m] = wk->gb[i] = fw_kernel_g(wk->t[i], wk->t[m]);
     wk->grow[m + 1] = wk->ga[i] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
     for (int j = m - 1; j <= m; j++)
-      wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow);
+      wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow,
+                                                          wk->t[i]);
   }
   kernel_row(c, m, wk->t[m], wk->gb, wk->row);
   for (int j = 0; j < n; j++) wk->K[m + (size_t)j * n] = wk->row[j];
@@ -298,10 +299,6 @@ static const char *retry(double dN) {
                 : ": the initial contact; try more nodes";
 }
 
-double fw_newton_floor(const fw_mesh *mesh) {
-  return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
-}
-
 /* The factors of the last Jacobian serve a new solve (modified Newton
  * across solves, as CVODE keeps its Newton matrix over steps) while they
  * are of the same size (no node joined or left: bordering the factors with
@@ -325,7 +322,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
                   double dN, double tol, int *stale, fw_solver_stats *stats,
                   char *msg) {
   fw_work *wk = &c->wk;
-  double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
+  double prev_step = HUGE_VAL, stagnant = FW_NEWTON_FLOOR;
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
   /* the node set of the guess's a (a predicted a may have moved b past a
@@ -363,9 +360,9 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
      * the tolerance, or when the steps stagnate at the rounding floor of the
      * kernel sums (1e-11 at N = 0, up to 1e-9 near steady state, where the
      * slip-zone pressure vanishes and the edge is weakly determined, at
-     * n = 200 in the paper's case; more on finer meshes, fw_disc.h), or
-     * when they alternate between two iterates (rho ~ 1) no farther apart
-     * than KINK_FLOOR: the residual has kinks in a of that size (the wear
+     * n = 200 in the paper's case; 1e-9 at N = 0 for Q* / (mu P) = 1e-3 at
+     * n = 763), or when they alternate between two iterates (rho ~ 1) no
+     * farther apart than KINK_FLOOR: the residual has kinks in a of that size (the wear
      * history at the new b is interpolated across the last b, a node of it,
      * and a block of dN -> 0 puts the two on top of each other). */
     double rho = step / prev_step;

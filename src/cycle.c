@@ -111,14 +111,14 @@ static int bounded_at(const fw_cycle_input *in, fw_cycle_work *w, double c,
   memcpy(w->u, t, (size_t)n * sizeof *w->u);
   w->u[n] = c;
   for (int l = 0; l <= n; l++) w->g[l] = fw_kernel_g(c, w->u[l]);
-  for (int j = 0; j < n; j++) w->row[j] = fw_kernel_log_entry(j, w->u, w->g);
+  for (int j = 0; j < n; j++) w->row[j] = fw_kernel_log_entry(j, w->u, w->g, c);
   double Gc = gap(in, c);
   for (int i = 0; i < n; i++) {
     const double *Gi = w->G + (size_t)i * in->nt;
     memcpy(w->g, Gi, (size_t)n * sizeof *w->g);
     w->g[n] = fw_kernel_g(t[i], c);
     for (int j = 0; j < n; j++)
-      w->A[i + (size_t)j * n] = fw_kernel_log_entry(j, w->u, w->g) - w->row[j];
+      w->A[i + (size_t)j * n] = fw_kernel_log_entry(j, w->u, w->g, t[i]) - w->row[j];
     w->b[i] = in->f(t[i], in->user) + in->e[i] - Gc;
   }
   int one = 1, info = 0;

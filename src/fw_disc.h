@@ -17,7 +17,6 @@ typedef struct {
   int id;     /* index of d (0 when d = 0) */
   double h_travel; /* spacing of the uniform segment the edge travels in */
   double h_a0;     /* the element just inside a(0) */
-  double h_min;    /* the smallest element */
 } fw_mesh;
 /* Elements the mesh always gives the slip zone [c*, a(0)] and the edge's
  * travel [a(0), xmax] each: the larger of FW_MESH_MIN_WEAR and n /
@@ -63,9 +62,14 @@ double fw_kernel_phi(double u);
  * t[0..m] with p(t[m]) = 0: the value is sum_j row[j] p_j, j < m, where
  * row[j] = (g_{j-1} - g_j)/h_{j-1} + (g_{j+1} - g_j)/h_j, g_k = g(x, t_k)
  * given in gk[0..m]. */
-void fw_kernel_log_row(int m, const double *t, const double *gk, double *row);
-/* One entry row[j] of fw_kernel_log_row (needs gk, t at j-1, j, j+1). */
-double fw_kernel_log_entry(int j, const double *t, const double *gk);
+void fw_kernel_log_row(int m, const double *t, const double *gk, double x,
+                       double *row);
+/* One entry row[j] of fw_kernel_log_row (needs gk, t at j-1, j, j+1); x
+ * is the point of gk: an element much shorter than its distance from x
+ * has its divided difference computed from x and t, not from gk, whose
+ * difference would lose |x|/h_j of its digits. */
+double fw_kernel_log_entry(int j, const double *t, const double *gk,
+                           double x);
 /* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
  * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x);
@@ -234,16 +238,11 @@ int fw_stage_solve(fw_disc *d, const fw_stage *stg, fw_fields *trial,
 /* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
 /* Newton stops when its updates (p, a in the scaled units) fall below the
  * caller's tolerance (FW_NEWTON_TOL for single steps and the initial
- * contact), or stagnate below fw_newton_floor: FW_NEWTON_FLOOR on meshes
- * whose smallest element is at least FW_NEWTON_H_REF (the paper's cases up
- * to n = 200), growing as 1/h_min below it (the rounding of the kernel
- * rows' divided differences: measured 1e-9 at h_min = 1.5e-6, 3e-8 to
- * 1.6e-7 at 3.4e-7, at N = 0); the tests derive their tolerances from
- * these. */
+ * contact), or stagnate below FW_NEWTON_FLOOR, on every mesh (the kernel
+ * rows are accurate to rounding however short the elements: kernel.c);
+ * the tests derive their tolerances from these. */
 #define FW_NEWTON_TOL 1e-12
 #define FW_NEWTON_FLOOR 1e-8
-#define FW_NEWTON_H_REF 1.5e-4
-double fw_newton_floor(const fw_mesh *mesh);
 /* Solve the cycle equations for trial given the committed state cs, the
  * history term of the stage (d->wk.bhist at the fixed nodes, d->wk.Bb at
  * d->wk.b_hist) and its coefficient h (w = B + h |s| p; h = 0: the
@@ -284,13 +283,6 @@ void fw_newton_matrix_solve(fw_work *wk, double *rhs);
 /* Edge element size over the travel spacing. */
 #define FW_EDGE_FRACTION 0.5
 #define FW_EDGE0_FRACTION 0.5
-/* ... but not below FW_EDGE0_MIN of a(0): a shorter element loses digits
- * in the kernel's divided differences (fw_newton_floor), and measured on a
- * nearly flat pad at n = 1600 (last element 5.6e-8 of a(0)), Newton's
- * solutions of N = 0 and of the first step then differ by 4e-7 of a, which
- * the step control reads as a time error no block is short enough to
- * pass */
-#define FW_EDGE0_MIN 1e-5
 
 /* ---- stress.c: (4.10) */
 double fw_stress_sigma_xx(int m, const double *t, const double *p,

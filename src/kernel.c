@@ -26,14 +26,37 @@ double fw_kernel_g(double x, double t) {
 
 double fw_kernel_phi(double u) { return u == 0.0 ? 0.0 : u * log(fabs(u)); }
 
-double fw_kernel_log_entry(int j, const double *t, const double *gk) {
-  double r = (gk[j + 1] - gk[j]) / (t[j + 1] - t[j]);
-  if (j > 0) r += (gk[j - 1] - gk[j]) / (t[j] - t[j - 1]);
+/* G2(u0 + d) - G2(u0) without the cancellation of two values of size u0^2
+ * when |d| << |u0|: (u1^2 - u0^2) = d (u0 + u1), ln|u1| - ln|u0| =
+ * log1p(d / u0). */
+static double G2_step(double u0, double d) {
+  double u1 = u0 + d;
+  if (!(fabs(d) < 0.5 * fabs(u0))) return fw_kernel_G2(u1) - fw_kernel_G2(u0);
+  double s = u0 + u1;
+  return d * s * (0.5 * log(fabs(u1)) - 0.75) + 0.5 * u0 * u0 * log1p(d / u0);
+}
+
+/* (g(x, t_{k+1}) - g(x, t_k)) / h_k, from the tabled gk where that loses
+ * at most three digits (h_k >= SHORT (|x| + t_{k+1})), else term by term
+ * (elements far shorter than their distance: the two values agree to
+ * |x|/h_k of their digits). */
+#define SHORT 1e-3
+static double slope(int k, const double *t, const double *gk, double x) {
+  double h = t[k + 1] - t[k];
+  if (h >= SHORT * (fabs(x) + t[k + 1])) return (gk[k + 1] - gk[k]) / h;
+  return (G2_step(x - t[k], -h) + G2_step(x + t[k], h)) / h;
+}
+
+double fw_kernel_log_entry(int j, const double *t, const double *gk,
+                           double x) {
+  double r = slope(j, t, gk, x);
+  if (j > 0) r -= slope(j - 1, t, gk, x);
   return r;
 }
 
-void fw_kernel_log_row(int m, const double *t, const double *gk, double *row) {
-  for (int j = 0; j < m; j++) row[j] = fw_kernel_log_entry(j, t, gk);
+void fw_kernel_log_row(int m, const double *t, const double *gk, double x,
+                       double *row) {
+  for (int j = 0; j < m; j++) row[j] = fw_kernel_log_entry(j, t, gk, x);
 }
 
 /* Outside the contact the terms phi(x - t) + phi(x + t) ~ 2 x ln|x| cancel

@@ -149,10 +149,12 @@ static void test_ends_exactly(void **state) {
 /* A nearly flat steel pad (R = 50 mm, d = 2 mm, P = 600 N/m: a(0) - d =
  * 1.7e-3 a(0)) on the 1600 elements its mesh needs: the first block starts
  * where the initial contact ended (a(dN) - a(0) -> 0 with dN; measured
- * 9e-14 m at dN = 1e-3, 4e-11 of a) and the run goes on. An initial edge
- * element of half the mesh's last element (5.6e-8 of a(0) here, below
- * FW_EDGE0_MIN) made Newton's N = 0 and first-step solutions differ by
- * 4.4e-7 of a, and fw_advance gave up at N = 0 with 31 blocks rejected. */
+ * 9e-14 m at dN = 1e-3, 4e-11 of a) and the run goes on. The initial edge
+ * element is half the mesh's last element, 5.6e-8 of a(0) here: with the
+ * kernel's divided differences taken from tabled values (which lose
+ * a(0)/h of their digits) Newton's N = 0 and first-step solutions
+ * differed by 4.4e-7 of a, and fw_advance gave up at N = 0 with 31 blocks
+ * rejected. */
 static void test_first_block_continuous(void **state) {
   (void)state;
   fw_params *p = NULL;

@@ -57,7 +57,7 @@ static void test_log_row_against_quadrature(void **state) {
     for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
       double x = xs[i], g[M1 + 1], row[M1];
       for (int k = 0; k <= M1; k++) g[k] = fw_kernel_g(x, t[k]);
-      fw_kernel_log_row(M1, t, g, row);
+      fw_kernel_log_row(M1, t, g, x, row);
       double val = 0, B = 0;
       for (int j = 0; j < M1; j++) {
         val += row[j] * v[j];
@@ -74,6 +74,49 @@ static void test_log_row_against_quadrature(void **state) {
       logint li = {{M1, t, v}, x};
       double err, ref = quad(log_integrand, &li, br, n, &err);
       assert_close(val, ref, 0, 2 * err + B);
+    }
+  }
+}
+
+/* Elements far shorter than their distance from x (graded meshes put
+ * elements of 1e-8 of a at c* and d): each entry of the row, the integral
+ * against one hat function, against quadrature, to a bound relative to
+ * the slopes s_k = (g_{k+1} - g_k)/h_k it is made of, |s| <= smax = max
+ * |G1(x - t)| + |G1(x + t)|, G1(u) = u ln|u| - u: at most 1e3 eps per
+ * slope (kernel.c takes a slope from the tabled g values only where that
+ * loses at most three digits), 2e4 eps smax asserted. Differences of the
+ * tabled values alone lose |x|/h of the digits: 4 eps |g| / h ~ 1e-7 at
+ * h = 1e-9, 1e4 times the bound. */
+static void test_log_row_short_elements(void **state) {
+  (void)state;
+  const double hs[] = {1e-9, 1e-12};
+  for (int ih = 0; ih < 2; ih++) {
+    double h = hs[ih];
+    double t[6] = {0.0, 0.3, 0.3 + h, 0.6, 0.6 + h, 1.0};
+    const double xs[] = {0.0, 0.05, 0.45, 0.9, 2.0, -0.7};
+    for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+      double x = xs[i], g[6], row[5], smax = 0;
+      for (int k = 0; k <= 5; k++) g[k] = fw_kernel_g(x, t[k]);
+      fw_kernel_log_row(5, t, g, x, row);
+      for (int k = 0; k <= 100; k++) {
+        double u = 0.01 * k, a = x - u, b = x + u;
+        double G1a = a == 0 ? 0 : a * log(fabs(a)) - a;
+        double G1b = b == 0 ? 0 : b * log(fabs(b)) - b;
+        smax = fmax(smax, fabs(G1a) + fabs(G1b));
+      }
+      double br[7];
+      int n = 0;
+      for (int k = 0; k <= 5; k++) {
+        br[n++] = t[k];
+        if (k < 5 && fabs(x) > t[k] && fabs(x) < t[k + 1]) br[n++] = fabs(x);
+      }
+      for (int j = 0; j < 5; j++) {
+        double v[5] = {0};
+        v[j] = 1;
+        logint li = {{5, t, v}, x};
+        double err, ref = quad(log_integrand, &li, br, n, &err);
+        assert_close(row[j], ref, 0, 2 * err + 2e4 * FW_EPS * smax);
+      }
     }
   }
 }
@@ -218,6 +261,7 @@ static void test_g_second_t_derivative(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_log_row_against_quadrature),
+      cmocka_unit_test(test_log_row_short_elements),
       cmocka_unit_test(test_hilbert_against_quadrature),
       cmocka_unit_test(test_hilbert_triangle_closed_form),
       cmocka_unit_test(test_G2_derivatives),

@@ -33,9 +33,9 @@ static void check_bound(fw_case *c, fw_scalar key, fw_scalar key_true,
 }
 
 /* The paper's punch at steady state (N = 1e7) for mesh_tol = 1e-3:
- * measured n = 341, estimates 2.6e-5 (a) and 8.1e-4 ((1-gamma)W), true
- * errors 1.8e-5 and 5.5e-4 (the estimate 1.5x the error: second order
- * under the first-order Richardson factor). The set is unchanged. */
+ * measured n = 425, estimates 2.6e-5 (a) and 8.4e-4 ((1-gamma)W), true
+ * errors 1.2e-5 and 3.7e-4 (the estimate 2.25x the error: the factor of
+ * safety 1.5 on Richardson's estimate). The set is unchanged. */
 static void test_steady_state_punch(void **state) {
   (void)state;
   fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, 120, FW_SCHEME_BDF2);
@@ -56,8 +56,8 @@ static void test_steady_state_punch(void **state) {
 }
 
 /* The Hertz cylinder (d = 0) at steady state for mesh_tol = 5e-4:
- * measured n = 414, estimates 2.4e-5 (a) and 4.7e-4 ((1-gamma)W), true
- * errors 1.6e-5 and 3.2e-4. */
+ * measured n = 520, estimates 2.3e-5 (a) and 4.6e-4 ((1-gamma)W), true
+ * errors 1.0e-5 and 2.0e-4. */
 static void test_steady_state_hertz(void **state) {
   (void)state;
   fw_params *p = fwt_paper_params(FWT_Q_BAR_HI, 0, 200, FW_SCHEME_BDF2);
@@ -70,6 +70,31 @@ static void test_steady_state_hertz(void **state) {
   check_bound(c, FW_SCALAR_W_REMOVED, FW_SCALAR_W_REMOVED_INF, 5e-4);
   fw_case_destroy(c);
   fw_params_destroy(p);
+}
+
+/* The extreme cases whose chosen meshes have elements of 1e-8 of a(0) at
+ * c* and d, at steady state for mesh_tol = 1e-3 (measured: a thin slip
+ * zone, Q* / (mu P) = 1e-3, n = 763, estimate / true 2.2 for a and W; a
+ * nearly flat punch, d = R, n = 935, 2.3 and 2.1). Both runs failed mid-
+ * way ("blocks shrank") before the kernel's short elements were summed
+ * without cancellation. */
+static void test_steady_state_extreme(void **state) {
+  (void)state;
+  const struct { const char *what; double Q_bar, d_bar, N; } cs[] = {
+      {"Q*/(mu P) = 1e-3", (1 - 1e-3) * FWT_P_BAR, 0.002, 3e8},
+      {"d = R", FWT_Q_BAR_HI, 1.0, 6e7}};
+  for (int k = 0; k < 2; k++) {
+    fw_params *p = fwt_paper_params(cs[k].Q_bar, 0, 200, FW_SCHEME_BDF2);
+    assert_non_null(p);
+    assert_int_equal(fw_params_set(p, FW_D_BAR, cs[k].d_bar), FW_OK);
+    fw_case *c = NULL;
+    assert_int_equal(fw_case_create_for_mesh_tol(p, cs[k].N, 1e-3, &c), FW_OK);
+    print_message("%s: n = %g\n", cs[k].what, fwt_scalar(c, FW_SCALAR_NODES));
+    check_bound(c, FW_SCALAR_A, FW_SCALAR_A_INF, 1e-3);
+    check_bound(c, FW_SCALAR_W_REMOVED, FW_SCALAR_W_REMOVED_INF, 1e-3);
+    fw_case_destroy(c);
+    fw_params_destroy(p);
+  }
 }
 
 /* N = 0 with a slip zone of 3.4e-4 of a(0) (Q* / (mu P) = 1e-3), too thin
@@ -126,6 +151,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_steady_state_punch),
       cmocka_unit_test(test_steady_state_hertz),
+      cmocka_unit_test(test_steady_state_extreme),
       cmocka_unit_test(test_thin_slip_zone_initial),
       cmocka_unit_test(test_refusals),
   };
