@@ -362,9 +362,10 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
      * slip-zone pressure vanishes and the edge is weakly determined, at
      * n = 200 in the paper's case; 1e-9 at N = 0 for Q* / (mu P) = 1e-3 at
      * n = 763), or when they alternate between two iterates (rho ~ 1) no
-     * farther apart than KINK_FLOOR: the residual has kinks in a of that size (the wear
-     * history at the new b is interpolated across the last b, a node of it,
-     * and a block of dN -> 0 puts the two on top of each other). */
+     * farther apart than KINK_FLOOR: the residual has kinks in a of that
+     * size (the wear history at the new b is interpolated across the last
+     * b, a node of it, and a block of dN -> 0 puts the two on top of each
+     * other). */
     double rho = step / prev_step;
     /* stagnation is told from an old Jacobian's slow contraction only on
      * a fresh one */
