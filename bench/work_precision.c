@@ -2,7 +2,7 @@
 /*
  * work_precision: error against run time of fw_advance on the paper's four
  * cases, next to the paper's dN = 1 scheme and fixed blocks of dN = 100
- * cycles, with run time also in units of one dgesv of the contact system's
+ * cycles, and on the Hertz cylinder and two extreme partial slips, with run time also in units of one dgesv of the contact system's
  * size timed in the same run (issue 4, item 4).
  *
  *   work_precision OUTDIR            the full benchmark (about 10 minutes)
@@ -29,23 +29,31 @@
 
 const double wp_rep_N[WP_NREP] = {1e3, 1e4, 1e5, 1e6};
 
-/* The paper's example (Q_bar = 0.310e-5, gamma = 0) first: the targets. */
+/* The paper's example (Q_bar = 0.310e-5, gamma = 0) first: the targets.
+ * Q* / (mu P) = 1 - Q_bar / P_bar. */
+#define WP_P_BAR 0.631e-5
 const wp_case wp_cases[] = {
     {"g0_q310", "Q_bar = 0.310e-5, gamma = 0 (the paper's example)", 0.310e-5,
-     0.0},
-    {"g0_q0788", "Q_bar = 0.788e-6, gamma = 0", 0.788e-6, 0.0},
-    {"g05_q310", "Q_bar = 0.310e-5, gamma = 0.5", 0.310e-5, 0.5},
-    {"g05_q0788", "Q_bar = 0.788e-6, gamma = 0.5", 0.788e-6, 0.5},
+     0.0, 0.002, 1},
+    {"g0_q0788", "Q_bar = 0.788e-6, gamma = 0", 0.788e-6, 0.0, 0.002, 1},
+    {"g05_q310", "Q_bar = 0.310e-5, gamma = 0.5", 0.310e-5, 0.5, 0.002, 1},
+    {"g05_q0788", "Q_bar = 0.788e-6, gamma = 0.5", 0.788e-6, 0.5, 0.002, 1},
+    {"hertz", "the Hertz cylinder (d_bar = 0), Q_bar = 0.310e-5, gamma = 0",
+     0.310e-5, 0.0, 0.0, 0},
+    {"qr0.999999", "Q*/(mu P) = 0.999999 (a thin stick zone), gamma = 0",
+     1e-6 * WP_P_BAR, 0.0, 0.002, 0},
+    {"qr1e-3", "Q*/(mu P) = 1e-3 (a thin slip zone), gamma = 0",
+     (1 - 1e-3) * WP_P_BAR, 0.0, 0.002, 0},
 };
 const int wp_ncases = sizeof wp_cases / sizeof wp_cases[0];
 
-/* The constants the four cases share (examples/paper_*.ini). */
+/* The constants the cases share (examples/paper_*.ini). */
 static const struct { fw_param key; double value; } COMMON[] = {
-    {FW_P_BAR, 0.631e-5}, {FW_KW_BAR, 0.0495}, {FW_D_BAR, 0.002},
-    {FW_KAPPA_BAR, 1.1},  {FW_KT_BAR, 0.57}};
+    {FW_P_BAR, WP_P_BAR}, {FW_KW_BAR, 0.0495}, {FW_KAPPA_BAR, 1.1},
+    {FW_KT_BAR, 0.57}};
 
 static const wp_config FULL = {
-    .smoke = 0, .ncases = 4,
+    .smoke = 0, .ncases = 7,
     .nodes = {50, 100, 200, 400, 800}, .nnodes = 5,
     .rtol = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}, .nrtol = 5,
     .ref_nodes = {200, 400, 800}, .rtol_ref = 1e-5,
@@ -79,6 +87,7 @@ static fw_case *make_case(int icase, int n, const wp_method *m, char *msg,
     fw_params_set(prm, COMMON[i].key, COMMON[i].value);
   fw_params_set(prm, FW_Q_BAR, wp_cases[icase].Q_bar);
   fw_params_set(prm, FW_GAMMA, wp_cases[icase].gamma);
+  fw_params_set(prm, FW_D_BAR, wp_cases[icase].d_bar);
   fw_params_set(prm, FW_NODES, n);
   fw_params_set(prm, FW_SCHEME, m->scheme);
   if (m->kind == WP_ADAPTIVE) fw_params_set(prm, FW_RTOL, m->rtol);
@@ -241,7 +250,8 @@ static int plan(wp_study *s, int cap) {
         {WP_CYCLE, FW_SCHEME_TRAPEZOID, 0, 1, g->cycle_horizon, 0},
         {WP_FIXED, FW_SCHEME_BDF2, 0, g->fixed_dN, g->N_max, 0},
         {WP_FIXED, FW_SCHEME_TRAPEZOID, 0, g->fixed_dN, g->N_max, 0}};
-    for (size_t k = 0; k < sizeof cmp / sizeof cmp[0]; k++)
+    for (size_t k = 0; wp_cases[ic].paper && k < sizeof cmp / sizeof cmp[0];
+         k++)
       add(s, cap, ic, g->cmp_n, cmp[k]);
   }
   return s->nruns < cap;
@@ -321,7 +331,9 @@ int main(int argc, char **argv) {
   for (int i = 0; i < s.nruns; i++) {
     wp_run *r = &s.runs[i];
     run_one(r);
-    failed |= r->status && r->m.kind == WP_ADAPTIVE;
+    /* a mesh too coarse for the case is refused, not failed */
+    failed |= r->status && r->status != FW_ERR_MESH &&
+              r->m.kind == WP_ADAPTIVE;
     fprintf(stderr, "[%3d/%d %6.0f s] %-9s n=%-4d kind=%d scheme=%d rtol=%-6g"
             " N=%-8g %.2f s%s%s\n", i + 1, s.nruns, bench_now() - t0,
             wp_cases[r->icase].name, r->n, r->m.kind, r->m.scheme, r->m.rtol,

@@ -14,10 +14,13 @@ enum {
 };
 extern const double wp_rep_N[WP_NREP];
 
-/* The paper's four cases (examples/paper_<name>.ini). */
+/* The paper's four cases (examples/paper_<name>.ini), then the Hertz
+ * cylinder and two extreme partial slips on the paper's punch (run on the
+ * adaptive grid only, without the fixed-step comparisons). */
 typedef struct {
   const char *name, *label;
-  double Q_bar, gamma;
+  double Q_bar, gamma, d_bar;
+  int paper; /* the fixed-step comparisons run too */
 } wp_case;
 extern const wp_case wp_cases[];
 extern const int wp_ncases;

@@ -6,7 +6,9 @@
  * place. Measured on this machine (a / a_inf - 1, W / W_inf - 1): the
  * paper's case -1.9e-4, -6.0e-3 at n = 100, the same for every case that
  * only rescales N (gamma, K_w) or changes the third body; Q* / (mu P) =
- * 0.99: -8.6e-4, -7.3e-3; Hertz: -2.4e-4, -4.8e-3. Bounds: 1.5x those. */
+ * 0.99: -8.6e-4, -7.3e-3; Hertz: -2.4e-4, -4.8e-3; Q* / (mu P) = 1e-3 (a
+ * slip zone of 3.4e-4 a(0), at rtol = 1e-6): -4.3e-8, -1.9e-2. Bounds: 1.5x
+ * those. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -45,6 +47,11 @@ static const row ROWS[] = {
     {"Hertz", {KV(FW_D_BAR, 0)}, 1e8, 3.6e-4, 7.2e-3},
     {"trapezoid", {KV(FW_SCHEME, FW_SCHEME_TRAPEZOID)}, 1e8, 2.9e-4, 9e-3},
     {"rtol 1e-2", {KV(FW_RTOL, 1e-2)}, 1e9, 2.9e-4, 9e-3},
+    /* the kink at b made Newton alternate by 1.3e-7 in p at small blocks
+     * (KINK_FLOOR, contact.c): the run stopped at N = 7.4e5 */
+    {"Q*/(mu P) = 1e-3, rtol 1e-6",
+     {KV(FW_Q_BAR, (1 - 1e-3) * FWT_P_BAR), KV(FW_RTOL, 1e-6)}, 1e9, 6.4e-8,
+     2.9e-2},
 };
 #define NROWS (sizeof ROWS / sizeof ROWS[0])
 
