@@ -221,7 +221,8 @@ typedef struct fw_case fw_case;
  * discrete contact solver. On failure *out = NULL and the reason is in
  * fw_params_errmsg(prm). The case keeps no reference to prm. Refusals:
  *   FW_ERR_NULL           prm or out is NULL;
- *   FW_ERR_MISSING_PARAM  a constant the case needs was not set (named);
+ *   FW_ERR_MISSING_PARAM  a constant the case needs was not set (every
+ *                         missing one named);
  *   FW_ERR_BAD_PARAM      Q-bar > P-bar (Q* < 0), Q* >= mu P (gross slip),
  *                         or SI values whose dimensionless ones leave their
  *                         bounds (named, with the value);

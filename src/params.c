@@ -179,22 +179,33 @@ int fw_params_get(const fw_params *prm, fw_param key, double *value) {
   return FW_OK;
 }
 
-/* Value of a required key, or a "missing" error naming it and why. */
+/* The required keys found missing so far: the first named with why it is
+ * needed, "gamma is missing (...)", the others after it by name, "; also
+ * missing: Kw, E", so that one message names every missing key. */
+typedef struct {
+  char *msg;
+  int n;
+} missing_keys;
+
+/* Value of a required key, or the key added to the missing ones. */
 static int need(const fw_params *prm, fw_param key, const char *why, double *v,
-                char *msg) {
+                missing_keys *miss) {
   int i = key_index(key);
-  if (!prm->set[i])
-    return fw_error(msg, FW_ERR_MISSING_PARAM, "%s is missing (%s)",
+  size_t len;
+  if (prm->set[i]) {
+    *v = prm->value[i];
+    return FW_OK;
+  }
+  if (miss->n++ == 0)
+    return fw_error(miss->msg, FW_ERR_MISSING_PARAM, "%s is missing (%s)",
                     KEYS[i].name, why);
-  *v = prm->value[i];
-  return FW_OK;
+  len = strlen(miss->msg);
+  snprintf(miss->msg + len, FW_MSG_LEN - len, "%s%s",
+           miss->n == 2 ? "; also missing: " : ", ", KEYS[i].name);
+  return FW_ERR_MISSING_PARAM;
 }
 
-#define NEED(key, why, var)                                  \
-  do {                                                       \
-    int st_ = need(prm, key, why, &(var), msg);              \
-    if (st_) return st_;                                     \
-  } while (0)
+#define NEED(key, why, var) need(prm, key, why, &(var), miss)
 
 /* A general profile replaces the keys of (7.1): refuse a set with both. */
 static int no_closed_form_key(const fw_params *prm, fw_param key, char *msg) {
@@ -207,14 +218,20 @@ static int no_closed_form_key(const fw_params *prm, fw_param key, char *msg) {
   return FW_OK;
 }
 
-#define NEED_SHAPE(key, why, var)                            \
-  do {                                                       \
-    int st_ = prm->profile ? no_closed_form_key(prm, key, msg) \
-                           : need(prm, key, why, &(var), msg); \
-    if (st_) return st_;                                     \
+/* A key of the closed-form profile (7.1): required without a general
+ * profile, refused with one (unless a key is missing already, which is
+ * said first). */
+#define NEED_SHAPE(key, why, var)                                      \
+  do {                                                                 \
+    if (!prm->profile)                                                 \
+      NEED(key, why, var);                                             \
+    else if (miss->n == 0 && no_closed_form_key(prm, key, miss->msg))  \
+      return FW_ERR_BAD_PARAM;                                         \
   } while (0)
 
-static int from_dimensionless(const fw_params *prm, fw_model *m, char *msg) {
+static int from_dimensionless(const fw_params *prm, fw_model *m,
+                              missing_keys *miss) {
+  char *msg = miss->msg;
   NEED(FW_P_BAR, "normal load", m->P);
   NEED(FW_Q_BAR, "stick-zone load (mu P - Q*) scaled", m->Q);
   NEED(FW_KW_BAR, "wear coefficient", m->Kw);
@@ -224,6 +241,8 @@ static int from_dimensionless(const fw_params *prm, fw_model *m, char *msg) {
     NEED(FW_KT_BAR, "gamma > 0 needs the third-body tangential stiffness",
          m->kt);
   }
+  if (miss->n > 0)
+    return FW_ERR_MISSING_PARAM;
   if (m->Q > m->P)
     return fw_error(msg, FW_ERR_BAD_PARAM,
                     "Q_bar = %.17g must be <= P_bar = %.17g (a larger Q_bar "
@@ -232,7 +251,8 @@ static int from_dimensionless(const fw_params *prm, fw_model *m, char *msg) {
   return FW_OK;
 }
 
-static int from_si(const fw_params *prm, fw_model *m, char *msg) {
+static int from_si(const fw_params *prm, fw_model *m, missing_keys *miss) {
+  char *msg = miss->msg;
   double E = 0, nu = 0, R = 0, d = 0, P = 0, Qs = 0, Kw = 0, kappa = 0, kt = 0;
   NEED(FW_E, "Young's modulus", E);
   NEED(FW_NU, "Poisson's ratio", nu);
@@ -247,6 +267,8 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
     NEED(FW_KAPPA, "gamma > 0 needs the third-body modulus", kappa);
     NEED(FW_KT, "gamma > 0 needs the third-body tangential stiffness", kt);
   }
+  if (miss->n > 0)
+    return FW_ERR_MISSING_PARAM;
   if (!(Qs < m->mu * P))
     return fw_error(msg, FW_ERR_BAD_PARAM,
                     "Q_star = %.17g must be < mu P = %.17g (Q_star >= mu P is "
@@ -284,8 +306,10 @@ static int from_si(const fw_params *prm, fw_model *m, char *msg) {
 }
 
 int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg) {
+  missing_keys missing = {msg, 0}, *miss = &missing;
   memset(m, 0, sizeof *m);
   m->units = prm->units;
+  /* without gamma, as with gamma = 0, the third body's keys are not needed */
   NEED(FW_GAMMA, "share of wear kept as third body; 0 removes all", m->gamma);
   int imu = key_index(FW_MU), in = key_index(FW_NODES);
   m->has_mu = prm->set[imu];
@@ -298,8 +322,8 @@ int fw_params_to_model(const fw_params *prm, fw_model *m, char *msg) {
   int irt = key_index(FW_RTOL), iat = key_index(FW_ATOL);
   m->rtol = prm->set[irt] ? prm->value[irt] : DEFAULT_RTOL;
   m->atol = prm->set[iat] ? prm->value[iat] : 0.0;
-  return prm->units == FW_UNITS_SI ? from_si(prm, m, msg)
-                                   : from_dimensionless(prm, m, msg);
+  return prm->units == FW_UNITS_SI ? from_si(prm, m, miss)
+                                   : from_dimensionless(prm, m, miss);
 }
 
 /* fw_case_create reports into the parameter set's message. */

@@ -1282,10 +1282,18 @@ static void short_values(const case_file *cf, const char *msg, char *out,
 /* Most required keys a case can lack. */
 #define MISSING_MAX 16
 
-/* The library names one missing key at a time: with name given its
- * example value (in the case's parameter set, which is refused anyway),
- * the next one it names is appended, "; also nu is missing (...): add to
- * [case] nu = 0.3", until none is. */
+/* The library names the first missing key with why it is needed and the
+ * others by name ("; also missing: nu, Kw", cut here): with name given
+ * its example value (in the case's parameter set, which is refused
+ * anyway), the next one it names is appended with its why, "; also nu is
+ * missing (...): add to [case] nu = 0.3", until none is. */
+#define ALSO_MISSING "; also missing: "
+
+/* The length of the library's message err up to ALSO_MISSING. */
+static int first_missing(const char *err) {
+  const char *also = strstr(err, ALSO_MISSING);
+  return (int)(also != NULL ? (size_t)(also - err) : strlen(err));
+}
 static void missing_others(const case_file *cf, const char *name,
                            const char *value, char *msg, size_t cap) {
   char next[32];
@@ -1312,8 +1320,8 @@ static void missing_others(const case_file *cf, const char *name,
     value = key_example(next, system);
     if (value == NULL || k + 1 >= cap)
       return;
-    snprintf(msg + k, cap - k, "; also %s: add to [case] %s = %s", err, next,
-             value);
+    snprintf(msg + k, cap - k, "; also %.*s: add to [case] %s = %s",
+             first_missing(err), err, next, value);
     name = next;
   }
 }
@@ -1333,8 +1341,11 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap,
   memcpy(name, msg, len);
   name[len] = '\0';
   value = key_example(name, cf->units == FW_UNITS_SI ? KEY_SI : KEY_DIMLESS);
+  if (value == NULL)
+    return 0;
+  msg[first_missing(msg)] = '\0'; /* the others again, with their whys */
   k = strlen(msg);
-  if (value == NULL || k + 1 >= cap)
+  if (k + 1 >= cap)
     return 0;
   snprintf(msg + k, cap - k, ": add to [case] a line such as %s = %s",
            name, value);

@@ -334,6 +334,59 @@ static void test_case_create_refusals(void **state) {
 }
 
 /* NULL pointers: FW_ERR_NULL, no crash; *out cleared where there is one. */
+/* Every missing key is named in one message, the first with why it is
+ * needed, the status FW_ERR_MISSING_PARAM; set, the next refusal names
+ * only what is still missing. */
+static void test_every_missing_key_named(void **state) {
+  (void)state;
+  static const char *const SI_REQUIRED[] = {"gamma", "E",      "nu", "R", "d",
+                                            "P",     "Q_star", "mu", "Kw"};
+  static const char *const DIMLESS_REQUIRED[] = {"gamma", "P_bar", "Q_bar",
+                                                 "Kw_bar", "d_bar"};
+  /* an empty set of either system: each required key, in one message
+   * (within its buffer: the last is named whole, at the end) */
+  fw_params *p = new_set(FW_UNITS_SI);
+  expect_create_fails(p, FW_ERR_MISSING_PARAM,
+                      "gamma is missing (share of wear kept as third body",
+                      "; also missing: E, nu, R, d, P, Q_star, mu, Kw");
+  for (size_t i = 0; i < sizeof SI_REQUIRED / sizeof *SI_REQUIRED; i++)
+    assert_non_null(strstr(fw_params_errmsg(p), SI_REQUIRED[i]));
+  fw_params_destroy(p);
+  p = new_set(FW_UNITS_DIMENSIONLESS);
+  expect_create_fails(p, FW_ERR_MISSING_PARAM, "gamma is missing",
+                      "; also missing: P_bar, Q_bar, Kw_bar, d_bar");
+  for (size_t i = 0; i < sizeof DIMLESS_REQUIRED / sizeof *DIMLESS_REQUIRED;
+       i++)
+    assert_non_null(strstr(fw_params_errmsg(p), DIMLESS_REQUIRED[i]));
+  fw_params_destroy(p);
+
+  /* a complete SI set less gamma and Kw: both, and then Kw alone */
+  p = new_set(FW_UNITS_SI);
+  const struct { fw_param k; double v; } kv[] = {
+      {FW_E, SI_E}, {FW_NU, SI_NU}, {FW_R, SI_R}, {FW_D, SI_D},
+      {FW_P, SI_P}, {FW_Q_STAR, SI_QSTAR}, {FW_MU, SI_MU}, {FW_NODES, 40}};
+  for (size_t i = 0; i < sizeof kv / sizeof kv[0]; i++)
+    assert_int_equal(fw_params_set(p, kv[i].k, kv[i].v), FW_OK);
+  expect_create_fails(p, FW_ERR_MISSING_PARAM, "gamma is missing",
+                      "; also missing: Kw");
+  assert_int_equal(fw_params_set(p, FW_GAMMA, 0.0), FW_OK);
+  expect_create_fails(p, FW_ERR_MISSING_PARAM,
+                      "Kw is missing (wear coefficient)", NULL);
+  assert_null(strstr(fw_params_errmsg(p), "also"));
+  assert_int_equal(fw_params_set(p, FW_KW, SI_KW), FW_OK);
+  expect_create_ok(p);
+  fw_params_destroy(p);
+
+  /* a missing key is said before a check across the set (Q* >= mu P) */
+  p = new_set(FW_UNITS_SI);
+  for (size_t i = 0; i < sizeof kv / sizeof kv[0]; i++)
+    assert_int_equal(fw_params_set(p, kv[i].k, kv[i].v), FW_OK);
+  assert_int_equal(fw_params_set(p, FW_Q_STAR, 2 * SI_MU * SI_P), FW_OK);
+  assert_int_equal(fw_params_set(p, FW_GAMMA, 0.0), FW_OK);
+  expect_create_fails(p, FW_ERR_MISSING_PARAM, "Kw is missing", NULL);
+  fw_params_destroy(p);
+}
+
 static void test_null_pointers(void **state) {
   (void)state;
   fw_case *c = (fw_case *)&c;
@@ -542,6 +595,7 @@ int main(void) {
       cmocka_unit_test(test_wrong_unit_system_key),
       cmocka_unit_test(test_messages_in_words),
       cmocka_unit_test(test_case_create_refusals),
+      cmocka_unit_test(test_every_missing_key_named),
       cmocka_unit_test(test_null_pointers),
       cmocka_unit_test(test_si_matches_dimensionless),
   };
