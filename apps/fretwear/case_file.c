@@ -4,6 +4,7 @@
  * the unit system is known and they go into an fw_params.
  */
 #include "case_file.h"
+#include "byte_order_mark.h"
 #include "decimal_comma.h"
 #include "keys.h"
 #include "number_format.h"
@@ -764,8 +765,9 @@ static void x_length(const parser *ps, double x, char *buf, size_t cap) {
 
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
  * as many digits as show A below B, in the unit of f, into buf; its
- * "point K has x = A, not above x = B of point J" in the unit of x (and
- * m); msg itself if it says something else. */
+ * "point K has x = A, not above x = B of point J" and "point 1 has x = A;
+ * the table must start ..." in the unit of x (and m); msg itself if it
+ * says something else. */
 static const char *decrease_digits(const parser *ps, const char *msg,
                                    char *buf, size_t cap) {
   const char *at = strstr(msg, "point "), *rest;
@@ -782,6 +784,16 @@ static const char *decrease_digits(const parser *ps, const char *msg,
     x_length(ps, ps->px.v[j - 1], tb, sizeof tb);
     snprintf(buf, cap, "%.*spoint %lu has x = %s, not above x = %s of point "
              "%lu%s", (int)(at - msg), msg, k, ta, tb, j, at + len);
+    return buf;
+  }
+  len = 0;
+  if (at != NULL && ps->px.n > 0 &&
+      sscanf(at, "point 1 has x = %*g%n", &len) == 0 && len > 0 &&
+      strncmp(at + len, "; the table must start", 22) == 0) {
+    char ta[64];
+    x_length(ps, ps->px.v[0], ta, sizeof ta);
+    snprintf(buf, cap, "%.*spoint 1 has x = %s%s", (int)(at - msg), msg, ta,
+             at + len);
     return buf;
   }
   if (at == NULL ||
@@ -907,6 +919,29 @@ static int half_trace(parser *ps) {
   return -1;
 }
 
+/* A trace whose x falls from point to point (traced right to left): its
+ * points in reverse order (said in a note, case_file_notes); one whose x
+ * falls at its start but not throughout is refused at the first point
+ * that is not below the one before. */
+static int reverse_trace(parser *ps) {
+  long bad = profile_reverse_falling(&ps->px, &ps->pf, &ps->plines);
+  char xa[64], xb[64], where[1100] = "[profile]";
+  if (bad <= 1) {
+    ps->cf->table.reversed = bad == 1;
+    return 0;
+  }
+  x_length(ps, ps->px.v[bad - 1], xa, sizeof xa);
+  x_length(ps, ps->px.v[bad - 2], xb, sizeof xb);
+  if (ps->table_line && (size_t)bad <= ps->plines.n)
+    snprintf(where, sizeof where, "[profile] table = %s, line %.0f",
+             ps->table, ps->plines.v[bad - 1]);
+  snprintf(ps->err, ps->errlen, "%s: point %ld has x = %s, not below x = %s "
+           "of point %ld (x falls from point 1 to point 2: x must fall from "
+           "point to point, a trace from right to left, or rise from point "
+           "to point)", where, bad, xa, xb, bad - 1);
+  return -1;
+}
+
 /* symmetrize, smooth and monotone: the points made into a profile table. */
 static int fix_profile(parser *ps) {
   if (full_trace(ps) != 0 || half_trace(ps) != 0)
@@ -924,12 +959,14 @@ static int fix_profile(parser *ps) {
       if (ps->table_line && (size_t)bad <= ps->plines.n)
         snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: "
                  "point %ld has x = %s, not above x = %s of point %ld "
-                 "(symmetrize = yes needs x increasing across the trace)",
+                 "(symmetrize = yes needs x increasing, or decreasing, across "
+                 "the trace)",
                  ps->table, ps->plines.v[bad - 1], bad, xa, xb, bad - 1);
       else
         snprintf(ps->err, ps->errlen, "[profile]: point %ld has x = %s, "
                  "not above x = %s of point %ld (symmetrize = yes needs x "
-                 "increasing across the trace)", bad, xa, xb, bad - 1);
+                 "increasing, or decreasing, across the trace)", bad, xa, xb,
+                 bad - 1);
       return -1;
     }
   }
@@ -1042,7 +1079,7 @@ static int build_profile(parser *ps) {
                                        : 0.0;
   scale(&ps->px, ps->x_scale);
   scale(&ps->pf, ps->f_scale);
-  if (fix_profile(ps) != 0)
+  if (reverse_trace(ps) != 0 || fix_profile(ps) != 0)
     return -1;
   if (fw_params_set_profile_table(ps->cf->prm, ps->px.n, ps->px.v,
                                   ps->pf.v) != FW_OK) {
@@ -1167,6 +1204,7 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
                           char *err, size_t errlen) {
   parser ps;
   int rc;
+  skip_byte_order_mark(fp);
   memset(cf, 0, sizeof *cf);
   memset(&ps, 0, sizeof ps);
   cf->path = path;
@@ -1220,6 +1258,14 @@ void case_file_free(case_file *cf) {
   fw_params_destroy(cf->prm);
   free(cf->report);
   memset(cf, 0, sizeof *cf);
+}
+
+void case_file_notes(const case_file *cf, FILE *fp) {
+  if (cf->profile_table && cf->table.reversed)
+    fprintf(fp, "fretwear: %s: note: [profile] %s%s: x falls from point to "
+            "point (a trace from right to left): its points are read in "
+            "reverse order\n", cf->path, cf->table.file[0] != '\0' ? "table = "
+            : "x", cf->table.file);
 }
 
 int case_file_key_line(const case_file *cf, const char *section,

@@ -44,6 +44,7 @@ typedef struct {
                        from the mean of its two neighbours (0: none) */
   double outlier_x, outlier_f, outlier_off; /* that point's x, f and f less
                        the mean of its neighbours, in the file's units */
+  int reversed;   /* x fell from point to point: read in reverse order */
   char file[2048]; /* table = FILE as opened (relative to the case file's
                       directory); "" for the inline lists */
 } case_table;
@@ -96,6 +97,11 @@ int case_file_read_stream(FILE *fp, const char *path, case_file *cf,
 
 /* Free what case_file_read allocated; an empty or zeroed *cf is fine. */
 void case_file_free(case_file *cf);
+
+/* How the file was read where the user did not say so, as notes
+ * "fretwear: <path>: note: ..." to fp: a profile table read in reverse
+ * order (its x fell from point to point). */
+void case_file_notes(const case_file *cf, FILE *fp);
 
 /* How many records a run of cf makes: N = 0, every report entry. */
 size_t case_file_n_records(const case_file *cf);

@@ -398,6 +398,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
+  case_file_notes(cf, stderr);
   n_warned = plausibility_warn_inputs(path, cf, stderr);
   if (strict && n_warned > 0) { /* before any output is made */
     plausibility_refusal(n_warned, 0, err, sizeof err);

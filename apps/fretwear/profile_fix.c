@@ -26,6 +26,26 @@ static double interp(const double *x, const double *f, size_t n, double xq) {
   return f[lo] + t * (f[hi] - f[lo]);
 }
 
+static void reverse(number_list *l) {
+  for (size_t i = 0, j = l->n; i + 1 < j; i++, j--) {
+    double t = l->v[i];
+    l->v[i] = l->v[j - 1];
+    l->v[j - 1] = t;
+  }
+}
+
+long profile_reverse_falling(number_list *x, number_list *f,
+                             number_list *lines) {
+  size_t n = x->n, k;
+  if (n < 2 || !(x->v[1] < x->v[0])) return 0;
+  for (k = 2; k < n; k++)
+    if (!(x->v[k] < x->v[k - 1])) return (long)k + 1;
+  reverse(x);
+  reverse(f);
+  if (lines->n == n) reverse(lines);
+  return 1;
+}
+
 long profile_symmetrize(number_list *x, number_list *f, number_list *lines) {
   size_t n = x->n, m = 0, k, near = 0;
   if (n < 2) return 0;

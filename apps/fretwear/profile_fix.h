@@ -9,6 +9,15 @@
 
 #include "profile_input.h"
 
+/* A trace whose x falls from its first point to its second (a
+ * profilometer tracing right to left): if x falls from each point to the
+ * next, the points are put in reverse order (x, f and lines, if it has
+ * as many entries), and 1 is returned; if some point k + 1 (counted from
+ * 1) has an x not below the one before, k + 1 (> 1); a trace whose x
+ * does not fall at its start: 0, nothing done. */
+long profile_reverse_falling(number_list *x, number_list *f,
+                             number_list *lines);
+
 /* symmetrize = yes: x must increase; the trace is folded about the middle
  * of its x range, xc = (x_first + x_last) / 2, and the two halves are
  * averaged: the new points are r = 0 and r = x_k - xc of the points right

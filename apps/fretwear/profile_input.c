@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "byte_order_mark.h"
+
 /* Longest CSV line accepted. */
 #define CSV_LINE 512
 
@@ -246,6 +248,7 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
     fclose(fp);
     return -1;
   }
+  skip_byte_order_mark(fp);
   while (rc == 0 && fgets(line, sizeof line, fp) != NULL) {
     const char *p = line;
     double vx = 0, vf = 0;

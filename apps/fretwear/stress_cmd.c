@@ -21,6 +21,7 @@
 
 #include <ini.h>
 
+#include "byte_order_mark.h"
 #include "case_file.h"
 #include "decimal_comma.h"
 #include "fretwear.h"
@@ -129,6 +130,7 @@ static int check_header(const char *path, char *err, size_t errlen) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
+  skip_byte_order_mark(fp);
   while (fgets(line, sizeof line, fp) != NULL) {
     char *s = line, *name[3] = {NULL, NULL, NULL}, *save = NULL;
     int k;
@@ -385,6 +387,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
+  case_file_notes(&r->cf, stderr);
   int warned = plausibility_warn_inputs(o->path, &r->cf, stderr);
   if (o->strict && warned > 0) {
     plausibility_refusal(warned, 0, err, sizeof err);

@@ -163,14 +163,25 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
-cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
-cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
+cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
+# A trace from right to left (x falling throughout) is read in reverse
+# order, said in a note; one whose x falls at first and then rises is
+# refused at that point; a first point off the centre in the file's unit.
+cli_expect(table_reversed_note 0 "table|${DIR}/small_si_reversed.ini"
+  STDERR "fretwear: ${DIR}/small_si_reversed.ini: note: [profile] table = ${DIR}/small_pad_reversed.txt: x falls from point to point (a trace from right to left): its points are read in reverse order")
+cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
+  NOT_STDERR "note:")
+cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
+cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_reversed.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
-# export, a full tilted trace, a noisy one: each row equal to the first
+# export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
+# (byte-order marks, no header), one traced right to left: each row equal
+# to the first
 # (cli_expect's substrings could match in another row).
 add_test(NAME cli.table_same_inline
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
@@ -378,8 +389,14 @@ add_test(NAME cli.stress.points_semicolon
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
           -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_semicolon.csv
           -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
-set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
-  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# A points file saved as "CSV UTF-8" (a byte-order mark before its
+# header x,z) gives the same rows.
+add_test(NAME cli.stress.points_bom
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
+          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_bom.csv
+          -DWORKDIR=${WORK}/points_bom -P ${DIR}/check_same_points.cmake)
+set_tests_properties(cli.stress.points_semicolon cli.stress.points_bom
+  PROPERTIES LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
   STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
 # Points on or within an element of +-c* (where the stresses are

@@ -3,6 +3,7 @@
 # example case files as seed corpus.
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 add_executable(fuzz_case_file fuzz_case_file.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/byte_order_mark.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/decimal_comma.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/keys.c
