@@ -152,18 +152,21 @@ static int starts_numeric(const char *line) {
          *line == '.';
 }
 
-/* A comma between two digits in a line that also has blanks or tabs
- * between its fields: decimal commas, as a spreadsheet in some languages
- * writes them. */
-static int decimal_comma(const char *line) {
+/* Whether line has a comma between two digits (3,217). */
+static int digit_comma(const char *line) {
   const char *p;
-  if (strpbrk(line, " \t") == NULL)
-    return 0;
   for (p = strchr(line, ','); p != NULL; p = strchr(p + 1, ','))
     if (p > line && isdigit((unsigned char)p[-1]) &&
         isdigit((unsigned char)p[1]))
       return 1;
   return 0;
+}
+
+/* A comma between two digits in a line that also has blanks or tabs
+ * between its fields: decimal commas, as a spreadsheet in some languages
+ * writes them. */
+static int decimal_comma(const char *line) {
+  return strpbrk(line, " \t") != NULL && digit_comma(line);
 }
 
 /* text with each tab written as <tab>, to quote a field readably. */
@@ -181,9 +184,11 @@ static void readable(const char *text, char *out, size_t cap) {
 }
 
 /* The numbers of columns col_x, col_f (from 1) of one point line; 0, or -1
- * with the reason in err. */
-static int point_of(const char *line, int col_x, int col_f, double *vx,
-                    double *vf, char *err, size_t errlen) {
+ * with the reason in err. commas: the file has decimal commas on an
+ * earlier line (a cell that is no number is then told how they are
+ * read, as it is when the line has one). */
+static int point_of(const char *line, int col_x, int col_f, int commas,
+                    double *vx, double *vf, char *err, size_t errlen) {
   const char *start[64];
   size_t len[64], n = split_fields(line, start, len, 64);
   int need = col_x > col_f ? col_x : col_f, j;
@@ -217,7 +222,7 @@ static int point_of(const char *line, int col_x, int col_f, double *vx,
       readable(comma, whole, sizeof whole);
       snprintf(err, errlen, "column %d ('%.90s') of the line '%.100s%s': "
                "%s%s", col, shown, whole, end > 60 ? "..." : "", why,
-               decimal ? "; the file's decimal commas are read as such (3,217 is "
+               decimal && (commas || digit_comma(line)) ? "; the file's decimal commas are read as such (3,217 is "
                "3.217): give that cell a number, or make the line a "
                "comment (# at its start)"
                : decimal_comma(line) ? " (the numbers seem to have decimal "
@@ -235,7 +240,7 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
                       size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[CSV_LINE], why[512];
-  int lineno = 0, rc = 0;
+  int lineno = 0, rc = 0, commas = 0;
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
@@ -264,13 +269,18 @@ int profile_file_read(const char *path, int col_x, int col_f, number_list *x,
       p++;
     if (*p == '\0' || *p == '#' || (x->n == 0 && !starts_numeric(p)))
       continue; /* blank, comment or header */
-    if (point_of(p, col_x, col_f, &vx, &vf, why, sizeof why) != 0) {
+    if (point_of(p, col_x, col_f, commas, &vx, &vf, why, sizeof why) != 0) {
       snprintf(err, errlen, "%s, line %d: %s", path, lineno, why);
       rc = -1;
     } else if (push(x, vx) != 0 || push(f, vf) != 0 ||
                push(lines, (double)lineno) != 0) {
       snprintf(err, errlen, "out of memory");
       rc = -1;
+    }
+    if (rc == 0 && digit_comma(p)) {
+      int decimal;
+      separators(p, &decimal);
+      commas = commas || decimal;
     }
   }
   if (rc == 0 && ferror(fp)) {

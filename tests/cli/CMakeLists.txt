@@ -259,6 +259,13 @@ cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 
 cli_expect(refused.table_tab_dash 1 "run|${DIR}/refused/table_tab_dash.ini"
   STDERR "${DIR}/refused/table_tab_dash.txt, line 4: column 2 ('--') of the line '3,200<tab>--': not a number; the file's decimal commas are read as such (3,217 is 3.217): give that cell a number, or make the line a comment (# at its start)"
   NOT_STDERR "decimal points")
+# The same cell in a file of decimal points: no word of decimal commas;
+# in one of decimal commas, on a line without a comma: that hint.
+cli_expect(refused.table_tab_point_dash 1 "run|${DIR}/refused/table_tab_point_dash.ini"
+  STDERR "${DIR}/refused/table_tab_point_dash.txt, line 4: column 2 ('--') of the line '0.400<tab>--': not a number\n"
+  NOT_STDERR "decimal comma")
+cli_expect(refused.table_tab_comma_dash 1 "run|${DIR}/refused/table_tab_comma_dash.ini"
+  STDERR "${DIR}/refused/table_tab_comma_dash.txt, line 4: column 1 ('--') of the line '--<tab>0,004': not a number; the file's decimal commas are read as such (3,217 is 3.217)")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
