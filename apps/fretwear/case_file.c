@@ -640,7 +640,7 @@ static int entry(parser *ps, const char *section, const char *name,
   note_key_line(ps, section, name);
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
-  if (strcmp(section, "fatigue") == 0) /* values: stress_cmd.c */
+  if (strcmp(section, "fatigue") == 0) /* values: fatigue_section.c */
     return is_fatigue_key(name)
                ? 1
                : unknown_key(ps, "fatigue", name,

@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "case_file.h"
+#include "fatigue_section.h"
 #include "fretwear.h"
 #include "init.h"
 #include "interrupt.h"
@@ -391,11 +392,18 @@ static int run_file(const char *path, const run_options *opt, int strict,
   FILE *mem = NULL;
   run_options ro = *opt;
   contact_check check = {path, cf, NULL, strict, 0};
+  fatigue_section fatigue;
   int n_warned;
   if (warnings != NULL)
     *warnings = NULL;
   if (case_file_read(path, cf, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    return EXIT_REFUSED;
+  }
+  /* [fatigue] as fretwear fatigue checks it, though run does not use it */
+  if (fatigue_section_read(path, cf, &fatigue, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    case_file_free(cf);
     return EXIT_REFUSED;
   }
   case_file_notes(cf, stderr);

@@ -19,11 +19,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <ini.h>
-
 #include "byte_order_mark.h"
 #include "case_file.h"
-#include "decimal_comma.h"
+#include "fatigue_section.h"
 #include "fretwear.h"
 #include "interrupt.h"
 #include "number_format.h"
@@ -42,68 +40,11 @@ enum { EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
 /* ------------------------------------------------------------ [fatigue] */
 
-typedef struct {
-  double nu, k_findley, k_fs, sigma_y, L; /* NAN: not given */
-  int line; /* first problem's line, 0: none */
-  char err[CLI_ERR_LEN];
-} fatigue_section;
-
-static int on_fatigue(void *user, const char *section, const char *name,
-                      const char *value) {
-  fatigue_section *fs = user;
-  static const char *const keys[] = {"nu", "k_findley", "k_fs", "sigma_y",
-                                     "L"};
-  double *slots[] = {&fs->nu, &fs->k_findley, &fs->k_fs, &fs->sigma_y,
-                     &fs->L};
-  if (strcmp(section, "fatigue") != 0 || fs->err[0] != '\0') return 1;
-  for (size_t i = 0; i < sizeof keys / sizeof *keys; i++) {
-    if (strcmp(name, keys[i]) != 0) continue;
-    char *end;
-    errno = 0;
-    double v = strtod(value, &end);
-    while (isspace((unsigned char)*end)) end++;
-    char comma[128];
-    if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v))
-      snprintf(fs->err, sizeof fs->err,
-               "[fatigue] %s = '%s': not a finite number%s", name, value,
-               decimal_comma_hint(value, comma, sizeof comma) ? comma
-               : strpbrk(value, "#;") != NULL
-                   ? " (a comment after a value starts with ' ;', a blank "
-                     "and a semicolon: write the value alone)"
-                   : "");
-    else
-      *slots[i] = v;
-    return 1;
-  }
-  snprintf(fs->err, sizeof fs->err, "unknown key '%s' in [fatigue]", name);
-  return 1;
-}
-
 /* Read [fatigue] and settle nu (SI: from [case]); 0 or -1 with err. */
 static int read_fatigue(const char *path, const case_file *cf,
                         fatigue_section *fs, char *err, size_t errlen) {
-  memset(fs, 0, sizeof *fs);
-  fs->nu = fs->k_findley = fs->k_fs = fs->sigma_y = fs->L = NAN;
-  if (ini_parse(path, on_fatigue, fs) < 0) {
-    snprintf(err, errlen, "cannot read the file");
+  if (fatigue_section_read(path, cf, fs, err, errlen) != 0)
     return -1;
-  }
-  if (fs->err[0] == '\0' && fs->L <= 0)
-    snprintf(fs->err, sizeof fs->err, "[fatigue] L = %g: L must be > 0 (the "
-             "critical distance, in the case's length unit%s)", fs->L,
-             cf->units == FW_UNITS_SI ? ": m" : "");
-  if (fs->err[0] == '\0' && fs->sigma_y <= 0)
-    snprintf(fs->err, sizeof fs->err, "[fatigue] sigma_y = %g: sigma_y must "
-             "be > 0 (the yield stress, in the case's stress unit%s)",
-             fs->sigma_y, cf->units == FW_UNITS_SI ? ": Pa" : "");
-  if (fs->err[0] == '\0' && cf->units == FW_UNITS_SI && !isnan(fs->nu))
-    snprintf(fs->err, sizeof fs->err, "[fatigue] nu = %g: an SI case's nu "
-             "is [case] nu (remove nu from [fatigue])", fs->nu);
-  if (fs->err[0] != '\0') {
-    snprintf(err, errlen, "%s", fs->err);
-    case_file_locate(cf, err, errlen);
-    return -1;
-  }
   if (cf->units == FW_UNITS_SI) {
     fw_params_get(cf->prm, FW_NU, &fs->nu);
   } else if (isnan(fs->nu)) {
@@ -557,26 +498,16 @@ int cmd_stress(int argc, char **argv) {
   return rc;
 }
 
-/* The criteria whose constants [fatigue] gives (SWT needs none): their
- * FW_FATIGUE_* bits, or 0 (printed) for k_fs without sigma_y or the other
- * way round. A sigma_y below SIGMA_Y_MPA_HINT Pa in an SI case looks like
- * MPa: a warning (with strict a refusal: 0). */
+/* The criteria whose constants [fatigue] gives (SWT needs none; k_fs
+ * comes with sigma_y, fatigue_section.h): their FW_FATIGUE_* bits. A
+ * sigma_y below SIGMA_Y_MPA_HINT Pa in an SI case looks like MPa: a
+ * warning (with strict a refusal: 0, printed). */
 #define SIGMA_Y_MPA_HINT 1e5
 static unsigned fatigue_criteria(const char *path, const case_file *cf,
                                  const fatigue_section *fs, int strict) {
   unsigned which = FW_FATIGUE_SWT;
-  if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
   char msg[2 * CLI_ERR_LEN];
-  if (isnan(fs->k_fs) != isnan(fs->sigma_y)) {
-    snprintf(msg, sizeof msg, "[fatigue] %s = %g is given without %s "
-             "(Fatemi-Socie needs both; leave both out for SWT and Findley "
-             "only)", isnan(fs->k_fs) ? "sigma_y" : "k_fs",
-             isnan(fs->k_fs) ? fs->sigma_y : fs->k_fs,
-             isnan(fs->k_fs) ? "k_fs" : "sigma_y");
-    case_file_locate(cf, msg, sizeof msg);
-    fprintf(stderr, "fretwear: %s: %s\n", path, msg);
-    return 0;
-  }
+  if (!isnan(fs->k_findley)) which |= FW_FATIGUE_FINDLEY;
   if (!isnan(fs->k_fs)) which |= FW_FATIGUE_FATEMI_SOCIE;
   if (cf->units == FW_UNITS_SI && !isnan(fs->sigma_y) &&
       fs->sigma_y < SIGMA_Y_MPA_HINT) {

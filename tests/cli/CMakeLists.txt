@@ -518,7 +518,24 @@ foreach(key L sigma_y k_findley)
   cli_expect(fatigue.line_${key} 1
     "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
     STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = ")
+  # run and table check [fatigue] as fatigue does, before the run
+  cli_expect(run.fatigue_${key} 1 "run|${DIR}/refused/fatigue_${key}.ini"
+    STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = "
+    NOT_STDOUT "case")
 endforeach()
+cli_expect(run.fatigue_nu 1 "run|${DIR}/refused/fatigue_nu.ini"
+  STDERR "line 18: [fatigue] nu = 0.7: nu must be > -1 and < 0.5 (Poisson's ratio)")
+cli_expect(fatigue.nu_bound 1
+  "fatigue|${DIR}/refused/fatigue_nu.ini|--N|1e3|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 18: [fatigue] nu = 0.7: nu must be > -1 and < 0.5 (Poisson's ratio)")
+cli_expect(run.fatigue_half 1 "run|${DIR}/refused/fatigue_half.ini"
+  STDERR "fretwear: ${DIR}/refused/fatigue_half.ini: line 20: [fatigue] k_fs = 0.5 is given without sigma_y (Fatemi-Socie needs both; leave both out for SWT and Findley only)")
+cli_expect(table.fatigue_half 1 "table|${DIR}/refused/fatigue_half.ini|${DIR}/small_g0.ini"
+  STDOUT "| small_g0 | "
+  STDERR "fretwear: ${DIR}/refused/fatigue_half.ini: line 20: [fatigue] k_fs = 0.5 is given without sigma_y")
+cli_expect(stress.fatigue_half 1
+  "stress|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "line 20: [fatigue] k_fs = 0.5 is given without sigma_y")
 # A binary file as the profile table: not a text file, not "no points".
 cli_refused(table_binary "${DIR}/refused/table_binary.png: not a text file (a table of points is text")
 # steady reached by the last report N: one row, state steady.
