@@ -7,10 +7,12 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fretwear.h"
@@ -519,11 +521,28 @@ static void profile_script(FILE *gp, const char *png,
 }
 
 /* --p-max far above the largest pressure of the files (a unit slip: Pa
- * for a dimensionless case, ...): a warning on stderr. */
+ * for a dimensionless case, ...), or far below the pressures (MPa, as the
+ * axis of an SI case says, for Pa: 500 for 500 MPa): a warning on
+ * stderr. */
 #define P_MAX_FAR 10.0
+#define P_MAX_FAR_BELOW 1e3
 static void warn_p_max(const plot_options *opt, const char *const *files,
                        const int *kind, size_t n) {
   double p_top = pressure_quantile(files, kind, n, 1.0);
+  double p_most = pressure_quantile(files, kind, n, P_QUANTILE);
+  if (opt->p_max > 0 && opt->p_max < p_most / P_MAX_FAR_BELOW) {
+    char fix[128] = "";
+    if (opt->units == FW_UNITS_SI)
+      snprintf(fix, sizeof fix, ", not in MPa as the axis (for %g MPa write "
+               "--p-max %g)", opt->p_max, opt->p_max / UNITS[0].sp);
+    fprintf(stderr, "fretwear: plot: warning: --p-max %g is %.3g times the "
+            "99th percentile of the pressures of the files plotted, %g: "
+            "nearly every pressure will be above the top of the axis; "
+            "--p-max is in the case's stress unit (Pa in SI cases, "
+            "p/(pi E*/2) in dimensionless ones)%s\n", opt->p_max,
+            opt->p_max / p_most, p_most, fix);
+    return;
+  }
   if (!(opt->p_max > P_MAX_FAR * p_top) || !(p_top > 0))
     return;
   fprintf(stderr, "fretwear: plot: warning: --p-max %g is %.3g times the "
@@ -533,13 +552,53 @@ static void warn_p_max(const plot_options *opt, const char *const *files,
           opt->p_max, opt->p_max / p_top, p_top);
 }
 
+/* gnuplot, its stderr into log (NULL: ours), to write a script to. */
+static FILE *start_gnuplot(FILE *log) {
+  int saved = -1;
+  FILE *gp;
+  fflush(stderr);
+  if (log != NULL && (saved = dup(2)) >= 0)
+    dup2(fileno(log), 2);
+  gp = popen("gnuplot", "w");
+  if (saved >= 0) {
+    dup2(saved, 2);
+    close(saved);
+  }
+  return gp;
+}
+
+/* gnuplot ended with status rc (of pclose), not 0: why, into err; what it
+ * wrote to log first to stderr, as it is (its warnings on a good plot,
+ * "empty y range" and the like, are not shown). */
+static void gnuplot_failed(int rc, FILE *log, const char *png, char *err,
+                           size_t errlen) {
+  char buf[4096];
+  size_t got, shown = 0;
+  if (WIFEXITED(rc) && WEXITSTATUS(rc) == 127) { /* the shell's "not found" */
+    snprintf(err, errlen, "cannot run gnuplot, which makes the plots: is it "
+             "installed (apt-get install gnuplot-nox)?");
+    return;
+  }
+  if (log != NULL) {
+    rewind(log);
+    while ((got = fread(buf, 1, sizeof buf, log)) > 0)
+      shown += fwrite(buf, 1, got, stderr);
+  }
+  snprintf(err, errlen, "gnuplot failed (%s %d) making %s%s",
+           WIFEXITED(rc) ? "exit status" : "signal",
+           WIFEXITED(rc) ? WEXITSTATUS(rc) : WIFSIGNALED(rc) ? WTERMSIG(rc)
+                                                            : rc,
+           png, shown > 0 ? " (gnuplot's messages above)" : "");
+}
+
 /* Run one gnuplot script into png (through a temporary name). */
 static int run_gnuplot(const char *png, int is_history,
                        const char *const *files, const int *kind, size_t n,
                        size_t history, const plot_options *opt, char *err,
                        size_t errlen) {
   char tmp[4096];
-  FILE *gp;
+  FILE *gp, *log;
+  struct sigaction ignore, pipe_was;
   int fd, rc;
   if (out_make_parents(png, err, errlen) != 0)
     return -1;
@@ -549,12 +608,21 @@ static int run_gnuplot(const char *png, int is_history,
     return -1;
   }
   close(fd);
-  gp = popen("gnuplot 2>/dev/null", "w");
+  log = tmpfile();
+  gp = start_gnuplot(log);
   if (gp == NULL) {
     unlink(tmp);
     snprintf(err, errlen, "cannot start gnuplot: %s", strerror(errno));
+    if (log != NULL)
+      fclose(log);
     return -1;
   }
+  /* a gnuplot that is not there ends the pipe: its status says so, not a
+   * SIGPIPE */
+  memset(&ignore, 0, sizeof ignore);
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, &pipe_was);
   if (is_history) {
     history_script(gp, tmp, files[history], units_of(opt->units));
   } else {
@@ -565,12 +633,15 @@ static int run_gnuplot(const char *png, int is_history,
                    isfinite(top) ? top : 0.0, opt);
   }
   rc = pclose(gp);
+  sigaction(SIGPIPE, &pipe_was, NULL);
   if (rc != 0) {
     unlink(tmp);
-    snprintf(err, errlen, "gnuplot failed (status %d) making %s: is "
-             "gnuplot installed (apt-get install gnuplot-nox)?", rc, png);
-    return -1;
+    gnuplot_failed(rc, log, png, err, errlen);
   }
+  if (log != NULL)
+    fclose(log);
+  if (rc != 0)
+    return -1;
   if (out_rename(tmp, png) != 0) {
     unlink(tmp);
     snprintf(err, errlen, "%s: %s", png, strerror(errno));
@@ -578,6 +649,36 @@ static int run_gnuplot(const char *png, int is_history,
   }
   printf("%s\n", png);
   return 0;
+}
+
+/* --x-range that holds no point of the profile files (in the unit of the
+ * files, not of the axis: 0.3:0.6 meant in mm of an SI case's axis): the
+ * refusal, with the files' x range, into err; 0 if some x is in it. */
+static int x_range_empty(const char *const *files, const int *kind,
+                         size_t n, const plot_options *opt, char *err,
+                         size_t errlen) {
+  double lo, hi;
+  const axis_units *u = units_of(opt->units);
+  x_range(files, kind, n, &lo, &hi);
+  if (isnan(opt->x_min) || !(lo <= hi) ||
+      (opt->x_max >= lo && opt->x_min <= hi))
+    return 0;
+  if (opt->units == FW_UNITS_SI)
+    snprintf(err, errlen, "--x-range %g:%g: no data lies in that range: the "
+             "files' x is from %g to %g m; --x-range is in m, the unit of "
+             "the files, not in mm as the axis (for %g to %g mm write "
+             "--x-range %g:%g)", opt->x_min, opt->x_max, lo, hi, opt->x_min,
+             opt->x_max, opt->x_min / u->sx, opt->x_max / u->sx);
+  else if (opt->units == FW_UNITS_DIMENSIONLESS)
+    snprintf(err, errlen, "--x-range %g:%g: no data lies in that range: the "
+             "files' x is from %g to %g R; --x-range is in R, the unit of "
+             "the files", opt->x_min, opt->x_max, lo, hi);
+  else
+    snprintf(err, errlen, "--x-range %g:%g: no data lies in that range: the "
+             "files' x is from %g to %g; --x-range is in the unit of the "
+             "files' x (m in SI cases, R in dimensionless ones)", opt->x_min,
+             opt->x_max, lo, hi);
+  return -1;
 }
 
 /* Without --out, the history plot is named after its CSV: DIR/h.csv gives
@@ -674,6 +775,8 @@ int plot_files(const char *const *files, size_t n, const plot_options *opt,
     } else
       history = i;
   }
+  if (rc == 0 && profiles > 0)
+    rc = x_range_empty(files, kind, n, opt, err, errlen);
   if (rc == 0 && history < n) {
     if (prefix != NULL)
       snprintf(png, sizeof png, "%.*s-history.png", prefix_length(prefix),

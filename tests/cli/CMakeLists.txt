@@ -779,6 +779,27 @@ cli_plot_script(plot_legend_format "${DIR}/plot/pad_N1000.csv|${DIR}/plot/pad_N1
   SCRIPT "title 'N = 1e3'|title 'N = 1e6'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
   SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
+# --x-range outside the files' x (mm given for m): refused, before gnuplot
+# runs, with the files' x range and the unit of --x-range.
+cli_expect(plot_x_range_outside 1 "plot|${DIR}/plot/pad_N0.csv|--x-range|0.3:0.6|--units|si|--out|${WORK}/x_range_outside"
+  STDERR "fretwear: plot: --x-range 0.3:0.6: no data lies in that range: the files' x is from -0.00348671 to 0.00326324 m; --x-range is in m, the unit of the files, not in mm as the axis (for 0.3 to 0.6 mm write --x-range 0.0003:0.0006)"
+  NOT_STDERR "gnuplot")
+cli_expect(plot_x_range_outside_dimless 1 "plot|${DIR}/profile_small.csv|--x-range|3:4|--units|dimensionless|--out|${WORK}/x_range_outside"
+  STDERR "no data lies in that range: the files' x is from |R; --x-range is in R, the unit of the files")
+# --p-max far below the pressures (MPa given for Pa): a warning with the
+# value in Pa.
+cli_plot_script(plot_p_max_below "${DIR}/plot/pad_N0.csv|--p-max|500|--units|si"
+  STDERR "warning: --p-max 500 is 1.84e-06 times the 99th percentile of the pressures of the files plotted, 2.71279e+08: nearly every pressure will be above the top of the axis; --p-max is in the case's stress unit (Pa in SI cases, p/(pi E*/2) in dimensionless ones), not in MPa as the axis (for 500 MPa write --p-max 5e+08)")
+# gnuplot that fails: its messages, then the failure named as gnuplot's;
+# no gnuplot at all: said so, with the package.
+cli_expect(plot_gnuplot_failed 1 "plot|${DIR}/plot/pad_N0.csv|--out|${WORK}/gnuplot_failed"
+  STDERR "line 0: all points y value undefined!\nfretwear: plot: gnuplot failed (exit status 1) making ${WORK}/gnuplot_failed-profiles.png (gnuplot's messages above)")
+cli_expect(plot_no_gnuplot 1 "plot|${DIR}/plot/pad_N0.csv|--out|${WORK}/no_gnuplot"
+  STDERR "fretwear: plot: cannot run gnuplot, which makes the plots: is it installed (apt-get install gnuplot-nox)?")
+set_tests_properties(cli.plot_gnuplot_failed PROPERTIES ENVIRONMENT
+  "OPENBLAS_NUM_THREADS=1;PATH=${DIR}/failing_gnuplot:$ENV{PATH}")
+set_tests_properties(cli.plot_no_gnuplot PROPERTIES ENVIRONMENT
+  "OPENBLAS_NUM_THREADS=1;PATH=${WORK}/no_such_directory")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
   STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
 
