@@ -271,8 +271,12 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              "contact length; if they are in N/mm, multiply them by 1000: "
              "P = %g", a0, a0 * 1e6, P * 1e3);
     if (Q > 0 && k < sizeof what)
-      snprintf(what + k, sizeof what - k, ", Q_star = %g (line %d)", Q * 1e3,
-               q_line);
+      k += (size_t)snprintf(what + k, sizeof what - k, ", Q_star = %g (line "
+                            "%d)", Q * 1e3, q_line);
+    if (k < sizeof what)
+      snprintf(what + k, sizeof what - k, "; if they are forces in N on a "
+               "pad of length t along the contact, divide them by t in m (P "
+               "= %g N on t = 0.01 m is P = %g N/m)", P, P / 0.01);
     warn(fp, path, line, what);
   } else if (P / (2.0 * a0) > E / PRESSURE_OVER_E) {
     snprintf(what, sizeof what, "the mean contact pressure P/(2 a(0)) = %g "
