@@ -68,7 +68,8 @@ static int check_header(const char *path, char *err, size_t errlen) {
   char line[512];
   int ln = 0;
   if (fp == NULL) {
-    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    snprintf(err, errlen, "--points %s: cannot open: %s", path,
+             strerror(errno));
     return -1;
   }
   skip_byte_order_mark(fp);
@@ -204,6 +205,8 @@ static const char FATIGUE_HELP[] =
     "swt in Pa (stress x strain), findley in Pa, fatemi_socie a\n"
     "dimensionless (shear) strain, ruiz (F2 = sigma_xx q s) in Pa^2 m, the\n"
     "*_angle_deg in degrees; the averages with L in the unit of theirs.\n"
+    "With Q_star = 0 (no cycle) swt and fatemi_socie are 0 on every plane:\n"
+    "their angle cells are empty.\n"
     "On a terminal, a run to N longer than 1 s shows a progress line (N,\n"
     "a(N), time) on stderr; --progress shows it also off a terminal.\n"
     "--strict: every warning (a value that looks like a unit slip) refuses\n"
@@ -525,6 +528,13 @@ static unsigned fatigue_criteria(const char *path, const case_file *cf,
   return which;
 }
 
+/* With Q* = 0 the load does not cycle: SWT and Fatemi-Socie, products of
+ * a strain range, are 0 on every plane, and have no critical plane (their
+ * angle cells are empty); Findley's k sigma_n,max has one. */
+static int no_critical_plane(const cycle_run *r, unsigned bit) {
+  return r->Qstar == 0 && bit != FW_FATIGUE_FINDLEY;
+}
+
 /* Value v of criterion bit in a fatigue CSV cell: empty if not computed. */
 static void cell(FILE *fp, unsigned which, unsigned bit, double v) {
   fputc(',', fp);
@@ -619,7 +629,10 @@ int cmd_fatigue(int argc, char **argv) {
       fputc(',', fp);
       put_number(fp, r.z[i]);
       for (int q = 0; q < 6; q++) /* values and angles in turn */
-        cell(fp, which, bits[q / 2], q % 2 ? plane_angle(v[q]) : v[q]);
+        if (q % 2 && no_critical_plane(&r, bits[q / 2]))
+          fputc(',', fp);
+        else
+          cell(fp, which, bits[q / 2], q % 2 ? plane_angle(v[q]) : v[q]);
       fputc(',', fp);
       if (r.z[i] == 0) /* Ruiz's F2 is a surface quantity */
         put_number(fp, ruiz[is++]);
@@ -629,8 +642,8 @@ int cmd_fatigue(int argc, char **argv) {
     }
     rc = commit(&r.out);
     if (rc == 0 && strcmp(o.out, "-") != 0)
-      fprintf(stderr, "fretwear: %s: written: %s (%zu rows, one a point)\n",
-              o.path, o.out, r.n);
+      fprintf(stderr, "fretwear: %s: written: %s (%zu row%s, one a point)\n",
+              o.path, o.out, r.n, r.n == 1 ? "" : "s");
   }
   free(out);
   free(xs);

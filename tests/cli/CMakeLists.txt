@@ -925,6 +925,17 @@ cli_expect(written.stress_one 0
 cli_expect(written.fatigue 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/written/f.csv|--instants|2"
   STDERR "small_fatigue.ini: written: ${WORK}/written/f.csv (4 rows, one a point)")
+cli_expect(written.fatigue_one 0
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/one_point_si.csv|--out|${WORK}/written/f1.csv|--instants|2"
+  STDERR "small_si.ini: written: ${WORK}/written/f1.csv (1 row, one a point)")
+# Q_star = 0: SWT and Fatemi-Socie 0 with empty angle cells (every plane
+# alike), Findley with its angle.
+cli_expect(fatigue.no_cycle 0
+  "fatigue|${DIR}/small_si_no_q.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|-|--instants|5"
+  STDOUT "\n0,0,0,,-|\n-0.002,0.0005,0,,-|,0,,,0,-")
+cli_expect(stress.no_points_named 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
+  STDERR "fretwear: --points ${DIR}/no_such_points.csv: cannot open: No such file or directory")
 # A table case's contact metres wide names the table's units, not R.
 cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
   STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
