@@ -667,6 +667,12 @@ cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progr
 cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e15")
 
 # A first hour with the README: what a newcomer hit.
+# The outputs the README quotes for its first case, against a fresh run.
+add_test(NAME cli.readme_first_case
+  COMMAND sh ${DIR}/check_readme_first_case.sh ${CLI}
+          ${PROJECT_SOURCE_DIR}/README.md ${WORK}/readme_first_case)
+set_tests_properties(cli.readme_first_case PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 # Kw = 0: nothing wears, so the limit is the unworn state: a_inf = a(0),
 # W_inf = 0 in the table and the JSON; inf (run) and --N inf (stress,
 # fatigue) are refused with the way out.
