@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "byte_order_mark.h"
 #include "fretwear.h"
 #include "output.h"
 #include "summary.h"
@@ -32,6 +33,7 @@ static int file_kind(const char *path, char *err, size_t errlen) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
+  skip_byte_order_mark(fp); /* a CSV saved again by a spreadsheet */
   if (fgets(line, sizeof line, fp) != NULL) {
     line[strcspn(line, "\r\n")] = '\0';
     if (strcmp(line, HISTORY_HEADER) == 0)

@@ -778,6 +778,10 @@ cli_plot_script(plot_narrow_a "${DIR}/plot/history_narrow.csv|--units|si"
 cli_plot_script(plot_si_profiles "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|--units|si"
   SCRIPT "set xrange [-2.789051674:2.789051674]|set xlabel 'x [mm]'|set ylabel 'p, contact pressure [MPa]|set ylabel 'w, wear depth [um]|using ($1*1000):($2*1e-06) with lines lw 2 lc rgb '#D55E00' title 'N = 1e6', '|pad_N0.csv' skip 1 using ($1*1000):($2*1e-06) with lines lw 2 dt 2 lc rgb '#0072B2' title 'N = 0'\n|title 'fretwear ${PROJECT_VERSION}: pad'"
   NOT_SCRIPT "set xrange [-3.48")
+# A history CSV saved again by a spreadsheet (a byte-order mark before
+# its header) is still told by its header.
+cli_plot_script(plot_bom "${DIR}/plot/history_bom.csv"
+  SCRIPT "set ylabel 'a(N), contact half-width|title 'fretwear ${PROJECT_VERSION}: history_bom'")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
 # Every N of a legend in one format: 1000 as 1e3, as 1e6.
