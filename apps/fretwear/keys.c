@@ -98,13 +98,13 @@ static const key_doc KEYS[] = {
     {"profile", "f", KEY_BOTH, "m", "", "and f, the height above the "
      "centre (dimensionless: f/R)"},
     {"fatigue", "nu", KEY_DIMLESS, "-", "", "Poisson's ratio for stress "
-     "and fatigue (SI cases use [case] nu)"},
+     "and fatigue, > -1 and < 0.5 (SI cases use [case] nu)"},
     {"fatigue", "k_findley", KEY_BOTH, "-", "none", "Findley's constant "
      "(fatigue: without it the Findley cells are empty)"},
     {"fatigue", "k_fs", KEY_BOTH, "-", "none", "Fatemi-Socie's constant, "
      "given with sigma_y (without both the Fatemi-Socie cells are empty)"},
     {"fatigue", "sigma_y", KEY_BOTH, "Pa", "none", "yield stress for "
-     "Fatemi-Socie (dimensionless cases: in pi E*/2)"},
+     "Fatemi-Socie, > 0 (dimensionless cases: in pi E*/2)"},
     {"fatigue", "L", KEY_BOTH, "m", "none", "critical distance of the point "
      "and line methods, > 0 (dimensionless cases: in R)"},
 };
