@@ -187,22 +187,22 @@ typedef struct {
   int n;
 } missing_keys;
 
-/* Value of a required key, or the key added to the missing ones. */
-static int need(const fw_params *prm, fw_param key, const char *why, double *v,
-                missing_keys *miss) {
+/* The value of a required key into *v, or the key added to the missing
+ * ones. */
+static void need(const fw_params *prm, fw_param key, const char *why,
+                 double *v, missing_keys *miss) {
   int i = key_index(key);
   size_t len;
   if (prm->set[i]) {
     *v = prm->value[i];
-    return FW_OK;
+  } else if (miss->n++ == 0) {
+    fw_error(miss->msg, FW_ERR_MISSING_PARAM, "%s is missing (%s)",
+             KEYS[i].name, why);
+  } else {
+    len = strlen(miss->msg);
+    snprintf(miss->msg + len, FW_MSG_LEN - len, "%s%s",
+             miss->n == 2 ? "; also missing: " : ", ", KEYS[i].name);
   }
-  if (miss->n++ == 0)
-    return fw_error(miss->msg, FW_ERR_MISSING_PARAM, "%s is missing (%s)",
-                    KEYS[i].name, why);
-  len = strlen(miss->msg);
-  snprintf(miss->msg + len, FW_MSG_LEN - len, "%s%s",
-           miss->n == 2 ? "; also missing: " : ", ", KEYS[i].name);
-  return FW_ERR_MISSING_PARAM;
 }
 
 #define NEED(key, why, var) need(prm, key, why, &(var), miss)
