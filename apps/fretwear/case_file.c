@@ -1329,17 +1329,18 @@ static void short_values(const case_file *cf, const char *msg, char *out,
 #define MISSING_MAX 16
 
 /* The library names the first missing key with why it is needed and the
- * others by name ("; also missing: nu, Kw", cut here): with name given
- * its example value (in the case's parameter set, which is refused
- * anyway), the next one it names is appended with its why, "; also nu is
- * missing (...): add to [case] nu = 0.3", until none is. */
+ * others after it by name, "gamma is missing (...); also missing: nu,
+ * Kw": the length of its message err up to those others. */
 #define ALSO_MISSING "; also missing: "
-
-/* The length of the library's message err up to ALSO_MISSING. */
 static int first_missing(const char *err) {
   const char *also = strstr(err, ALSO_MISSING);
   return (int)(also != NULL ? (size_t)(also - err) : strlen(err));
 }
+
+/* The other missing keys, each with why it is needed: with name given its
+ * example value (in the case's parameter set, which is refused anyway),
+ * the next one the library names first is appended, "; also nu is missing
+ * (...): add to [case] nu = 0.3", until none is. */
 static void missing_others(const case_file *cf, const char *name,
                            const char *value, char *msg, size_t cap) {
   char next[32];

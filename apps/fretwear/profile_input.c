@@ -222,7 +222,8 @@ static int point_of(const char *line, int col_x, int col_f, int commas,
       readable(comma, whole, sizeof whole);
       snprintf(err, errlen, "column %d ('%.90s') of the line '%.100s%s': "
                "%s%s", col, shown, whole, end > 60 ? "..." : "", why,
-               decimal && (commas || digit_comma(line)) ? "; the file's decimal commas are read as such (3,217 is "
+               decimal && (commas || digit_comma(line))
+               ? "; the file's decimal commas are read as such (3,217 is "
                "3.217): give that cell a number, or make the line a "
                "comment (# at its start)"
                : decimal_comma(line) ? " (the numbers seem to have decimal "
