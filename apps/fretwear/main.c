@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "case_file.h"
+#include "fatigue_section.h"
 #include "fretwear.h"
 #include "init.h"
 #include "interrupt.h"
@@ -391,6 +392,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
   FILE *mem = NULL;
   run_options ro = *opt;
   contact_check check = {path, cf, NULL, strict, 0};
+  fatigue_section fatigue;
   int n_warned;
   if (warnings != NULL)
     *warnings = NULL;
@@ -398,6 +400,13 @@ static int run_file(const char *path, const run_options *opt, int strict,
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     return EXIT_REFUSED;
   }
+  /* [fatigue] as fretwear fatigue checks it, though run does not use it */
+  if (fatigue_section_read(path, cf, &fatigue, err, sizeof err) != 0) {
+    fprintf(stderr, "fretwear: %s: %s\n", path, err);
+    case_file_free(cf);
+    return EXIT_REFUSED;
+  }
+  case_file_notes(cf, stderr);
   n_warned = plausibility_warn_inputs(path, cf, stderr);
   if (strict && n_warned > 0) { /* before any output is made */
     plausibility_refusal(n_warned, 0, err, sizeof err);
@@ -687,15 +696,17 @@ static int cmd_plot(int argc, char **argv) {
              "  pi mu E*/2, s in mu R, W in R^2); without it the axes say\n"
              "  'case units' (the CSV files do not say).\n"
              "--p-max: the top of the pressure axis, in the case's stress\n"
-             "  unit; by default 1.2 x the 99th percentile of the pressures\n"
-             "  plotted, so that the singular peaks at sharp edges do not\n"
-             "  flatten the rest (the axis label then says 'peaks above cut\n"
-             "  off', if any pressure is above the top). The shear axis is\n"
-             "  cut the same way, at 1.2 x the 99th percentile of q.\n"
+             "  unit (Pa in SI cases, not the axis's MPa: 500 MPa is\n"
+             "  --p-max 5e8); by default 1.2 x the 99th percentile of the\n"
+             "  pressures plotted, so that the singular peaks at sharp edges\n"
+             "  do not flatten the rest (the axis label then says 'peaks\n"
+             "  above cut off', if any pressure is above the top). The shear\n"
+             "  axis is cut the same way, at 1.2 x the 99th percentile of q.\n"
              "--x-range XMIN:XMAX: the x range of the profile plot, in the\n"
-             "  unit of x (m in SI cases, R in dimensionless ones), e.g. a\n"
-             "  slip zone: --x-range 0.0021:0.0025; by default 1.2 times the\n"
-             "  widest contact of the files, either side of the centre.\n"
+             "  unit of x (m in SI cases, not the axis's mm; R in\n"
+             "  dimensionless ones), e.g. a slip zone: --x-range\n"
+             "  0.0021:0.0025; by default 1.2 times the widest contact of\n"
+             "  the files, either side of the centre.\n"
              "The legend names each profile by its N (N = 1e6, N = steady,\n"
              "N = inf; with the case's name when the files are of several).\n"
              "The N = 0 profile is dashed. The title names the case.\n",

@@ -163,14 +163,25 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
-cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
-cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing across the trace)")
+cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
+cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
+# A trace from right to left (x falling throughout) is read in reverse
+# order, said in a note; one whose x falls at first and then rises is
+# refused at that point; a first point off the centre in the file's unit.
+cli_expect(table_reversed_note 0 "table|${DIR}/small_si_reversed.ini"
+  STDERR "fretwear: ${DIR}/small_si_reversed.ini: note: [profile] table = ${DIR}/small_pad_reversed.txt: x falls from point to point (a trace from right to left): its points are read in reverse order")
+cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
+  NOT_STDERR "note:")
+cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
+cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_reversed.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
-# export, a full tilted trace, a noisy one: each row equal to the first
+# export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
+# (byte-order marks, no header), one traced right to left: each row equal
+# to the first
 # (cli_expect's substrings could match in another row).
 add_test(NAME cli.table_same_inline
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
@@ -248,6 +259,13 @@ cli_refused(table_comma "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 
 cli_expect(refused.table_tab_dash 1 "run|${DIR}/refused/table_tab_dash.ini"
   STDERR "${DIR}/refused/table_tab_dash.txt, line 4: column 2 ('--') of the line '3,200<tab>--': not a number; the file's decimal commas are read as such (3,217 is 3.217): give that cell a number, or make the line a comment (# at its start)"
   NOT_STDERR "decimal points")
+# The same cell in a file of decimal points: no word of decimal commas;
+# in one of decimal commas, on a line without a comma: that hint.
+cli_expect(refused.table_tab_point_dash 1 "run|${DIR}/refused/table_tab_point_dash.ini"
+  STDERR "${DIR}/refused/table_tab_point_dash.txt, line 4: column 2 ('--') of the line '0.400<tab>--': not a number\n"
+  NOT_STDERR "decimal comma")
+cli_expect(refused.table_tab_comma_dash 1 "run|${DIR}/refused/table_tab_comma_dash.ini"
+  STDERR "${DIR}/refused/table_tab_comma_dash.txt, line 4: column 1 ('--') of the line '--<tab>0,004': not a number; the file's decimal commas are read as such (3,217 is 3.217)")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
@@ -386,8 +404,14 @@ add_test(NAME cli.stress.points_semicolon
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
           -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_semicolon.csv
           -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
-set_tests_properties(cli.stress.points_semicolon PROPERTIES LABELS cli
-  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+# A points file saved as "CSV UTF-8" (a byte-order mark before its
+# header x,z) gives the same rows.
+add_test(NAME cli.stress.points_bom
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
+          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_bom.csv
+          -DWORKDIR=${WORK}/points_bom -P ${DIR}/check_same_points.cmake)
+set_tests_properties(cli.stress.points_semicolon cli.stress.points_bom
+  PROPERTIES LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
   STDERR "${DIR}/refused/table_comma.txt, line 2: column 2 ('000 0') of the line '0,000 0,000': not a number|or by semicolons or tabs with decimal commas")
 # Points within 3 mesh elements of +-c* (where the stresses are singular
@@ -521,7 +545,24 @@ foreach(key L sigma_y k_findley)
   cli_expect(fatigue.line_${key} 1
     "fatigue|${DIR}/refused/fatigue_${key}.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
     STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = ")
+  # run and table check [fatigue] as fatigue does, before the run
+  cli_expect(run.fatigue_${key} 1 "run|${DIR}/refused/fatigue_${key}.ini"
+    STDERR "fretwear: ${DIR}/refused/fatigue_${key}.ini: line 19: [fatigue] ${key} = "
+    NOT_STDOUT "case")
 endforeach()
+cli_expect(run.fatigue_nu 1 "run|${DIR}/refused/fatigue_nu.ini"
+  STDERR "line 18: [fatigue] nu = 0.7: nu must be > -1 and < 0.5 (Poisson's ratio)")
+cli_expect(fatigue.nu_bound 1
+  "fatigue|${DIR}/refused/fatigue_nu.ini|--N|1e3|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
+  STDERR "line 18: [fatigue] nu = 0.7: nu must be > -1 and < 0.5 (Poisson's ratio)")
+cli_expect(run.fatigue_half 1 "run|${DIR}/refused/fatigue_half.ini"
+  STDERR "fretwear: ${DIR}/refused/fatigue_half.ini: line 20: [fatigue] k_fs = 0.5 is given without sigma_y (Fatemi-Socie needs both; leave both out for SWT and Findley only)")
+cli_expect(table.fatigue_half 1 "table|${DIR}/refused/fatigue_half.ini|${DIR}/small_g0.ini"
+  STDOUT "| small_g0 | "
+  STDERR "fretwear: ${DIR}/refused/fatigue_half.ini: line 20: [fatigue] k_fs = 0.5 is given without sigma_y")
+cli_expect(stress.fatigue_half 1
+  "stress|${DIR}/refused/fatigue_half.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
+  STDERR "line 20: [fatigue] k_fs = 0.5 is given without sigma_y")
 # A binary file as the profile table: not a text file, not "no points".
 cli_refused(table_binary "${DIR}/refused/table_binary.png: not a text file (a table of points is text")
 # steady reached by the last report N: one row, state steady.
@@ -653,6 +694,12 @@ cli_expect(help_fatigue_progress 0 "fatigue|--help" STDOUT "[--progress]|--progr
 cli_refused(steady_not_reached "line 16: report entry steady: the running-in had not ended by N = 1e15")
 
 # A first hour with the README: what a newcomer hit.
+# The outputs the README quotes for its first case, against a fresh run.
+add_test(NAME cli.readme_first_case
+  COMMAND sh ${DIR}/check_readme_first_case.sh ${CLI}
+          ${PROJECT_SOURCE_DIR}/README.md ${WORK}/readme_first_case)
+set_tests_properties(cli.readme_first_case PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 # Kw = 0: nothing wears, so the limit is the unworn state: a_inf = a(0),
 # W_inf = 0 in the table and the JSON; inf (run) and --N inf (stress,
 # fatigue) are refused with the way out.
@@ -666,7 +713,7 @@ cli_expect(no_wear.stress_inf 1
   STDERR "--N inf: Kw = 0, nothing wears: |give --N 0")
 # Unit slips found by the contact a run makes, by [fatigue] L and by the
 # fatigue points; the smoothing cutoff against the slip zone.
-cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m (18.2 um) is below 50 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length; if they are in N/mm, multiply them by 1000: P = 600000, Q_star = 180000 (line 9)")
+cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m (18.2 um) is below 50 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length; if they are in N/mm, multiply them by 1000: P = 600000, Q_star = 180000 (line 9); if they are forces in N on a pad of length t along the contact, divide them by t in m (P = 600 N on t = 0.01 m is P = 60000 N/m)")
 cli_slip(P_Nmm_ti 0 "warning: line 9: the contact half-width a(0) = 2.3")
 cli_expect(slip.P_Nmm_ti_fix 0 "run|${DIR}/slips/P_Nmm_ti.ini"
   STDERR "multiply them by 1000: P = 543000, Q_star = 120000 (line 10)")
@@ -773,6 +820,10 @@ cli_plot_script(plot_q_s_si "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv
   SCRIPT "set multiplot layout 2,2|set ylabel 'q, shear traction at Q = Q* [MPa]|using ($1*1000):($3*1e-06) with lines|set ylabel 's, slip amplitude [um]'|using ($1*1000):($4*1e+06) with lines|set key off\nset yrange|set key on\nset autoscale y\nset ylabel 's, slip")
 cli_plot_script(plot_q_s_dimensionless "${DIR}/profile_small.csv|--units|dimensionless"
   SCRIPT "set ylabel 'q, shear traction at Q = Q* [q/(pi mu E*/2)]|set ylabel 's, slip amplitude [s/(mu R)]'|using ($1*1):($3*1) with lines|using ($1*1):($4*1) with lines")
+# A history CSV saved again by a spreadsheet (a byte-order mark before
+# its header) is still told by its header.
+cli_plot_script(plot_bom "${DIR}/plot/history_bom.csv"
+  SCRIPT "set ylabel 'a(N), contact half-width|title 'fretwear ${PROJECT_VERSION}: history_bom'")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
 # Every N of a legend in one format: 1000 as 1e3, as 1e6.
@@ -780,6 +831,27 @@ cli_plot_script(plot_legend_format "${DIR}/plot/pad_N1000.csv|${DIR}/plot/pad_N1
   SCRIPT "title 'N = 1e3'|title 'N = 1e6'")
 cli_plot_script(plot_legend_cases "${DIR}/plot/pad_N0.csv|${DIR}/profile_small.csv"
   SCRIPT "title 'pad, N = 0'|title 'profile_small.csv'")
+# --x-range outside the files' x (mm given for m): refused, before gnuplot
+# runs, with the files' x range and the unit of --x-range.
+cli_expect(plot_x_range_outside 1 "plot|${DIR}/plot/pad_N0.csv|--x-range|0.3:0.6|--units|si|--out|${WORK}/x_range_outside"
+  STDERR "fretwear: plot: --x-range 0.3:0.6: no data lies in that range: the files' x is from -0.00348671 to 0.00326324 m; --x-range is in m, the unit of the files, not in mm as the axis (for 0.3 to 0.6 mm write --x-range 0.0003:0.0006)"
+  NOT_STDERR "gnuplot")
+cli_expect(plot_x_range_outside_dimless 1 "plot|${DIR}/profile_small.csv|--x-range|3:4|--units|dimensionless|--out|${WORK}/x_range_outside"
+  STDERR "no data lies in that range: the files' x is from |R; --x-range is in R, the unit of the files")
+# --p-max far below the pressures (MPa given for Pa): a warning with the
+# value in Pa.
+cli_plot_script(plot_p_max_below "${DIR}/plot/pad_N0.csv|--p-max|500|--units|si"
+  STDERR "warning: --p-max 500 is 1.84e-06 times the 99th percentile of the pressures of the files plotted, 2.71279e+08: nearly every pressure will be above the top of the axis; --p-max is in the case's stress unit (Pa in SI cases, p/(pi E*/2) in dimensionless ones), not in MPa as the axis (for 500 MPa write --p-max 5e+08)")
+# gnuplot that fails: its messages, then the failure named as gnuplot's;
+# no gnuplot at all: said so, with the package.
+cli_expect(plot_gnuplot_failed 1 "plot|${DIR}/plot/pad_N0.csv|--out|${WORK}/gnuplot_failed"
+  STDERR "line 0: all points y value undefined!\nfretwear: plot: gnuplot failed (exit status 1) making ${WORK}/gnuplot_failed-profiles.png (gnuplot's messages above)")
+cli_expect(plot_no_gnuplot 1 "plot|${DIR}/plot/pad_N0.csv|--out|${WORK}/no_gnuplot"
+  STDERR "fretwear: plot: cannot run gnuplot, which makes the plots: is it installed (apt-get install gnuplot-nox)?")
+set_tests_properties(cli.plot_gnuplot_failed PROPERTIES ENVIRONMENT
+  "OPENBLAS_NUM_THREADS=1;PATH=${DIR}/failing_gnuplot:$ENV{PATH}")
+set_tests_properties(cli.plot_no_gnuplot PROPERTIES ENVIRONMENT
+  "OPENBLAS_NUM_THREADS=1;PATH=${WORK}/no_such_directory")
 cli_expect(usage.plot_x_range 2 "plot|--x-range|3:1"
   STDERR "--x-range needs XMIN:XMAX, XMIN < XMAX, in the unit of x (m in SI cases, R in dimensionless ones), e.g. --x-range 0.0015:0.0025")
 
@@ -905,6 +977,17 @@ cli_expect(written.stress_one 0
 cli_expect(written.fatigue 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/written/f.csv|--instants|2"
   STDERR "small_fatigue.ini: written: ${WORK}/written/f.csv (4 rows, one a point)")
+cli_expect(written.fatigue_one 0
+  "fatigue|${DIR}/small_si.ini|--N|0|--points|${DIR}/one_point_si.csv|--out|${WORK}/written/f1.csv|--instants|2"
+  STDERR "small_si.ini: written: ${WORK}/written/f1.csv (1 row, one a point)")
+# Q_star = 0: SWT and Fatemi-Socie 0 with empty angle cells (every plane
+# alike), Findley with its angle.
+cli_expect(fatigue.no_cycle 0
+  "fatigue|${DIR}/small_si_no_q.ini|--N|100|--points|${DIR}/cycle_points_si.csv|--out|-|--instants|5"
+  STDOUT "\n0,0,0,,-|\n-0.002,0.0005,0,,-|,0,,,0,-")
+cli_expect(stress.no_points_named 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
+  STDERR "fretwear: --points ${DIR}/no_such_points.csv: cannot open: No such file or directory")
 # A table case's contact metres wide names the table's units, not R.
 cli_expect(slip.table_x_m 0 "run|${DIR}/slips/table_x_m.ini"
   STDERR "warning: line 7: the contact half-width a(0) = 2.32444 m is above 0.1 m, wider than any contact pad: check the units of the table (x_unit and f_unit in [profile]: m unless given) and of P (N per metre of contact length, P = 600000 N/m)"
