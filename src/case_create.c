@@ -117,7 +117,8 @@ static int setup(fw_case *c, const fw_gprofile *gp, char *msg) {
     return st;
   if ((st = nodal(d, msg))) return st;
   fw_integ *ig = &c->integ;
-  if (fw_integ_alloc(ig, d->mesh.M) || fw_work_alloc(&d->wk, &d->mesh))
+  if (fw_integ_alloc(ig, d->mesh.M) || fw_work_alloc(&d->wk, &d->mesh) ||
+      fw_slip_setup(d))
     return fw_error(msg, FW_ERR_NOMEM, "out of memory (%d nodes)",
                     d->mesh.M + 1);
   ig->scheme = m->scheme;
@@ -132,6 +133,7 @@ void fw_case_destroy(fw_case *c) {
   fw_mesh_free(&d->mesh);
   fw_work_free(&d->wk);
   free(d->qstar);
+  free(d->kqstar);
   free(d->winf);
   fw_profile_destroy(&d->prof);
   fw_integ_free(&c->integ);

@@ -50,7 +50,14 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->K = malloc(n * n * sizeof *wk->K);
   wk->J = malloc(n * n * sizeof *wk->J);
   wk->ipiv = malloc(n * sizeof *wk->ipiv);
-  if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv)) return FW_ERR_NOMEM;
+  wk->nb = malloc(nf * sizeof *wk->nb);
+  wk->na = malloc(nf * sizeof *wk->na);
+  if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv && wk->nb && wk->na))
+    return FW_ERR_NOMEM;
+  for (size_t i = 0; i < nf; i++) {
+    fw_kernel_near_reset(&wk->nb[i]);
+    fw_kernel_near_reset(&wk->na[i]);
+  }
   for (size_t i = 0; i < nf; i++) {
     double *gi = wk->G + i * nf;
     for (size_t k = 0; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
@@ -69,6 +76,8 @@ void fw_work_free(fw_work *wk) {
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   free(wk->fpiv);
+  free(wk->nb);
+  free(wk->na);
   memset(wk, 0, sizeof *wk);
 }
 
@@ -103,8 +112,9 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
     for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
-    wk->grow[m] = wk->gb[i] = fw_kernel_g(wk->t[i], wk->t[m]);
-    wk->grow[m + 1] = wk->ga[i] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
+    wk->grow[m] = wk->gb[i] = fw_kernel_g_near(&wk->nb[i], wk->t[i], wk->t[m]);
+    wk->grow[m + 1] = wk->ga[i] =
+        fw_kernel_g_near(&wk->na[i], wk->t[i], wk->t[m + 1]);
     for (int j = m - 1; j <= m; j++)
       wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow);
   }
@@ -134,7 +144,10 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
   double a = tr->a, gkt = c->gamma * c->kt;
   const double *p = wk->pc;
   assemble_kernel(c, tr);
-  fw_slip_sigma(c, n, wk->K, wk->kc, p, wk->qc, wk->sig);
+  const double unit = 1.0, zero = 0.0;
+  const int one = 1;
+  dgemv_("N", &n, &n, &unit, wk->K, &n, p, &one, &zero, wk->kp, &one, 1);
+  fw_slip_sigma(c, n, wk->K, wk->kc, wk->kp, p, wk->qc, wk->sig);
   for (int i = 0; i < n; i++) {
     double w = 0, s = 0, dws = 0, dwp = 0, dwB = 0;
     if (i > ic) {
@@ -150,17 +163,14 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
     wk->rb[i] = dwB;  /* dw_i/dB_i, times dR_i/dw_i below */
   }
   /* sum_j (ka_j - K_ij) p_j = ka . p - (K p)_i */
-  const double unit = 1.0, zero = 0.0;
-  const int one = 1;
   double kap = 0;
   for (int j = 0; j < n; j++) kap += wk->ka[j] * p[j];
-  dgemv_("N", &n, &n, &unit, wk->K, &n, p, &one, &zero, wk->kp, &one, 1);
-  double load = 0;
+  double load = 0, fa = c->prof.ops->f(c->prof.data, a);
   for (int i = 0; i < n; i++) {
     double sum = kap - wk->kp[i];
     double w = wk->wc[i];
-    r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
-           c->prof.ops->f(c->prof.data, a) + c->prof.ops->f(c->prof.data, wk->t[i]);
+    r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w - fa +
+           c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
     double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
@@ -326,6 +336,13 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
                   char *msg) {
   fw_work *wk = &c->wk;
   double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
+  /* the kernel's logarithms at the moving nodes taken afresh at the first
+   * guess (kernel_near.c): a solve's result does not depend on the solves
+   * before it, a refused one's included */
+  for (int i = 0; i <= c->mesh.M; i++) {
+    fw_kernel_near_reset(&wk->nb[i]);
+    fw_kernel_near_reset(&wk->na[i]);
+  }
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
   /* the node set of the guess's a (a predicted a may have moved b past a

@@ -66,6 +66,17 @@ double fw_kernel_phi(double u);
 void fw_kernel_log_row(int m, const double *t, const double *gk, double *row);
 /* One entry row[j] of fw_kernel_log_row (needs gk, t at j-1, j, j+1). */
 double fw_kernel_log_entry(int j, const double *t, const double *gk);
+/* ---- kernel_near.c: g(x, t) for a t that moves little between calls */
+/* The logarithms of g(x, t0) for one x (t0 = NaN: none yet). */
+typedef struct {
+  double t0, lm, lp; /* t0, ln|x - t0|, ln|x + t0| */
+  double rm, rp;     /* 1 / (x - t0), 1 / (x + t0) */
+} fw_kernel_near;
+/* g(x, t) from the logarithms at t0 when t is near it (relative to x -+ t0),
+ * else taken afresh at t, which becomes k's t0; at t0 itself fw_kernel_g's
+ * value. */
+double fw_kernel_g_near(fw_kernel_near *k, double x, double t);
+void fw_kernel_near_reset(fw_kernel_near *k);
 /* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
  * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x);
@@ -93,6 +104,7 @@ typedef struct {
   double *t;    /* current nodes t[0..m+1]: X_0..X_{m-1}, b, a */
   double *grow; /* g(x, t_k) for one x */
   double *gb, *ga; /* g(t_i, b), g(t_i, a) at the active fixed nodes */
+  fw_kernel_near *nb, *na; /* their logarithms at each fixed node */
   double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */
   double *ka;   /* the same row at x = a */
   double *kc;   /* the same row at x = c* */
@@ -146,6 +158,7 @@ typedef struct {
   double Lx;     /* the caller's length of one scaled length (messages) */
   int no_slip;   /* Q* = 0: no slip, no wear, ever */
   double *qstar; /* nodal q*(X_i), 0 beyond c* */
+  double *kqstar; /* Kfix q* at the fixed nodes (slip.c) */
   double *winf;  /* nodal (1 - gamma) w_inf(X_i) (5.7), the removed wear's
                     limit a step may not pass (stage.c) */
   fw_work wk;
@@ -192,12 +205,15 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh);
 void fw_work_free(fw_work *wk);
 
 /* ---- slip.c: (6.4), (6.5) */
+/* The case's K q* at the fixed nodes (needs the work's Kfix and q*):
+ * FW_ERR_NOMEM or FW_OK. */
+int fw_slip_setup(fw_disc *d);
 /* q[j] = p[j] - q*(t_j) on the n unknown nodes (6.5), and
  * sig[i] = int_0^a ln|(x_i^2 - t^2)/(c^2 - t^2)| q(t) dt at the collocation
- * points in the slip zone (0 in the stick zone), given K (n x n, col-major)
- * and the row kc at c*. */
+ * points in the slip zone (0 in the stick zone), given K (n x n, col-major),
+ * the row kc at c* and kp = K p. */
 void fw_slip_sigma(const fw_disc *d, int n, const double *K, const double *kc,
-                   const double *p, double *q, double *sig);
+                   const double *kp, const double *p, double *q, double *sig);
 
 /* ---- wear.c: (6.3) solved pointwise for w given p and sigma */
 /* w = B + h |s| p with s = sigma + gamma kt p w (B, h from the time scheme).

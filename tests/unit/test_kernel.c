@@ -215,8 +215,65 @@ static void test_g_second_t_derivative(void **state) {
   }
 }
 
+/* Rounding of g(x, t) = G2(x - t) + G2(x + t) computed either way: each
+ * logarithm within 2 eps of |ln| + 1 (the series' remainder is below 2^-54
+ * of its sum), times u^2 / 2, and the products' rounding. */
+static double g_rounding(double x, double t) {
+  double um = fabs(x - t), up = fabs(x + t);
+  return 4 * FW_EPS * (um * um * (fabs(log(um)) + 1) +
+                       up * up * (fabs(log(up)) + 1));
+}
+
+/* fw_kernel_g_near against fw_kernel_g: at t0 itself bit for bit (the
+ * logarithms are taken there); for t = t0 + e with e / (x - t0) from 1e-12
+ * (three terms of the series) over 1e-4 (five) to past the series' range
+ * 2^-11 (the logarithms taken again), each from a fresh t0 and as a walk
+ * of t that keeps t0 while it can, as Newton's iterates do; x on both
+ * sides of t, x = 0 (g = 2 G2(t)), and t = x (G2(0) = 0, no logarithm).
+ * A mistake in the series shows: its z^2 coefficient 1 % off moves g by
+ * 2.5e-3 z^2 u^2 (u = x - t0), asserted above the tolerance at the moves
+ * of 1e-4 to 4.8e-4 of u for |u| >= 0.1 (most of the contact's rows). */
+static void test_g_near_against_direct(void **state) {
+  (void)state;
+  const double xt[][2] = {{0.40625, 1.0}, {1.3, 1.0}, {0.0, 1.07},
+                          {0.99, 1.0}, {5e-3, 5.2e-3}, {2.5, 0.3}};
+  const double rel[] = {0,    1e-12, -3e-9, 1e-6,    -2e-5,  1e-4,
+                        -4e-4, 4.8e-4, 5e-4, -2e-3, 3e-2,   -0.2};
+  for (size_t i = 0; i < sizeof xt / sizeof *xt; i++) {
+    double x = xt[i][0], t0 = xt[i][1], dist = fabs(x - t0);
+    for (size_t k = 0; k < sizeof rel / sizeof *rel; k++) {
+      fw_kernel_near near;
+      fw_kernel_near_reset(&near);
+      double g0 = fw_kernel_g_near(&near, x, t0);
+      assert_memory_equal(&g0, &(double){fw_kernel_g(x, t0)}, sizeof g0);
+      double t = t0 + rel[k] * dist;
+      double got = fw_kernel_g_near(&near, x, t), want = fw_kernel_g(x, t);
+      assert_close(got, want, 0, g_rounding(x, t));
+      if (dist >= 0.1 && fabs(rel[k]) >= 1e-4 && fabs(rel[k]) <= 4.8e-4)
+        assert_true(g_rounding(x, t) <
+                    5e-3 * rel[k] * rel[k] * dist * dist * 0.5 * 0.5);
+    }
+    /* a walk of t: steps shrinking as Newton's do, t0 kept */
+    fw_kernel_near near;
+    fw_kernel_near_reset(&near);
+    double t = t0, step = 3e-4 * dist;
+    for (int k = 0; k < 12; k++, step *= -0.3) {
+      t += step;
+      assert_close(fw_kernel_g_near(&near, x, t), fw_kernel_g(x, t), 0,
+                   g_rounding(x, t));
+    }
+  }
+  /* t = x: G2(0) = 0, the logarithm of the other term only, then on */
+  fw_kernel_near near;
+  fw_kernel_near_reset(&near);
+  assert_close(fw_kernel_g_near(&near, 0.5, 0.5), fw_kernel_G2(1.0), 0, 0);
+  assert_close(fw_kernel_g_near(&near, 0.5, 0.5 + 1e-6),
+               fw_kernel_g(0.5, 0.5 + 1e-6), 0, g_rounding(0.5, 0.5 + 1e-6));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_g_near_against_direct),
       cmocka_unit_test(test_log_row_against_quadrature),
       cmocka_unit_test(test_hilbert_against_quadrature),
       cmocka_unit_test(test_hilbert_triangle_closed_form),
