@@ -13,6 +13,8 @@
  *    transform of pi-bar(., c*) (profile.c, checked against quadrature in
  *    test_profile.c); for d = 0 it reduces to the Hertz form above (checked
  *    here to 1e-14);
+ *  - slip.c's integral part from the residual's K p and the case's K q*
+ *    against the plain product K (p - q*) on the same matrix;
  *  - the equilibrium (2.1) at Q = Q*: int_{-a}^{a} q dx = Q*, dimensionless
  *    int_0^a q-bar dx = (P-bar - Q-bar)/2, by the trapezoid rule on the
  *    case's nodes (exact for the piecewise-linear q). */
@@ -320,6 +322,48 @@ static void test_shear_integrates_to_q_star(void **state) {
   fw_case_destroy(c);
 }
 
+/* fw_slip_sigma's K q = K p - K q* (K q* of the case at the fixed rows, a
+ * sum at the row of b) against the plain sum of K (p - q*) - kc . (p - q*)
+ * on the last solve's matrix, after N = 0 and after some blocks (the edge
+ * has moved, nodes have joined). Both round to within 4 eps of the sums of
+ * the terms' magnitudes. */
+static void test_sigma_against_plain_product(void **state) {
+  (void)state;
+  fw_case *c = fwt_paper_case(FWT_Q_BAR_HI, 0.5, 100, FW_SCHEME_BDF2);
+  assert_non_null(c);
+  for (int run = 0; run < 2; run++) {
+    if (run) assert_int_equal(fw_advance(c, 3e4), FW_OK);
+    const fw_disc *d = &c->disc;
+    const fw_work *wk = &d->wk;
+    int m = c->integ.cur->m, n = m + 1, ic = d->mesh.ic;
+    assert_true(ic + 1 < m);
+    static double kp[CAP], q[CAP], sig[CAP];
+    for (int i = 0; i < n; i++) {
+      kp[i] = 0;
+      for (int j = 0; j < n; j++) kp[i] += wk->K[i + (size_t)j * n] * wk->pc[j];
+    }
+    fw_slip_sigma(d, n, wk->K, wk->kc, kp, wk->pc, q, sig);
+    double kq = 0, kq_mag = 0;
+    for (int j = 0; j < n; j++) {
+      double qj = wk->pc[j] - d->qstar[j];
+      assert_true(q[j] == qj);
+      kq += wk->kc[j] * qj;
+      kq_mag += fabs(wk->kc[j]) * (fabs(wk->pc[j]) + fabs(d->qstar[j]));
+    }
+    for (int i = 0; i <= ic; i++) assert_true(sig[i] == 0.0);
+    for (int i = ic + 1; i < n; i++) {
+      double want = -kq, mag = kq_mag;
+      for (int j = 0; j < n; j++) {
+        double Kij = wk->K[i + (size_t)j * n];
+        want += Kij * (wk->pc[j] - d->qstar[j]);
+        mag += fabs(Kij) * (fabs(wk->pc[j]) + fabs(d->qstar[j]));
+      }
+      assert_close(sig[i], want, 0, 4 * FW_EPS * mag);
+    }
+  }
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_slip_zero_inside_stick_zone),
@@ -330,6 +374,7 @@ int main(void) {
       cmocka_unit_test(test_punch_initial_slip),
       cmocka_unit_test(test_thin_slip_zone_initial_slip),
       cmocka_unit_test(test_shear_integrates_to_q_star),
+      cmocka_unit_test(test_sigma_against_plain_product),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
