@@ -58,9 +58,10 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
     fw_kernel_near_reset(&wk->nb[i]);
     fw_kernel_near_reset(&wk->na[i]);
   }
-  for (size_t i = 0; i < nf; i++) {
+  for (size_t i = 0; i < nf; i++) { /* g is symmetric, to the bit */
     double *gi = wk->G + i * nf;
-    for (size_t k = 0; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
+    for (size_t k = 0; k < i; k++) gi[k] = wk->G[k * nf + i];
+    for (size_t k = i; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
     for (int j = 0; j < mesh->M; j++)
       wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi);
   }

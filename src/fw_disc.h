@@ -135,7 +135,9 @@ typedef struct {
   int *fpiv;     /* its pivots */
   double *g, *C, *v, *T; /* the case's -F^-1 1, F^-1 Kfix_SR, Kfix_RS g,
                             Kfix_RS C */
-  double *Y, *E, *Jsf;   /* J_SS^-1 J_SR, J_RS, stick rows of J_SR's last 3 */
+  double *Y, *E, *Jsf;   /* J_SS^-1 J_SR; kc_S, the rows of b and of the
+                            load on the stick columns and the d_i, of which
+                            J_RS is made; stick rows of J_SR's last 3 */
   double *kaS, sm_den;   /* ka_S and 1 + ka_S . g of the factors */
   double *nmw;   /* scratch */
 } fw_work;

@@ -42,7 +42,7 @@ int fw_newton_matrix_setup(fw_work *wk, const fw_mesh *mesh) {
   wk->v = malloc((size_t)nr * sizeof *wk->v);
   wk->T = malloc((size_t)nr * (size_t)nc * sizeof *wk->T);
   wk->Y = malloc(S * rmax * sizeof *wk->Y);
-  wk->E = malloc(S * rmax * sizeof *wk->E);
+  wk->E = malloc((3 * S + rmax) * sizeof *wk->E);
   wk->Jsf = malloc(3 * S * sizeof *wk->Jsf);
   wk->nmw = malloc((4 * rmax + 2 * S + 3 * (size_t)M) * sizeof *wk->nmw);
   if (!(wk->F && wk->fpiv && wk->g && wk->kaS && wk->C && wk->v && wk->T &&
@@ -74,8 +74,8 @@ int fw_newton_matrix_stick(const fw_work *wk, int m) {
   return wk->ns > 0 && wk->ns <= m - 1 ? wk->ns : 0;
 }
 
-/* The Schur complement into J (holding J_RR), with Y, E = J_RS and the
- * Sherman-Morrison terms kept for the solves. */
+/* The Schur complement into J (holding J_RR), with Y, what J_RS is made of
+ * (E) and the Sherman-Morrison terms kept for the solves. */
 static void schur(fw_work *wk, int m, int s) {
   int n = m + 1, r = n + 1 - s, nf = wk->M + 1, nr = wk->M - s;
   int nfix = m - s, three = 3, one = 1;
@@ -129,16 +129,13 @@ static void schur(fw_work *wk, int m, int s) {
     J[(m - s) + (size_t)j * r] -= beta[j] - (1 - d) * kbY[j] - d * gam[j];
     J[(n - s) + (size_t)j * r] -= lam[j];
   }
-  for (int j = 0; j < s; j++) {
-    for (int i = s; i < m; i++) {
-      double d = wk->dsl[i];
-      E[(i - s) + (size_t)j * r] =
-          ka[j] - (1 - d) * wk->Kfix[i + (size_t)j * nf] - d * kc[j];
-    }
-    double d = wk->dsl[m];
-    E[(m - s) + (size_t)j * r] = ka[j] - (1 - d) * vb[j] - d * kc[j];
-    E[(n - s) + (size_t)j * r] = vl[j];
-  }
+  /* J_RS's rows (fw_newton_matrix_solve multiplies them out): ka_S, kc_S,
+   * the rows of b and of the load on the stick columns, and the d_i */
+  double *kcS = E, *vbS = kcS + s, *vlS = vbS + s, *dR = vlS + s;
+  memcpy(kcS, kc, (size_t)s * sizeof *kc);
+  memcpy(vbS, vb, (size_t)s * sizeof *vb);
+  memcpy(vlS, vl, (size_t)s * sizeof *vl);
+  memcpy(dR, wk->dsl + s, (size_t)(m + 1 - s) * sizeof *dR);
 }
 
 int fw_newton_matrix_factor(fw_work *wk, int m, int s) {
@@ -157,7 +154,25 @@ void fw_newton_matrix_solve(fw_work *wk, double *rhs) {
     for (int i = 0; i < s; i++) c += wk->kaS[i] * z[i];
     c /= wk->sm_den;
     for (int i = 0; i < s; i++) rhs[i] = z[i] - c * wk->g[i];
-    dgemv_("N", &r, &s, &minus, wk->E, &r, rhs, &one, &unit, rhs + s, &one, 1);
+    /* J_RS y_S: the fixed slip rows ka_S . y - (1 - d_i) Kfix_iS y -
+     * d_i kc_S . y, the row of b likewise with its own kernel row, the load
+     * row vl_S . y (schur) */
+    const double *kcS = wk->E, *vbS = kcS + s, *vlS = vbS + s, *dR = vlS + s;
+    int m = wk->lu_n - 2, nfix = m - s, nf = wk->M + 1;
+    double A = 0, C = 0, Vb = 0, Vl = 0, *u = z;
+    for (int i = 0; i < s; i++) {
+      A += wk->kaS[i] * rhs[i];
+      C += kcS[i] * rhs[i];
+      Vb += vbS[i] * rhs[i];
+      Vl += vlS[i] * rhs[i];
+    }
+    if (nfix > 0)
+      dgemv_("N", &nfix, &s, &unit, wk->Kfix + s, &nf, rhs, &one, &zero, u,
+             &one, 1);
+    for (int i = 0; i < nfix; i++)
+      rhs[s + i] -= A - (1 - dR[i]) * u[i] - dR[i] * C;
+    rhs[m] -= A - (1 - dR[nfix]) * Vb - dR[nfix] * C;
+    rhs[m + 1] -= Vl;
   }
   dgetrs_("N", &r, &one, wk->J, &r, wk->ipiv, rhs + s, &r, &info, 1);
   if (s > 0) /* x_S = y_S - Y x_R */
