@@ -55,6 +55,10 @@ double fw_mesh_interp(const fw_mesh *mesh, const double *v, double xb,
 /* ---- kernel.c: exact integrals over piecewise-linear functions */
 /* G2(u) = u^2 ln|u| / 2 - 3 u^2 / 4, the second antiderivative of ln|u|. */
 double fw_kernel_G2(double u);
+/* The same from ln_u = ln|u| (u != 0). */
+static inline double fw_kernel_G2_log(double u, double ln_u) {
+  return u * u * (0.5 * ln_u - 0.75);
+}
 /* g(x, t) = G2(x - t) + G2(x + t). */
 double fw_kernel_g(double x, double t);
 /* phi(u) = u ln|u|. */

@@ -17,7 +17,7 @@
 
 double fw_kernel_G2(double u) {
   if (u == 0.0) return 0.0;
-  return u * u * (0.5 * log(fabs(u)) - 0.75);
+  return fw_kernel_G2_log(u, log(fabs(u)));
 }
 
 double fw_kernel_g(double x, double t) {

@@ -25,8 +25,6 @@ static double log1p_series(double z) {
   return z * (1 - z * (0.5 - z * (1.0 / 3 - z * (0.25 - z * 0.2))));
 }
 
-static double G2_log(double u, double lnu) { return u * u * (0.5 * lnu - 0.75); }
-
 double fw_kernel_g_near(fw_kernel_near *k, double x, double t) {
   double um = x - t, up = x + t;
   double e = t - k->t0, zm = -e * k->rm, zp = e * k->rp;
@@ -40,10 +38,10 @@ double fw_kernel_g_near(fw_kernel_near *k, double x, double t) {
     k->lp = log(fabs(up));
     k->rm = 1.0 / um;
     k->rp = 1.0 / up;
-    return G2_log(um, k->lm) + G2_log(up, k->lp);
+    return fw_kernel_G2_log(um, k->lm) + fw_kernel_G2_log(up, k->lp);
   }
-  return G2_log(um, k->lm + log1p_series(zm)) +
-         G2_log(up, k->lp + log1p_series(zp));
+  return fw_kernel_G2_log(um, k->lm + log1p_series(zm)) +
+         fw_kernel_G2_log(up, k->lp + log1p_series(zp));
 }
 
 void fw_kernel_near_reset(fw_kernel_near *k) {
