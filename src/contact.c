@@ -133,12 +133,16 @@ static double history(const fw_disc *c, int i, double x, int m) {
                : fw_mesh_interp(&c->mesh, wk->bhist, wk->b_hist, wk->Bb, x);
 }
 
-/* Residual (and, if jac, the Jacobian columns in p as newton_matrix.c
- * stores them, with d_i in dsl) of the cycle equations at the trial (pc,
- * a); fills wc, sc at the collocation points. Returns -1 if the pointwise
- * wear equation has no solution. */
+/* What residual computes: the residual r, also the Jacobian, or only the
+ * fields of a converged state (no r). */
+enum { R_ONLY, R_JACOBIAN, R_FIELDS };
+
+/* Residual (and, for R_JACOBIAN, the Jacobian columns in p as
+ * newton_matrix.c stores them, with d_i in dsl) of the cycle equations at
+ * the trial (pc, a); fills wc, sc, rb at the collocation points. Returns -1
+ * if the pointwise wear equation has no solution. */
 static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
-                    int jac) {
+                    int what) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, ic = c->mesh.ic;
   int s = fw_newton_matrix_stick(wk, m);
@@ -147,7 +151,11 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
   assemble_kernel(c, tr);
   const double unit = 1.0, zero = 0.0;
   const int one = 1;
-  dgemv_("N", &n, &n, &unit, wk->K, &n, p, &one, &zero, wk->kp, &one, 1);
+  /* K p: (6.2) needs every row, the slip (6.4) the slip zone's */
+  int row0 = what == R_FIELDS ? ic + 1 : 0, rows = n - row0;
+  if (rows > 0)
+    dgemv_("N", &rows, &n, &unit, wk->K + row0, &n, p, &one, &zero,
+           wk->kp + row0, &one, 1);
   fw_slip_sigma(c, n, wk->K, wk->kc, wk->kp, p, wk->qc, wk->sig);
   for (int i = 0; i < n; i++) {
     double w = 0, s = 0, dws = 0, dwp = 0, dwB = 0;
@@ -168,15 +176,16 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
   for (int j = 0; j < n; j++) kap += wk->ka[j] * p[j];
   double load = 0, fa = c->prof.ops->f(c->prof.data, a);
   for (int i = 0; i < n; i++) {
+    double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
+    wk->rb[i] *= cw;
+    if (what == R_FIELDS) continue;
     double sum = kap - wk->kp[i];
     double w = wk->wc[i];
     r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w - fa +
            c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
-    double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
-    wk->rb[i] *= cw;
-    if (jac) { /* the stick rows' own columns are the case's (J_SS) */
+    if (what == R_JACOBIAN) { /* the stick rows' own columns are the case's (J_SS) */
       wk->dsl[i] = cw * wk->dws[i];
       for (int j = i < s ? m - 1 : s; j < n; j++) {
         double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
@@ -188,7 +197,7 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
       if (i >= s) *fw_newton_matrix_entry(wk, m, s, n, i) = 0.5 * hl;
     }
   }
-  r[n] = load - 0.5 * c->P;
+  if (what != R_FIELDS) r[n] = load - 0.5 * c->P;
   return 0;
 }
 
@@ -268,8 +277,8 @@ static int jacobian(fw_disc *c, fw_fields *tr, double h) {
   fw_fields ta = *tr;
   double da = 1e-7 * tr->a;
   ta.a += da;
-  if (residual(c, &ta, h, wk->r0, 0)) return -1;
-  if (residual(c, tr, h, wk->rhs, 1)) return -1;
+  if (residual(c, &ta, h, wk->r0, R_ONLY)) return -1;
+  if (residual(c, tr, h, wk->rhs, R_JACOBIAN)) return -1;
   for (int i = 0; i <= n; i++)
     *fw_newton_matrix_entry(wk, m, s, i, n) = (wk->r0[i] - wk->rhs[i]) / da;
   return 0;
@@ -281,7 +290,7 @@ static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,
   int n1 = tr->m + 2, info = 0;
   if (mode == FRESH) {
     if (jacobian(c, tr, h)) return -1;
-  } else if (residual(c, tr, h, wk->rhs, 0)) {
+  } else if (residual(c, tr, h, wk->rhs, R_ONLY)) {
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
@@ -403,7 +412,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
     if (done && tr->m == m) {
       tr->newton_iters = it;
       /* w, s at the final (p, a) */
-      if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
+      if (residual(c, tr, h, wk->rhs, R_FIELDS) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term: "
                         "use a smaller dN", dN);
