@@ -55,10 +55,18 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->K = malloc(n * n * sizeof *wk->K);
   wk->J = malloc(n * n * sizeof *wk->J);
   wk->ipiv = malloc(n * sizeof *wk->ipiv);
-  if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv)) return FW_ERR_NOMEM;
+  wk->nb = malloc(nf * sizeof *wk->nb);
+  wk->na = malloc(nf * sizeof *wk->na);
+  if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv && wk->nb && wk->na))
+    return FW_ERR_NOMEM;
   for (size_t i = 0; i < nf; i++) {
+    fw_kernel_near_reset(&wk->nb[i]);
+    fw_kernel_near_reset(&wk->na[i]);
+  }
+  for (size_t i = 0; i < nf; i++) { /* g is symmetric, to the bit */
     double *gi = wk->G + i * nf;
-    for (size_t k = 0; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
+    for (size_t k = 0; k < i; k++) gi[k] = wk->G[k * nf + i];
+    for (size_t k = i; k < nf; k++) gi[k] = fw_kernel_g(mesh->X[i], mesh->X[k]);
     for (int j = 0; j < mesh->M; j++)
       wk->Kfix[i + (size_t)j * nf] = fw_kernel_log_entry(j, mesh->X, gi, mesh->X[i]);
   }
@@ -74,6 +82,8 @@ void fw_work_free(fw_work *wk) {
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
   free(wk->fpiv);
+  free(wk->nb);
+  free(wk->na);
   memset(wk, 0, sizeof *wk);
 }
 
@@ -108,8 +118,9 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
     for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
-    wk->grow[m] = wk->gb[i] = fw_kernel_g(wk->t[i], wk->t[m]);
-    wk->grow[m + 1] = wk->ga[i] = fw_kernel_g(wk->t[i], wk->t[m + 1]);
+    wk->grow[m] = wk->gb[i] = fw_kernel_g_near(&wk->nb[i], wk->t[i], wk->t[m]);
+    wk->grow[m + 1] = wk->ga[i] =
+        fw_kernel_g_near(&wk->na[i], wk->t[i], wk->t[m + 1]);
     for (int j = m - 1; j <= m; j++)
       wk->K[i + (size_t)j * n] = fw_kernel_log_entry(j, wk->t, wk->grow,
                                                           wk->t[i]);
@@ -128,19 +139,30 @@ static double history(const fw_disc *c, int i, double x, int m) {
                : fw_mesh_interp(&c->mesh, wk->bhist, wk->b_hist, wk->Bb, x);
 }
 
-/* Residual (and, if jac, the Jacobian columns in p as newton_matrix.c
- * stores them, with d_i in dsl) of the cycle equations at the trial (pc,
- * a); fills wc, sc at the collocation points. Returns -1 if the pointwise
- * wear equation has no solution. */
+/* What residual computes: the residual r, also the Jacobian, or only the
+ * fields of a converged state (no r). */
+enum { R_ONLY, R_JACOBIAN, R_FIELDS };
+
+/* Residual (and, for R_JACOBIAN, the Jacobian columns in p as
+ * newton_matrix.c stores them, with d_i in dsl) of the cycle equations at
+ * the trial (pc, a); fills wc, sc, rb at the collocation points. Returns -1
+ * if the pointwise wear equation has no solution. */
 static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
-                    int jac) {
+                    int what) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, ic = c->mesh.ic;
   int s = fw_newton_matrix_stick(wk, m);
   double a = tr->a, gkt = c->gamma * c->kt;
   const double *p = wk->pc;
   assemble_kernel(c, tr);
-  fw_slip_sigma(c, n, wk->K, wk->kc, p, wk->qc, wk->sig);
+  const double unit = 1.0, zero = 0.0;
+  const int one = 1;
+  /* K p: (6.2) needs every row, the slip (6.4) the slip zone's */
+  int row0 = what == R_FIELDS ? ic + 1 : 0, rows = n - row0;
+  if (rows > 0)
+    dgemv_("N", &rows, &n, &unit, wk->K + row0, &n, p, &one, &zero,
+           wk->kp + row0, &one, 1);
+  fw_slip_sigma(c, n, wk->K, wk->kc, wk->kp, p, wk->qc, wk->sig);
   for (int i = 0; i < n; i++) {
     double w = 0, s = 0, dws = 0, dwp = 0, dwB = 0;
     if (i > ic) {
@@ -156,22 +178,20 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
     wk->rb[i] = dwB;  /* dw_i/dB_i, times dR_i/dw_i below */
   }
   /* sum_j (ka_j - K_ij) p_j = ka . p - (K p)_i */
-  const double unit = 1.0, zero = 0.0;
-  const int one = 1;
   double kap = 0;
   for (int j = 0; j < n; j++) kap += wk->ka[j] * p[j];
-  dgemv_("N", &n, &n, &unit, wk->K, &n, p, &one, &zero, wk->kp, &one, 1);
-  double load = 0;
+  double load = 0, fa = c->prof.ops->f(c->prof.data, a);
   for (int i = 0; i < n; i++) {
-    double sum = kap - wk->kp[i];
-    double w = wk->wc[i];
-    r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w -
-           c->prof.ops->f(c->prof.data, a) + c->prof.ops->f(c->prof.data, wk->t[i]);
-    double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
-    load += 0.5 * hl * p[i];
     double cw = c->kappa * c->gamma * p[i] + (1 - c->gamma); /* dR_i/dw_i */
     wk->rb[i] *= cw;
-    if (jac) { /* the stick rows' own columns are the case's (J_SS) */
+    if (what == R_FIELDS) continue;
+    double sum = kap - wk->kp[i];
+    double w = wk->wc[i];
+    r[i] = sum + c->kappa * c->gamma * w * p[i] + (1 - c->gamma) * w - fa +
+           c->prof.ops->f(c->prof.data, wk->t[i]);
+    double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
+    load += 0.5 * hl * p[i];
+    if (what == R_JACOBIAN) { /* the stick rows' own columns are the case's (J_SS) */
       wk->dsl[i] = cw * wk->dws[i];
       for (int j = i < s ? m - 1 : s; j < n; j++) {
         double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
@@ -183,7 +203,7 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
       if (i >= s) *fw_newton_matrix_entry(wk, m, s, n, i) = 0.5 * hl;
     }
   }
-  r[n] = load - 0.5 * c->P;
+  if (what != R_FIELDS) r[n] = load - 0.5 * c->P;
   return 0;
 }
 
@@ -263,8 +283,8 @@ static int jacobian(fw_disc *c, fw_fields *tr, double h) {
   fw_fields ta = *tr;
   double da = 1e-7 * tr->a;
   ta.a += da;
-  if (residual(c, &ta, h, wk->r0, 0)) return -1;
-  if (residual(c, tr, h, wk->rhs, 1)) return -1;
+  if (residual(c, &ta, h, wk->r0, R_ONLY)) return -1;
+  if (residual(c, tr, h, wk->rhs, R_JACOBIAN)) return -1;
   for (int i = 0; i <= n; i++)
     *fw_newton_matrix_entry(wk, m, s, i, n) = (wk->r0[i] - wk->rhs[i]) / da;
   return 0;
@@ -276,7 +296,7 @@ static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,
   int n1 = tr->m + 2, info = 0;
   if (mode == FRESH) {
     if (jacobian(c, tr, h)) return -1;
-  } else if (residual(c, tr, h, wk->rhs, 0)) {
+  } else if (residual(c, tr, h, wk->rhs, R_ONLY)) {
     return -1;
   }
   for (int i = 0; i < n1; i++) wk->rhs[i] = -wk->rhs[i];
@@ -328,6 +348,13 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
                   char *msg) {
   fw_work *wk = &c->wk;
   double prev_step = HUGE_VAL, stagnant = FW_NEWTON_FLOOR;
+  /* the kernel's logarithms at the moving nodes taken afresh at the first
+   * guess (kernel_near.c): a solve's result does not depend on the solves
+   * before it, a refused one's included */
+  for (int i = 0; i <= c->mesh.M; i++) {
+    fw_kernel_near_reset(&wk->nb[i]);
+    fw_kernel_near_reset(&wk->na[i]);
+  }
   memcpy(wk->pc, tr->p, (size_t)tr->m * sizeof *wk->pc);
   wk->pc[tr->m] = tr->pb;
   /* the node set of the guess's a (a predicted a may have moved b past a
@@ -388,7 +415,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
     if (done && tr->m == m) {
       tr->newton_iters = it;
       /* w, s at the final (p, a) */
-      if (residual(c, tr, h, wk->rhs, 0) || finish(c, cs, tr, h))
+      if (residual(c, tr, h, wk->rhs, R_FIELDS) || finish(c, cs, tr, h))
         return fw_error(msg, FW_ERR_STEP_REJECTED,
                         "block dN = %.6g too large for the third-body term: "
                         "use a smaller dN", dN);
