@@ -36,27 +36,52 @@ static double G2_step(double u0, double d) {
   return d * s * (0.5 * log(fabs(u1)) - 0.75) + 0.5 * u0 * u0 * log1p(d / u0);
 }
 
-/* (g(x, t_{k+1}) - g(x, t_k)) / h_k, from the tabled gk where that loses
- * at most three digits (h_k >= SHORT (|x| + t_{k+1})), else term by term
- * (elements far shorter than their distance: the two values agree to
- * |x|/h_k of their digits). */
-#define SHORT 1e-3
-static double slope(int k, const double *t, const double *gk, double x) {
+/* (g(x, t_{k+1}) - g(x, t_k)) / h_k, from the tabled gk where h_k >=
+ * hs = SHORT (|x| + t), t at least t_{k+1}: the difference then loses at
+ * most six digits; else term by term (elements far shorter than their
+ * distance: the two values agree to |x|/h_k of their digits). Six, not
+ * fewer: the term-by-term form costs logarithms the tabled values spare,
+ * and at three the edge element of the paper's case took it in every
+ * residual (+48 % instructions); the elements of 1e-8 of a(0) that graded
+ * meshes put at c* and d need it. */
+#define SHORT 1e-6
+static double short_slope(double h, double tk, double x) {
+  return (G2_step(x - tk, -h) + G2_step(x + tk, h)) / h;
+}
+static inline double slope(int k, const double *t, const double *gk,
+                           double x, double hs) {
   double h = t[k + 1] - t[k];
-  if (h >= SHORT * (fabs(x) + t[k + 1])) return (gk[k + 1] - gk[k]) / h;
-  return (G2_step(x - t[k], -h) + G2_step(x + t[k], h)) / h;
+  return h >= hs ? (gk[k + 1] - gk[k]) / h : short_slope(h, t[k], x);
+}
+
+/* An entry with a short element (a call of its own, so that the common
+ * entry below keeps its registers) */
+static double short_entry(int j, const double *t, const double *gk, double x,
+                          double hs) {
+  double r = slope(j, t, gk, x, hs);
+  if (j > 0) r -= slope(j - 1, t, gk, x, hs);
+  return r;
 }
 
 double fw_kernel_log_entry(int j, const double *t, const double *gk,
                            double x) {
-  double r = slope(j, t, gk, x);
-  if (j > 0) r -= slope(j - 1, t, gk, x);
+  double hs = SHORT * (fabs(x) + t[j + 1]), h = t[j + 1] - t[j];
+  double hb = j > 0 ? t[j] - t[j - 1] : HUGE_VAL;
+  if (!(h >= hs && hb >= hs)) return short_entry(j, t, gk, x, hs);
+  double r = (gk[j + 1] - gk[j]) / h;
+  if (j > 0) r -= (gk[j] - gk[j - 1]) / hb;
   return r;
 }
 
 void fw_kernel_log_row(int m, const double *t, const double *gk, double x,
                        double *row) {
-  for (int j = 0; j < m; j++) row[j] = fw_kernel_log_entry(j, t, gk, x);
+  double hs = SHORT * (fabs(x) + t[m]);
+  double before = 0; /* the slope of the element before t_j */
+  for (int j = 0; j < m; j++) {
+    double s = slope(j, t, gk, x, hs);
+    row[j] = s - before;
+    before = s;
+  }
 }
 
 /* Outside the contact the terms phi(x - t) + phi(x + t) ~ 2 x ln|x| cancel

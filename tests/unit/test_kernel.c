@@ -82,11 +82,11 @@ static void test_log_row_against_quadrature(void **state) {
  * elements of 1e-8 of a at c* and d): each entry of the row, the integral
  * against one hat function, against quadrature, to a bound relative to
  * the slopes s_k = (g_{k+1} - g_k)/h_k it is made of, |s| <= smax = max
- * |G1(x - t)| + |G1(x + t)|, G1(u) = u ln|u| - u: at most 1e3 eps per
- * slope (kernel.c takes a slope from the tabled g values only where that
- * loses at most three digits), 2e4 eps smax asserted. Differences of the
- * tabled values alone lose |x|/h of the digits: 4 eps |g| / h ~ 1e-7 at
- * h = 1e-9, 1e4 times the bound. */
+ * |G1(x - t)| + |G1(x + t)|, G1(u) = u ln|u| - u: the short elements'
+ * slopes to a few eps (kernel.c sums them term by term), the others here
+ * at least 0.1 long, to 4 eps |g| / h <= 40 eps; 2e4 eps smax asserted.
+ * Differences of the tabled values alone lose |x|/h of the digits:
+ * 4 eps |g| / h ~ 1e-7 at h = 1e-9, 1e4 times the bound. */
 static void test_log_row_short_elements(void **state) {
   (void)state;
   const double hs[] = {1e-9, 1e-12};
