@@ -31,6 +31,16 @@
  * mu P), the slip zone is thin (Q* -> 0) or the rounded edge is (d ->
  * a(0)). The paper's cases and the Hertz cylinder meet them with their
  * plain spacings (their ratios are below 2 at every n) and keep them.
+ * A thin stick zone (Q* -> mu P) asks the slip zone for the same from the
+ * other side: its first element at most (c* - d) / RESOLVE_STICK (but not
+ * below START_H_MIN). Where the 1 - cos spacing misses that, the slip
+ * zone's start at c* is graded (start_map) with the least grading that
+ * meets it, down to the rate START_RATE_MIN (a first element about 0.017
+ * of the plain one), and the slip zone gets, from the travel
+ * segment (down to that one's minimum), the elements that keep its far
+ * end at a(0) as it was. This happens for a stick zone narrower than about
+ * 20 first slip elements (Q* / (mu P) = 0.999999 and 0.99 on coarse
+ * meshes); the paper's cases, also with d = 0, keep the plain spacing.
  * When the slip zone is Q* = 0's empty one, only [0, d], [d, a(0)] and the
  * travel segment are built, ungraded. A mesh that cannot resolve the slip
  * zone or the rounded edge (see resolves) is refused with the nodes that
@@ -40,12 +50,33 @@
 #include "fw_disc.h"
 
 enum { UNIFORM, TO_END, TO_BOTH };
-/* kind, the minimum count, and the end grading (see end_map): the power k
- * and the fraction e of the segment's xi next to x1 it acts on (0: none) */
-typedef struct { double x0, x1, weight; int kind, min; double k, e; } segment;
+/* kind, the minimum count, and the end gradings (see end_map): the power k
+ * and the fraction e of the segment's xi next to x1 it acts on (0: none);
+ * the start grading (see start_map): the rate ks at x0 (1: none) and the
+ * fraction es of xi it acts on */
+typedef struct {
+  double x0, x1, weight;
+  int kind, min;
+  double k, e, ks, es;
+} segment;
 #define NSEG 4
 /* An end grading acts on at most END_SHARE_MAX of a segment's xi. */
 #define END_SHARE_MAX 0.5
+/* The slip zone's first element at most the stick zone's width c* - d over
+ * RESOLVE_STICK, graded over the share START_SHARE of its xi, with a rate
+ * at c* of at least START_RATE_MIN, and not below START_H_MIN (of a(0)).
+ * Measured at n = 200 against the closed forms, with Q* / (mu P) =
+ * 0.999999: a(steady) and (1-gamma)W(steady) of the Hertz cylinder are
+ * 6.4e-4 and 2.3e-3 off (3.2e-2 and 0.10 with the plain spacing), with d =
+ * 0.002 4.5e-5 and 4.1e-4 (1.0e-4 and 8.8e-4). Such first elements, 3e-6
+ * of a(0) and below on the meshes refined from them, left Newton
+ * unconverged in the running-in while the kernel's divided differences of
+ * short elements lost digits (kernel.c); with RESOLVE_STICK 5 and a least
+ * rate of 0.5 the Hertz cylinder's errors were 9.5e-3 and 3.2e-2. */
+#define RESOLVE_STICK 20.0
+#define START_SHARE END_SHARE_MAX
+#define START_RATE_MIN 0.1
+#define START_H_MIN 4e-5
 
 /* The end grading psi(xi) on [0, 1]: psi' is constant up to 1 - e and
  * falls like ((1 - xi) / e)^k beyond (continuous), so the last elements
@@ -59,8 +90,20 @@ static double end_map(double k, double e, double xi) {
   return v / tot;
 }
 
+/* The start grading on [0, 1]: psi' rises linearly from sigma at 0 to 1 at
+ * e and stays 1 beyond (continuous), so the first elements shrink by
+ * about sigma^2 in a quadratic spacing, as its own clustering does under
+ * refinement; sigma = 1 is the identity. */
+static double start_map(double sigma, double e, double xi) {
+  if (sigma >= 1) return xi;
+  double tot = 1.0 - 0.5 * (1.0 - sigma) * e;
+  double v = xi < e ? sigma * xi + 0.5 * (1.0 - sigma) * xi * xi / e
+                    : xi - 0.5 * (1.0 - sigma) * e;
+  return v / tot;
+}
+
 static double spacing(const segment *s, double xi) {
-  double u = end_map(s->k, s->e, xi);
+  double u = start_map(s->ks, s->es, end_map(s->k, s->e, xi));
   switch (s->kind) {
   case TO_END: return sin(0.5 * M_PI * u);
   case TO_BOTH: return 0.5 * (1.0 - cos(M_PI * u));
@@ -81,11 +124,11 @@ static double largest_element(const segment *s, int cnt) {
 }
 
 /* What a stick-side segment's elements must match (see grade_ends): the
- * slip zone [c, c + w] of cnt_slip elements; the last element at most
- * h_end, and those that end within reach of x1 at most h_near. */
+ * slip zone [c, c + w] in the 1 - cos spacing of cnt_slip elements (which
+ * its far end has); the last element at most h_end, and those that end
+ * within reach of x1 at most h_near. */
 typedef struct {
-  double c, w;
-  int cnt_slip;
+  double c, w, cnt_slip;
   double h_end, reach, h_near;
 } match;
 
@@ -109,6 +152,28 @@ static int matches(const segment *s, int cnt, const match *m) {
     xb = xa;
   }
   return 1;
+}
+
+/* Whether the slip zone s (cnt elements) starts with an element of at most
+ * the stick zone's width over RESOLVE_STICK, or START_H_MIN. */
+static int resolves_stick(const segment *s, int cnt, double stick) {
+  return element(s, cnt, 0) <= fmax(stick / RESOLVE_STICK, START_H_MIN);
+}
+
+/* The largest start rate sigma in [START_RATE_MIN, 1] with which the slip
+ * zone s (cnt elements) resolves the stick zone, by bisection;
+ * START_RATE_MIN when none does. */
+static double start_rate(segment s, int cnt, double stick) {
+  s.ks = 1;
+  if (resolves_stick(&s, cnt, stick)) return 1;
+  double lo = START_RATE_MIN, hi = 1;
+  s.ks = lo;
+  if (!resolves_stick(&s, cnt, stick)) return lo;
+  for (int it = 0; it < 50; it++) {
+    s.ks = 0.5 * (lo + hi);
+    if (resolves_stick(&s, cnt, stick)) lo = s.ks; else hi = s.ks;
+  }
+  return lo;
 }
 
 /* The least end grading e <= END_SHARE_MAX with which segment s (cnt > 0
@@ -156,25 +221,37 @@ static int counts(const segment *seg, int n, int *cnt) {
 }
 
 /* The segments for n elements. The end gradings' powers: 2 on [0, d]'s
- * uniform spacing and 0.5 on [d, c*]'s sine, which clusters by itself; in
- * both the distance to the graded end then goes like (1 - xi)^3 (element
- * sizes like the distance^(2/3)). */
+ * uniform spacing, 0.5 on [d, c*]'s sine and on the start of [c*, a(0)]'s
+ * 1 - cos, which cluster by themselves; in all three the distance to the
+ * graded end then goes like (1 - xi)^3 (element sizes like the
+ * distance^(2/3)). */
 static void segments(int n, double d, double c, double xmax, segment *seg) {
   int wmin = n / FW_MESH_WEAR_SHARE > FW_MESH_MIN_WEAR ? n / FW_MESH_WEAR_SHARE
                                                         : FW_MESH_MIN_WEAR;
   int smin = n / FW_MESH_STICK_SHARE > 2 ? n / FW_MESH_STICK_SHARE : 2;
-  const segment s[NSEG] = {{0, d, 0.5, UNIFORM, 2, 2, 0},
-                           {d, c, 1.0, TO_END, smin, 0.5, 0},
-                           {c, 1.0, 1.5, TO_BOTH, wmin, 0, 0},
-                           {1.0, xmax, 3.0, UNIFORM, wmin, 0, 0}};
+  const segment s[NSEG] = {
+      {0, d, 0.5, UNIFORM, 2, 2, 0, 1, 0},
+      {d, c, 1.0, TO_END, smin, 0.5, 0, 1, 0},
+      {c, 1.0, 1.5, TO_BOTH, wmin, 0, 0, 1, START_SHARE},
+      {1.0, xmax, 3.0, UNIFORM, wmin, 0, 0, 1, 0}};
   for (int k = 0; k < NSEG; k++) seg[k] = s[k];
 }
 
-/* The end gradings of the stick side for the counts cnt (see the top). */
-static void grade_ends(segment *seg, const int *cnt, double d, double c) {
+/* The end gradings of the slip zone's start and of the stick side for the
+ * counts cnt, and the slip zone's extra elements (see the top). */
+static void grade_ends(segment *seg, int *cnt, double d, double c) {
   if (cnt[2] <= 0) return;
-  match m = {c, 1.0 - c, cnt[2], HUGE_VAL, 0, HUGE_VAL};
-  seg[1].e = end_share(seg[1], cnt[1], &m); /* cnt[1] >= 2: c* > d */
+  const double stick = c - d; /* cnt[1] >= 2: c* > d */
+  seg[2].ks = start_rate(seg[2], cnt[2], stick);
+  /* start_map runs through the rest of the slip zone at 1 / tot: with
+   * cnt_far / tot elements it keeps the spacing of cnt_far there */
+  double tot = 1.0 - 0.5 * (1.0 - seg[2].ks) * seg[2].es;
+  int cnt_far = cnt[2], extra = (int)ceil(cnt_far / tot) - cnt_far;
+  if (extra > cnt[3] - seg[3].min) extra = cnt[3] - seg[3].min;
+  cnt[2] += extra;
+  cnt[3] -= extra;
+  match m = {c, 1.0 - c, cnt[2] * tot, HUGE_VAL, 0, HUGE_VAL};
+  seg[1].e = end_share(seg[1], cnt[1], &m);
   if (cnt[0] <= 0) return;
   m.h_end = fmin(FW_MESH_SIZE_RATIO * element(&seg[1], cnt[1], 0),
                  (1.0 - d) / FW_MESH_RESOLVE_EDGE);

@@ -83,13 +83,14 @@ static const row ROWS[] = {
      CK_FINER, 1e5, 0.05, 0, 1e-2, 2e-2},
     /* Hertz with c* -> 0: a_inf = 2.95 a(0), beyond the log capacity of
      * the kernel ln|x^2 - t^2| (the difference form of (6.2) has none).
-     * Finer run at N = 1e5, n = 200 vs 400: measured 2.3e-2 (a), 6.1e-2
-     * (W), halving with n (5.4e-2, 2.3e-2, 6.0e-3 and 0.135, 5.7e-2,
-     * 1.5e-2 at n = 100/200, 200/400, 400/800 before [0, c*] got n / 16
-     * elements); asserted 5e-2, 0.1 */
+     * Finer run at N = 1e5, n = 200 vs 400: measured 1.7e-4 (a), 3.1e-4
+     * (W) with the slip zone's start graded towards c* (2.3e-2, 6.1e-2
+     * before; 5.4e-2, 2.3e-2, 6.0e-3 and 0.135, 5.7e-2, 1.5e-2 at n =
+     * 100/200, 200/400, 400/800 before [0, c*] got n / 16 elements);
+     * asserted 2.5e-4, 4.6e-4 */
     {"Hertz, Q*/(mu P) = 0.999999", 0,
      {KV(FW_Q_BAR, 1e-6 * P_BAR), KV(FW_D_BAR, 0.0), KV(FW_NODES, 200)}, RUNS,
-     0, 0, CK_FINER, 1e5, 0.05, 0, 5e-2, 0.1},
+     0, 0, CK_FINER, 1e5, 0.05, 0, 2.5e-4, 4.6e-4},
     /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3), meshed from 91
      * nodes on (110 before the stick side was graded towards c*) */
     {"Q*/(mu P) = 1e-3, n = 60", 0,

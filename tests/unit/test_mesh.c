@@ -30,12 +30,13 @@ static geom paper_geom(double Q, double d) {
 
 /* The stick side's elements whose midpoints lie within half the slip
  * zone's width w of c* are at most ratio times the slip zone's element at
- * the same distance r from c*, pi sqrt(r (w - r)) / k for its k elements
- * of 1 - cos spacing (to rounding). */
+ * the same distance r from c*, pi sqrt(r (w - r)) / k for the k elements
+ * of 1 - cos spacing its far end has (its last element w sin^2(pi / (2 k));
+ * k is its count where its start is not graded), to rounding. */
 static void check_matches_slip(const fw_mesh *mesh, geom g, int i1,
                                double ratio) {
   const double *X = mesh->X, w = 1.0 - g.c;
-  int k = i1 - mesh->ic;
+  double k = M_PI / (2 * asin(sqrt((X[i1] - X[i1 - 1]) / w)));
   for (int i = mesh->ic - 1; i >= 0; i--) {
     double r = g.c - 0.5 * (X[i] + X[i + 1]);
     if (r >= 0.5 * w) break;
@@ -204,7 +205,15 @@ static void test_mesh_thin_slip_zone(void **state) {
 
 /* A thin stick zone (Q* / (mu P) = 0.99 and 0.999999: c* - d = 0.035 and
  * 3.1e-5 a(0)) gets max(2, n / FW_MESH_STICK_SHARE) elements, and [0, d]
- * is graded towards d, next to c*, to match the slip zone. */
+ * is graded towards d, next to c*, to match the slip zone. The slip zone's
+ * first element is its plain 1 - cos one (w sin^2(pi / (2 k)), k the
+ * count of the spacing its far end has) where that is at most max((c* -
+ * d) / 20, 4e-5) (RESOLVE_STICK, START_H_MIN); else its start is graded,
+ * the first element at most that or, where the grading is at its least
+ * rate, 0.017 of the plain one. Measured: 0.99 at n = 60 (0.58 of the
+ * plain one, the bound met), 0.999999 at n = 200 (0.10, the bound met)
+ * and 60 (0.017, the least rate); 0.99 at n = 200 and 1000 and 0.999999 at
+ * n = 1000 keep the plain one. */
 static void test_mesh_thin_stick_zone(void **state) {
   (void)state;
   const double P = 0.631e-5, r[2] = {0.99, 0.999999};
@@ -219,6 +228,20 @@ static void test_mesh_thin_stick_zone(void **state) {
                        FW_OK);
       int want = ns[k] / FW_MESH_STICK_SHARE;
       assert_true(mesh.ic - mesh.id >= (want > 2 ? want : 2));
+      int i1 = mesh.ic;
+      while (mesh.X[i1] < 1.0) i1++;
+      double w = 1.0 - g.c, h1 = mesh.X[mesh.ic + 1] - g.c;
+      double hl = mesh.X[i1] - mesh.X[i1 - 1]; /* the far end's */
+      double keff = M_PI / (2 * asin(sqrt(hl / w))), sk = sin(0.5 * M_PI / keff);
+      double plain = w * sk * sk, stick = fmax((g.c - g.d) / 20, 4e-5);
+      /* node rounding 2 eps (of 1) in the element sizes */
+      double rel = 4 * FW_EPS * (1 / hl + 1 / h1);
+      if (plain <= stick) { /* not graded: its count */
+        assert_close(keff, i1 - mesh.ic, rel, 0);
+        assert_close(h1, plain, rel, 0);
+      } else { /* measured h1 / plain: 0.577, 0.100 (bound met), 0.017 */
+        assert_true(h1 <= fmax(stick, 0.018 * plain) && h1 >= 0.016 * plain);
+      }
       /* [0, d] graded: its last element below its first */
       assert_true(mesh.X[mesh.id] - mesh.X[mesh.id - 1] <
                   0.5 * (mesh.X[1] - mesh.X[0]));
@@ -255,9 +278,10 @@ static void test_mesh_flat_punch(void **state) {
  * FW_NODES_MAX elements are refused naming them. */
 static void test_mesh_refine_nests(void **state) {
   (void)state;
-  const geom gs[3] = {paper_geom(0.31e-5, 0.002), paper_geom(0.631e-7, 0.002),
-                      paper_geom(0.31e-5, 0.0)};
-  for (int k = 0; k < 3; k++) {
+  const geom gs[5] = {paper_geom(0.31e-5, 0.002), paper_geom(0.631e-7, 0.002),
+                      paper_geom(0.31e-5, 0.0), paper_geom(0.631e-11, 0.002),
+                      paper_geom(0.631e-11, 0.0)};
+  for (int k = 0; k < 5; k++) {
     char msg[FW_MSG_LEN] = "";
     fw_mesh m0 = {0}, m1 = {0}, mc = {0};
     geom g = gs[k];
