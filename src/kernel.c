@@ -38,13 +38,13 @@ static double G2_step(double u0, double d) {
 
 /* (g(x, t_{k+1}) - g(x, t_k)) / h_k, from the tabled gk where h_k >=
  * hs = SHORT (|x| + t), t at least t_{k+1}: the difference then loses at
- * most six digits; else term by term (elements far shorter than their
- * distance: the two values agree to |x|/h_k of their digits). Six, not
- * fewer: the term-by-term form costs logarithms the tabled values spare,
- * and at three the edge element of the paper's case took it in every
- * residual (+48 % instructions); the elements of 1e-8 of a(0) that graded
- * meshes put at c* and d need it. */
-#define SHORT 1e-6
+ * most five digits; else term by term (elements far shorter than their
+ * distance: the two values agree to |x|/h_k of their digits). Five: at
+ * three the edge element of the paper's case took the term-by-term form,
+ * which costs logarithms the tabled values spare, in every residual (+48 %
+ * instructions); at six Newton's initial contact of Q* / (mu P) = 0.99 at
+ * n = 1600 (elements of 2e-6 of a(0) near d) did not converge. */
+#define SHORT 1e-5
 static double short_slope(double h, double tk, double x) {
   return (G2_step(x - tk, -h) + G2_step(x + tk, h)) / h;
 }

@@ -184,12 +184,35 @@ static void test_first_block_continuous(void **state) {
   fw_params_destroy(p);
 }
 
+/* Fine meshes of thin stick zones (Q* / (mu P) = 0.99 and 0.999999 at
+ * n = 1600, elements of 3e-7 of a(0) at d and c*): the initial contact
+ * and the first blocks converge. With the kernel's short elements summed
+ * from tabled values down to 1e-6 of their distance, the initial contact
+ * of 0.99 did not (40 Newton iterations). */
+static void test_fine_thin_stick_zones(void **state) {
+  (void)state;
+  const double r[2] = {0.99, 0.999999};
+  for (int k = 0; k < 2; k++) {
+    fw_params *p =
+        fwt_paper_params((1 - r[k]) * FWT_P_BAR, 0, 1600, FW_SCHEME_BDF2);
+    assert_non_null(p);
+    fw_case *c = NULL;
+    int st = fw_case_create(p, &c);
+    if (st) fprintf(stderr, "%g: %s\n", r[k], fw_params_errmsg(p));
+    assert_int_equal(st, FW_OK);
+    assert_int_equal(fw_advance(c, 10), FW_OK);
+    fw_case_destroy(c);
+    fw_params_destroy(p);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rows),
       cmocka_unit_test(test_no_slip),
       cmocka_unit_test(test_ends_exactly),
       cmocka_unit_test(test_first_block_continuous),
+      cmocka_unit_test(test_fine_thin_stick_zones),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
