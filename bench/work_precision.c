@@ -78,11 +78,13 @@ static const wp_config SMOKE = {
 /* Fixed blocks give up below this (as apps/paper_figures). */
 #define FIXED_MIN_DN 1e-3
 
+/* The case, or NULL with fw_case_create's status in *status and its
+ * message in msg. */
 static fw_case *make_case(int icase, int n, const wp_method *m, char *msg,
-                          size_t cap) {
+                          size_t cap, int *status) {
   fw_params *prm;
   fw_case *c = NULL;
-  if (fw_params_create(FW_UNITS_DIMENSIONLESS, &prm)) return NULL;
+  if ((*status = fw_params_create(FW_UNITS_DIMENSIONLESS, &prm))) return NULL;
   for (size_t i = 0; i < sizeof COMMON / sizeof COMMON[0]; i++)
     fw_params_set(prm, COMMON[i].key, COMMON[i].value);
   fw_params_set(prm, FW_Q_BAR, wp_cases[icase].Q_bar);
@@ -91,7 +93,8 @@ static fw_case *make_case(int icase, int n, const wp_method *m, char *msg,
   fw_params_set(prm, FW_NODES, n);
   fw_params_set(prm, FW_SCHEME, m->scheme);
   if (m->kind == WP_ADAPTIVE) fw_params_set(prm, FW_RTOL, m->rtol);
-  if (fw_case_create(prm, &c)) snprintf(msg, cap, "%s", fw_params_errmsg(prm));
+  *status = fw_case_create(prm, &c);
+  if (*status) snprintf(msg, cap, "%s", fw_params_errmsg(prm));
   fw_params_destroy(prm);
   return c;
 }
@@ -150,11 +153,9 @@ static void dgesv_units(wp_run *r, double weight) {
 }
 
 static void run_one(wp_run *r) {
-  fw_case *c = make_case(r->icase, r->n, &r->m, r->msg, sizeof r->msg);
-  if (!c) {
-    r->status = FW_ERR_BAD_PARAM;
-    return;
-  }
+  fw_case *c =
+      make_case(r->icase, r->n, &r->m, r->msg, sizeof r->msg, &r->status);
+  if (!c) return;
   size_t count;
   fw_get_nodes(c, 0, NULL, &count); /* unknowns: count - 1 pressures and a */
   r->m_sys = (int)count;
@@ -280,7 +281,8 @@ static void measure_memory(wp_mem *out, int n) {
     double before = maxrss_bytes(), grown = NAN;
     wp_method m = {WP_ADAPTIVE, FW_SCHEME_BDF2, 1e-3, 0, 10, 0};
     char msg[160];
-    fw_case *c = make_case(0, n, &m, msg, sizeof msg);
+    int st;
+    fw_case *c = make_case(0, n, &m, msg, sizeof msg, &st);
     if (c && !fw_advance(c, m.horizon)) grown = maxrss_bytes() - before;
     fw_case_destroy(c);
     ssize_t ok = write(fd[1], &grown, sizeof grown);

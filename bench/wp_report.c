@@ -424,7 +424,11 @@ static void reference_section(FILE *f, const wp_study *s, const wp_ref *refs) {
   fputs("| case | n | a0 discrete / a(0) - 1 |\n|---|---:|---:|\n", f);
   for (int i = 0; i < s->nruns; i++) {
     const wp_run *r = &s->runs[i];
-    if (r->m.kind == WP_ADAPTIVE && r->m.rtol == cf->rtol_ref)
+    if (r->m.kind != WP_ADAPTIVE || r->m.rtol != cf->rtol_ref) continue;
+    if (r->status == FW_ERR_MESH && r->nrep == 0)
+      fprintf(f, "| %s | %d | refused: too few nodes for the case |\n",
+              wp_cases[r->icase].name, r->n);
+    else
       fprintf(f, "| %s | %d | %.2e |\n", wp_cases[r->icase].name, r->n,
               r->a0_disc / r->a0 - 1);
   }
