@@ -253,6 +253,10 @@ static int point_of(const char *line, int col_x, int col_f, int max_cols,
   return 0;
 }
 
+int line_is_blank(const char *line) {
+  return line[strspn(line, ",; \t\r\n")] == '\0';
+}
+
 int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
                       number_list *x, number_list *f, number_list *lines,
                       char *err, size_t errlen) {
@@ -285,7 +289,7 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
     }
     while (isspace((unsigned char)*p))
       p++;
-    if (*p == '\0' || *p == '#' || (x->n == 0 && !starts_numeric(p)))
+    if (line_is_blank(p) || *p == '#' || (x->n == 0 && !starts_numeric(p)))
       continue; /* blank, comment or header */
     if (point_of(p, col_x, col_f, max_cols, commas, &vx, &vf, why,
                  sizeof why) != 0) {

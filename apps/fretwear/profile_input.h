@@ -26,13 +26,18 @@ int number_list_append(number_list *l, const char *text, char *err,
  * around it allowed), or by blanks or tabs; max_cols > 0: a line of more
  * columns is refused (0: the other columns are not read); '#' starts a
  * comment line;
- * blank lines and the lines before the first point that do not start with
+ * blank lines (and lines of empty cells only, as a spreadsheet's ",,,")
+ * and the lines before the first point that do not start with
  * a number (headers) are skipped. lines gets the file line of each point.
  * 0, or -1 with "FILE, line L: reason" in err ("FILE: not a text file"
  * for a binary file). */
 int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
                       number_list *x, number_list *f, number_list *lines,
                       char *err, size_t errlen);
+
+/* Whether line has nothing but blanks, commas and semicolons: no cell
+ * with anything in it (a spreadsheet writes ",,," below its data). */
+int line_is_blank(const char *line);
 
 void number_list_free(number_list *l);
 

@@ -78,7 +78,7 @@ static int check_header(const char *path, char *err, size_t errlen) {
     int k;
     ln++;
     while (isspace((unsigned char)*s)) s++;
-    if (*s == '\0' || *s == '#') continue;
+    if (line_is_blank(s) || *s == '#') continue;
     fclose(fp);
     for (k = 0; k < 3; k++)
       if ((name[k] = strtok_r(k == 0 ? s : NULL, " \t,;\r\n", &save)) == NULL)

@@ -176,11 +176,12 @@ cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_reversed.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_reversed.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
-# (byte-order marks, no header), one traced right to left: each row equal
+# (byte-order marks, no header), one as Excel saves a CSV (rows of commas
+# only below the points), one traced right to left: each row equal
 # to the first
 # (cli_expect's substrings could match in another row).
 add_test(NAME cli.table_same_inline
@@ -433,7 +434,8 @@ cli_expect(stress.negative_z 1
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
 # A point line of more columns than the header's x,z is refused, by its
 # line (a third column would not be read); empty cells at the end of a
-# line (a spreadsheet's "0,0,") are no columns.
+# line (a spreadsheet's "0,0,") are no columns, and lines of commas only
+# (",,", as Excel writes below the data) are blank lines.
 foreach(cmd stress fatigue)
   cli_expect(${cmd}.extra_column 1
     "${cmd}|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/extra_column_points.csv|--out|${WORK}/x.csv"
