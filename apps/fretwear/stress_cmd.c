@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "byte_order_mark.h"
@@ -101,7 +102,15 @@ static int check_header(const char *path, char *err, size_t errlen) {
 static int read_points(const char *path, double **x, double **z, size_t *n,
                        char *err, size_t errlen) {
   number_list px = {0}, pz = {0}, lines = {0};
+  struct stat st;
   *x = *z = NULL;
+  if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    /* the header and the points are read in two passes */
+    snprintf(err, errlen, "--points %s: --points must be a regular file, "
+             "not a pipe or a device such as /dev/stdin: write the points "
+             "to a file and give its name", path);
+    return -1;
+  }
   if (check_header(path, err, errlen) != 0 ||
       profile_file_read(path, 1, 2, 2, &px, &pz, &lines, err, errlen) != 0)
     goto fail;

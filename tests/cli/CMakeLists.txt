@@ -447,6 +447,17 @@ cli_expect(fatigue.trailing_comma 0
 cli_cycle(stress.blanks 16 ${STRESS_HEADER}
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points_blanks.csv|--out|${WORK}/stress.blanks.csv|--instants|2"
   CENTER)
+# The points file is read twice (its header, then its points): a pipe or a
+# device is refused by name, not read as an empty file.
+cli_expect(fatigue.points_device 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|/dev/null|--out|-"
+  STDERR "fretwear: --points /dev/null: --points must be a regular file, not a pipe or a device such as /dev/stdin: write the points to a file and give its name")
+add_test(NAME cli.fatigue.points_pipe
+  COMMAND sh -c "printf 'x,z\\n0.001,0\\n' | \"$0\" fatigue \"$1\" --N 0 --points /dev/stdin --out - 2>&1"
+          ${CLI} ${DIR}/small_fatigue.ini)
+set_tests_properties(cli.fatigue.points_pipe PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1
+  PASS_REGULAR_EXPRESSION "--points /dev/stdin: --points must be a regular file")
 cli_expect(stress.no_points 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
   STDERR "no_such_points.csv: cannot open: No such file or directory")
