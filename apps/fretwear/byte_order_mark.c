@@ -1,5 +1,5 @@
 /*
- * The UTF-8 byte-order mark (byte_order_mark.h).
+ * Byte-order marks (byte_order_mark.h).
  */
 #include "byte_order_mark.h"
 
@@ -10,4 +10,10 @@ void skip_byte_order_mark(FILE *fp) {
       rewind(fp);
       return;
     }
+}
+
+int utf16_byte_order_mark(FILE *fp) {
+  int b0 = getc(fp), b1 = getc(fp);
+  rewind(fp);
+  return (b0 == 0xFF && b1 == 0xFE) || (b0 == 0xFE && b1 == 0xFF);
 }

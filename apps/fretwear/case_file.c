@@ -1242,6 +1242,12 @@ int case_file_read(const char *path, case_file *cf, char *err, size_t errlen) {
     snprintf(err, errlen, "cannot open: %s", strerror(errno));
     return -1;
   }
+  if (utf16_byte_order_mark(fp)) {
+    memset(cf, 0, sizeof *cf);
+    fclose(fp);
+    snprintf(err, errlen, UTF16_TEXT);
+    return -1;
+  }
   if (file_looks_binary(fp)) {
     memset(cf, 0, sizeof *cf);
     fclose(fp);

@@ -33,6 +33,11 @@ static int file_kind(const char *path, char *err, size_t errlen) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
+  if (utf16_byte_order_mark(fp)) {
+    fclose(fp);
+    snprintf(err, errlen, "%s: " UTF16_TEXT, path);
+    return -1;
+  }
   skip_byte_order_mark(fp); /* a CSV saved again by a spreadsheet */
   if (fgets(line, sizeof line, fp) != NULL) {
     line[strcspn(line, "\r\n")] = '\0';

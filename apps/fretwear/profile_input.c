@@ -267,6 +267,11 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
   }
+  if (utf16_byte_order_mark(fp)) {
+    snprintf(err, errlen, "%s: " UTF16_TEXT, path);
+    fclose(fp);
+    return -1;
+  }
   if (file_looks_binary(fp)) {
     snprintf(err, errlen, "%s: not a text file (a table of points is text: "
              "x and f in columns separated by commas, tabs or blanks, one "

@@ -73,6 +73,11 @@ static int check_header(const char *path, char *err, size_t errlen) {
              strerror(errno));
     return -1;
   }
+  if (utf16_byte_order_mark(fp)) {
+    fclose(fp);
+    snprintf(err, errlen, "%s: " UTF16_TEXT, path);
+    return -1;
+  }
   skip_byte_order_mark(fp);
   while (fgets(line, sizeof line, fp) != NULL) {
     char *s = line, *name[3] = {NULL, NULL, NULL}, *save = NULL;

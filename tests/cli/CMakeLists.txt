@@ -145,6 +145,17 @@ cli_refused(units_missing "line 3: E is a key of SI cases, and this case is dime
 cli_refused(dimless_in_si "line 7: P_bar is a key of dimensionless cases, and this case has units = si: give the SI keys")
 cli_refused(empty "no [case] or [solver] keys: this is not a fretwear case file (fretwear init si > case.ini writes one)")
 cli_refused(binary "not a text file")
+# A file saved as UTF-16 (Excel's "Unicode text", a byte-order mark FF FE
+# or FE FF): the case file, a profile table, a points file and a CSV to
+# plot are refused with the fix.
+cli_refused(utf16 "UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(refused.table_utf16 1 "run|${DIR}/refused/table_utf16.ini"
+  STDERR "${DIR}/refused/table_utf16.txt: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(fatigue.points_utf16 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/points_utf16.csv|--out|-"
+  STDERR "fretwear: ${DIR}/points_utf16.csv: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(plot_utf16 1 "plot|${DIR}/plot/history_utf16.csv"
+  STDERR "fretwear: plot: ${DIR}/plot/history_utf16.csv: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
 # Report lists.
 cli_refused(report_logspace "line 15: report entry 'logspace(1, 10, 26)': entries 1 and 2 both round to 1 cycles")
 cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
