@@ -363,11 +363,13 @@ typedef struct {
   const case_file *cf;
   FILE *mem;
   int strict, refused; /* refused: stopped by strict */
+  double slip; /* a(0) - c* once the contact is known, NaN before */
 } contact_check;
 
 static int check_contact(void *ctx, double a0, double c_star, char *err,
                          size_t errlen) {
   contact_check *k = ctx;
+  k->slip = a0 - c_star;
   int n = plausibility_warn_contact(k->path, k->cf, a0, c_star, stderr);
   if (k->mem != NULL)
     plausibility_warn_contact(k->path, k->cf, a0, c_star, k->mem);
@@ -391,7 +393,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
   size_t len = 0;
   FILE *mem = NULL;
   run_options ro = *opt;
-  contact_check check = {path, cf, NULL, strict, 0};
+  contact_check check = {path, cf, NULL, strict, 0, NAN};
   fatigue_section fatigue;
   int n_warned;
   if (warnings != NULL)
@@ -431,7 +433,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
       plausibility_derived_refusal(cf, err, sizeof err);
       case_file_locate(cf, err, sizeof err);
       plausibility_mesh_hint(cf, err, sizeof err);
-      table_hint(cf, err, sizeof err);
+      table_hint(cf, check.slip, err, sizeof err);
     }
     fprintf(stderr, "fretwear: %s: %s\n", path, err);
     /* a case refused (by the library, or failing before its first

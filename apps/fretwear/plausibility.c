@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "keys.h"
+#include "smooth_advice.h"
 #include "table_hint.h"
 
 #ifndef M_PI
@@ -42,7 +43,6 @@
 #define EDGE_REACH 0.3
 #define A0_MIN 50e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
 #define PRESSURE_OVER_E 20.0
-#define SMOOTH_SLIP 3.0
 /* The points near +-c* named in its warning, at most. */
 #define SINGULAR_SHOWN 5
 #define L_OVER_A0 5.0
@@ -292,7 +292,7 @@ static void warn_load(const char *path, const case_file *cf, double a0,
  * the filter changes the contact. */
 static void warn_smooth(const char *path, const case_file *cf, double a0,
                         double c_star, FILE *fp) {
-  char what[CLI_ERR_LEN];
+  char what[2 * CLI_ERR_LEN];
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
   double cutoff = t->smooth * (si ? t->x_scale : 1.0), slip = a0 - c_star;
@@ -302,17 +302,19 @@ static void warn_smooth(const char *path, const case_file *cf, double a0,
   double width = si ? slip / t->x_scale : slip;
   const char *unit = !si ? "R" : t->x_scale == 1e-3 ? "mm"
                      : t->x_scale == 1e-6 ? "um" : "m";
-  char in_m[48] = "";
+  char in_m[48] = "", fix[CLI_ERR_LEN], blank_unit[8];
   if (si && t->x_scale != 1.0)
     snprintf(in_m, sizeof in_m, " = %.3g m", slip);
+  snprintf(blank_unit, sizeof blank_unit, " %s", unit);
+  if (!smooth_impossible(t->spacing, width, blank_unit, fix, sizeof fix))
+    snprintf(fix, sizeof fix, "give a shorter cutoff, at most smooth = %.2g "
+             "(%g times the slip zone's width) and as short as the noise of "
+             "the trace allows", SMOOTH_SLIP * width, SMOOTH_SLIP);
   snprintf(what, sizeof what, "[profile] smooth = %g %s is %.2g times the "
            "slip zone's width a(0) - c* = %.3g %s%s: a cutoff that wide "
            "changes the contact (on si_steel.ini's pad, 5.5 times it made "
-           "W(1e6) 26 %% too large, 1.7 times 1.7 %%); give a shorter "
-           "cutoff, at most smooth = %.2g (%g times the slip zone's width) "
-           "and as short as the noise of the trace allows", t->smooth, unit,
-           cutoff / slip, width, unit, in_m, SMOOTH_SLIP * width,
-           SMOOTH_SLIP);
+           "W(1e6) 26 %% too large, 1.7 times 1.7 %%); %s", t->smooth, unit,
+           cutoff / slip, width, unit, in_m, fix);
   warn(fp, path, case_file_key_line(cf, "profile", "smooth"), what);
 }
 

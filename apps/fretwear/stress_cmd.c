@@ -383,7 +383,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     plausibility_derived_refusal(&r->cf, msg, sizeof msg);
     case_file_locate(&r->cf, msg, sizeof msg);
     plausibility_mesh_hint(&r->cf, msg, sizeof msg);
-    table_hint(&r->cf, msg, sizeof msg);
+    table_hint(&r->cf, NAN, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
@@ -407,7 +407,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", err);
-    table_hint(&r->cf, msg, sizeof msg);
+    table_hint(&r->cf, a0 - c_star, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;

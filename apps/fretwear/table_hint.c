@@ -10,6 +10,8 @@
  */
 #include "table_hint.h"
 
+#include "smooth_advice.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -127,10 +129,10 @@ static void outlier(const case_file *cf, char *msg, size_t cap) {
   append(msg, cap, text);
 }
 
-void table_hint(const case_file *cf, char *msg, size_t cap) {
+void table_hint(const case_file *cf, double slip, char *msg, size_t cap) {
   const case_table *t = &cf->table;
   int si = cf->units == FW_UNITS_SI;
-  char text[CLI_ERR_LEN], x_max[64], f_rise[64], step[64];
+  char text[2 * CLI_ERR_LEN], x_max[64], f_rise[64], step[64];
   if (!cf->profile_table) return;
   replace(msg, cap, "the rounded edge a(0) - d", "the stretch from the end of "
           "the table's flat centre to a(0) is");
@@ -148,19 +150,19 @@ void table_hint(const case_file *cf, char *msg, size_t cap) {
                "%g and made non-decreasing (steps up to %s): a longer "
                "cutoff (smooth in [profile]) rounds the steps more",
                t->smooth, step);
-    else
+    else {
+      char advice[CLI_ERR_LEN];
+      smooth_advice(t->spacing, si ? slip / t->x_scale : slip,
+                    si ? (t->x_scale == 1.0 ? " m" : t->x_scale == 1e-3
+                                                         ? " mm" : " um")
+                       : " R",
+                    advice, sizeof advice);
       snprintf(text, sizeof text, "; monotone = yes made the noise of the "
-               "trace into steps (up to %s), which the %s cannot follow: "
-               "filter the trace with smooth = CUTOFF in [profile], the "
-               "cutoff wavelength in the unit of x, e.g. 10 to 30 times the "
-               "spacing of the points (here %.3g%s: smooth = %.2g)", step,
-               strstr(msg, "the initial contact") != NULL
-                   ? "contact solution at N = 0" : "stepping",
-               t->spacing,
-               si ? (t->x_scale == 1.0 ? " m" : t->x_scale == 1e-3 ? " mm"
-                                                                  : " um")
-                  : " R",
-               25 * t->spacing);
+               "trace into steps (up to %s), which the %s cannot follow: %s",
+               step, strstr(msg, "the initial contact") != NULL
+                         ? "contact solution at N = 0" : "stepping",
+               advice);
+    }
     append(msg, cap, text);
   }
   if (t->outlier_line > 0 &&

@@ -13,8 +13,10 @@
 
 /* Rewrite the library's refusal msg (of capacity cap) of the table case cf:
  * its words about d become words about the table, and the table's span and
- * any unit fix are appended. Nothing happens for a case without a table. */
-void table_hint(const case_file *cf, char *msg, size_t cap);
+ * any unit fix are appended; slip: the slip zone's width a(0) - c* if the
+ * contact at N = 0 is known (NaN if not), which bounds the smoothing
+ * cutoff proposed. Nothing happens for a case without a table. */
+void table_hint(const case_file *cf, double slip, char *msg, size_t cap);
 
 /* In an SI table case, the unit fix as "for the size of a contact pad, x
  * looks like mm (write x_unit = mm) ... in [profile]" into text; 1 if

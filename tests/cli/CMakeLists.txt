@@ -625,7 +625,20 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)|the table's most suspicious point is at |, line 13: x = -3.12 mm, f = 12.6735 um, 0.235 um above the mean of its two neighbours (an outlier of a trace can stop the stepping: check that point)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = 0.25 in [profile] (the cutoff wavelength in the unit of x: at least 10 times the spacing of the points, 0.1 mm, to filter their noise, and at most 3 times the slip zone's width a(0) - c*, 0.472 mm, not to change the contact)|the table's most suspicious point is at |, line 13: x = -3.12 mm, f = 12.6735 um, 0.235 um above the mean of its two neighbours (an outlier of a trace can stop the stepping: check that point)")
+# ...and proposes a cutoff within both rules: at least 10 times the
+# spacing of the points, at most 3 times the slip zone's width (a thinner
+# slip zone caps it: smooth = 0.2, which draws no warning); or, where the
+# slip zone is too thin for the spacing, says that none is and what to do;
+# before a(0) is known, both rules in words.
+cli_expect(refused.table_staircase_capped 1 "run|${DIR}/refused/table_staircase_capped.ini"
+  STDERR "which the stepping cannot follow: filter the trace with smooth = 0.2 in [profile] (the cutoff wavelength in the unit of x: at least 10 times the spacing of the points, 0.1 mm, to filter their noise, and at most 3 times the slip zone's width a(0) - c*, 0.2 mm, not to change the contact)")
+cli_expect(slip.smooth_proposed 0 "run|${DIR}/slips/smooth_proposed.ini"
+  NOT_STDERR "warning")
+cli_expect(refused.table_staircase_coarse 1 "run|${DIR}/refused/table_staircase_coarse.ini"
+  STDERR "which the stepping cannot follow: no cutoff is both at least 10 times the spacing of the points (0.1 mm), to filter their noise, and at most 3 times the slip zone's width a(0) - c* (0.0859 mm), not to change the contact: give a finer trace (points at most 0.0085 mm apart), or smooth the trace in the profilometer's software and give it without smooth")
+cli_expect(refused.table_staircase_initial 1 "run|${DIR}/refused/table_staircase_initial.ini"
+  STDERR "which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25) and at most 3 times the slip zone's width a(0) - c* (a wider cutoff is warned of once a(0) is known)")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
   STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
@@ -748,6 +761,7 @@ cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
 cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 mm is 4.8 times the slip zone's width a(0) - c* = 0.168 mm = 0.000168 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); give a shorter cutoff, at most smooth = 0.5 (3 times the slip zone's width) and as short as the noise of the trace allows\n")
+cli_slip(smooth_coarse 0 "warning: line 19: [profile] smooth = 0.2 mm is 6.8 times the slip zone's width a(0) - c* = 0.0292 mm = 2.92e-05 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); no cutoff is both at least 10 times the spacing of the points (0.1 mm), to filter their noise, and at most 3 times the slip zone's width a(0) - c* (0.0877 mm), not to change the contact: give a finer trace (points at most 0.0087 mm apart), or smooth the trace in the profilometer's software and give it without smooth\n")
 cli_slip(third_body_g0 0 "warning: line 12: kappa and kt are given with gamma = 0 (line 11): ignored, the third body's moduli act only with gamma > 0")
 cli_expect(slip.fatigue_L_mm 0
   "fatigue|${DIR}/slips/fatigue_L_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.L_mm.csv|--instants|2"
