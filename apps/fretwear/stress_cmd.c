@@ -583,8 +583,12 @@ static void cell(FILE *fp, unsigned which, unsigned bit, double v) {
 }
 
 /* A critical plane's angle within this many degrees below 180 is written
- * as 0, the same plane, so that one plane has one angle. */
-#define ANGLE_WRAP_DEG 1e-3
+ * as 0, the same plane, so that one plane has one angle. The search
+ * refines to 1e-6 degree, but where the parameter hardly changes with the
+ * angle the plane found near 0 lies up to some 3e-3 degree below 180
+ * (179.99718 for Fatemi-Socie at x = -1.25 mm, z = 0.01 mm in the test
+ * case fatigue_wrap.ini). */
+#define ANGLE_WRAP_DEG 1e-2
 
 /* theta in [0, 180): theta and theta - 180 are one plane. */
 static double plane_angle(double theta) {

@@ -1039,8 +1039,9 @@ set_tests_properties(cli.slip_points PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # A critical plane found just below 180 degrees is written as 0 degrees,
-# the same plane.
+# the same plane: SWT's at the surface, and Fatemi-Socie's at 179.99718
+# degrees below it (within 1e-2 degree of 180).
 cli_expect(fatigue.angle_wrap 0
   "fatigue|${DIR}/fatigue_wrap.ini|--N|1e6|--points|${DIR}/wrap_points.csv|--out|-"
-  STDOUT "\n-0.00159,0,1549010.10|\n-0.00162,0,168122.46"
+  STDOUT "\n-0.00159,0,1549010.10|\n-0.00162,0,168122.46|\n-0.00125,1e-05,-8.83022741|,0.000666880002|,0,\n"
   NOT_STDOUT ",179.99")
