@@ -21,12 +21,21 @@
 #   cbunit  the colour bar's unit (default MPa for swt and findley; none
 #           for fatemi_socie; give cbscale=1; cbunit='pi E*/2' for a
 #           dimensionless case's swt and findley)
+#   cbmax   the top of the colour bar, in its unit (cbunit), e.g. cbmax=200
+#           for 200 MPa: values above it are drawn in the top colour, so
+#           that one large value (near the stick-slip boundary, say) does
+#           not take the whole scale (default: the largest value, of both
+#           files)
 #   label   the title of the map of file (default: file's name), e.g.
 #           label='N = 0'
 #   label2  the same for file2, e.g. label2='N = 1e6'
 #   title   the title over the maps (default: the column)
 if (!exists("file")) {
   print "swt_map.gp: give the CSV, gnuplot -e \"file='x.csv'\" swt_map.gp"
+  exit status 1
+}
+if (exists("cbmax") && !(cbmax > 0)) {
+  print "swt_map.gp: cbmax must be > 0 (the top of the colour bar, in its unit)"
   exit status 1
 }
 if (!exists("out")) {
@@ -62,6 +71,7 @@ if (exists("file2")) {
   stats file2 using (positive(column)) nooutput
   top = STATS_max > top ? STATS_max : top
 }
+if (exists("cbmax")) { top = cbmax }
 set cbrange [0:(top > 0 ? top : 1)]
 set multiplot layout 1,(exists("file2") ? 2 : 1) title title
 set title label
