@@ -157,14 +157,22 @@ static int set_profile(parser *ps, const char *value) {
 
 /* [profile] table = FILE, or x = ..., f = ... (comma-separated, continued
  * on indented lines, which inih hands over as the same key again). */
-/* x_unit, f_unit = m, mm or um: the factor to metres. */
+/* Whether value is um written with a micro sign (U+00B5) or a Greek mu
+ * (U+03BC) in UTF-8: µm. */
+static int micrometres(const char *value) {
+  return (strncmp(value, "\xC2\xB5", 2) == 0 ||
+          strncmp(value, "\xCE\xBC", 2) == 0) &&
+         strcasecmp(value + 2, "m") == 0;
+}
+
+/* x_unit, f_unit = m, mm or um (or µm): the factor to metres. */
 static int set_length_unit(parser *ps, const char *name, const char *value,
                            double *scale) {
   if (strcasecmp(value, "m") == 0)
     *scale = 1.0;
   else if (strcasecmp(value, "mm") == 0)
     *scale = 1e-3;
-  else if (strcasecmp(value, "um") == 0)
+  else if (strcasecmp(value, "um") == 0 || micrometres(value))
     *scale = 1e-6;
   else
     return fail(ps, "%s = '%s': expected m, mm or um", name, value);

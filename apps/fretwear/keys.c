@@ -78,9 +78,9 @@ static const key_doc KEYS[] = {
     {"profile", "columns", KEY_BOTH, "", "1, 2", "the columns of x and f "
      "in the file, counted from 1"},
     {"profile", "x_unit", KEY_SI, "", "m", "unit of x in the table: m, mm "
-     "or um"},
+     "or um (also \xC2\xB5m)"},
     {"profile", "f_unit", KEY_SI, "", "m", "unit of f in the table: m, mm "
-     "or um"},
+     "or um (also \xC2\xB5m)"},
     {"profile", "symmetrize", KEY_BOTH, "", "no", "yes: the table is a "
      "trace across the whole pad (x increasing, any origin); it is folded "
      "about the middle of its x range and f is the mean of the two halves "
@@ -88,8 +88,9 @@ static const key_doc KEYS[] = {
     {"profile", "smooth", KEY_BOTH, "unit of x", "none", "the cutoff "
      "wavelength of a Gaussian filter of the trace (ISO 16610-21: half the "
      "amplitude passes at the cutoff), for noisy measured traces, e.g. 10 "
-     "to 30 times the spacing of the points, in the unit of x (x_unit; "
-     "dimensionless: R)"},
+     "to 30 times the spacing of the points and at most 3 times the slip "
+     "zone's width a(0) - c*, in the unit of x (x_unit; dimensionless: "
+     "R)"},
     {"profile", "monotone", KEY_BOTH, "", "no", "yes: f is replaced by its "
      "least-squares non-decreasing fit from the centre outwards (isotonic "
      "regression: each decreasing run of points gets the mean of its f), "

@@ -187,12 +187,13 @@ cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_reversed.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_micro.ini,${DIR}/small_si_reversed.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
 # (byte-order marks, no header), one as Excel saves a CSV (rows of commas
-# only below the points), one traced right to left: each row equal
+# only below the points), one with x_unit and f_unit in micro signs (µm),
+# one traced right to left: each row equal
 # to the first
 # (cli_expect's substrings could match in another row).
 add_test(NAME cli.table_same_inline
