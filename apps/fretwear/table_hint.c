@@ -10,11 +10,11 @@
  */
 #include "table_hint.h"
 
-#include "smooth_advice.h"
-
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "smooth_advice.h"
 
 #define PAD_X_MIN 2e-5
 #define PAD_X_MAX 0.05
