@@ -253,6 +253,10 @@ static int point_of(const char *line, int col_x, int col_f, int max_cols,
   return 0;
 }
 
+int line_is_blank(const char *line) {
+  return line[strspn(line, ",; \t\r\n")] == '\0';
+}
+
 int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
                       number_list *x, number_list *f, number_list *lines,
                       char *err, size_t errlen) {
@@ -261,6 +265,11 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
   int lineno = 0, rc = 0, commas = 0;
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return -1;
+  }
+  if (utf16_byte_order_mark(fp)) {
+    snprintf(err, errlen, "%s: " UTF16_TEXT, path);
+    fclose(fp);
     return -1;
   }
   if (file_looks_binary(fp)) {
@@ -285,7 +294,7 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
     }
     while (isspace((unsigned char)*p))
       p++;
-    if (*p == '\0' || *p == '#' || (x->n == 0 && !starts_numeric(p)))
+    if (line_is_blank(p) || *p == '#' || (x->n == 0 && !starts_numeric(p)))
       continue; /* blank, comment or header */
     if (point_of(p, col_x, col_f, max_cols, commas, &vx, &vf, why,
                  sizeof why) != 0) {

@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "byte_order_mark.h"
@@ -72,13 +73,18 @@ static int check_header(const char *path, char *err, size_t errlen) {
              strerror(errno));
     return -1;
   }
+  if (utf16_byte_order_mark(fp)) {
+    fclose(fp);
+    snprintf(err, errlen, "%s: " UTF16_TEXT, path);
+    return -1;
+  }
   skip_byte_order_mark(fp);
   while (fgets(line, sizeof line, fp) != NULL) {
     char *s = line, *name[3] = {NULL, NULL, NULL}, *save = NULL;
     int k;
     ln++;
     while (isspace((unsigned char)*s)) s++;
-    if (*s == '\0' || *s == '#') continue;
+    if (line_is_blank(s) || *s == '#') continue;
     fclose(fp);
     for (k = 0; k < 3; k++)
       if ((name[k] = strtok_r(k == 0 ? s : NULL, " \t,;\r\n", &save)) == NULL)
@@ -101,7 +107,15 @@ static int check_header(const char *path, char *err, size_t errlen) {
 static int read_points(const char *path, double **x, double **z, size_t *n,
                        char *err, size_t errlen) {
   number_list px = {0}, pz = {0}, lines = {0};
+  struct stat st;
   *x = *z = NULL;
+  if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    /* the header and the points are read in two passes */
+    snprintf(err, errlen, "--points %s: --points must be a regular file, "
+             "not a pipe or a device such as /dev/stdin: write the points "
+             "to a file and give its name", path);
+    return -1;
+  }
   if (check_header(path, err, errlen) != 0 ||
       profile_file_read(path, 1, 2, 2, &px, &pz, &lines, err, errlen) != 0)
     goto fail;
@@ -369,7 +383,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     plausibility_derived_refusal(&r->cf, msg, sizeof msg);
     case_file_locate(&r->cf, msg, sizeof msg);
     plausibility_mesh_hint(&r->cf, msg, sizeof msg);
-    table_hint(&r->cf, msg, sizeof msg);
+    table_hint(&r->cf, NAN, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
@@ -393,7 +407,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   if (o->N > 0 && run_advance(r->c, &r->cf, &ro, o->N, err, sizeof err)) {
     char msg[2 * CLI_ERR_LEN];
     snprintf(msg, sizeof msg, "%s", err);
-    table_hint(&r->cf, msg, sizeof msg);
+    table_hint(&r->cf, a0 - c_star, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;
@@ -569,8 +583,12 @@ static void cell(FILE *fp, unsigned which, unsigned bit, double v) {
 }
 
 /* A critical plane's angle within this many degrees below 180 is written
- * as 0, the same plane, so that one plane has one angle. */
-#define ANGLE_WRAP_DEG 1e-3
+ * as 0, the same plane, so that one plane has one angle. The search
+ * refines to 1e-6 degree, but where the parameter hardly changes with the
+ * angle the plane found near 0 lies up to some 3e-3 degree below 180
+ * (179.99718 for Fatemi-Socie at x = -1.25 mm, z = 0.01 mm in the test
+ * case fatigue_wrap.ini). */
+#define ANGLE_WRAP_DEG 1e-2
 
 /* theta in [0, 180): theta and theta - 180 are one plane. */
 static double plane_angle(double theta) {

@@ -145,6 +145,17 @@ cli_refused(units_missing "line 3: E is a key of SI cases, and this case is dime
 cli_refused(dimless_in_si "line 7: P_bar is a key of dimensionless cases, and this case has units = si: give the SI keys")
 cli_refused(empty "no [case] or [solver] keys: this is not a fretwear case file (fretwear init si > case.ini writes one)")
 cli_refused(binary "not a text file")
+# A file saved as UTF-16 (Excel's "Unicode text", a byte-order mark FF FE
+# or FE FF): the case file, a profile table, a points file and a CSV to
+# plot are refused with the fix.
+cli_refused(utf16 "UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(refused.table_utf16 1 "run|${DIR}/refused/table_utf16.ini"
+  STDERR "${DIR}/refused/table_utf16.txt: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(fatigue.points_utf16 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/points_utf16.csv|--out|-"
+  STDERR "fretwear: ${DIR}/points_utf16.csv: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
+cli_expect(plot_utf16 1 "plot|${DIR}/plot/history_utf16.csv"
+  STDERR "fretwear: plot: ${DIR}/plot/history_utf16.csv: UTF-16 text: save it as UTF-8 (in Excel \"CSV UTF-8\", in a text editor the encoding UTF-8)")
 # Report lists.
 cli_refused(report_logspace "line 15: report entry 'logspace(1, 10, 26)': entries 1 and 2 both round to 1 cycles")
 cli_refused(report_order "line 15: report entry 1e3: steady and inf come last")
@@ -176,11 +187,13 @@ cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_reversed.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_micro.ini,${DIR}/small_si_reversed.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
-# (byte-order marks, no header), one traced right to left: each row equal
+# (byte-order marks, no header), one as Excel saves a CSV (rows of commas
+# only below the points), one with x_unit and f_unit in micro signs (µm),
+# one traced right to left: each row equal
 # to the first
 # (cli_expect's substrings could match in another row).
 add_test(NAME cli.table_same_inline
@@ -433,7 +446,8 @@ cli_expect(stress.negative_z 1
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
 # A point line of more columns than the header's x,z is refused, by its
 # line (a third column would not be read); empty cells at the end of a
-# line (a spreadsheet's "0,0,") are no columns.
+# line (a spreadsheet's "0,0,") are no columns, and lines of commas only
+# (",,", as Excel writes below the data) are blank lines.
 foreach(cmd stress fatigue)
   cli_expect(${cmd}.extra_column 1
     "${cmd}|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/extra_column_points.csv|--out|${WORK}/x.csv"
@@ -445,6 +459,17 @@ cli_expect(fatigue.trailing_comma 0
 cli_cycle(stress.blanks 16 ${STRESS_HEADER}
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points_blanks.csv|--out|${WORK}/stress.blanks.csv|--instants|2"
   CENTER)
+# The points file is read twice (its header, then its points): a pipe or a
+# device is refused by name, not read as an empty file.
+cli_expect(fatigue.points_device 1
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|/dev/null|--out|-"
+  STDERR "fretwear: --points /dev/null: --points must be a regular file, not a pipe or a device such as /dev/stdin: write the points to a file and give its name")
+add_test(NAME cli.fatigue.points_pipe
+  COMMAND sh -c "printf 'x,z\\n0.001,0\\n' | \"$0\" fatigue \"$1\" --N 0 --points /dev/stdin --out - 2>&1"
+          ${CLI} ${DIR}/small_fatigue.ini)
+set_tests_properties(cli.fatigue.points_pipe PROPERTIES LABELS cli
+  ENVIRONMENT OPENBLAS_NUM_THREADS=1
+  PASS_REGULAR_EXPRESSION "--points /dev/stdin: --points must be a regular file")
 cli_expect(stress.no_points 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/no_such_points.csv|--out|${WORK}/x.csv"
   STDERR "no_such_points.csv: cannot open: No such file or directory")
@@ -601,7 +626,20 @@ cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
-cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, e.g. 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25)|the table's most suspicious point is at |, line 13: x = -3.12 mm, f = 12.6735 um, 0.235 um above the mean of its two neighbours (an outlier of a trace can stop the stepping: check that point)")
+cli_refused(table_staircase "the stepping could not go on beyond N = |monotone = yes made the noise of the trace into steps (up to 0.1085 um = 1.085e-07 m), which the stepping cannot follow: filter the trace with smooth = 0.25 in [profile] (the cutoff wavelength in the unit of x: at least 10 times the spacing of the points, 0.1 mm, to filter their noise, and at most 3 times the slip zone's width a(0) - c*, 0.472 mm, not to change the contact)|the table's most suspicious point is at |, line 13: x = -3.12 mm, f = 12.6735 um, 0.235 um above the mean of its two neighbours (an outlier of a trace can stop the stepping: check that point)")
+# ...and proposes a cutoff within both rules: at least 10 times the
+# spacing of the points, at most 3 times the slip zone's width (a thinner
+# slip zone caps it: smooth = 0.2, which draws no warning); or, where the
+# slip zone is too thin for the spacing, says that none is and what to do;
+# before a(0) is known, both rules in words.
+cli_expect(refused.table_staircase_capped 1 "run|${DIR}/refused/table_staircase_capped.ini"
+  STDERR "which the stepping cannot follow: filter the trace with smooth = 0.2 in [profile] (the cutoff wavelength in the unit of x: at least 10 times the spacing of the points, 0.1 mm, to filter their noise, and at most 3 times the slip zone's width a(0) - c*, 0.2 mm, not to change the contact)")
+cli_expect(slip.smooth_proposed 0 "run|${DIR}/slips/smooth_proposed.ini"
+  NOT_STDERR "warning")
+cli_expect(refused.table_staircase_coarse 1 "run|${DIR}/refused/table_staircase_coarse.ini"
+  STDERR "which the stepping cannot follow: no cutoff is both at least 10 times the spacing of the points (0.1 mm), to filter their noise, and at most 3 times the slip zone's width a(0) - c* (0.0859 mm), not to change the contact: give a finer trace (points at most 0.0085 mm apart), or smooth the trace in the profilometer's software and give it without smooth")
+cli_expect(refused.table_staircase_initial 1 "run|${DIR}/refused/table_staircase_initial.ini"
+  STDERR "which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25) and at most 3 times the slip zone's width a(0) - c* (a wider cutoff is warned of once a(0) is known)")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
   STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
@@ -724,6 +762,7 @@ cli_slip(P_huge 0 "warning: line 7: the mean contact pressure P/(2 a(0)) = ")
 cli_expect(slip.P_huge_words 0 "run|${DIR}/slips/P_huge.ini"
   STDERR "Pa is above E/20 = 1.05e+10 Pa, more than an elastic contact carries: check the unit of P (N per metre of contact length, P = 6e+09 N/m) and of E (Pa, line 3)")
 cli_slip(smooth_wide 0 "warning: line 19: [profile] smooth = 0.8 mm is 4.8 times the slip zone's width a(0) - c* = 0.168 mm = 0.000168 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); give a shorter cutoff, at most smooth = 0.5 (3 times the slip zone's width) and as short as the noise of the trace allows\n")
+cli_slip(smooth_coarse 0 "warning: line 19: [profile] smooth = 0.2 mm is 6.8 times the slip zone's width a(0) - c* = 0.0292 mm = 2.92e-05 m: a cutoff that wide changes the contact (on si_steel.ini's pad, 5.5 times it made W(1e6) 26 % too large, 1.7 times 1.7 %); no cutoff is both at least 10 times the spacing of the points (0.1 mm), to filter their noise, and at most 3 times the slip zone's width a(0) - c* (0.0877 mm), not to change the contact: give a finer trace (points at most 0.0087 mm apart), or smooth the trace in the profilometer's software and give it without smooth\n")
 cli_slip(third_body_g0 0 "warning: line 12: kappa and kt are given with gamma = 0 (line 11): ignored, the third body's moduli act only with gamma > 0")
 cli_expect(slip.fatigue_L_mm 0
   "fatigue|${DIR}/slips/fatigue_L_mm.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/fatigue.L_mm.csv|--instants|2"
@@ -1001,8 +1040,9 @@ set_tests_properties(cli.slip_points PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # A critical plane found just below 180 degrees is written as 0 degrees,
-# the same plane.
+# the same plane: SWT's at the surface, and Fatemi-Socie's at 179.99718
+# degrees below it (within 1e-2 degree of 180).
 cli_expect(fatigue.angle_wrap 0
   "fatigue|${DIR}/fatigue_wrap.ini|--N|1e6|--points|${DIR}/wrap_points.csv|--out|-"
-  STDOUT "\n-0.00159,0,1549010.10|\n-0.00162,0,168122.46"
+  STDOUT "\n-0.00159,0,1549010.10|\n-0.00162,0,168122.46|\n-0.00125,1e-05,-8.83022741|,0.000666880002|,0,\n"
   NOT_STDOUT ",179.99")
