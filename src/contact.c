@@ -324,6 +324,10 @@ static const char *retry(double dN) {
                 : ": the initial contact; try more nodes";
 }
 
+double fw_newton_floor(const fw_mesh *mesh) {
+  return FW_NEWTON_FLOOR * fmax(1.0, FW_NEWTON_H_REF / mesh->h_min);
+}
+
 /* The factors of the last Jacobian serve a new solve (modified Newton
  * across solves, as CVODE keeps its Newton matrix over steps) while they
  * are of the same size (no node joined or left: bordering the factors with
@@ -347,7 +351,7 @@ static int newton(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h,
                   double dN, double tol, int *stale, fw_solver_stats *stats,
                   char *msg) {
   fw_work *wk = &c->wk;
-  double prev_step = HUGE_VAL, stagnant = FW_NEWTON_FLOOR;
+  double prev_step = HUGE_VAL, stagnant = fw_newton_floor(&c->mesh);
   /* the kernel's logarithms at the moving nodes taken afresh at the first
    * guess (kernel_near.c): a solve's result does not depend on the solves
    * before it, a refused one's included */

@@ -17,6 +17,7 @@ typedef struct {
   int id;     /* index of d (0 when d = 0) */
   double h_travel; /* spacing of the uniform segment the edge travels in */
   double h_a0;     /* the element just inside a(0) */
+  double h_min;    /* the smallest element */
 } fw_mesh;
 /* Elements the mesh always gives the slip zone [c*, a(0)] and the edge's
  * travel [a(0), xmax] each: the larger of FW_MESH_MIN_WEAR and n /
@@ -260,11 +261,18 @@ int fw_stage_solve(fw_disc *d, const fw_stage *stg, fw_fields *trial,
 /* ---- contact.c: (6.2) with the load condition, Newton in (p, a) */
 /* Newton stops when its updates (p, a in the scaled units) fall below the
  * caller's tolerance (FW_NEWTON_TOL for single steps and the initial
- * contact), or stagnate below FW_NEWTON_FLOOR, on every mesh (the kernel
- * rows are accurate to rounding however short the elements: kernel.c);
- * the tests derive their tolerances from these. */
+ * contact), or stagnate below fw_newton_floor: FW_NEWTON_FLOOR on meshes
+ * whose smallest element is at least FW_NEWTON_H_REF (the paper's cases up
+ * to n = 200), growing as 1/h_min below it: the kernel rows are accurate
+ * to rounding however short the elements (kernel.c), but the updates'
+ * rounding grows with the conditioning of the graded mesh (a thin slip
+ * zone, Q* / (mu P) = 1e-3, at n = 1600 stagnates above 1e-8 on some
+ * OpenBLAS kernels, Nehalem's); the tests derive their tolerances from
+ * these. */
 #define FW_NEWTON_TOL 1e-12
 #define FW_NEWTON_FLOOR 1e-8
+#define FW_NEWTON_H_REF 1.5e-4
+double fw_newton_floor(const fw_mesh *mesh);
 /* Solve the cycle equations for trial given the committed state cs, the
  * history term of the stage (d->wk.bhist at the fixed nodes, d->wk.Bb at
  * d->wk.b_hist) and its coefficient h (w = B + h |s| p; h = 0: the

@@ -340,6 +340,9 @@ int fw_mesh_build(fw_mesh *mesh, int n, int refine, double d, double c,
     if (s == 1) mesh->ic = k - 1;
     if (s == 2) mesh->h_a0 = mesh->X[k - 1] - mesh->X[k - 2];
   }
+  mesh->h_min = HUGE_VAL;
+  for (int i = 0; i < mesh->M; i++)
+    mesh->h_min = fmin(mesh->h_min, mesh->X[i + 1] - mesh->X[i]);
   return FW_OK;
 }
 

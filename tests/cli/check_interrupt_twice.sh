@@ -21,6 +21,8 @@ echo "earlier" > h.csv
 # run_twice JSON HISTORY CSV_DIR: the run, stopped by two Ctrl-C; its
 # status in rc
 run_twice() {
+  rm -f err.txt # else wait_for can match the last run's lines before this
+                # run's shell truncates the file, and signal it too early
   "$cli" run "$case" --json "$1" --history "$2" --csv-dir "$3" --progress \
     2>err.txt &
   pid=$!
