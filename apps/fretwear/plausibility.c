@@ -151,13 +151,28 @@ static int mu_percent(const case_file *cf, char *text, size_t cap,
   return 1;
 }
 
-/* An E below E_MIN Pa read in the unit it looks like: "115 GPa is
- * E = 115e9" (below E_GPA_BELOW), "210000 MPa is E = 210000e6" (else). */
-#define E_GPA_BELOW 1e4
-static void e_fix(double E, char *text, size_t cap) {
-  if (E > 0)
-    snprintf(text, cap, E < E_GPA_BELOW ? "%g GPa is E = %ge9"
-                                        : "%g MPa is E = %ge6", E, E);
+/* An E below E_MIN Pa read in each unit that makes it a modulus of
+ * E_MIN to E_MAX Pa, as numbers in Pa: "210 GPa is E = 2.1e+11, 210 MPa
+ * is E = 2.1e+08" (units, "GPa or MPa", to unit); "" if none does. */
+static void e_fix(double E, char *text, size_t cap, char *unit,
+                  size_t unit_cap) {
+  static const struct {
+    const char *name;
+    double scale;
+  } READ[] = {{"GPa", 1e9}, {"MPa", 1e6}, {"kPa", 1e3}};
+  size_t k = 0, u = 0;
+  text[0] = '\0';
+  if (unit_cap > 0)
+    unit[0] = '\0';
+  for (size_t i = 0; i < sizeof READ / sizeof READ[0]; i++) {
+    double pa = E * READ[i].scale;
+    if (!(E > 0 && pa >= E_MIN && pa <= E_MAX) || k >= cap || u >= unit_cap)
+      continue;
+    k += (size_t)snprintf(text + k, cap - k, "%s%g %s is E = %g",
+                          k > 0 ? ", " : "", E, READ[i].name, pa);
+    u += (size_t)snprintf(unit + u, unit_cap - u, "%s%s", u > 0 ? " or " : "",
+                          READ[i].name);
+  }
 }
 
 /* Kw above KW_MAX read as a specific wear rate k in mm^3/(N m): "if 3e-05
@@ -207,10 +222,11 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
   }
   v = input(cf, "E", &line);
   if (v < E_MIN || v > E_MAX) {
-    char fix[64] = "";
+    char fix[160] = "", unit[32];
     if (v < E_MIN)
-      e_fix(v, fix, sizeof fix);
-    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa%s%s)", v,
+      e_fix(v, fix, sizeof fix, unit, sizeof unit);
+    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa, 1e8 to "
+             "1.2e12 Pa from soft polymers to diamond%s%s)", v,
              v < E_MIN ? "below 1e8 Pa, the modulus of soft polymers"
                        : "above 1.2e12 Pa, the modulus of diamond",
              fix[0] != '\0' ? ": " : "", fix);
@@ -534,11 +550,13 @@ static int culprit(const case_file *cf, const char *const *keys, char *text,
                    size_t cap, int *line) {
   for (size_t i = 0; i < 4 && keys[i] != NULL; i++) {
     double v = input(cf, keys[i], line);
-    char fix[96] = "";
+    char fix[160] = "", unit[32];
     if (strcmp(keys[i], "E") == 0 && v < E_MIN) {
-      e_fix(v, fix, sizeof fix);
+      e_fix(v, fix, sizeof fix, unit, sizeof unit);
+      if (fix[0] == '\0')
+        continue;
       snprintf(text, cap, "E = %g Pa looks like %s (the warning above): E "
-               "is in Pa: %s", v, v < E_GPA_BELOW ? "GPa" : "MPa", fix);
+               "is in Pa: %s", v, unit, fix);
       return 1;
     }
     if (strcmp(keys[i], "Kw") == 0 && kw_fix(v, fix, sizeof fix)) {

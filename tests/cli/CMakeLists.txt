@@ -679,11 +679,19 @@ cli_expect(slip.d_half_mm 0 "run|${DIR}/slips/d_half_mm.ini"
 # before the advice on nodes.
 cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
 cli_slip(R_small 0 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
-cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
+cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond: 210 GPa is E = 2.1e+11, 210 MPa is E = 2.1e+08)")
+# E = 71.7e6: only the kPa reading gives a modulus, as a number in Pa.
+cli_expect(slip.E_kPa 0 "run|${DIR}/slips/E_kPa.ini"
+  STDERR "E_kPa.ini: warning: line 3: E = 7.17e+07 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond: 7.17e+07 kPa is E = 7.17e+10)"
+  NOT_STDERR "e+07e|MPa is E|GPa is E")
+# No reading gives a modulus: no fix offered, the refusal names the units.
+cli_expect(slip.E_none 1 "run|${DIR}/slips/E_none.ini"
+  STDERR "E_none.ini: warning: line 3: E = 0.001 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond)|E = 0.001 Pa (line 3) give P_bar = 2 P / (pi R E*) = 1.39038e+10 (E* = E / (2 (1 - nu^2))), and it must be > 0 and <= 1: check their units"
+  NOT_STDERR "looks like")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
 # The refusals they cause speak of the SI keys, the fix first.
 cli_expect(slip.E_GPa_refusal 1 "run|${DIR}/slips/E_GPa.ini"
-  STDERR "E_GPa.ini: line 3: E = 210 Pa looks like GPa (the warning above): E is in Pa: 210 GPa is E = 210e9. The values P = 600000 N/m (line 7), R = 0.05 m (line 5), E = 210 Pa (line 3) give P_bar = 2 P / (pi R E*) = 66208.5, and it must be > 0 and <= 1"
+  STDERR "E_GPa.ini: line 3: E = 210 Pa looks like GPa or MPa (the warning above): E is in Pa: 210 GPa is E = 2.1e+11, 210 MPa is E = 2.1e+08. The values P = 600000 N/m (line 7), R = 0.05 m (line 5), E = 210 Pa (line 3) give P_bar = 2 P / (pi R E*) = 66208.5, and it must be > 0 and <= 1"
   NOT_STDERR "SI values give")
 cli_expect(slip.Kw_k_refusal 1 "run|${DIR}/slips/Kw_k_refused.ini"
   STDERR "Kw_k_refused.ini: line 11: Kw = 3e-05 1/Pa looks like a specific wear rate k in mm^3/(N m) (the warning above): Kw = 2 k with k in m^3/(N m) = 1/Pa; if 3e-05 is k in mm^3/(N m), it is Kw = 6e-14. The values Kw = 3e-05 1/Pa (line 11), mu = 0.5 (line 10), E = 2.1e+11 Pa (line 4) give Kw_bar = pi mu E* Kw / 2 = "
