@@ -433,6 +433,7 @@ static int run_file(const char *path, const run_options *opt, int strict,
       plausibility_derived_refusal(cf, err, sizeof err);
       case_file_locate(cf, err, sizeof err);
       plausibility_mesh_hint(cf, err, sizeof err);
+      plausibility_stepping_hint(cf, err, sizeof err);
       table_hint(cf, check.slip, err, sizeof err);
     }
     fprintf(stderr, "fretwear: %s: %s\n", path, err);

@@ -462,15 +462,13 @@ static void prepend(char *msg, size_t cap, const char *text) {
   memcpy(msg, text, lt);
 }
 
-void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+/* The likelier unit slip put before msg (mesh: a refusal of the mesh,
+ * else of the stepping). */
+static void unit_hint(const case_file *cf, char *msg, size_t cap, int mesh) {
   int line = 0, q_line = 0, mu_line = 0;
   double P, Q, mu, R;
   size_t k;
   char fix[CLI_ERR_LEN], text[2 * CLI_ERR_LEN];
-  if (cf->units != FW_UNITS_SI ||
-      (strstr(msg, "raise nodes") == NULL &&
-       strstr(msg, "no mesh up to nodes") == NULL))
-    return;
   /* the likelier cause first, before the advice of the refusal */
   if (d_fix(cf, fix, sizeof fix, &line)) { /* its words: warned before */
     snprintf(text, sizeof text, "line %d: d looks like mm given as m (the "
@@ -502,6 +500,8 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
     return;
   }
   if (!light_contact(cf, P, R)) {
+    if (!mesh)
+      return;
     k = strlen(msg);
     if (k + 1 < cap && contact_width(cf, P, R) < A0_MIN)
       snprintf(msg + k, cap - k, "; the contact is very narrow for its "
@@ -522,6 +522,18 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
   k = strlen(text);
   snprintf(text + k, sizeof text - k, ", which would explain this: ");
   prepend(msg, cap, text);
+}
+
+void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+  if (cf->units == FW_UNITS_SI && (strstr(msg, "raise nodes") != NULL ||
+                                   strstr(msg, "no mesh up to nodes") != NULL))
+    unit_hint(cf, msg, cap, 1);
+}
+
+void plausibility_stepping_hint(const case_file *cf, char *msg, size_t cap) {
+  if (cf->units == FW_UNITS_SI &&
+      strncmp(msg, "the stepping could not go on", 28) == 0)
+    unit_hint(cf, msg, cap, 0);
 }
 
 void plausibility_refusal(int n, int ran, char *err, size_t errlen) {

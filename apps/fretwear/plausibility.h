@@ -61,6 +61,11 @@ int plausibility_warn_fatigue(const char *path, const case_file *cf,
  * that is named). */
 void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap);
 
+/* A refusal of the stepping (msg: "the stepping could not go on ...") in
+ * an SI case: the likelier unit slip of plausibility_mesh_hint put before
+ * it, "..., which would explain this: <msg>" (none appended). */
+void plausibility_stepping_hint(const case_file *cf, char *msg, size_t cap);
+
 /* The library's refusal of a derived dimensionless value of an SI case
  * (msg: "the SI values give P_bar = ..., and P_bar must be ..."), put in
  * the case's SI keys, with their values and lines, and the fix of the one

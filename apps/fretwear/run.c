@@ -64,7 +64,10 @@ static double now_s(void) {
 
 /* "what: <the case's message>"; returns -1. */
 static int case_error(runner *r, int st, const char *what) {
-  const char *msg = fw_case_errmsg(r->c);
+  const char *msg = fw_case_errmsg(r->c), *colon;
+  colon = strncmp(msg, "fw_", 3) == 0 ? strstr(msg, ": ") : NULL;
+  if (colon != NULL)
+    msg = colon + 2; /* the library's function name left out */
   snprintf(r->err, r->errlen, "%s: %s", what,
            msg[0] != '\0' ? msg : fw_strerror(st));
   return -1;
@@ -78,7 +81,7 @@ static int get_scalar(runner *r, fw_scalar key, const char *name,
 
 static int get_cycles(runner *r, double *N) {
   int st = fw_get_cycles(r->c, N);
-  return st == FW_OK ? 0 : case_error(r, st, "fw_get_cycles");
+  return st == FW_OK ? 0 : case_error(r, st, "the cycle count");
 }
 
 /* ------------------------------------------------------------ progress */
@@ -144,7 +147,7 @@ static int node_points(runner *r, double a, double **xs, size_t *n) {
   double *x;
   int st = fw_get_nodes(r->c, 0, NULL, &count);
   if (st != FW_OK)
-    return case_error(r, st, "fw_get_nodes");
+    return case_error(r, st, "the nodes of the mesh");
   m = r->cf->has_mu ? count / 2 + 1 : 0;
   x = malloc((count + m) * sizeof *x);
   if (x == NULL)
@@ -153,7 +156,7 @@ static int node_points(runner *r, double a, double **xs, size_t *n) {
   if (st != FW_OK || got != count) {
     free(x);
     if (st != FW_OK)
-      return case_error(r, st, "fw_get_nodes");
+      return case_error(r, st, "the nodes of the mesh");
     snprintf(r->err, r->errlen, "fw_get_nodes: %zu nodes, then %zu", count,
              got);
     return -1;
@@ -245,7 +248,7 @@ static int profile_fields(runner *r, size_t n, const double *x,
   for (j = 0; j < n_columns(r); j++) {
     int st = fw_get_field(r->c, COLUMNS[j], n, x, values + j * n);
     if (st != FW_OK)
-      return case_error(r, st, "fw_get_field");
+      return case_error(r, st, "a profile");
   }
   return 0;
 }
@@ -264,7 +267,7 @@ static int profile_errors(runner *r, size_t n, const double *x,
     int st = fw_get_field_error(r->c, ERROR_COLUMNS[j], kind, n, x,
                                 errors + j * n);
     if (st != FW_OK)
-      return case_error(r, st, "fw_get_field_error");
+      return case_error(r, st, "the error of a profile");
   }
   return 0;
 }
@@ -432,7 +435,7 @@ static int record_errors(runner *r, run_record *rec) {
   int st;
   if (r->cf->mesh_error && rec->kind != RECORD_INF &&
       (st = fw_estimate_mesh_error(r->c)) != FW_OK)
-    return case_error(r, st, "fw_estimate_mesh_error");
+    return case_error(r, st, "the estimate of the mesh error");
   for (k = 0; k < RUN_N_ESTIMATED; k++) {
     rec->err_mesh[k] = NAN;
     if (rec->kind == RECORD_INF && ESTIMATED[k] == FW_SCALAR_P_MAX) {
@@ -445,7 +448,7 @@ static int record_errors(runner *r, run_record *rec) {
       st = fw_get_scalar_error(r->c, ESTIMATED[k], FW_ERROR_MESH,
                                &rec->err_mesh[k]);
     if (st != FW_OK)
-      return case_error(r, st, "fw_get_scalar_error");
+      return case_error(r, st, "the error of a result");
   }
   return 0;
 }
@@ -479,7 +482,7 @@ static int step_block(runner *r, double dN) {
       return 0;
     }
     if (st != FW_ERR_STEP_REJECTED && st != FW_ERR_NO_CONVERGENCE)
-      return case_error(r, st, "fw_step_block");
+      return case_error(r, st, "a block of cycles");
     r->res->rejections++;
     dN *= 0.5;
     if (dN < MIN_DN) {
@@ -495,12 +498,22 @@ static int step_block(runner *r, double dN) {
   }
 }
 
+/* from in text (of cap chars) replaced by to, once, if it fits. */
+static void replace(char *text, size_t cap, const char *from, const char *to) {
+  char *at = strstr(text, from);
+  size_t lf = strlen(from), lt = strlen(to), n = strlen(text);
+  if (at == NULL || n - lf + lt + 1 > cap)
+    return;
+  memmove(at + lt, at + lf, n - (size_t)(at - text) - lf + 1);
+  memcpy(at, to, lt);
+}
+
 /* The library's refusal to step on, in words: "the stepping could not go
  * on beyond N = ...: <the library's detail>" (its "fw_advance: " left
- * out); returns -1. */
+ * out, its advice in the case file's keys); returns -1. */
 static int stepping_error(runner *r, int st) {
   const char *msg = fw_case_errmsg(r->c), *colon;
-  char at[32];
+  char at[32], detail[CLI_ERR_LEN], advice[CLI_ERR_LEN];
   double N;
   if (msg[0] == '\0')
     msg = fw_strerror(st);
@@ -510,9 +523,20 @@ static int stepping_error(runner *r, int st) {
   if (fw_get_cycles(r->c, &N) != FW_OK)
     N = NAN; /* only for the message */
   number_format_cycles(at, sizeof at, N);
+  snprintf(detail, sizeof detail, "%s", msg);
+  snprintf(advice, sizeof advice, ": a looser rtol in [solver] (1e-4 unless "
+           "given) takes fewer blocks; or re-run with a report list ending "
+           "at N = %s or earlier, which this run reached", at);
+  replace(detail, sizeof detail, ": a looser FW_RTOL takes fewer blocks; "
+          "call fw_advance again to go on", advice);
+  replace(detail, sizeof detail, "use FW_SCHEME_BDF2",
+          "write scheme = bdf2 in [solver]");
   snprintf(r->err, r->errlen, "the stepping could not go on beyond N = %s "
-           "(the blocks of cycles it needed became too short); in the "
-           "library's words: %s", at, msg);
+           "(%s); in the library's words: %s", at,
+           strstr(detail, "blocks did not reach") != NULL
+               ? "it needed more blocks of cycles than a run may take"
+               : "the blocks of cycles it needed became too short",
+           detail);
   return -1;
 }
 
@@ -803,7 +827,7 @@ int run_advance(fw_case *c, const case_file *cf, const run_options *opt,
     int st = fw_advance(c, N);
     if (st == FW_OK)
       return 0;
-    snprintf(err, errlen, "fw_advance to N = inf: %s", fw_case_errmsg(c));
+    snprintf(err, errlen, "the state at N = inf: %s", fw_case_errmsg(c));
     return -1;
   }
   memset(&r, 0, sizeof r);

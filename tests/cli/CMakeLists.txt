@@ -675,6 +675,11 @@ cli_expect(slip.d_mm 1 "run|${DIR}/slips/d_mm.ini"
 cli_expect(slip.d_half_mm 0 "run|${DIR}/slips/d_half_mm.ini"
   STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)"
   NOT_STDERR "unit of P")
+# d = 0.5 meant as mm, and a stepping that gives up: d named first, and no
+# name of the C API in the message.
+cli_expect(slip.d_mm_stepping 1 "run|${DIR}/slips/d_mm_stepping.ini"
+  STDERR "d_mm_stepping.ini: line 7: d looks like mm given as m (the warning above), which would explain this: the stepping could not go on beyond N = 0 (the blocks of cycles it needed became too short); in the library's words: 31 blocks in a row rejected at N = 0"
+  NOT_STDERR "fw_|FW_")
 # Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
 # before the advice on nodes.
 cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
