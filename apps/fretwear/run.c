@@ -157,8 +157,8 @@ static int node_points(runner *r, double a, double **xs, size_t *n) {
     free(x);
     if (st != FW_OK)
       return case_error(r, st, "the nodes of the mesh");
-    snprintf(r->err, r->errlen, "fw_get_nodes: %zu nodes, then %zu", count,
-             got);
+    snprintf(r->err, r->errlen, "the nodes of the mesh: %zu nodes, then %zu",
+             count, got);
     return -1;
   }
   for (i = 1; i <= m; i++)
