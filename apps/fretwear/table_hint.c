@@ -87,25 +87,32 @@ static void length(const case_file *cf, double x, double scale, char *buf,
  * that refusal. */
 static int truncated(const case_file *cf, char *msg, size_t cap) {
   const char *at = strstr(msg, "the profile table ends at x = ");
-  double end, need, a_inf;
+  double end, need, times, a_inf;
   char e[64], n[64], a[64], text[2 * CLI_ERR_LEN], fix[CLI_ERR_LEN];
   if (at == NULL ||
       sscanf(at, "the profile table ends at x = %lf, the case needs it to "
-                 "x = %lf (1.05 a_inf; a_inf = %lf)", &end, &need, &a_inf) != 3)
+                 "x = %lf (%lf a_inf; a_inf = %lf)", &end, &need, &times,
+             &a_inf) != 4)
     return 0;
   length(cf, end, cf->table.x_scale, e, sizeof e);
   length(cf, need, cf->table.x_scale, n, sizeof n);
   length(cf, a_inf, cf->table.x_scale, a, sizeof a);
   snprintf(text, sizeof text, "the table may be truncated, or only a part "
            "of the trace: it ends at x = %s from its centre, and the case "
-           "needs x up to %s (1.05 a_inf; the contact's final half-width "
-           "a_inf = %s): give the trace over the whole contact and beyond",
-           e, n, a);
+           "needs x up to %s (%.3g a_inf%s; a_inf = %s, the contact's final "
+           "half-width estimated from the table as given, continued past "
+           "its end with its last slope): give the trace over the whole "
+           "contact and beyond",
+           e, n, times, times < 1.0499 ? ", that is 2 a_inf - a(0), below "
+           "1.05 a_inf when the contact widens little" : "", a);
   if (table_unit_fix(cf, 1, fix, sizeof fix)) {
     append(text, sizeof text, "; also, ");
     append(text, sizeof text, fix);
   }
-  append(text, sizeof text, ". In the library's words: ");
+  /* the library's sentence, in R or m without units, said above */
+  const char *close = strchr(at, ')');
+  if (close != NULL)
+    memmove((char *)at, close + 1, strlen(close + 1) + 1);
   prepend(msg, cap, text);
   return 1;
 }

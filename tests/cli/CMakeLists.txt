@@ -642,8 +642,12 @@ cli_expect(refused.table_staircase_initial 1 "run|${DIR}/refused/table_staircase
   STDERR "which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25) and at most 3 times the slip zone's width a(0) - c* (a wider cutoff is warned of once a(0) is known)")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
-  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
-  NOT_STDERR "looks like")
+  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; a_inf = 27.3 mm = 0.0273 m, the contact's final half-width estimated from the table as given, continued past its end with its last slope): give the trace over the whole contact and beyond; the profile table spans"
+  NOT_STDERR "looks like|ends at x = 2.5e-05,")
+# ...and one that the contact widens little past: 2 a_inf - a(0) < 1.05 a_inf.
+cli_expect(refused.table_short_thin 1 "run|${DIR}/refused/table_short_thin.ini"
+  STDERR "table_short_thin.ini: the table may be truncated, or only a part of the trace: it ends at x = 2.4 mm = 0.0024 m from its centre, and the case needs x up to 2.465 mm = 0.002465 m (1.03 a_inf, that is 2 a_inf - a(0), below 1.05 a_inf when the contact widens little; a_inf = 2.394 mm = 0.002394 m, the contact's final half-width estimated from the table as given, continued past its end with its last slope): give the trace over the whole contact and beyond"
+  NOT_STDERR "the profile table ends at")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
