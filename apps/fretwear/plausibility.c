@@ -9,11 +9,11 @@
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
  * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
  * half-space theory needs small slopes), a contact at least 50 um wide
- * whose mean pressure P/(2 a(0)) is below E/20. In both unit systems: a
- * smoothing cutoff at most 3 times the slip zone's width a(0) - c* (the
- * filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5 times), a
- * critical distance L at most 5 a(0), fatigue points not all farther than
- * 10 a(0) from the contact.
+ * whose mean pressure P/(2 a(0)) is from 1e-5 E to E/20. In both unit
+ * systems: a smoothing cutoff at most 3 times the slip zone's width
+ * a(0) - c* (the filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5
+ * times), a critical distance L at most 5 a(0), fatigue points not all
+ * farther than 10 a(0) from the contact.
  */
 #include "plausibility.h"
 
@@ -300,6 +300,23 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              "carries: check the unit of P (N per metre of contact length, "
              "P = %g N/m) and of E (Pa, line %d)", P / (2.0 * a0),
              E / PRESSURE_OVER_E, P, e_line);
+    warn(fp, path, line, what);
+  } else if (P / (2.0 * a0) < LIGHT_OVER_E * E) {
+    int q_line = 0;
+    double Q = input(cf, "Q_star", &q_line);
+    size_t k = (size_t)snprintf(what, sizeof what, "the mean contact "
+             "pressure P/(2 a(0)) = %.3g Pa (a(0) = %g m) is below 1e-5 E = "
+             "%.3g Pa, a light load for its contact: P and Q_star are in N "
+             "per metre of contact length (P = %g N/m); if they are in N/mm, "
+             "multiply them by 1000: P = %g", P / (2.0 * a0), a0,
+             LIGHT_OVER_E * E, P, P * 1e3);
+    if (Q > 0 && k < sizeof what)
+      k += (size_t)snprintf(what + k, sizeof what - k, ", Q_star = %g (line "
+                            "%d)", Q * 1e3, q_line);
+    if (k < sizeof what)
+      snprintf(what + k, sizeof what - k, "; if they are forces in N on a "
+               "pad of length t along the contact, divide them by t in m (P "
+               "= %g N on t = 0.01 m is P = %g N/m)", P, P / 0.01);
     warn(fp, path, line, what);
   }
 }

@@ -709,6 +709,11 @@ cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coeffic
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
 cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
 cli_slip(a_wide_d 0 "warning: line 7: the contact half-width a(0) = 0.119518 m is above 0.1 m, wider than any contact pad: check the units of R (m) and d (m; if d = 0.1 is in mm, it is d = 0.0001) and of P (N per metre of contact length, P = 1e+08 N/m)")
+# P and Q_star in N/mm on a flat pad: a(0) is about d, the mean pressure
+# 1.4e-6 E; warned of before the run, a refusal with --strict.
+cli_slip(P_Nmm_flat 0 "warning: line 8: the mean contact pressure P/(2 a(0)) = 9.98e+04 Pa (a(0) = 0.00100223 m) is below 1e-5 E = 7.17e+05 Pa, a light load for its contact: P and Q_star are in N per metre of contact length (P = 200 N/m); if they are in N/mm, multiply them by 1000: P = 200000, Q_star = 70000 (line 9); if they are forces in N on a pad of length t along the contact, divide them by t in m (P = 200 N on t = 0.01 m is P = 20000 N/m)")
+cli_expect(slip.P_Nmm_flat_strict 1 "run|--strict|${DIR}/slips/P_Nmm_flat.ini"
+  STDERR "P_Nmm_flat.ini: warning: line 8: the mean contact pressure P/(2 a(0)) = 9.98e+04 Pa|--strict: the warning above is a refusal: fix the value it names, or run without --strict to accept it (nothing was run)")
 # P and Q_star in N/mm: their units first, then the advice on nodes.
 cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 20 is too few for this case: ")
 # The R that looks like mm is named, not P.
