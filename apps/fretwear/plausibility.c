@@ -9,11 +9,11 @@
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
  * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
  * half-space theory needs small slopes), a contact at least 50 um wide
- * whose mean pressure P/(2 a(0)) is below E/20. In both unit systems: a
- * smoothing cutoff at most 3 times the slip zone's width a(0) - c* (the
- * filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5 times), a
- * critical distance L at most 5 a(0), fatigue points not all farther than
- * 10 a(0) from the contact.
+ * whose mean pressure P/(2 a(0)) is from 1e-5 E to E/20. In both unit
+ * systems: a smoothing cutoff at most 3 times the slip zone's width
+ * a(0) - c* (the filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5
+ * times), a critical distance L at most 5 a(0), fatigue points not all
+ * farther than 10 a(0) from the contact.
  */
 #include "plausibility.h"
 
@@ -151,13 +151,28 @@ static int mu_percent(const case_file *cf, char *text, size_t cap,
   return 1;
 }
 
-/* An E below E_MIN Pa read in the unit it looks like: "115 GPa is
- * E = 115e9" (below E_GPA_BELOW), "210000 MPa is E = 210000e6" (else). */
-#define E_GPA_BELOW 1e4
-static void e_fix(double E, char *text, size_t cap) {
-  if (E > 0)
-    snprintf(text, cap, E < E_GPA_BELOW ? "%g GPa is E = %ge9"
-                                        : "%g MPa is E = %ge6", E, E);
+/* An E below E_MIN Pa read in each unit that makes it a modulus of
+ * E_MIN to E_MAX Pa, as numbers in Pa: "210 GPa is E = 2.1e+11, 210 MPa
+ * is E = 2.1e+08" (units, "GPa or MPa", to unit); "" if none does. */
+static void e_fix(double E, char *text, size_t cap, char *unit,
+                  size_t unit_cap) {
+  static const struct {
+    const char *name;
+    double scale;
+  } READ[] = {{"GPa", 1e9}, {"MPa", 1e6}, {"kPa", 1e3}};
+  size_t k = 0, u = 0;
+  text[0] = '\0';
+  if (unit_cap > 0)
+    unit[0] = '\0';
+  for (size_t i = 0; i < sizeof READ / sizeof READ[0]; i++) {
+    double pa = E * READ[i].scale;
+    if (!(E > 0 && pa >= E_MIN && pa <= E_MAX) || k >= cap || u >= unit_cap)
+      continue;
+    k += (size_t)snprintf(text + k, cap - k, "%s%g %s is E = %g",
+                          k > 0 ? ", " : "", E, READ[i].name, pa);
+    u += (size_t)snprintf(unit + u, unit_cap - u, "%s%s", u > 0 ? " or " : "",
+                          READ[i].name);
+  }
 }
 
 /* Kw above KW_MAX read as a specific wear rate k in mm^3/(N m): "if 3e-05
@@ -207,10 +222,11 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
   }
   v = input(cf, "E", &line);
   if (v < E_MIN || v > E_MAX) {
-    char fix[64] = "";
+    char fix[160] = "", unit[32];
     if (v < E_MIN)
-      e_fix(v, fix, sizeof fix);
-    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa%s%s)", v,
+      e_fix(v, fix, sizeof fix, unit, sizeof unit);
+    snprintf(what, sizeof what, "E = %g Pa is %s (E is in Pa, 1e8 to "
+             "1.2e12 Pa from soft polymers to diamond%s%s)", v,
              v < E_MIN ? "below 1e8 Pa, the modulus of soft polymers"
                        : "above 1.2e12 Pa, the modulus of diamond",
              fix[0] != '\0' ? ": " : "", fix);
@@ -284,6 +300,23 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              "carries: check the unit of P (N per metre of contact length, "
              "P = %g N/m) and of E (Pa, line %d)", P / (2.0 * a0),
              E / PRESSURE_OVER_E, P, e_line);
+    warn(fp, path, line, what);
+  } else if (P / (2.0 * a0) < LIGHT_OVER_E * E) {
+    int q_line = 0;
+    double Q = input(cf, "Q_star", &q_line);
+    size_t k = (size_t)snprintf(what, sizeof what, "the mean contact "
+             "pressure P/(2 a(0)) = %.3g Pa (a(0) = %g m) is below 1e-5 E = "
+             "%.3g Pa, a light load for its contact: P and Q_star are in N "
+             "per metre of contact length (P = %g N/m); if they are in N/mm, "
+             "multiply them by 1000: P = %g", P / (2.0 * a0), a0,
+             LIGHT_OVER_E * E, P, P * 1e3);
+    if (Q > 0 && k < sizeof what)
+      k += (size_t)snprintf(what + k, sizeof what - k, ", Q_star = %g (line "
+                            "%d)", Q * 1e3, q_line);
+    if (k < sizeof what)
+      snprintf(what + k, sizeof what - k, "; if they are forces in N on a "
+               "pad of length t along the contact, divide them by t in m (P "
+               "= %g N on t = 0.01 m is P = %g N/m)", P, P / 0.01);
     warn(fp, path, line, what);
   }
 }
@@ -446,15 +479,13 @@ static void prepend(char *msg, size_t cap, const char *text) {
   memcpy(msg, text, lt);
 }
 
-void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+/* The likelier unit slip put before msg (mesh: a refusal of the mesh,
+ * else of the stepping). */
+static void unit_hint(const case_file *cf, char *msg, size_t cap, int mesh) {
   int line = 0, q_line = 0, mu_line = 0;
   double P, Q, mu, R;
   size_t k;
   char fix[CLI_ERR_LEN], text[2 * CLI_ERR_LEN];
-  if (cf->units != FW_UNITS_SI ||
-      (strstr(msg, "raise nodes") == NULL &&
-       strstr(msg, "no mesh up to nodes") == NULL))
-    return;
   /* the likelier cause first, before the advice of the refusal */
   if (d_fix(cf, fix, sizeof fix, &line)) { /* its words: warned before */
     snprintf(text, sizeof text, "line %d: d looks like mm given as m (the "
@@ -486,6 +517,8 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
     return;
   }
   if (!light_contact(cf, P, R)) {
+    if (!mesh)
+      return;
     k = strlen(msg);
     if (k + 1 < cap && contact_width(cf, P, R) < A0_MIN)
       snprintf(msg + k, cap - k, "; the contact is very narrow for its "
@@ -506,6 +539,18 @@ void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
   k = strlen(text);
   snprintf(text + k, sizeof text - k, ", which would explain this: ");
   prepend(msg, cap, text);
+}
+
+void plausibility_mesh_hint(const case_file *cf, char *msg, size_t cap) {
+  if (cf->units == FW_UNITS_SI && (strstr(msg, "raise nodes") != NULL ||
+                                   strstr(msg, "no mesh up to nodes") != NULL))
+    unit_hint(cf, msg, cap, 1);
+}
+
+void plausibility_stepping_hint(const case_file *cf, char *msg, size_t cap) {
+  if (cf->units == FW_UNITS_SI &&
+      strncmp(msg, "the stepping could not go on", 28) == 0)
+    unit_hint(cf, msg, cap, 0);
 }
 
 void plausibility_refusal(int n, int ran, char *err, size_t errlen) {
@@ -534,11 +579,13 @@ static int culprit(const case_file *cf, const char *const *keys, char *text,
                    size_t cap, int *line) {
   for (size_t i = 0; i < 4 && keys[i] != NULL; i++) {
     double v = input(cf, keys[i], line);
-    char fix[96] = "";
+    char fix[160] = "", unit[32];
     if (strcmp(keys[i], "E") == 0 && v < E_MIN) {
-      e_fix(v, fix, sizeof fix);
+      e_fix(v, fix, sizeof fix, unit, sizeof unit);
+      if (fix[0] == '\0')
+        continue;
       snprintf(text, cap, "E = %g Pa looks like %s (the warning above): E "
-               "is in Pa: %s", v, v < E_GPA_BELOW ? "GPa" : "MPa", fix);
+               "is in Pa: %s", v, unit, fix);
       return 1;
     }
     if (strcmp(keys[i], "Kw") == 0 && kw_fix(v, fix, sizeof fix)) {

@@ -642,8 +642,12 @@ cli_expect(refused.table_staircase_initial 1 "run|${DIR}/refused/table_staircase
   STDERR "which the contact solution at N = 0 cannot follow: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, 10 to 30 times the spacing of the points (here 0.01 mm: smooth = 0.25) and at most 3 times the slip zone's width a(0) - c* (a wider cutoff is warned of once a(0) is known)")
 # A table that ends short is said to, with units, and no unit is blamed.
 cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
-  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; the contact's final half-width a_inf = 27.3 mm = 0.0273 m): give the trace over the whole contact and beyond. In the library's words: "
-  NOT_STDERR "looks like")
+  STDERR "fretwear: ${DIR}/refused/table_short.ini: the table may be truncated, or only a part of the trace: it ends at x = 0.025 mm = 2.5e-05 m from its centre, and the case needs x up to 28.66 mm = 0.02866 m (1.05 a_inf; a_inf = 27.3 mm = 0.0273 m, the contact's final half-width estimated from the table as given, continued past its end with its last slope): give the trace over the whole contact and beyond; the profile table spans"
+  NOT_STDERR "looks like|ends at x = 2.5e-05,")
+# ...and one that the contact widens little past: 2 a_inf - a(0) < 1.05 a_inf.
+cli_expect(refused.table_short_thin 1 "run|${DIR}/refused/table_short_thin.ini"
+  STDERR "table_short_thin.ini: the table may be truncated, or only a part of the trace: it ends at x = 2.4 mm = 0.0024 m from its centre, and the case needs x up to 2.465 mm = 0.002465 m (1.03 a_inf, that is 2 a_inf - a(0), below 1.05 a_inf when the contact widens little; a_inf = 2.394 mm = 0.002394 m, the contact's final half-width estimated from the table as given, continued past its end with its last slope): give the trace over the whole contact and beyond"
+  NOT_STDERR "the profile table ends at")
 cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
@@ -675,15 +679,28 @@ cli_expect(slip.d_mm 1 "run|${DIR}/slips/d_mm.ini"
 cli_expect(slip.d_half_mm 0 "run|${DIR}/slips/d_half_mm.ini"
   STDERR "warning: line 6: d = 0.5 m is above 0.1 m, more than any contact pad's flat half-width (the contact would be 1 m wide); if d is in mm, it is d = 0.0005 (m)"
   NOT_STDERR "unit of P")
+# d = 0.5 meant as mm, and a stepping that gives up: d named first, and no
+# name of the C API in the message.
+cli_expect(slip.d_mm_stepping 1 "run|${DIR}/slips/d_mm_stepping.ini"
+  STDERR "d_mm_stepping.ini: line 7: d looks like mm given as m (the warning above), which would explain this: the stepping could not go on beyond N = 0 (the blocks of cycles it needed became too short); in the library's words: 31 blocks in a row rejected at N = 0"
+  NOT_STDERR "fw_|FW_")
 # Q_star in N/mm with P in N/m: the thin slip zone and the unit of Q_star,
 # before the advice on nodes.
 cli_slip(Q_Nmm 1 "Q*/(mu P) = 0.0006 is tiny, a thin slip zone: check the unit of Q_star (line 8), N per metre of contact length like P: Q_star = 180 N/m (180 N/mm would be Q_star = 180000), which would explain this: line 16: nodes = 60 is too few for this case: ")
 cli_slip(R_small 0 "warning: line 5: R = 5e-05 m is below 0.1 mm, the smallest radius of a contact pad (R is in m: 5 mm is R = 0.005)")
-cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa: 210 GPa is E = 210e9)")
+cli_slip(E_GPa 1 "warning: line 3: E = 210 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond: 210 GPa is E = 2.1e+11, 210 MPa is E = 2.1e+08)")
+# E = 71.7e6: only the kPa reading gives a modulus, as a number in Pa.
+cli_expect(slip.E_kPa 0 "run|${DIR}/slips/E_kPa.ini"
+  STDERR "E_kPa.ini: warning: line 3: E = 7.17e+07 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond: 7.17e+07 kPa is E = 7.17e+10)"
+  NOT_STDERR "e+07e|MPa is E|GPa is E")
+# No reading gives a modulus: no fix offered, the refusal names the units.
+cli_expect(slip.E_none 1 "run|${DIR}/slips/E_none.ini"
+  STDERR "E_none.ini: warning: line 3: E = 0.001 Pa is below 1e8 Pa, the modulus of soft polymers (E is in Pa, 1e8 to 1.2e12 Pa from soft polymers to diamond)|E = 0.001 Pa (line 3) give P_bar = 2 P / (pi R E*) = 1.39038e+10 (E* = E / (2 (1 - nu^2))), and it must be > 0 and <= 1: check their units"
+  NOT_STDERR "looks like")
 cli_slip(Kw_k 0 "warning: line 10: Kw = 1e-05 1/Pa is above the wear coefficients of metals, ceramics and polymers (1e-20 to 1e-10 1/Pa); Kw = 2 k, k the specific wear rate in m^3/(N m) = 1/Pa, and k in mm^3/(N m) is Kw = 2e-9 k: if 1e-05 is k in mm^3/(N m), it is Kw = 2e-14")
 # The refusals they cause speak of the SI keys, the fix first.
 cli_expect(slip.E_GPa_refusal 1 "run|${DIR}/slips/E_GPa.ini"
-  STDERR "E_GPa.ini: line 3: E = 210 Pa looks like GPa (the warning above): E is in Pa: 210 GPa is E = 210e9. The values P = 600000 N/m (line 7), R = 0.05 m (line 5), E = 210 Pa (line 3) give P_bar = 2 P / (pi R E*) = 66208.5, and it must be > 0 and <= 1"
+  STDERR "E_GPa.ini: line 3: E = 210 Pa looks like GPa or MPa (the warning above): E is in Pa: 210 GPa is E = 2.1e+11, 210 MPa is E = 2.1e+08. The values P = 600000 N/m (line 7), R = 0.05 m (line 5), E = 210 Pa (line 3) give P_bar = 2 P / (pi R E*) = 66208.5, and it must be > 0 and <= 1"
   NOT_STDERR "SI values give")
 cli_expect(slip.Kw_k_refusal 1 "run|${DIR}/slips/Kw_k_refused.ini"
   STDERR "Kw_k_refused.ini: line 11: Kw = 3e-05 1/Pa looks like a specific wear rate k in mm^3/(N m) (the warning above): Kw = 2 k with k in m^3/(N m) = 1/Pa; if 3e-05 is k in mm^3/(N m), it is Kw = 6e-14. The values Kw = 3e-05 1/Pa (line 11), mu = 0.5 (line 10), E = 2.1e+11 Pa (line 4) give Kw_bar = pi mu E* Kw / 2 = "
@@ -692,6 +709,11 @@ cli_slip(Kw_small 0 "warning: line 10: Kw = 1e-22 1/Pa is below the wear coeffic
 cli_slip(P_large 0 "warning: line 5: the contact reaches a(0) - d = 0.0181946 m over the rounded edge, more than 0.3 R = 0.015 m")
 cli_slip(a_wide 0 "warning: line 7: the contact half-width a(0) = 0.105046 m is above 0.1 m, wider than any contact pad: check the units of R (m) and of P (N per metre of contact length, P = 1e+08 N/m)")
 cli_slip(a_wide_d 0 "warning: line 7: the contact half-width a(0) = 0.119518 m is above 0.1 m, wider than any contact pad: check the units of R (m) and d (m; if d = 0.1 is in mm, it is d = 0.0001) and of P (N per metre of contact length, P = 1e+08 N/m)")
+# P and Q_star in N/mm on a flat pad: a(0) is about d, the mean pressure
+# 1.4e-6 E; warned of before the run, a refusal with --strict.
+cli_slip(P_Nmm_flat 0 "warning: line 8: the mean contact pressure P/(2 a(0)) = 9.98e+04 Pa (a(0) = 0.00100223 m) is below 1e-5 E = 7.17e+05 Pa, a light load for its contact: P and Q_star are in N per metre of contact length (P = 200 N/m); if they are in N/mm, multiply them by 1000: P = 200000, Q_star = 70000 (line 9); if they are forces in N on a pad of length t along the contact, divide them by t in m (P = 200 N on t = 0.01 m is P = 20000 N/m)")
+cli_expect(slip.P_Nmm_flat_strict 1 "run|--strict|${DIR}/slips/P_Nmm_flat.ini"
+  STDERR "P_Nmm_flat.ini: warning: line 8: the mean contact pressure P/(2 a(0)) = 9.98e+04 Pa|--strict: the warning above is a refusal: fix the value it names, or run without --strict to accept it (nothing was run)")
 # P and Q_star in N/mm: their units first, then the advice on nodes.
 cli_slip(P_Nmm 1 "P = 600 N/m (line 7) is a light load for its contact (a mean pressure of about 1.5e+05 Pa): check the unit of P, N per metre of contact length (600 N/mm would be P = 600000), and of Q_star (line 8): 180 N/mm would be Q_star = 180000, which would explain this: line 16: nodes = 20 is too few for this case: ")
 # The R that looks like mm is named, not P.
