@@ -254,8 +254,27 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
   return n_warned;
 }
 
-/* The contact that P makes, in SI cases: narrower than 50 um, or a mean
- * pressure above E/20 (no elastic contact carries that): P's unit. */
+/* The fixes of a load given in other units, after what[0..k): in N/mm,
+ * or a force in N on a pad of length t. */
+static void load_fixes(char *what, size_t cap, size_t k, const case_file *cf,
+                       double P) {
+  int q_line = 0;
+  double Q = input(cf, "Q_star", &q_line);
+  if (k < cap)
+    k += (size_t)snprintf(what + k, cap - k, "if they are in N/mm, multiply "
+                          "them by 1000: P = %g", P * 1e3);
+  if (Q > 0 && k < cap)
+    k += (size_t)snprintf(what + k, cap - k, ", Q_star = %g (line %d)",
+                          Q * 1e3, q_line);
+  if (k < cap)
+    snprintf(what + k, cap - k, "; if they are forces in N on a pad of "
+             "length t along the contact, divide them by t in m (P = %g N "
+             "on t = 0.01 m is P = %g N/m)", P, P / 0.01);
+}
+
+/* The contact that P makes, in SI cases: wider than 0.1 m, narrower than
+ * 50 um, or a mean pressure above E/20 (no elastic contact carries that)
+ * or below 1e-5 E (a light load): P's unit. */
 static void warn_load(const char *path, const case_file *cf, double a0,
                       FILE *fp) {
   char what[CLI_ERR_LEN];
@@ -279,20 +298,11 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              "[profile]: m unless given)" : "R (m)", d_mm, P);
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
-    int q_line = 0;
-    double Q = input(cf, "Q_star", &q_line);
     size_t k = (size_t)snprintf(what, sizeof what, "the contact half-width "
              "a(0) = %g m (%.3g um) is below 50 um, narrower than fretting "
              "tests make (0.1 to 2 mm): P and Q_star are in N per metre of "
-             "contact length; if they are in N/mm, multiply them by 1000: "
-             "P = %g", a0, a0 * 1e6, P * 1e3);
-    if (Q > 0 && k < sizeof what)
-      k += (size_t)snprintf(what + k, sizeof what - k, ", Q_star = %g (line "
-                            "%d)", Q * 1e3, q_line);
-    if (k < sizeof what)
-      snprintf(what + k, sizeof what - k, "; if they are forces in N on a "
-               "pad of length t along the contact, divide them by t in m (P "
-               "= %g N on t = 0.01 m is P = %g N/m)", P, P / 0.01);
+             "contact length; ", a0, a0 * 1e6);
+    load_fixes(what, sizeof what, k, cf, P);
     warn(fp, path, line, what);
   } else if (P / (2.0 * a0) > E / PRESSURE_OVER_E) {
     snprintf(what, sizeof what, "the mean contact pressure P/(2 a(0)) = %g "
@@ -302,21 +312,12 @@ static void warn_load(const char *path, const case_file *cf, double a0,
              E / PRESSURE_OVER_E, P, e_line);
     warn(fp, path, line, what);
   } else if (P / (2.0 * a0) < LIGHT_OVER_E * E) {
-    int q_line = 0;
-    double Q = input(cf, "Q_star", &q_line);
     size_t k = (size_t)snprintf(what, sizeof what, "the mean contact "
              "pressure P/(2 a(0)) = %.3g Pa (a(0) = %g m) is below 1e-5 E = "
              "%.3g Pa, a light load for its contact: P and Q_star are in N "
-             "per metre of contact length (P = %g N/m); if they are in N/mm, "
-             "multiply them by 1000: P = %g", P / (2.0 * a0), a0,
-             LIGHT_OVER_E * E, P, P * 1e3);
-    if (Q > 0 && k < sizeof what)
-      k += (size_t)snprintf(what + k, sizeof what - k, ", Q_star = %g (line "
-                            "%d)", Q * 1e3, q_line);
-    if (k < sizeof what)
-      snprintf(what + k, sizeof what - k, "; if they are forces in N on a "
-               "pad of length t along the contact, divide them by t in m (P "
-               "= %g N on t = 0.01 m is P = %g N/m)", P, P / 0.01);
+             "per metre of contact length (P = %g N/m); ", P / (2.0 * a0), a0,
+             LIGHT_OVER_E * E, P);
+    load_fixes(what, sizeof what, k, cf, P);
     warn(fp, path, line, what);
   }
 }
