@@ -32,12 +32,7 @@
 #define LEAVE 0.10
 #define NEWTON_MAXIT 40
 #define CHORD_RATE 0.5     /* reuse the Jacobian while steps halve */
-/* Alternating Newton updates accepted below: the kink of the residual at
- * the last b (below) makes a 2-cycle of 1.3e-7 in p on a thin slip zone,
- * Q* / (mu P) = 1e-3 at n = 200 and rtol = 1e-6, with a moving 2e-10 of
- * itself between the two iterates; a(1e6) with this floor and with 1e-5
- * agree to 2e-10. */
-#define KINK_FLOOR 1e-6
+#define KINK_FLOOR 1e-7    /* alternating Newton updates accepted below */
 
 int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   size_t n = (size_t)mesh->M + 3; /* fixed nodes, b and a */

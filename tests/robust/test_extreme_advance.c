@@ -47,8 +47,8 @@ static const row ROWS[] = {
     {"Hertz", {KV(FW_D_BAR, 0)}, 1e8, 3.6e-4, 7.2e-3},
     {"trapezoid", {KV(FW_SCHEME, FW_SCHEME_TRAPEZOID)}, 1e8, 2.9e-4, 9e-3},
     {"rtol 1e-2", {KV(FW_RTOL, 1e-2)}, 1e9, 2.9e-4, 9e-3},
-    /* the kink at b made Newton alternate by 1.3e-7 in p at small blocks
-     * (KINK_FLOOR, contact.c): the run stopped at N = 7.4e5 */
+    /* a thin slip zone at a tight tolerance: Newton at small blocks near
+     * the kink of b (KINK_FLOOR, contact.c), 650 blocks */
     {"Q*/(mu P) = 1e-3, rtol 1e-6",
      {KV(FW_Q_BAR, (1 - 1e-3) * FWT_P_BAR), KV(FW_RTOL, 1e-6)}, 1e9, 6.4e-8,
      2.9e-2},
