@@ -54,10 +54,7 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   wk->na = malloc(nf * sizeof *wk->na);
   if (!(wk->G && wk->Kfix && wk->K && wk->J && wk->ipiv && wk->nb && wk->na))
     return FW_ERR_NOMEM;
-  for (size_t i = 0; i < nf; i++) {
-    fw_kernel_near_reset(&wk->nb[i]);
-    fw_kernel_near_reset(&wk->na[i]);
-  }
+  /* nb, na: reset by every solve (newton) before their first use */
   for (size_t i = 0; i < nf; i++) { /* g is symmetric, to the bit */
     double *gi = wk->G + i * nf;
     for (size_t k = 0; k < i; k++) gi[k] = wk->G[k * nf + i];

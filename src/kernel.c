@@ -54,22 +54,11 @@ static inline double slope(int k, const double *t, const double *gk,
   return h >= hs ? (gk[k + 1] - gk[k]) / h : short_slope(h, t[k], x);
 }
 
-/* An entry with a short element (a call of its own, so that the common
- * entry below keeps its registers) */
-static double short_entry(int j, const double *t, const double *gk, double x,
-                          double hs) {
-  double r = slope(j, t, gk, x, hs);
-  if (j > 0) r -= slope(j - 1, t, gk, x, hs);
-  return r;
-}
-
 double fw_kernel_log_entry(int j, const double *t, const double *gk,
                            double x) {
-  double hs = SHORT * (fabs(x) + t[j + 1]), h = t[j + 1] - t[j];
-  double hb = j > 0 ? t[j] - t[j - 1] : HUGE_VAL;
-  if (!(h >= hs && hb >= hs)) return short_entry(j, t, gk, x, hs);
-  double r = (gk[j + 1] - gk[j]) / h;
-  if (j > 0) r -= (gk[j] - gk[j - 1]) / hb;
+  double hs = SHORT * (fabs(x) + t[j + 1]);
+  double r = slope(j, t, gk, x, hs);
+  if (j > 0) r -= slope(j - 1, t, gk, x, hs);
   return r;
 }
 
