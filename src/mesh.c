@@ -137,7 +137,8 @@ typedef struct {
  * times the slip zone's element at the same distance r from c* (pi sqrt(r
  * (w - r)) / cnt_slip, its 1 - cos spacing), and the ones near x1 as m
  * asks. */
-static int matches(const segment *s, int cnt, const match *m) {
+static int matches(const segment *s, int cnt, const void *crit) {
+  const match *m = crit;
   if (element(s, cnt, cnt - 1) > m->h_end) return 0;
   double L = s->x1 - s->x0, xb = s->x1;
   for (int i = cnt - 1; i >= 0; i--) {
@@ -155,40 +156,30 @@ static int matches(const segment *s, int cnt, const match *m) {
 }
 
 /* Whether the slip zone s (cnt elements) starts with an element of at most
- * the stick zone's width over RESOLVE_STICK, or START_H_MIN. */
-static int resolves_stick(const segment *s, int cnt, double stick) {
-  return element(s, cnt, 0) <= fmax(stick / RESOLVE_STICK, START_H_MIN);
+ * the stick zone's width (*crit) over RESOLVE_STICK, or START_H_MIN. */
+static int resolves_stick(const segment *s, int cnt, const void *crit) {
+  const double *stick = crit;
+  return element(s, cnt, 0) <= fmax(*stick / RESOLVE_STICK, START_H_MIN);
 }
 
-/* The largest start rate sigma in [START_RATE_MIN, 1] with which the slip
- * zone s (cnt elements) resolves the stick zone, by bisection;
- * START_RATE_MIN when none does. */
-static double start_rate(segment s, int cnt, double stick) {
-  s.ks = 1;
-  if (resolves_stick(&s, cnt, stick)) return 1;
-  double lo = START_RATE_MIN, hi = 1;
-  s.ks = lo;
-  if (!resolves_stick(&s, cnt, stick)) return lo;
+/* The grading *v (a field of the segment *s, cnt elements) nearest none
+ * with which ok holds for crit: none where it holds there, most where it
+ * fails even there, else by bisection the value on ok's side. Serves the
+ * slip zone's start rate (none 1, resolves_stick) and the stick side's end
+ * shares (none 0, matches). */
+typedef int (*grading_ok)(const segment *s, int cnt, const void *crit);
+static double least_grading(segment *s, double *v, double none, double most,
+                            int cnt, grading_ok ok, const void *crit) {
+  *v = none;
+  if (ok(s, cnt, crit)) return none;
+  *v = most;
+  if (!ok(s, cnt, crit)) return most;
+  double good = most, bad = none;
   for (int it = 0; it < 50; it++) {
-    s.ks = 0.5 * (lo + hi);
-    if (resolves_stick(&s, cnt, stick)) lo = s.ks; else hi = s.ks;
+    *v = 0.5 * (good + bad);
+    if (ok(s, cnt, crit)) good = *v; else bad = *v;
   }
-  return lo;
-}
-
-/* The least end grading e <= END_SHARE_MAX with which segment s (cnt > 0
- * elements) matches m, by bisection; END_SHARE_MAX when none does. */
-static double end_share(segment s, int cnt, const match *m) {
-  s.e = 0;
-  if (matches(&s, cnt, m)) return 0;
-  double lo = 0, hi = END_SHARE_MAX;
-  s.e = hi;
-  if (!matches(&s, cnt, m)) return hi;
-  for (int it = 0; it < 50; it++) {
-    s.e = 0.5 * (lo + hi);
-    if (matches(&s, cnt, m)) hi = s.e; else lo = s.e;
-  }
-  return hi;
+  return good;
 }
 
 /* Element counts of the segments for n elements (see the top); returns the
@@ -242,7 +233,9 @@ static void segments(int n, double d, double c, double xmax, segment *seg) {
 static void grade_ends(segment *seg, int *cnt, double d, double c) {
   if (cnt[2] <= 0) return;
   const double stick = c - d; /* cnt[1] >= 2: c* > d */
-  seg[2].ks = start_rate(seg[2], cnt[2], stick);
+  segment t = seg[2];
+  seg[2].ks = least_grading(&t, &t.ks, 1, START_RATE_MIN, cnt[2],
+                            resolves_stick, &stick);
   /* start_map runs through the rest of the slip zone at 1 / tot: with
    * cnt_far / tot elements it keeps the spacing of cnt_far there */
   double tot = 1.0 - 0.5 * (1.0 - seg[2].ks) * seg[2].es;
@@ -251,14 +244,16 @@ static void grade_ends(segment *seg, int *cnt, double d, double c) {
   cnt[2] += extra;
   cnt[3] -= extra;
   match m = {c, 1.0 - c, cnt[2] * tot, HUGE_VAL, 0, HUGE_VAL};
-  seg[1].e = end_share(seg[1], cnt[1], &m);
+  t = seg[1];
+  seg[1].e = least_grading(&t, &t.e, 0, END_SHARE_MAX, cnt[1], matches, &m);
   if (cnt[0] <= 0) return;
   m.h_end = fmin(FW_MESH_SIZE_RATIO * element(&seg[1], cnt[1], 0),
                  (1.0 - d) / FW_MESH_RESOLVE_EDGE);
   m.reach = 1.0 - d;
   m.h_near = FW_MESH_SIZE_RATIO * fmax(largest_element(&seg[1], cnt[1]),
                                        largest_element(&seg[2], cnt[2]));
-  seg[0].e = end_share(seg[0], cnt[0], &m);
+  t = seg[0];
+  seg[0].e = least_grading(&t, &t.e, 0, END_SHARE_MAX, cnt[0], matches, &m);
 }
 
 /* The mesh resolves the case when the minimums fit in n and the elements on
