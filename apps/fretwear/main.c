@@ -710,8 +710,9 @@ static int cmd_plot(int argc, char **argv) {
              "  dimensionless ones), e.g. a slip zone: --x-range\n"
              "  0.0021:0.0025; by default 1.2 times the widest contact of\n"
              "  the files, either side of the centre.\n"
-             "The legend names each profile by its N (N = 1e6, N = steady,\n"
-             "N = inf; with the case's name when the files are of several).\n"
+             "The legend names each profile by its N (N = 1e6, N = inf,\n"
+             "steady state; with the case's name when the files are of\n"
+             "several).\n"
              "The N = 0 profile is dashed. The title names the case.\n",
              PLOT_USAGE);
       free(files);

@@ -18,6 +18,7 @@
 #include "byte_order_mark.h"
 #include "fretwear.h"
 #include "output.h"
+#include "output_foreign.h"
 #include "summary.h"
 
 #define PROFILE_HEADER "x,p,q,s,w,sigma_xx,p_err,w_err"
@@ -420,7 +421,7 @@ static void legend_N(char *n, size_t cap) {
   snprintf(n, cap, "%s", e);
 }
 
-/* The legend entry of profile file i: "N = 1e6" ("case, N = 1e6" when
+/* The legend entry of profile file i: "N = 1e6", "steady state" ("case, N = 1e6" when
  * the files are of more than one case), the file's name if it is not
  * named as --csv-dir names them. */
 static void profile_title(FILE *gp, const char *const *files,
@@ -437,12 +438,15 @@ static void profile_title(FILE *gp, const char *const *files,
          strncmp(other, base, len) != 0))
       one_case = 0;
   }
+  /* the steady state's N is not in its file's name (the history has it) */
+  const char *eq = strcmp(n_i, "steady") == 0 ? "" : "N = ";
+  const char *st = *eq == '\0' ? " state" : "";
   if (len == 0)
     snprintf(text, sizeof text, "%s", base);
   else if (one_case)
-    snprintf(text, sizeof text, "N = %s", n_i);
+    snprintf(text, sizeof text, "%s%s%s", eq, n_i, st);
   else
-    snprintf(text, sizeof text, "%.*s, N = %s", (int)len, base, n_i);
+    snprintf(text, sizeof text, "%.*s, %s%s%s", (int)len, base, eq, n_i, st);
   quoted(gp, text);
 }
 
@@ -638,7 +642,8 @@ static int run_gnuplot(const char *png, int is_history,
   FILE *gp, *log;
   struct sigaction ignore, pipe_was;
   int fd, rc;
-  if (out_make_parents(png, err, errlen) != 0)
+  if (output_foreign("the plot", png, 1, err, errlen) != 0 ||
+      out_make_parents(png, err, errlen) != 0)
     return -1;
   if (snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", png) >= (int)sizeof tmp ||
       (fd = mkstemp(tmp)) < 0) {

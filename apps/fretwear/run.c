@@ -119,7 +119,7 @@ static void progress_show(runner *r, double N) {
     snprintf(of, sizeof of, " of %.*g", r->of < 1e9 ? 9 : 3, r->of);
   /* one a line with --progress: the line and its newline in one write,
    * so that a signal's message never lands between them */
-  n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.0f s%s",
+  n = fprintf(stderr, "%sfretwear: %s: N = %.*g%s, a = %.5g %s, %.1f s%s",
               forced ? "" : "\r", r->cf->name, N < 1e9 ? 9 : 3, N, of, a,
               r->cf->units == FW_UNITS_SI ? "m" : "R", t - r->t0,
               forced ? "\n" : "");

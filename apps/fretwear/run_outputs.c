@@ -10,6 +10,7 @@
 #include "interrupt.h"
 #include "number_format.h"
 #include "output_clash.h"
+#include "output_foreign.h"
 #include "profile_set.h"
 #include "profile_staging.h"
 #include "summary.h"
@@ -201,11 +202,10 @@ void run_outputs_written(const run_outputs *o, const char *path,
             res->n_history);
     sep = ";";
   }
-  fprintf(stderr, "%s the profiles in %s (%zu file%s); removed, as of an "
-          "earlier run: its %zu profile file%s of %s in %s\n", sep,
+  fprintf(stderr, "%s the profiles in %s (%zu file%s), in place of the %zu "
+          "profile file%s of %s an earlier run had left there\n", sep,
           opt->csv_dir, res->n_history, res->n_history == 1 ? "" : "s",
-          o->profiles_removed, o->profiles_removed == 1 ? "" : "s", cf->name,
-          opt->csv_dir);
+          o->profiles_removed, o->profiles_removed == 1 ? "" : "s", cf->name);
 }
 
 void run_outputs_close(run_outputs *o) {
@@ -228,6 +228,8 @@ int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
   o->earlier = exists(o->json) || exists(o->history) ||
                o->earlier_profiles > 0;
   if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
+      output_foreign("--json", o->json, 0, err, sizeof err) ||
+      output_foreign("--history", o->history, 0, err, sizeof err) ||
       (o->json != NULL &&
        out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
       (o->history != NULL &&

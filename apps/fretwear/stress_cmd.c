@@ -29,6 +29,7 @@
 #include "option_nearest.h"
 #include "output.h"
 #include "output_clash.h"
+#include "output_foreign.h"
 #include "plausibility.h"
 #include "profile_input.h"
 #include "run.h"
@@ -361,7 +362,8 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     return EXIT_REFUSED;
   }
   clash_outputs outs = {NULL, NULL, NULL, o->out};
-  if (output_clash(&r->cf, o->path, o->points, &outs, err, sizeof err) != 0) {
+  if (output_clash(&r->cf, o->path, o->points, &outs, err, sizeof err) != 0 ||
+      output_foreign("--out", o->out, 0, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", o->path, err);
     cycle_run_free(r);
     return EXIT_REFUSED;

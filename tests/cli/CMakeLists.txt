@@ -347,13 +347,17 @@ add_test(NAME cli.nothing_lost
           -DREFUSED=${DIR}/refused/edge_element.ini
           -DTABLE_CASE=${DIR}/small_si_table.ini
           -DWORKDIR=${WORK}/nothing_lost -P ${DIR}/check_nothing_lost.cmake)
+add_test(NAME cli.foreign_output
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
+          -DPOINTS=${DIR}/cycle_points.csv
+          -DWORKDIR=${WORK}/foreign_output -P ${DIR}/check_foreign_output.cmake)
 add_test(NAME cli.same_name
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_g0.ini
           -DWORKDIR=${WORK}/same_name -P ${DIR}/check_same_name.cmake)
 add_test(NAME cli.failed_run
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/refused/table_staircase.ini
           -DWORKDIR=${WORK}/failed_run -P ${DIR}/check_failed_run.cmake)
-set_tests_properties(cli.outputs cli.nothing_lost cli.same_name cli.failed_run PROPERTIES LABELS cli
+set_tests_properties(cli.outputs cli.nothing_lost cli.foreign_output cli.same_name cli.failed_run PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
@@ -887,6 +891,9 @@ cli_plot_script(plot_bom "${DIR}/plot/history_bom.csv"
   SCRIPT "set ylabel 'a(N), contact half-width|title 'fretwear ${PROJECT_VERSION}: history_bom'")
 cli_plot_script(plot_legend "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_N1000000.csv|${DIR}/plot/pad_inf.csv|--x-range|0.0015:0.0025"
   SCRIPT "set xrange [0.0015:0.0025]|lc rgb '#0072B2' title 'N = 0'|title 'N = 1e6'|title 'N = inf'")
+# The steady state's file named as that (its N is not in the file name).
+cli_plot_script(plot_legend_steady "${DIR}/plot/pad_N0.csv|${DIR}/plot/pad_steady.csv"
+  SCRIPT "title 'N = 0'|title 'steady state'")
 # Every N of a legend in one format: 1000 as 1e3, as 1e6.
 cli_plot_script(plot_legend_format "${DIR}/plot/pad_N1000.csv|${DIR}/plot/pad_N1000000.csv"
   SCRIPT "title 'N = 1e3'|title 'N = 1e6'")

@@ -19,8 +19,8 @@ if [ -n "$earlier" ]; then
   done
   echo "x,p" > "prof/other_N100.csv"
   echo "x,p" > "prof/${name}_notes.csv"
-  echo '{"case": "earlier"}' > s.json
-  echo "earlier" > h.csv
+  printf '{\n\t"version":\t"earlier"\n}\n' > s.json
+  echo "N,a,W,earlier" > h.csv
 fi
 "$cli" run "$case" --json s.json --history h.csv --csv-dir prof --progress \
   2>err.txt &
@@ -42,8 +42,8 @@ if [ -n "$earlier" ]; then
     fail "prof holds: $left"
   grep -q '^x,p,q,s,w,sigma_xx,p_err,w_err$' "prof/${name}_N100.csv" ||
     fail "the earlier profile at N = 100 was changed"
-  [ "$(cat h.csv)" = earlier ] || fail "the earlier history was changed"
-  [ "$(cat s.json)" = '{"case": "earlier"}' ] || fail "the earlier JSON was changed"
+  [ "$(cat h.csv)" = N,a,W,earlier ] || fail "the earlier history was changed"
+  [ "$(sed -n 2p s.json)" = "$(printf '\t"version":\t"earlier"')" ] || fail "the earlier JSON was changed"
   grep -qF "note: prof holds 6 profile files of an earlier run of $name" err.txt ||
     fail "the note before the run is missing"
   grep -qF "kept as they were, the files of an earlier run: the JSON s.json; the history h.csv; the 6 profile files of $name in prof; not kept, so that the files of these names stay one run's: this run's history and profiles up to N = 100 (to keep a partial run, give outputs that hold no earlier files); not written: this run's JSON, the table row" err.txt ||

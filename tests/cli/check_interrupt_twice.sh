@@ -16,8 +16,8 @@ rm -rf "$work" && mkdir -p "$work/prof" && cd "$work" || exit 1
 for f in N0 N100 inf; do
   echo "x,p,q,s,w,sigma_xx,p_err,w_err" > "prof/${name}_$f.csv"
 done
-echo '{"case": "earlier"}' > s.json
-echo "earlier" > h.csv
+printf '{\n\t"version":\t"earlier"\n}\n' > s.json
+echo "N,a,W,earlier" > h.csv
 # run_twice JSON HISTORY CSV_DIR: the run, stopped by two Ctrl-C; its
 # status in rc
 run_twice() {
@@ -44,8 +44,8 @@ grep -q "interrupted by Ctrl-C (SIGINT) at N =" err.txt &&
 left=$(cd prof && ls | LC_ALL=C sort | tr '\n' ' ')
 [ "$left" = "${name}_N0.csv ${name}_N100.csv ${name}_inf.csv " ] ||
   fail "prof holds: $left"
-[ "$(cat h.csv)" = earlier ] || fail "the earlier history was changed"
-[ "$(cat s.json)" = '{"case": "earlier"}' ] || fail "the earlier JSON was changed"
+[ "$(cat h.csv)" = N,a,W,earlier ] || fail "the earlier history was changed"
+[ "$(sed -n 2p s.json)" = "$(printf '\t"version":\t"earlier"')" ] || fail "the earlier JSON was changed"
 run_twice new/s.json new/h/h.csv new/prof
 [ "$rc" -eq 130 ] || fail "exit status $rc into new directories, expected 130"
 [ -e new ] && fail "the new directories are left"

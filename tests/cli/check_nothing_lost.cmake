@@ -57,7 +57,7 @@ if(NOT rc EQUAL 0 OR NOT left STREQUAL want)
 endif()
 foreach(say "note: ${WORKDIR}/prof holds 5 profile files of an earlier run of ${name} (${name}_N*.csv, ${name}_steady.csv, ${name}_inf.csv);"
             "this run replaces them as one set when it completes; if it fails or is interrupted, they and the earlier JSON and history are kept as they are, and none of this run's results (to keep those too, give this run another --csv-dir, --json and --history)\n"
-            "written: the profiles in ${WORKDIR}/prof (3 files); removed, as of an earlier run: its 5 profile files of ${name} in ${WORKDIR}/prof\n")
+            "written: the profiles in ${WORKDIR}/prof (3 files), in place of the 5 profile files of ${name} an earlier run had left there\n")
   string(FIND "${err}" "${say}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr lacks '${say}':\n${err}")

@@ -35,7 +35,7 @@ if(NOT a_files STREQUAL after)
   message(FATAL_ERROR "shared held ${a_files}, now ${after}")
 endif()
 run_case(A 0)
-if(NOT err MATCHES "removed, as of an earlier run: its 3 profile files of case in shared")
+if(NOT err MATCHES "in place of the 3 profile files of case an earlier run had left there")
   message(FATAL_ERROR "the rerun of A did not replace its profiles:\n${err}")
 endif()
 
