@@ -6,6 +6,7 @@
 #include "case_file.h"
 #include "byte_order_mark.h"
 #include "decimal_comma.h"
+#include "indented_key.h"
 #include "keys.h"
 #include "number_format.h"
 #include "profile_fix.h"
@@ -67,6 +68,8 @@ struct parser {
   FILE *fp;
   int line;     /* line just read */
   int indented; /* it starts with a blank: it may continue a list */
+  int keys_in_section; /* entries since the last [section] line */
+  char last_name[32];  /* the key of the last entry */
   int entries;  /* key = value lines seen */
   int sections; /* [section] lines seen */
   int report_line; /* last line of the report list (0: none yet) */
@@ -620,7 +623,30 @@ static int entry(parser *ps, const char *section, const char *name,
 static int on_entry(void *user, const char *section, const char *name,
                     const char *value) {
   parser *ps = user;
-  int before = ps->fail_line, rc = entry(ps, section, name, value);
+  char key[32];
+  int before = ps->fail_line, rc;
+  if (ps->indented && ps->keys_in_section > 0) { /* inih: a continuation */
+    const char *v;
+    if (indented_key_split(value, key, sizeof key, &v)) {
+      name = key; /* a key line written indented */
+      value = v;
+    } else if (strcmp(ps->last_name, "report") != 0 &&
+               strcmp(ps->last_name, "x") != 0 &&
+               strcmp(ps->last_name, "f") != 0) {
+      if (before == 0)
+        fail(ps, "'%s' is indented, so it is read as the continuation of "
+             "%s on the line before, which takes one value: remove the "
+             "indentation (only report and [profile] x and f go on over "
+             "indented lines)", value, ps->last_name);
+      return 1;
+    } else {
+      snprintf(key, sizeof key, "%s", ps->last_name);
+      name = key; /* inih names the section's first key */
+    }
+  }
+  ps->keys_in_section++;
+  snprintf(ps->last_name, sizeof ps->last_name, "%s", name);
+  rc = entry(ps, section, name, value);
   size_t n = strlen(ps->err);
   char hint[128];
   if (before == 0 && ps->fail_line != 0 && strstr(ps->err, "not a") != NULL &&
@@ -680,6 +706,8 @@ static char *read_line(char *str, int num, void *stream) {
     return NULL;
   ps->line++;
   ps->indented = str[0] == ' ' || str[0] == '\t';
+  if (str[strspn(str, " \t")] == '[')
+    ps->keys_in_section = 0; /* inih begins a section: no continuation */
   check_section(ps, str);
   len = strlen(str);
   if (len + 1 == (size_t)num && str[len - 1] != '\n') {

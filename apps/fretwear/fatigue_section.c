@@ -13,6 +13,7 @@
 #include <ini.h>
 
 #include "decimal_comma.h"
+#include "indented_key.h"
 
 static int on_fatigue(void *user, const char *section, const char *name,
                       const char *value) {
@@ -22,6 +23,12 @@ static int on_fatigue(void *user, const char *section, const char *name,
   double *slots[] = {&fs->nu, &fs->k_findley, &fs->k_fs, &fs->sigma_y,
                      &fs->L};
   if (strcmp(section, "fatigue") != 0 || fs->err[0] != '\0') return 1;
+  char key[32];
+  const char *v;
+  if (indented_key_split(value, key, sizeof key, &v)) {
+    name = key; /* a key line written indented (case_file.c read it so) */
+    value = v;
+  }
   for (size_t i = 0; i < sizeof keys / sizeof *keys; i++) {
     if (strcmp(name, keys[i]) != 0) continue;
     char *end;

@@ -1077,3 +1077,20 @@ cli_expect(fatigue.angle_wrap 0
   "fatigue|${DIR}/fatigue_wrap.ini|--N|1e6|--points|${DIR}/wrap_points.csv|--out|-"
   STDOUT "\n-0.00159,0,15490|\n-0.00162,0,16812|\n-0.00125,1e-05,|,0.00066688|,0,\n"
   NOT_STDOUT ",179.99")
+
+# Keys written indented (as many INI files are) are read as keys, also
+# key: value, with report still going on over an indented line: the same
+# table row and fatigue CSV as the case written flush left. An indented
+# value under a key that takes one is named as such.
+add_test(NAME cli.indented_keys.table
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
+          -DCASES=${DIR}/small_si_fatigue.ini,${DIR}/small_si_indented.ini
+          -P ${DIR}/check_same_rows.cmake)
+add_test(NAME cli.indented_keys.fatigue
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCMD=fatigue
+          -DA=${DIR}/small_si_fatigue.ini -DB=${DIR}/small_si_indented.ini
+          -DN=100 -DPOINTS=${DIR}/cycle_points_si.csv
+          -DWORKDIR=${WORK}/indented_keys -P ${DIR}/check_same_cases.cmake)
+set_tests_properties(cli.indented_keys.table cli.indented_keys.fatigue
+  PROPERTIES LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+cli_refused(indented_value "line 12: '6e-13' is indented, so it is read as the continuation of Kw on the line before, which takes one value: remove the indentation (only report and [profile] x and f go on over indented lines)")

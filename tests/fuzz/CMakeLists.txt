@@ -6,6 +6,7 @@ add_executable(fuzz_case_file fuzz_case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/byte_order_mark.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/decimal_comma.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/indented_key.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/keys.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/number_format.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/profile_fix.c
