@@ -9,7 +9,10 @@
  * term is handled exactly. The tangential third-body term (k_t in (6.4))
  * is not: where the contact sticks again during the cycle (c* < |x| < c')
  * the layer's shear compliance makes the stick condition depend on q, and
- * the superposition fails; such cases are refused.
+ * the superposition fails; such cases are refused, except at N = infinity,
+ * where the slip zones carry no pressure (so no shear) and the stick zone
+ * no wear: the layer is nowhere loaded, and the cycle is the one of
+ * gamma = 0.
  *
  * At N = infinity the tractions are p_inf = pi(x, c*) + B / sqrt(c*^2 -
  * x^2) and q_inf = B / sqrt(c*^2 - x^2) (q-bar), B = (P-bar - Q-bar)/pi
@@ -48,7 +51,7 @@ static void ctx_close(ctx *k) {
 static int ctx_open(fw_case *c, ctx *k) {
   memset(k, 0, sizeof *k);
   k->c = c;
-  if (c->disc.gamma > 0 && c->disc.kt > 0) {
+  if (c->disc.gamma > 0 && c->disc.kt > 0 && !c->at_infinity) {
     /* the key in the caller's units: in SI kt = Lp / kt_bar (Lp = pi E* / 2) */
     int si = c->model.units == FW_UNITS_SI;
     return fw_error(c->msg, FW_ERR_DOMAIN,

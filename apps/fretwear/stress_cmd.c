@@ -465,15 +465,18 @@ static void third_body_refusal(const case_file *cf, char *msg, size_t cap) {
            si ? "kt" : "kt_bar", kt, si ? " Pa" : "", gamma,
            case_file_key_line(cf, "case", "gamma"), si ? "kt" : "kt_bar",
            si ? "shear modulus (Pa)" : "shear compliance, pi E*/(2 k_t)",
-           si ? "gamma = 0 (at --N inf the same state: the limit does not "
-                "depend on gamma, kappa or kt), or, for a layer rigid in "
+           si ? "gamma = 0, or, for a layer rigid in "
                 "shear, the case in dimensionless keys with kt_bar = 0 (an "
                 "SI case cannot say rigid: kt must be a number > 0 Pa; "
                 "fretwear run CASE.ini --json - prints the case's P_bar, "
                 "Q_bar, Kw_bar, d_bar and kappa_bar under \"derived\")"
-              : "kt_bar = 0 (a layer rigid in shear) or gamma = 0 (at --N "
-                "inf the same state: the limit does not depend on gamma, "
-                "kappa_bar or kt_bar)");
+              : "kt_bar = 0 (a layer rigid in shear) or gamma = 0");
+  size_t n = strlen(msg);
+  snprintf(msg + n, cap - n, ". --N inf is computed with the third body as "
+           "given: at N = inf the slip zones carry no pressure and the stick "
+           "zone has no wear, so the layer is nowhere loaded and the state "
+           "does not depend on gamma, %s or %s", si ? "kappa" : "kappa_bar",
+           si ? "kt" : "kt_bar");
 }
 
 /* The library refused the fatigue or stress request: its message, at the

@@ -837,7 +837,7 @@ cli_expect(fatigue.instants_bad 2
 # The third-body refusal names what can be computed, and that works.
 cli_expect(fatigue.third_body_way_out 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
-  STDERR "Give instead gamma = 0 (at --N inf the same state|the case in dimensionless keys with kt_bar = 0 (an SI case cannot say rigid: kt must be a number > 0 Pa")
+  STDERR "Give instead gamma = 0, or|--N inf is computed with the third body as given|the case in dimensionless keys with kt_bar = 0 (an SI case cannot say rigid: kt must be a number > 0 Pa")
 # The same in a dimensionless case's keys: kt_bar, a compliance.
 cli_expect(fatigue.third_body_dimensionless 1
   "fatigue|${DIR}/small_g05_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
@@ -1094,3 +1094,17 @@ add_test(NAME cli.indented_keys.fatigue
 set_tests_properties(cli.indented_keys.table cli.indented_keys.fatigue
   PROPERTIES LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_refused(indented_value "line 12: '6e-13' is indented, so it is read as the continuation of Kw on the line before, which takes one value: remove the indentation (only report and [profile] x and f go on over indented lines)")
+
+# At N = inf the third body is nowhere loaded (no pressure in the slip
+# zones, no wear in the stick zone): stress and fatigue compute it, the
+# same stresses, to the last digit, as the contact with gamma = 0.
+foreach(cmd stress fatigue)
+  add_test(NAME cli.${cmd}.third_body_inf
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCMD=${cmd}
+            -DA=${DIR}/small_si.ini -DB=${DIR}/small_si_third_body.ini
+            -DN=inf -DPOINTS=${DIR}/cycle_points_si.csv
+            -DWORKDIR=${WORK}/third_body_inf_${cmd}
+            -P ${DIR}/check_same_cases.cmake)
+  set_tests_properties(cli.${cmd}.third_body_inf PROPERTIES LABELS cli
+    ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+endforeach()
