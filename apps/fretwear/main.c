@@ -111,10 +111,13 @@ static const char TABLE_HELP[] =
     "  a_inf, (1-gamma)W_inf  the asymptotic state (N -> infinity)\n"
     "  err a, err (1-gamma)W  the largest error estimates over the reports\n"
     "  units           the units of lengths and W; which errors the err\n"
-    "                  columns hold: \"stepping only, n = 200\" (the\n"
+    "                  columns hold: \"stepping only, n = 200, not the mesh's\n"
+    "                  error (mesh_error = yes adds it)\" (the\n"
     "                  stepping's estimate, an upper one, often 10 to 200 x\n"
-    "                  its true error, without the mesh's at n nodes) or\n"
-    "                  \"stepping + mesh\" (mesh_error = yes); nodes = auto's n\n"
+    "                  its true error, without the mesh's at n nodes, which\n"
+    "                  is often larger) or \"stepping + mesh, n = 200\"\n"
+    "                  (mesh_error = yes); nodes = auto's n\n"
+    "Zeros are written 0 in every column (Kw = 0: nothing wears).\n"
     "Under the table, \"warnings:\", one line per warning of a case (as on\n"
     "stderr): - CASE: line L: what.\n"
     "Units (SI cases): lengths in m; W in m^2 (volume per metre of contact\n"
@@ -252,35 +255,58 @@ static double auto_N(const case_file *cf) {
   return cf->n_report > 0 ? cf->report[cf->n_report - 1] : 0.0;
 }
 
+/* A number cell in fmt; 0 as "0" in every column, so that a zero (Kw = 0,
+ * nothing wears) reads the same in W's and in the errors'. */
+static void print_cell(const char *fmt, double v) {
+  if (v == 0)
+    printf(" 0 |");
+  else {
+    putchar(' ');
+    printf(fmt, v);
+    printf(" |");
+  }
+}
+
 static void print_row(const char *name, const case_file *cf,
                       const run_result *res, const double *cols,
                       size_t n_cols, int steady) {
   size_t j, k = 0;
-  printf("| %s | %#.5g | %#.5g |", name, res->a0, res->c_star);
+  printf("| %s |", name);
+  print_cell("%#.5g", res->a0);
+  print_cell("%#.5g", res->c_star);
   for (j = 0; j < n_cols; j++) {
     while (k < cf->n_report && cf->report[k] < cols[j])
       k++;
-    if (k < cf->n_report && cf->report[k] == cols[j])
-      printf(" %#.5g | %#.5g |", res->history[k + 1].a,
-             res->history[k + 1].W_removed);
-    else
+    if (k < cf->n_report && cf->report[k] == cols[j]) {
+      print_cell("%#.5g", res->history[k + 1].a);
+      print_cell("%#.5g", res->history[k + 1].W_removed);
+    } else {
       printf(" | |");
+    }
   }
   if (steady && cf->report_steady) {
     const run_record *h = res->history;
     while (h->kind != RECORD_STEADY) /* the last report's, or after it */
       h++;
-    printf(" %.5g | %#.5g | %#.5g |", res->N_steady, h->a, h->W_removed);
+    print_cell("%#.5g", res->N_steady);
+    print_cell("%#.5g", h->a);
+    print_cell("%#.5g", h->W_removed);
   } else if (steady) {
     printf(" | | |");
   }
-  printf(" %#.5g | %#.5g | %.1e | %.1e | %s, ", res->a_inf,
-         res->W_removed_inf, max_error(cf, res, 0), max_error(cf, res, 2),
+  print_cell("%#.5g", res->a_inf);
+  print_cell("%#.5g", res->W_removed_inf);
+  print_cell("%.1e", max_error(cf, res, 0));
+  print_cell("%.1e", max_error(cf, res, 2));
+  printf(" %s, ",
          cf->units == FW_UNITS_SI ? "lengths m, W m^2" : "lengths R, W R^2");
-  if (cf->mesh_error)
+  if (cf->nodes_auto)
     printf("err: stepping + mesh");
+  else if (cf->mesh_error)
+    printf("err: stepping + mesh, n = %.0f", res->nodes);
   else
-    printf("err: stepping only, n = %.0f", res->nodes);
+    printf("err: stepping only, n = %.0f, not the mesh's error (mesh_error "
+           "= yes adds it)", res->nodes);
   if (cf->nodes_auto) {
     char label[32];
     number_format_cycles(label, sizeof label, auto_N(cf));

@@ -214,9 +214,9 @@ cli_expect(table_profilometer 0 "table|${DIR}/small_si.ini|${DIR}/small_si_table
 # The table's added columns: the largest error estimates and the units.
 cli_expect(table_units 0 "table|${DIR}/small_si.ini|${DIR}/small_g0.ini|${DIR}/small_mesh.ini"
   STDOUT "| a_inf | (1-gamma)W_inf | err a | err (1-gamma)W | units |\
-| lengths m, W m^2, err: stepping only, n = 60 ||\
-| lengths R, W R^2, err: stepping only, n = 60 ||\
-| lengths R, W R^2, err: stepping + mesh |")
+| lengths m, W m^2, err: stepping only, n = 60, not the mesh's error (mesh_error = yes adds it) ||\
+| lengths R, W R^2, err: stepping only, n = 60, not the mesh's error (mesh_error = yes adds it) ||\
+| lengths R, W R^2, err: stepping + mesh, n = 60 |")
 # Warnings also under the table (case and line) and in the JSON, not only
 # on stderr; none: no list, an empty array.
 cli_expect(table_warnings 0 "table|${DIR}/small_si.ini|${DIR}/slips/R_mm.ini"
@@ -768,7 +768,8 @@ set_tests_properties(cli.readme_first_case PROPERTIES LABELS cli
 # W_inf = 0 in the table and the JSON; inf (run) and --N inf (stress,
 # fatigue) are refused with the way out.
 cli_expect(no_wear.table 0 "run|${DIR}/small_kw0.ini"
-  STDOUT "| small_kw0 | 0.0023244 | 0.0021789 || 0.0023244 | 0.0000 | 0.0e+00 | 0.0e+00 | lengths m")
+  STDOUT "| small_kw0 | 0.0023244 | 0.0021789 || 0.0023244 | 0 | 0 | 0 | lengths m"
+  NOT_STDOUT "0.0000|e+00")
 cli_expect(no_wear.json 0 "run|${DIR}/small_kw0.ini|--json|-"
   STDOUT "\"W_inf\":\t0,|\"W_removed_inf\":\t0,")
 cli_refused(kw0_inf "line 15: report entry inf: Kw = 0, nothing wears: the state at every N, also as N -> infinity, is the unworn one of N = 0 (a_inf = a(0), W_inf = 0); leave inf out of report")
@@ -1108,3 +1109,8 @@ foreach(cmd stress fatigue)
   set_tests_properties(cli.${cmd}.third_body_inf PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+
+# N_steady in the table's 5 digits, as every other cell (1.0000e+05, not
+# 1e+05).
+cli_expect(table_n_steady_digits 0 "table|${DIR}/small_report.ini"
+  STDOUT "| 5.2595e-11 | 1.0000e+05 | 0.0023940 |")
