@@ -829,6 +829,12 @@ int main(int argc, char **argv) {
   for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++)
     if (strcmp(argv[1], COMMANDS[i].name) == 0)
       return interrupt_status(COMMANDS[i].run(argc, argv));
-  fprintf(stderr, "fretwear: unknown command '%s'\n%s", argv[1], USAGE);
+  static const char *const NAMES[] = {"run",    "table",   "init", "plot",
+                                      "stress", "fatigue", NULL};
+  const char *best = option_nearest(argv[1], NAMES);
+  fprintf(stderr, "fretwear: unknown command '%s'", argv[1]);
+  if (best != NULL)
+    fprintf(stderr, " (did you mean %s?)", best);
+  fprintf(stderr, "\n%s", USAGE);
   return EXIT_USAGE;
 }

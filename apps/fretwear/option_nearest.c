@@ -1,5 +1,6 @@
 /*
- * The option a mistyped one was meant to be (option_nearest.h).
+ * The option or command a mistyped one was meant to be
+ * (option_nearest.h).
  */
 #include "option_nearest.h"
 
@@ -7,22 +8,27 @@
 
 #include "keys.h"
 
-void option_unknown(FILE *fp, const char *cmd, const char *arg,
-                    const char *const *options) {
+const char *option_nearest(const char *arg, const char *const *names) {
   char name[64];
   const char *best = NULL;
   size_t len = strcspn(arg, "="), i, d_best = 3; /* at most 2 edits */
-  if (len < sizeof name) {
-    memcpy(name, arg, len);
-    name[len] = '\0';
-    for (i = 0; options[i] != NULL; i++) {
-      size_t d = key_distance(options[i], name);
-      if (d < d_best) {
-        d_best = d;
-        best = options[i];
-      }
+  if (len >= sizeof name)
+    return NULL;
+  memcpy(name, arg, len);
+  name[len] = '\0';
+  for (i = 0; names[i] != NULL; i++) {
+    size_t d = key_distance(names[i], name);
+    if (d < d_best) {
+      d_best = d;
+      best = names[i];
     }
   }
+  return best;
+}
+
+void option_unknown(FILE *fp, const char *cmd, const char *arg,
+                    const char *const *options) {
+  const char *best = option_nearest(arg, options);
   fprintf(fp, "fretwear%s%s: unknown option %s", cmd ? " " : "",
           cmd ? cmd : "", arg);
   if (best != NULL)

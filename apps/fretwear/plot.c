@@ -40,6 +40,7 @@ static int file_kind(const char *path, char *err, size_t errlen) {
     return -1;
   }
   skip_byte_order_mark(fp); /* a CSV saved again by a spreadsheet */
+  line[0] = '\0';
   if (fgets(line, sizeof line, fp) != NULL) {
     line[strcspn(line, "\r\n")] = '\0';
     if (strcmp(line, HISTORY_HEADER) == 0)
@@ -48,7 +49,14 @@ static int file_kind(const char *path, char *err, size_t errlen) {
       kind = FILE_PROFILE;
   }
   fclose(fp);
-  if (kind < 0)
+  if (kind < 0 && strncmp(line, "x,z,swt,", 8) == 0)
+    snprintf(err, errlen, "%s: a CSV of fretwear fatigue, which fretwear "
+             "plot does not draw (it draws the history CSV of --history and "
+             "the profile CSVs of --csv-dir): map it with the gnuplot script "
+             "examples/swt_map.gp (in share/fretwear/examples once "
+             "installed): gnuplot -e \"file='%s'\" examples/swt_map.gp",
+             path, path);
+  else if (kind < 0)
     snprintf(err, errlen, "%s: not a fretwear history CSV (--history) or "
              "profile CSV (--csv-dir)", path);
   return kind;

@@ -154,12 +154,15 @@ typedef struct {
   long instants;
 } cycle_options;
 
-static int usage(const char *cmd, const char *what) {
-  fprintf(stderr, "fretwear %s: %s\nusage: fretwear %s CASE.ini --N N "
-          "--points POINTS.csv --out OUT.csv [--instants M] [--progress] "
-          "[--strict]\n",
-          cmd, what, cmd);
+static int usage_line(const char *cmd) {
+  fprintf(stderr, "usage: fretwear %s CASE.ini --N N --points POINTS.csv "
+          "--out OUT.csv [--instants M] [--progress] [--strict]\n", cmd);
   return EXIT_USAGE;
+}
+
+static int usage(const char *cmd, const char *what) {
+  fprintf(stderr, "fretwear %s: %s\n", cmd, what);
+  return usage_line(cmd);
 }
 
 /* "--name VALUE" or "--name=VALUE" at argv[*i]; 1 if it matched. */
@@ -278,7 +281,7 @@ static int parse_options(int argc, char **argv, int stress,
                                             "--instants", "--progress",
                                             "--strict", "--help", NULL};
       option_unknown(stderr, cmd, argv[i], OPTIONS);
-      return usage(cmd, "see the usage");
+      return usage_line(cmd);
     } else if (o->path != NULL) {
       return usage(cmd, "one case file only");
     } else {

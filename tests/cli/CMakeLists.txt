@@ -1114,3 +1114,15 @@ endforeach()
 # 1e+05).
 cli_expect(table_n_steady_digits 0 "table|${DIR}/small_report.ini"
   STDOUT "| 5.2595e-11 | 1.0000e+05 | 0.0023940 |")
+
+# Typos of a command and an option: the nearest named, the usage once;
+# a fatigue CSV given to plot: the way to map it.
+cli_expect(usage.command_nearest 2 "runn|x.ini"
+  STDERR "fretwear: unknown command 'runn' (did you mean run?)\nusage: fretwear run")
+cli_expect(usage.command_far 2 "walk" STDERR "unknown command 'walk'\n"
+  NOT_STDERR "did you mean")
+cli_expect(usage.fatigue_option_once 2 "fatigue|x.ini|--point|p.csv"
+  STDERR "fretwear fatigue: unknown option --point (did you mean --points?)\nusage: fretwear fatigue CASE.ini"
+  NOT_STDERR "see the usage")
+cli_expect(plot_fatigue_csv 1 "plot|${DIR}/plot/fatigue_si.csv"
+  STDERR "fretwear: plot: ${DIR}/plot/fatigue_si.csv: a CSV of fretwear fatigue, which fretwear plot does not draw (it draws the history CSV of --history and the profile CSVs of --csv-dir): map it with the gnuplot script examples/swt_map.gp (in share/fretwear/examples once installed): gnuplot -e \"file='${DIR}/plot/fatigue_si.csv'\" examples/swt_map.gp")
