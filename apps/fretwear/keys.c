@@ -40,12 +40,14 @@ static const key_doc KEYS[] = {
     {"case", "Q_bar", KEY_DIMLESS, "-", "", "stick-zone load "
      "2(mu P - Q*)/(pi mu R E*), > 0 and <= P_bar"},
     {"case", "Kw_bar", KEY_DIMLESS, "-", "", "wear coefficient "
-     "pi mu E* Kw / 2, >= 0"},
-    {"case", "d_bar", KEY_DIMLESS, "-", "", "flat half-width d/R, >= 0"},
+     "pi mu E* Kw / 2, >= 0 and <= 1e6"},
+    {"case", "d_bar", KEY_DIMLESS, "-", "", "flat half-width d/R, >= 0 and <= 1e6"},
     {"case", "kappa_bar", KEY_DIMLESS, "-", "", "third-body compression "
-     "compliance pi E*/(2 kappa), >= 0 (0: rigid); only if gamma > 0"},
+     "compliance pi E*/(2 kappa), >= 0 and <= 1e12 (0: rigid); only if "
+     "gamma > 0"},
     {"case", "kt_bar", KEY_DIMLESS, "-", "", "third-body shear compliance "
-     "pi E*/(2 kt), >= 0 (0: rigid in shear); only if gamma > 0"},
+     "pi E*/(2 kt), >= 0 and <= 1e12 (0: rigid in shear); only if gamma "
+     "> 0"},
     {"solver", "report", KEY_BOTH, "cycles", "",
      "the N to report, ascending whole numbers, comma-separated, continued "
      "on indented lines; logspace(FROM, TO, COUNT); then optionally steady "

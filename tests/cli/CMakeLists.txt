@@ -1126,3 +1126,6 @@ cli_expect(usage.fatigue_option_once 2 "fatigue|x.ini|--point|p.csv"
   NOT_STDERR "see the usage")
 cli_expect(plot_fatigue_csv 1 "plot|${DIR}/plot/fatigue_si.csv"
   STDERR "fretwear: plot: ${DIR}/plot/fatigue_si.csv: a CSV of fretwear fatigue, which fretwear plot does not draw (it draws the history CSV of --history and the profile CSVs of --csv-dir): map it with the gnuplot script examples/swt_map.gp (in share/fretwear/examples once installed): gnuplot -e \"file='${DIR}/plot/fatigue_si.csv'\" examples/swt_map.gp")
+# The help gives the bounds of the README's key tables, the upper ones too.
+cli_expect(run_help_upper_bounds 0 "run|--help"
+  STDOUT "pi mu E* Kw / 2, >= 0 and <= 1e6|flat half-width d/R, >= 0 and <= 1e6|pi E*/(2 kappa), >= 0 and <= 1e12|pi E*/(2 kt), >= 0 and <= 1e12")
