@@ -789,14 +789,21 @@ static const char *length_unit(const parser *ps, double scale) {
   return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
 }
 
-/* "0.97 mm = 0.00097 m": a length x of the table in the unit of its x
- * (and in m), or "0.00097 m", or "0.3 R", into buf. */
-static void x_length(const parser *ps, double x, char *buf, size_t cap) {
-  const char *xu = length_unit(ps, ps->x_scale);
-  if (ps->x_scale != 1.0) /* in the file's unit, then in m */
-    snprintf(buf, cap, "%.15g %s = %.15g m", x / ps->x_scale, xu, x);
+/* "0.97 mm = 0.00097 m": a length v (in m) of a table column of the unit
+ * scale, in that unit (and in m), or "0.00097 m", or "0.3 R", in digits
+ * significant digits, into buf. */
+static void table_length(const parser *ps, double v, double scale,
+                         int digits, char *buf, size_t cap) {
+  const char *u = length_unit(ps, scale);
+  if (scale != 1.0) /* in the file's unit, then in m */
+    snprintf(buf, cap, "%.*g %s = %.*g m", digits, v / scale, u, digits, v);
   else
-    snprintf(buf, cap, "%.15g %s", x, xu);
+    snprintf(buf, cap, "%.*g %s", digits, v, u);
+}
+
+/* A length x of the table at full precision (table_length). */
+static void x_length(const parser *ps, double x, char *buf, size_t cap) {
+  table_length(ps, x, ps->x_scale, 15, buf, cap);
 }
 
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
@@ -891,20 +898,22 @@ static void profile_refused(parser *ps) {
 /* A trace across the whole pad without symmetrize = yes: refused with the
  * key that folds it. */
 static int full_trace(parser *ps) {
-  size_t lo, n = ps->px.n;
-  const char *len = ps->cf->units == FW_UNITS_SI ? " m" : " R";
-  char where[1100] = "[profile]";
+  size_t lo, n = ps->px.n, i;
+  char where[1100] = "[profile]", f[3][64], x[3][64];
   if (ps->symmetrize || !profile_looks_full(&ps->px, &ps->pf, &lo))
     return 0;
   if (ps->table_line && lo < ps->plines.n)
     snprintf(where, sizeof where, "[profile] table = %s, lines %.0f to "
              "%.0f", ps->table, ps->plines.v[0], ps->plines.v[n - 1]);
-  snprintf(ps->err, ps->errlen, "%s: f falls from %.4g%s at x = %.4g%s to "
-           "%.4g%s at x = %.4g%s and rises again to %.4g%s at x = %.4g%s: "
-           "a trace across the whole pad; symmetrize = yes in [profile] "
-           "folds it about its middle%s", where, ps->pf.v[0], len,
-           ps->px.v[0], len, ps->pf.v[lo], len, ps->px.v[lo], len,
-           ps->pf.v[n - 1], len, ps->px.v[n - 1], len,
+  for (i = 0; i < 3; i++) { /* the first point, the lowest, the last */
+    size_t k = i == 0 ? 0 : i == 1 ? lo : n - 1;
+    table_length(ps, ps->pf.v[k], ps->f_scale, 4, f[i], sizeof f[i]);
+    table_length(ps, ps->px.v[k], ps->x_scale, 4, x[i], sizeof x[i]);
+  }
+  snprintf(ps->err, ps->errlen, "%s: f falls from %s at x = %s to %s at "
+           "x = %s and rises again to %s at x = %s: a trace across the "
+           "whole pad; symmetrize = yes in [profile] folds it about its "
+           "middle%s", where, f[0], x[0], f[1], x[1], f[2], x[2],
            ps->monotone ? " (monotone = yes alone would flatten its falling "
                           "half)" : "");
   return -1;

@@ -173,7 +173,7 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
 cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
-cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 1.12e-05 m at x = -0.0032 m to -2e-06 m at x = -0.0021 m and rises again to 1.76e-05 m at x = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 11.2 um = 1.12e-05 m at x = -3.2 mm = -0.0032 m to -2 um = -2e-06 m at x = -2.1 mm = -0.0021 m and rises again to 17.6 um = 1.76e-05 m at x = 3.2 mm = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
 cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
 # A trace from right to left (x falling throughout) is read in reverse
@@ -626,7 +626,7 @@ foreach(growing 0 1)
 endforeach()
 # Measured traces: a full one without symmetrize is told so (also with
 # monotone = yes, which alone would flatten its falling half).
-cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from 1.12e-05 m at x = 0 m to -2e-06 m at x = 0.0011 m and rises again to 1.76e-05 m at x = 0.0064 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
+cli_refused(table_full0 "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from 11.2 um = 1.12e-05 m at x = 0 mm = 0 m to -2 um = -2e-06 m at x = 1.1 mm = 0.0011 m and rises again to 17.6 um = 1.76e-05 m at x = 6.4 mm = 0.0064 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_full0_monotone "[profile] table = ../small_pad_full0.txt, lines 5 to 69: f falls from|symmetrize = yes in [profile] folds it about its middle (monotone = yes alone would flatten its falling half)")
 # A noisy trace: without smooth the isotonic fit is a staircase the
 # stepping gives up on, and the message names the cause and the key...
