@@ -11,6 +11,7 @@
 #include "number_format.h"
 #include "profile_fix.h"
 #include "profile_input.h"
+#include "table_length.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -786,24 +787,13 @@ static void scale(number_list *l, double factor) {
 static const char *length_unit(const parser *ps, double scale) {
   if (ps->cf->units != FW_UNITS_SI)
     return "R";
-  return scale == 1e-3 ? "mm" : scale == 1e-6 ? "um" : "m";
-}
-
-/* "0.97 mm = 0.00097 m": a length v (in m) of a table column of the unit
- * scale, in that unit (and in m), or "0.00097 m", or "0.3 R", in digits
- * significant digits, into buf. */
-static void table_length(const parser *ps, double v, double scale,
-                         int digits, char *buf, size_t cap) {
-  const char *u = length_unit(ps, scale);
-  if (scale != 1.0) /* in the file's unit, then in m */
-    snprintf(buf, cap, "%.*g %s = %.*g m", digits, v / scale, u, digits, v);
-  else
-    snprintf(buf, cap, "%.*g %s", digits, v, u);
+  return table_unit_name(scale);
 }
 
 /* A length x of the table at full precision (table_length). */
 static void x_length(const parser *ps, double x, char *buf, size_t cap) {
-  table_length(ps, x, ps->x_scale, 15, buf, cap);
+  table_length(ps->cf->units == FW_UNITS_SI, x, ps->x_scale, 15, buf,
+               cap);
 }
 
 /* The library's "point K has f = A, below f = B of point J" (%.4g) with
@@ -899,6 +889,7 @@ static void profile_refused(parser *ps) {
  * key that folds it. */
 static int full_trace(parser *ps) {
   size_t lo, n = ps->px.n, i;
+  int si = ps->cf->units == FW_UNITS_SI;
   char where[1100] = "[profile]", f[3][64], x[3][64];
   if (ps->symmetrize || !profile_looks_full(&ps->px, &ps->pf, &lo))
     return 0;
@@ -907,8 +898,8 @@ static int full_trace(parser *ps) {
              "%.0f", ps->table, ps->plines.v[0], ps->plines.v[n - 1]);
   for (i = 0; i < 3; i++) { /* the first point, the lowest, the last */
     size_t k = i == 0 ? 0 : i == 1 ? lo : n - 1;
-    table_length(ps, ps->pf.v[k], ps->f_scale, 4, f[i], sizeof f[i]);
-    table_length(ps, ps->px.v[k], ps->x_scale, 4, x[i], sizeof x[i]);
+    table_length(si, ps->pf.v[k], ps->f_scale, 4, f[i], sizeof f[i]);
+    table_length(si, ps->px.v[k], ps->x_scale, 4, x[i], sizeof x[i]);
   }
   snprintf(ps->err, ps->errlen, "%s: f falls from %s at x = %s to %s at "
            "x = %s and rises again to %s at x = %s: a trace across the "

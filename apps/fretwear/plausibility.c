@@ -16,6 +16,7 @@
  * farther than 10 a(0) from the contact.
  */
 #include "plausibility.h"
+#include "table_length.h"
 
 #include <math.h>
 #include <string.h>
@@ -280,8 +281,11 @@ static void warn_load(const char *path, const case_file *cf, double a0,
   char what[CLI_ERR_LEN];
   int line = 0, e_line = 0;
   double E = input(cf, "E", &e_line), P = input(cf, "P", &line);
+  char a0_text[96]; /* a table case's a(0) also in the unit of its x */
   if (cf->units != FW_UNITS_SI || isnan(P))
     return;
+  table_length(1, a0, cf->profile_table ? cf->table.x_scale : 1.0, 6,
+               a0_text, sizeof a0_text);
   if (a0 > A0_MAX) {
     int d_line = 0;
     double d = cf->profile_table ? 0.0 : input(cf, "d", &d_line);
@@ -291,10 +295,10 @@ static void warn_load(const char *path, const case_file *cf, double a0,
     if (d > 0)
       snprintf(d_mm, sizeof d_mm, " and d (m; if d = %g is in mm, it is "
                "d = %g)", d, d * 1e-3);
-    snprintf(what, sizeof what, "the contact half-width a(0) = %g m is "
+    snprintf(what, sizeof what, "the contact half-width a(0) = %s is "
              "above 0.1 m, wider than any contact pad: check the units of "
              "%s%s and of P (N per metre of contact length, P = %g N/m)",
-             a0, cf->profile_table ? "the table (x_unit and f_unit in "
+             a0_text, cf->profile_table ? "the table (x_unit and f_unit in "
              "[profile]: m unless given)" : "R (m)", d_mm, P);
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
@@ -313,9 +317,10 @@ static void warn_load(const char *path, const case_file *cf, double a0,
     warn(fp, path, line, what);
   } else if (P / (2.0 * a0) < LIGHT_OVER_E * E) {
     size_t k = (size_t)snprintf(what, sizeof what, "the mean contact "
-             "pressure P/(2 a(0)) = %.3g Pa (a(0) = %g m) is below 1e-5 E = "
+             "pressure P/(2 a(0)) = %.3g Pa (a(0) = %s) is below 1e-5 E = "
              "%.3g Pa, a light load for its contact: P and Q_star are in N "
-             "per metre of contact length (P = %g N/m); ", P / (2.0 * a0), a0,
+             "per metre of contact length (P = %g N/m); ", P / (2.0 * a0),
+             a0_text,
              LIGHT_OVER_E * E, P);
     load_fixes(what, sizeof what, k, cf, P);
     warn(fp, path, line, what);

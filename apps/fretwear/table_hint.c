@@ -9,6 +9,7 @@
  * unit given.
  */
 #include "table_hint.h"
+#include "table_length.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -72,13 +73,7 @@ static void prepend(char *msg, size_t cap, const char *text) {
  * (x_scale or f_scale) other than m; "0.0125 m"; "0.3 R". */
 static void length(const case_file *cf, double x, double scale, char *buf,
                    size_t cap) {
-  if (cf->units != FW_UNITS_SI)
-    snprintf(buf, cap, "%.4g R", x);
-  else if (scale != 1.0)
-    snprintf(buf, cap, "%.4g %s = %.4g m", x / scale,
-             UNIT_NAME[unit_of(scale)], x);
-  else
-    snprintf(buf, cap, "%.4g m", x);
+  table_length(cf->units == FW_UNITS_SI, x, scale, 4, buf, cap);
 }
 
 /* The refusal of a table that ends before the contact does: said first

@@ -1129,3 +1129,6 @@ cli_expect(plot_fatigue_csv 1 "plot|${DIR}/plot/fatigue_si.csv"
 # The help gives the bounds of the README's key tables, the upper ones too.
 cli_expect(run_help_upper_bounds 0 "run|--help"
   STDOUT "pi mu E* Kw / 2, >= 0 and <= 1e6|flat half-width d/R, >= 0 and <= 1e6|pi E*/(2 kappa), >= 0 and <= 1e12|pi E*/(2 kt), >= 0 and <= 1e12")
+# A table case in mm: the contact's a(0) in its warnings in mm and in m,
+# as the table messages give lengths.
+cli_slip(table_light_mm 0 "warning: line 8: the mean contact pressure P/(2 a(0)) = 1.5e+05 Pa (a(0) = 2.00336 mm = 0.00200336 m) is below 1e-5 E")
