@@ -293,16 +293,16 @@ static void reference(FILE *gp, double v) {
   fprintf(gp, ", %.17g with lines dt 2 lc rgb 'gray40' notitle", v);
 }
 
-/* ...and its name inside the frame: the lower line's above it at the left
- * end (where a(N) starts), the upper line's below it at the right end
- * (where a(N) ends); the y range has room above and below. */
+/* ...and its name inside the frame at the left end, where a(N) and W(N)
+ * start low: the lower line's above it, the upper line's below it (at the
+ * right end the curves reach the upper line, whose label would sit on
+ * them); the y range has room above and below. */
 static void reference_label(FILE *gp, double v, const char *name,
                             int upper) {
   if (isnan(v))
     return;
-  fprintf(gp, "set label '%s' at graph %s, first %.17g %s offset 0,%s "
-          "front\n", name, upper ? "0.97" : "0.03", v,
-          upper ? "right" : "left", upper ? "-0.8" : "0.8");
+  fprintf(gp, "set label '%s' at graph 0.03, first %.17g left offset 0,%s "
+          "front\n", name, v, upper ? "-0.8" : "0.8");
 }
 
 /* The name of a file without its directory and .csv, quoted for gnuplot

@@ -854,10 +854,11 @@ cli_expect(run_help_fatigue 0 "run|--help" STDOUT "[fatigue]|k_findley|sigma_y|c
 # A profile data file given as the case file.
 cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.csv"
   STDERR "no [section] or key = value before it: this is not a fretwear case file")
-# The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, the key
+# The plot: a(0), a_inf and (1-gamma)W_inf as reference lines, named at
+# the left, clear of the points near the upper lines at the right; the key
 # below the plots; a --p-max far above the pressures.
 cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
-  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206 left offset 0,0.8|set label 'a_inf' at graph 0.97, first 0.0023947924089467044 right offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.97, first 5.439557162155823e-11 right offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
+  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206 left offset 0,0.8|set label 'a_inf' at graph 0.03, first 0.0023947924089467044 left offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11 left offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
   NOT_SCRIPT "peaks above cut off"
   STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
 # The history of an interrupted run is marked as partial in the title;
