@@ -4,7 +4,13 @@
 ! a 40 x 20 grid below the contact, where its maximum sits and its value,
 ! and the same averaged over a critical distance L = 0.05 a(0) straight down
 ! from that hot spot (Taylor's point and line methods). Dimensionless units
-! (stresses in sigma-bar, strains true strains; SWT in sigma-bar).
+! (lengths in R, printed as fractions of a(0); stresses in sigma-bar =
+! 2 sigma/(pi E*), strains true strains; SWT in sigma-bar: SWT/(pi E*/2)).
+! From N of about 1e5 on the hot spot sits at the stick-slip boundary
+! x = +-c* at the surface, where the stresses are singular and the mesh does
+! not resolve them: SWT_max there changes with the mesh (more nodes) and is
+! no limit; the point and line averages (SWT_point, SWT_line) are the
+! numbers to read there. The row says so.
 program swt_map
   use, intrinsic :: iso_c_binding, only: c_double
   use fretwear
@@ -12,7 +18,8 @@ program swt_map
   integer, parameter :: nx = 40, nz = 20, np = nx * nz
   real(c_double) :: x(np), z(np), par(6, np), cd(6, 1)
   real(c_double) :: reports(4) = [0.0d0, 1.0d3, 1.0d4, 1.0d6]
-  real(c_double) :: a0, L
+  real(c_double) :: a0, L, cstar
+  character(len=8) :: where
   type(fw_params_t) :: prm
   type(fw_case_t) :: cs
   type(fw_fatigue_constants) :: k
@@ -29,6 +36,7 @@ program swt_map
   call prm%set(FW_SCHEME, real(FW_SCHEME_BDF2, c_double))
   call cs%create(prm)
   a0 = cs%scalar(FW_SCALAR_A0)
+  cstar = cs%scalar(FW_SCALAR_C_STAR)
   L = 0.05d0 * a0
   do i = 1, nx
     do j = 1, nz
@@ -38,16 +46,26 @@ program swt_map
   end do
   k%criteria = FW_FATIGUE_SWT
   k%nu = 0.3d0
+  write (*, '(a, f7.4, a)') 'x, z as fractions of a(0); SWT in pi E*/2; c* = ', &
+    cstar / a0, ' a(0)'
   write (*, '(a)') '         N   x_max/a0   z_max/a0    SWT_max  plane_deg' // &
-    '   SWT_point    SWT_line'
+    '   SWT_point    SWT_line  where'
   do r = 1, size(reports)
     if (reports(r) > 0) call cs%advance(reports(r))
     call cs%fatigue(k, x, z, par)
     imax = maxloc(par(1, :), 1)
     call cs%critical_distance(k, L, 90.0d0, x(imax:imax), z(imax:imax), cd)
-    write (*, '(f10.0, 2f11.4, es11.3, f11.2, 2es12.3)') reports(r), &
-      x(imax) / a0, z(imax) / a0, par(1, imax), par(2, imax), cd(1, 1), cd(4, 1)
+    ! the grid point nearest +-c* at the surface: the unresolved band
+    where = ''
+    if (z(imax) == 0 .and. abs(abs(x(imax)) - cstar) < 1.5d0 * a0 / (nx - 1)) &
+      where = '  at c*'
+    write (*, '(f10.0, 2f11.4, es11.3, f11.2, 2es12.3, a)') reports(r), &
+      x(imax) / a0, z(imax) / a0, par(1, imax), par(2, imax), cd(1, 1), &
+      cd(4, 1), trim(where)
   end do
+  write (*, '(a)') 'at c*: at the stick-slip boundary, where the stresses are singular:', &
+    '  SWT_max there is mesh-limited (it changes with the number of nodes), no limit;', &
+    '  read SWT_point and SWT_line'
   call cs%destroy()
   call prm%destroy()
 end program swt_map
