@@ -465,9 +465,12 @@ FW_API int fw_get_field_error(fw_case *c, fw_field field, fw_error_kind kind,
  * (fw_advance to +infinity) the whole contact |x| < c* sticks and the shear
  * is proportional to the load: q(x, Q) = (Q/Q*) q_inf(x).
  * The load is given as the ratio load_ratio = Q/Q* in [-1, 1].
- * gamma > 0 with a tangential third-body stiffness (k_t) is refused
- * (FW_ERR_DOMAIN): the layer's tangential compliance couples the stick
- * condition to q itself and the superposition does not hold. */
+ * gamma > 0 with a tangential third-body stiffness (k_t) is refused at
+ * finite N (FW_ERR_DOMAIN): the layer's tangential compliance couples the
+ * stick condition to q itself and the superposition does not hold. At
+ * N = infinity it is not refused: the slip zones carry no pressure and the
+ * stick zone has not worn, so the layer is nowhere loaded and the cycle is
+ * that of gamma = 0. */
 typedef enum {
   FW_BRANCH_UNLOAD = 0, /* Q from +Q* down to -Q* */
   FW_BRANCH_RELOAD = 1  /* Q from -Q* up to +Q* */
