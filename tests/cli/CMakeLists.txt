@@ -418,15 +418,17 @@ cli_expect(stress.header_words 1
 # A European CSV (';' and decimal commas) gives the same rows as the
 # points with decimal points.
 add_test(NAME cli.stress.points_semicolon
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
-          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_semicolon.csv
-          -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_points.cmake)
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCMD=stress -DN=0
+          -DCASE=${DIR}/small_fatigue.ini
+          -DPA=${DIR}/cycle_points_si.csv -DPB=${DIR}/cycle_points_semicolon.csv
+          -DWORKDIR=${WORK}/points_semicolon -P ${DIR}/check_same_cases.cmake)
 # A points file saved as "CSV UTF-8" (a byte-order mark before its
 # header x,z) gives the same rows.
 add_test(NAME cli.stress.points_bom
-  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCASE=${DIR}/small_fatigue.ini
-          -DA=${DIR}/cycle_points_si.csv -DB=${DIR}/cycle_points_bom.csv
-          -DWORKDIR=${WORK}/points_bom -P ${DIR}/check_same_points.cmake)
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DCMD=stress -DN=0
+          -DCASE=${DIR}/small_fatigue.ini
+          -DPA=${DIR}/cycle_points_si.csv -DPB=${DIR}/cycle_points_bom.csv
+          -DWORKDIR=${WORK}/points_bom -P ${DIR}/check_same_cases.cmake)
 set_tests_properties(cli.stress.points_semicolon cli.stress.points_bom
   PROPERTIES LABELS cli ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(refused.table_comma_blank 1 "run|${DIR}/refused/table_comma.ini"
