@@ -626,8 +626,10 @@ static int on_entry(void *user, const char *section, const char *name,
   parser *ps = user;
   char key[32];
   int before = ps->fail_line, rc;
+  char line[512];
   if (ps->indented && ps->keys_in_section > 0) { /* inih: a continuation */
     const char *v;
+    value = indented_uncomment(value, line, sizeof line);
     if (indented_key_split(value, key, sizeof key, &v)) {
       name = key; /* a key line written indented */
       value = v;

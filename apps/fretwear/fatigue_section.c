@@ -23,8 +23,9 @@ static int on_fatigue(void *user, const char *section, const char *name,
   double *slots[] = {&fs->nu, &fs->k_findley, &fs->k_fs, &fs->sigma_y,
                      &fs->L};
   if (strcmp(section, "fatigue") != 0 || fs->err[0] != '\0') return 1;
-  char key[32];
+  char key[32], line[512];
   const char *v;
+  value = indented_uncomment(value, line, sizeof line);
   if (indented_key_split(value, key, sizeof key, &v)) {
     name = key; /* a key line written indented (case_file.c read it so) */
     value = v;

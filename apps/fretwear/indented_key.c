@@ -26,3 +26,19 @@ int indented_key_split(const char *line, char *key, size_t cap,
   *value = p;
   return 1;
 }
+
+const char *indented_uncomment(const char *line, char *buf, size_t cap) {
+  size_t len = strlen(line), i;
+  if (len >= cap)
+    return line;
+  memcpy(buf, line, len + 1);
+  for (i = 1; i < len; i++)
+    if (buf[i] == ';' && (buf[i - 1] == ' ' || buf[i - 1] == '\t')) {
+      buf[i] = '\0';
+      break;
+    }
+  for (len = strlen(buf); len > 0 && (buf[len - 1] == ' ' ||
+                                      buf[len - 1] == '\t'); len--)
+    buf[len - 1] = '\0';
+  return buf;
+}

@@ -17,4 +17,10 @@
 int indented_key_split(const char *line, char *key, size_t cap,
                        const char **value);
 
+/* A continuation line without the inline comment inih cuts off other
+ * lines but leaves on continuations (from a ';' after a blank on) and the
+ * blanks before it: copied into buf (cap bytes) and returned; line itself
+ * if it does not fit. */
+const char *indented_uncomment(const char *line, char *buf, size_t cap);
+
 #endif /* FRETWEAR_CLI_INDENTED_KEY_H */
