@@ -1,5 +1,5 @@
 /*
- * Output paths that hold a file fretwear did not write (output_foreign.h).
+ * Output paths that hold a file of something else (output_foreign.h).
  */
 #include "output_foreign.h"
 
@@ -7,35 +7,52 @@
 #include <stdio.h>
 #include <string.h>
 
-/* How fretwear's text outputs begin: the JSON summary (as cJSON prints
- * it), the history CSV, the stress and the fatigue tables. */
-static const char *const text_starts[] = {"{\n\t\"version\":", "N,a,W,",
-                                          "x,z,branch,", "x,z,swt,"};
-static const char png_start[] = "\x89PNG";
+/* How fretwear's outputs begin (the JSON summary as cJSON prints it), the
+ * kind each is of, and the output in words. */
+static const struct {
+  const char *start;
+  foreign_kind kind;
+  const char *what;
+} outputs[] = {
+    {"{\n\t\"version\":", FOREIGN_JSON, "a fretwear JSON summary"},
+    {"N,a,W,", FOREIGN_HISTORY, "a fretwear history CSV"},
+    {"x,z,branch,", FOREIGN_CYCLE, "a fretwear stress table"},
+    {"x,z,swt,", FOREIGN_CYCLE, "a fretwear fatigue table"},
+    {"\x89PNG", FOREIGN_PLOT, "a PNG image"},
+};
 
-static int begins(const char *head, size_t got, const char *start) {
-  size_t len = strlen(start);
-  return got >= len && memcmp(head, start, len) == 0;
-}
+/* What an output path of each kind may hold. */
+static const char *const wanted[] = {
+    [FOREIGN_JSON] = "a JSON summary of fretwear",
+    [FOREIGN_HISTORY] = "a history CSV of fretwear",
+    [FOREIGN_CYCLE] = "a stress or fatigue table of fretwear",
+    [FOREIGN_PLOT] = "a PNG image",
+};
 
-int output_foreign(const char *option, const char *path, int png, char *err,
-                   size_t errlen) {
+int output_foreign(const char *option, const char *path, foreign_kind kind,
+                   char *err, size_t errlen) {
   char head[64] = "", line[48];
-  size_t got, i;
-  int ours = 0;
+  size_t got, i, len;
   FILE *fp;
   if (path == NULL || strcmp(path, "-") == 0 ||
       (fp = fopen(path, "rb")) == NULL)
     return 0; /* missing (or unreadable: out_open says why) */
   got = fread(head, 1, sizeof head - 1, fp);
   fclose(fp);
-  if (png)
-    ours = begins(head, got, png_start);
-  else
-    for (i = 0; i < sizeof text_starts / sizeof *text_starts; i++)
-      ours |= begins(head, got, text_starts[i]);
-  if (got == 0 || ours)
+  if (got == 0)
     return 0;
+  const char *fix = kind == FOREIGN_PLOT ? "name the plots with --out PREFIX"
+                                         : "give it another name";
+  for (i = 0; i < sizeof outputs / sizeof *outputs; i++) {
+    len = strlen(outputs[i].start);
+    if (got < len || memcmp(head, outputs[i].start, len) != 0)
+      continue;
+    if (outputs[i].kind == kind)
+      return 0;
+    snprintf(err, errlen, "%s %s holds %s, not %s: %s, or remove %s first",
+             option, path, outputs[i].what, wanted[kind], fix, path);
+    return -1;
+  }
   /* its first line, if it is text */
   for (i = 0; i < got && i < sizeof line - 1 &&
               (isprint((unsigned char)head[i]) || head[i] == '\t');
@@ -47,10 +64,8 @@ int output_foreign(const char *option, const char *path, int png, char *err,
   snprintf(err, errlen,
            "%s %s holds something other than %s (%s%s%s): %s, or remove %s "
            "first",
-           option, path, png ? "a PNG image" : "an output of fretwear",
+           option, path, wanted[kind],
            text ? "its first line: '" : "it is not text", text ? line : "",
-           !text ? "" : end ? "'" : "...'",
-           png ? "name the plots with --out PREFIX" : "give it another name",
-           path);
+           !text ? "" : end ? "'" : "...'", fix, path);
   return -1;
 }

@@ -650,7 +650,7 @@ static int run_gnuplot(const char *png, int is_history,
   FILE *gp, *log;
   struct sigaction ignore, pipe_was;
   int fd, rc;
-  if (output_foreign("the plot", png, 1, err, errlen) != 0 ||
+  if (output_foreign("the plot", png, FOREIGN_PLOT, err, errlen) != 0 ||
       out_make_parents(png, err, errlen) != 0)
     return -1;
   if (snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", png) >= (int)sizeof tmp ||

@@ -228,8 +228,9 @@ int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
   o->earlier = exists(o->json) || exists(o->history) ||
                o->earlier_profiles > 0;
   if (output_clash(cf, path, NULL, &outs, err, sizeof err) != 0 ||
-      output_foreign("--json", o->json, 0, err, sizeof err) ||
-      output_foreign("--history", o->history, 0, err, sizeof err) ||
+      output_foreign("--json", o->json, FOREIGN_JSON, err, sizeof err) ||
+      output_foreign("--history", o->history, FOREIGN_HISTORY, err,
+                     sizeof err) ||
       (o->json != NULL &&
        out_open(&o->json_out, o->json, err, sizeof err) != 0) ||
       (o->history != NULL &&

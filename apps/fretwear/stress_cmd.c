@@ -366,7 +366,7 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   }
   clash_outputs outs = {NULL, NULL, NULL, o->out};
   if (output_clash(&r->cf, o->path, o->points, &outs, err, sizeof err) != 0 ||
-      output_foreign("--out", o->out, 0, err, sizeof err) != 0) {
+      output_foreign("--out", o->out, FOREIGN_CYCLE, err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s: %s (nothing was run)\n", o->path, err);
     cycle_run_free(r);
     return EXIT_REFUSED;

@@ -1,6 +1,8 @@
-# An output path holding a file fretwear did not write is refused before
-# the run and the file left as it was; an earlier output (also of another
-# command), or an empty file, is replaced.
+# An output path holding a file fretwear did not write there is refused
+# before the run and the file left as it was: a file of something else,
+# or another kind of fretwear output (a history where a stress table is
+# to go); an empty file or an earlier output of the same kind (a stress
+# table for a fatigue table) is replaced.
 #   cmake -DCLI=... -DCASE=case.ini -DPOINTS=points.csv -DWORKDIR=dir
 #         -P check_foreign_output.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -9,18 +11,22 @@ file(REMOVE_RECURSE "${WORKDIR}")
 file(MAKE_DIRECTORY "${WORKDIR}")
 set(notes "Lab notes, pad 3\nkeep these\n")
 
-# option|the command's arguments
+# option|what the path may hold|the command's arguments
 set(cases
-  "--json|run|${CASE}|--json|@"
-  "--history|run|${CASE}|--history|@"
-  "--out|stress|${CASE}|--N|0|--points|${POINTS}|--out|@"
-  "--out|fatigue|${CASE}|--N|0|--points|${POINTS}|--out|@")
+  "--json|a JSON summary|run|${CASE}|--json|@"
+  "--history|a history CSV|run|${CASE}|--history|@"
+  "--out|a stress or fatigue table|stress|${CASE}|--N|0|--points|${POINTS}|--out|@"
+  "--out|a stress or fatigue table|fatigue|${CASE}|--N|0|--points|${POINTS}|--out|@")
+# the output of the case before (the JSON, the history, the stress table)
+# over this case's path: refused, refused, replaced
+set(over_previous "" "a fretwear JSON summary, not a history CSV of fretwear"
+                  "a fretwear history CSV, not a stress or fatigue table of fretwear" "")
 set(k 0)
 foreach(c IN LISTS cases)
-  math(EXPR k "${k} + 1")
   string(REPLACE "|" ";" parts "${c}")
   list(GET parts 0 option)
-  list(SUBLIST parts 1 -1 args)
+  list(GET parts 1 wanted)
+  list(SUBLIST parts 2 -1 args)
   set(target "${WORKDIR}/out${k}.txt")
   string(REPLACE "@" "${target}" args "${args}")
   # 1. a file of something else: refused, kept as it was
@@ -28,21 +34,35 @@ foreach(c IN LISTS cases)
   execute_process(COMMAND ${CLI} ${args}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   file(READ "${target}" now)
-  set(say "${option} ${target} holds something other than an output of fretwear (its first line: 'Lab notes, pad 3'): give it another name, or remove ${target} first (nothing was run)")
+  set(say "${option} ${target} holds something other than ${wanted} of fretwear (its first line: 'Lab notes, pad 3'): give it another name, or remove ${target} first (nothing was run)")
   string(FIND "${err}" "${say}" at)
   if(NOT rc EQUAL 1 OR at EQUAL -1 OR NOT now STREQUAL "${notes}")
     message(FATAL_ERROR "${option} over a foreign file: status ${rc}\n${err}\nwanted: ${say}")
   endif()
-  # 2. an empty file: replaced; 3. then this command's output; 4. the
-  # previous command's (a history for the JSON, ...)
-  file(WRITE "${target}" "")
-  foreach(round empty earlier other)
-    if(round STREQUAL "other")
-      if(k EQUAL 1)
-        continue()
+  # 2. the previous case's output
+  list(GET over_previous ${k} refusal)
+  if(k GREATER 0)
+    math(EXPR prev "${k} - 1")
+    file(COPY_FILE "${WORKDIR}/out${prev}.txt" "${target}")
+    file(READ "${target}" before)
+    execute_process(COMMAND ${CLI} ${args}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    file(READ "${target}" now)
+    if(refusal STREQUAL "")
+      if(NOT rc EQUAL 0 OR now STREQUAL before)
+        message(FATAL_ERROR "${option} over the output before: status ${rc}\n${err}")
       endif()
-      file(COPY_FILE "${WORKDIR}/out${k_prev}.txt" "${target}")
+    else()
+      set(say "${option} ${target} holds ${refusal}: give it another name, or remove ${target} first (nothing was run)")
+      string(FIND "${err}" "${say}" at)
+      if(NOT rc EQUAL 1 OR at EQUAL -1 OR NOT now STREQUAL before)
+        message(FATAL_ERROR "${option} over another kind: status ${rc}\n${err}\nwanted: ${say}")
+      endif()
     endif()
+  endif()
+  # 3. an empty file: replaced; 4. then this command's own output: replaced
+  file(WRITE "${target}" "")
+  foreach(round empty earlier)
     execute_process(COMMAND ${CLI} ${args}
                     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     file(SIZE "${target}" size)
@@ -50,14 +70,14 @@ foreach(c IN LISTS cases)
       message(FATAL_ERROR "${option} over an ${round} file: status ${rc}, ${size} bytes\n${err}")
     endif()
   endforeach()
-  set(k_prev ${k})
+  math(EXPR k "${k} + 1")
 endforeach()
 
 # a binary file of something else is named as such
 file(COPY_FILE "${CLI}" "${WORKDIR}/bin.csv")
 execute_process(COMMAND ${CLI} run ${CASE} --history ${WORKDIR}/bin.csv
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "bin.csv holds something other than an output of fretwear \\(it is not text\\)")
+if(NOT rc EQUAL 1 OR NOT err MATCHES "bin.csv holds something other than a history CSV of fretwear \\(it is not text\\)")
   message(FATAL_ERROR "binary file: status ${rc}\n${err}")
 endif()
 
