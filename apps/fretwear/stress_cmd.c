@@ -258,9 +258,12 @@ static int parse_options(int argc, char **argv, int stress,
                  "cycles >= 0 (or inf, the asymptotic state)", v);
         return usage(cmd, what);
       }
-      if (isfinite(o->N) && o->N > CASE_MAX_N)
-        return usage(cmd, "--N: at most 1e15 cycles (or inf, the asymptotic "
-                     "state)");
+      if (isfinite(o->N) && o->N > CASE_MAX_N) {
+        char what[CLI_ERR_LEN];
+        snprintf(what, sizeof what, "--N %s: at most 1e15 cycles (or inf, "
+                 "the asymptotic state)", v);
+        return usage(cmd, what);
+      }
       o->has_N = 1;
     } else if (option_value(argc, argv, &i, "--points", &o->points)) {
       if (o->points == NULL) return usage(cmd, "--points needs a file");
@@ -396,7 +399,12 @@ static int prepare(const cycle_options *o, cycle_run *r) {
   double a0 = NAN, c_star = NAN, band_in, band_out;
   if (fw_get_scalar(r->c, FW_SCALAR_A0, &a0) == FW_OK &&
       fw_get_scalar(r->c, FW_SCALAR_C_STAR, &c_star) == FW_OK) {
-    singular_band(r->c, c_star, &band_in, &band_out);
+    /* before any wear the stresses at c* are bounded (Mindlin's): no
+     * band to warn of */
+    if (o->N > 0)
+      singular_band(r->c, c_star, &band_in, &band_out);
+    else
+      band_in = band_out = 0.0;
     warned = plausibility_warn_contact(o->path, &r->cf, a0, c_star, stderr) +
              plausibility_warn_fatigue(o->path, &r->cf, r->fs.L, a0, c_star,
                                        band_in, band_out, o->points, r->n,

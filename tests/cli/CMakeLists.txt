@@ -447,6 +447,11 @@ cli_expect(fatigue.near_cstar 0
   "fatigue|${DIR}/small_fatigue.ini|--N|100|--points|${DIR}/cstar_points.csv|--out|-"
   STDERR "warning: ${DIR}/cstar_points.csv: point 1 (x = 0.0039895 R, z = 0 R), point 2 (x = -0.00399 R, z = 1e-05 R) are within 3 mesh elements of the stick-slip boundary x = +-c* = +-0.00398947 R at the surface (7.59e-05 R inside it, 0.00011 R outside), where the stresses are singular and the mesh does not resolve them: the values there change with the mesh (more nodes) and are no limit; read them farther from c*, or use the point and line methods ([fatigue] L)\n"
   STDOUT "x,z,swt,swt_angle_deg,findley,findley_angle_deg,fatemi_socie,fatemi_socie_angle_deg,ruiz,swt_point,findley_point,fatemi_socie_point,swt_line,findley_line,fatemi_socie_line\n")
+# Before any wear (N = 0) the stresses at c* are bounded: no warning.
+cli_expect(fatigue.near_cstar_unworn 0
+  "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cstar_points.csv|--out|-"
+  NOT_STDERR "mesh elements of the stick-slip boundary"
+  STDOUT "x,z,swt,")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
@@ -495,7 +500,7 @@ set_tests_properties(cli.new_dirs PROPERTIES LABELS cli
   ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 cli_expect(stress.N_limit 2
   "stress|${DIR}/small_fatigue.ini|--N|1e20|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
-  STDERR "--N: at most 1e15 cycles")
+  STDERR "--N 1e20: at most 1e15 cycles")
 cli_expect(stress.no_nu 1
   "stress|${DIR}/small_g0.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "[fatigue] nu is missing|Poisson's ratio: add to [fatigue] a line such as nu = 0.3")
