@@ -10,6 +10,7 @@
 #include "keys.h"
 #include "number_format.h"
 #include "profile_fix.h"
+#include "table_hint.h"
 #include "profile_input.h"
 #include "table_length.h"
 
@@ -912,17 +913,26 @@ static int full_trace(parser *ps) {
   return -1;
 }
 
+static void set_table_span(parser *ps);
+
 /* smooth = cutoff: the filter, or why not. */
 static int smooth_profile(parser *ps) {
   int rc = profile_smooth(&ps->px, &ps->pf, ps->smooth * ps->x_scale);
   if (rc == -2)
     snprintf(ps->err, ps->errlen, "out of memory");
-  else if (rc != 0)
-    snprintf(ps->err, ps->errlen, "line %d: [profile] smooth = %g: too "
-             "short for the spacing of the points (%.3g on average; each "
+  else if (rc != 0) {
+    /* a unit slip of the table, the likelier cause, first */
+    char fix[256] = "";
+    set_table_span(ps);
+    ps->cf->profile_table = 1; /* for the fix only: the case is refused */
+    if (table_unit_fix(ps->cf, 1, fix, sizeof fix - 32))
+      strcat(fix, ", which would explain this: ");
+    snprintf(ps->err, ps->errlen, "%sline %d: [profile] smooth = %g: too "
+             "short for the spacing of the points (%.3g %s on average; each "
              "point needs 2 others within the cutoff): give a cutoff of 10 "
-             "to 30 times the spacing", ps->smooth_line, ps->smooth,
-             ps->cf->table.spacing);
+             "to 30 times the spacing", fix, ps->smooth_line, ps->smooth,
+             ps->cf->table.spacing, length_unit(ps, ps->x_scale));
+  }
   return rc == 0 ? 0 : -1;
 }
 

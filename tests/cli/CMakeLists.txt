@@ -56,6 +56,9 @@ endfunction()
 cli_expect(report_none 1 "run|${DIR}/refused/report_none.ini"
   STDERR "report = '': empty or overlong entry (an entry is a cycle count, logspace(FROM, TO, COUNT), steady or inf: report = 1e3, 1e4, 1e5, steady)")
 cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
+# A smoothing cutoff too short for a table whose x unit slipped: the unit
+# fix first, the spacing in the table's unit.
+cli_refused(smooth_x_m "for the size of a contact pad, x looks like mm (write x_unit = mm) in [profile], which would explain this: line 20: [profile] smooth = 0.0001: too short for the spacing of the points (0.1 m on average;")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
@@ -659,7 +662,7 @@ cli_expect(refused.table_short 1 "run|${DIR}/refused/table_short.ini"
 cli_expect(refused.table_short_thin 1 "run|${DIR}/refused/table_short_thin.ini"
   STDERR "table_short_thin.ini: the table may be truncated, or only a part of the trace: it ends at x = 2.4 mm = 0.0024 m from its centre, and the case needs x up to 2.465 mm = 0.002465 m (1.03 a_inf, that is 2 a_inf - a(0), below 1.05 a_inf when the contact widens little; a_inf = 2.394 mm = 0.002394 m, the contact's final half-width estimated from the table as given, continued past its end with its last slope): give the trace over the whole contact and beyond"
   NOT_STDERR "the profile table ends at")
-cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 on average; each point needs 2 others within the cutoff)")
+cli_refused(smooth_short "line 18: [profile] smooth = 0.015: too short for the spacing of the points (0.01 mm on average; each point needs 2 others within the cutoff)")
 # ...and with smooth = 0.25 (mm) the trace gives the pad's contact: a(N)
 # within 1e-3 and W(N) within 5e-2 of the closed form (measured at n = 60:
 # 6.9e-4 (c*) and 3.7e-2 (W(100)); the noise itself, 0.05 um on a rise of

@@ -11,6 +11,8 @@ add_executable(fuzz_case_file fuzz_case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/number_format.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/profile_fix.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/profile_input.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/smooth_advice.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/table_hint.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/table_length.c)
 target_include_directories(fuzz_case_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/fretwear)
 target_compile_definitions(fuzz_case_file PRIVATE _POSIX_C_SOURCE=200809L)
