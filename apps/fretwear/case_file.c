@@ -74,6 +74,8 @@ struct parser {
   char last_name[32];  /* the key of the last entry */
   int entries;  /* key = value lines seen */
   int sections; /* [section] lines seen */
+  int known_line; /* the line of the first [case], [solver], [profile] or
+                     [fatigue]; 0: none */
   int report_line; /* last line of the report list (0: none yet) */
   case_file *cf;
   pending_value values[N_PARAMS];
@@ -594,8 +596,11 @@ static void check_section(parser *ps, const char *line) {
     return;
   ps->sections++;
   for (size_t i = 0; i < sizeof known / sizeof *known; i++) {
-    if (strcmp(name, known[i]) == 0)
+    if (strcmp(name, known[i]) == 0) {
+      if (ps->known_line == 0)
+        ps->known_line = ps->line;
       return;
+    }
     if (strcasecmp(name, known[i]) == 0)
       lower = 0;
   }
@@ -1227,18 +1232,33 @@ static int parse_file(parser *ps) {
     snprintf(ps->err, ps->errlen, "read error: %s", strerror(errno));
     return -1;
   }
-  if (ps->fail_line != 0 && (ret <= 0 || ret >= ps->fail_line))
+  /* a file of something else (a profilometer export with its own header
+   * lines, a table of points) fails before any section of a case file */
+  static const char not_a_case[] =
+      "this is not a fretwear case file (a table of points? it is named by "
+      "[profile] table = FILE in a case file; fretwear init si > case.ini "
+      "writes one)";
+  static const char no_section[] =
+      ", and no [case], [solver], [profile] or [fatigue] section before it: "
+      "a case file's keys go under [case] and [solver] (fretwear init si > "
+      "case.ini writes one); a table of points (a profilometer export) is "
+      "named by [profile] table = FILE in a case file";
+  if (ps->fail_line != 0 && (ret <= 0 || ret >= ps->fail_line)) {
+    size_t n = strlen(ps->err);
+    if ((ps->known_line == 0 || ps->known_line > ps->fail_line) &&
+        n < ps->errlen)
+      snprintf(ps->err + n, ps->errlen - n, "%s", no_section);
     return -1; /* the message is in ps->err */
+  }
   if (ret > 0 && ps->entries == 0 && ps->sections == 0) {
     snprintf(ps->err, ps->errlen, "line %d: no [section] or key = value "
-             "before it: this is not a fretwear case file (a table of "
-             "points? it is named by [profile] table = FILE in a case file; "
-             "fretwear init si > case.ini writes one)", ret);
+             "before it: %s", ret, not_a_case);
     return -1;
   }
   if (ret > 0) {
     snprintf(ps->err, ps->errlen,
-             "line %d: expected [section] or key = value", ret);
+             "line %d: expected [section] or key = value%s", ret,
+             ps->known_line == 0 || ps->known_line > ret ? no_section : "");
     return -1;
   }
   if (ret < 0) {

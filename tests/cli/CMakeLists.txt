@@ -74,7 +74,9 @@ cli_refused(section_empty "line 14: unknown section [fatigue2]")
 cli_refused(report_limit "line 12: report entry 1e16: beyond the largest cycle count, 1e15 (for the end of the running-in write steady, for the asymptotic state inf)")
 cli_expect(refused.fatigue_in_run 1 "run|${DIR}/refused/fatigue_key.ini"
   STDERR "fretwear: ${DIR}/refused/fatigue_key.ini: line 18: unknown key 'k_findly' in [fatigue] (did you mean k_findley? its keys: nu, k_findley, k_fs, sigma_y, L)")
-cli_refused(outside "line 2: key 'nodes' outside a section")
+cli_refused(outside "line 2: key 'nodes' outside a section, and no [case], [solver], [profile] or [fatigue] section before it: a case file's keys go under [case] and [solver]")
+# A profilometer export with sections of its own given as the case file.
+cli_refused(export_header "line 2: unknown section [Header] (the sections are [case], [solver], [profile] and [fatigue]), and no [case], [solver], [profile] or [fatigue] section before it: a case file's keys go under [case] and [solver] (fretwear init si > case.ini writes one); a table of points (a profilometer export) is named by [profile] table = FILE in a case file")
 cli_refused(units_key "line 9: E is a key of SI cases, and this case is dimensionless: add units = si to [case]")
 cli_refused(units "line 3: units = 'imperial'")
 cli_refused(profile "line 3: profile = 'hertz'")
