@@ -1478,11 +1478,14 @@ static int missing_fix(const case_file *cf, char *msg, size_t cap,
   return 1;
 }
 
-/* Q_star >= mu P by more than this factor: P is likely in N/mm. */
-#define GROSS_SLIP_UNIT_RATIO 100.0
+/* Q_star >= mu P by more than these factors: P is likely not in N per
+ * metre (a force in N, or N/mm: also the fix for N/mm). */
+#define GROSS_SLIP_UNIT_RATIO 10.0
+#define GROSS_SLIP_MM_RATIO 100.0
 
-/* The library's refusal of Q_star >= mu P (in msg) by a factor near the
- * 1000 of N/mm against N/m: the fix of P appended (once). */
+/* The library's refusal of Q_star >= mu P (in msg) by a large factor: the
+ * unit of P said, and from the 1000 of N/mm against N/m on the fix of P
+ * appended (once). */
 static void gross_slip_hint(const case_file *cf, char *msg, size_t cap) {
   const char *at = strstr(msg, "Q_star = ");
   double Qs, muP, P = NAN;
@@ -1494,10 +1497,14 @@ static void gross_slip_hint(const case_file *cf, char *msg, size_t cap) {
   for (i = 0; i < cf->n_inputs; i++)
     if (strcmp(cf->inputs[i].name, "P") == 0)
       P = cf->inputs[i].value;
-  if (isfinite(P) && len + 1 < cap)
-    snprintf(msg + len, cap - len, "; Q_star is %.3g times mu P: P is in N "
-             "per metre of contact length, as Q_star: if P is in N/mm, "
-             "write P = %.6g", Qs / muP, P * 1e3);
+  if (!isfinite(P) || len + 1 >= cap)
+    return;
+  int k = snprintf(msg + len, cap - len, "; Q_star is %.3g times mu P: P is "
+                   "in N per metre of contact length, as Q_star (a force in "
+                   "N divided by the contact's length)", Qs / muP);
+  if (Qs > GROSS_SLIP_MM_RATIO * muP && k > 0 && len + (size_t)k + 1 < cap)
+    snprintf(msg + len + (size_t)k, cap - len - (size_t)k,
+             ": if P is in N/mm, write P = %.6g", P * 1e3);
 }
 
 void case_file_locate(const case_file *cf, char *msg, size_t cap) {

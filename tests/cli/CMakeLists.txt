@@ -55,10 +55,11 @@ endfunction()
 
 cli_expect(report_none 1 "run|${DIR}/refused/report_none.ini"
   STDERR "report = '': empty or overlong entry (an entry is a cycle count, logspace(FROM, TO, COUNT), steady or inf: report = 1e3, 1e4, 1e5, steady)")
-cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star: if P is in N/mm, write P = 600000")
+cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star >= mu P is gross slip: no stick zone); Q_star is 600 times mu P: P is in N per metre of contact length, as Q_star (a force in N divided by the contact's length): if P is in N/mm, write P = 600000")
 # A smoothing cutoff too short for a table whose x unit slipped: the unit
 # fix first, the spacing in the table's unit.
 cli_refused(smooth_x_m "for the size of a contact pad, x looks like mm (write x_unit = mm) in [profile], which would explain this: line 20: [profile] smooth = 0.0001: too short for the spacing of the points (0.1 m on average;")
+cli_refused(p_force "line 8: Q_star = 180000 must be < mu P = 10000 (Q_star >= mu P is gross slip: no stick zone); Q_star is 18 times mu P: P is in N per metre of contact length, as Q_star (a force in N divided by the contact's length)")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
 cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
