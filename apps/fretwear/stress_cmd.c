@@ -343,6 +343,18 @@ static void singular_band(fw_case *c, double c_star, double *in,
   free(nodes);
 }
 
+/* A third body of finite shear modulus (gamma > 0, kt finite; kt_bar >
+ * 0): the load cycle is then not computed at finite N. */
+static int third_body_yields(const case_file *cf) {
+  int si = cf->units == FW_UNITS_SI;
+  double kt = NAN, gamma = NAN;
+  fw_params_get(cf->prm, si ? FW_KT : FW_KT_BAR, &kt);
+  fw_params_get(cf->prm, FW_GAMMA, &gamma);
+  return gamma > 0 && (si ? isfinite(kt) && kt > 0 : kt > 0);
+}
+
+static void third_body_refusal(const case_file *cf, char *msg, size_t cap);
+
 /* Read everything and run the case to N; 0, or the exit status. */
 static int prepare(const cycle_options *o, cycle_run *r) {
   char err[2 * CLI_ERR_LEN] = ""; /* room for every missing key */
@@ -392,6 +404,14 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     case_file_locate(&r->cf, msg, sizeof msg);
     plausibility_mesh_hint(&r->cf, msg, sizeof msg);
     table_hint(&r->cf, NAN, msg, sizeof msg);
+    fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
+    cycle_run_free(r);
+    return EXIT_REFUSED;
+  }
+  if (third_body_yields(&r->cf) && isfinite(o->N)) {
+    /* refused as the library would after the run to N, before it */
+    char msg[2 * CLI_ERR_LEN];
+    third_body_refusal(&r->cf, msg, sizeof msg);
     fprintf(stderr, "fretwear: %s: %s\n", o->path, msg);
     cycle_run_free(r);
     return EXIT_REFUSED;

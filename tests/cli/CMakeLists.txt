@@ -853,6 +853,10 @@ cli_expect(fatigue.third_body_way_out 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
   STDERR "Give instead gamma = 0, or|--N inf is computed with the third body as given|the case in dimensionless keys with kt_bar = 0 (an SI case cannot say rigid: kt must be a number > 0 Pa")
 # The same in a dimensionless case's keys: kt_bar, a compliance.
+# Refused before the run to N, so with no warning of points near c* first.
+cli_expect(fatigue.third_body_before_run 1
+  "fatigue|${DIR}/small_g05_fatigue.ini|--N|100|--points|${DIR}/cstar_points.csv|--out|${WORK}/x.csv"
+  STDERR "stress and fatigue cannot be computed with a third body that yields in shear" NOT_STDERR "mesh elements of the stick-slip boundary|warning")
 cli_expect(fatigue.third_body_dimensionless 1
   "fatigue|${DIR}/small_g05_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv"
   STDERR "line 11: kt_bar = 0.57 with gamma = 0.5 (line 9): stress and fatigue cannot be computed|kt_bar is the debris layer's shear compliance, pi E*/(2 k_t)|Give instead kt_bar = 0 (a layer rigid in shear) or gamma = 0" NOT_STDERR "superposition")
