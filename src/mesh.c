@@ -22,7 +22,10 @@
  * The stick side then follows the features next to it (grade_ends): the
  * elements within half the slip zone's width of c* at most
  * FW_MESH_SIZE_RATIO times the slip zone's element at the same distance
- * from c*; the elements of [0, d] within a(0) - d of d at most
+ * from c*, and the last one at most the share of the slip zone that
+ * resolves asks (a thin slip zone's plain spacing can end in an element
+ * wider than half the slip zone, which the first rule does not see); the
+ * elements of [0, d] within a(0) - d of d at most
  * FW_MESH_SIZE_RATIO times the largest element of [d, a(0)], the last one
  * at most FW_MESH_SIZE_RATIO times the first of [d, c*] and the share of
  * the rounded edge that resolves asks. Where a segment's own spacing misses
@@ -243,7 +246,12 @@ static void grade_ends(segment *seg, int *cnt, double d, double c) {
   if (extra > cnt[3] - seg[3].min) extra = cnt[3] - seg[3].min;
   cnt[2] += extra;
   cnt[3] -= extra;
-  match m = {c, 1.0 - c, cnt[2] * tot, HUGE_VAL, 0, HUGE_VAL};
+  /* the last element as resolves asks: a mesh it refuses before the
+   * grading is graded until it would not (Q* / (mu P) = 1e-3 from n = 38
+   * on instead of 91, 1e-4 from 67 instead of 292); where the plain
+   * spacing already meets it, the grading is the one matches alone asks */
+  match m = {c, 1.0 - c, cnt[2] * tot, (1.0 - c) / FW_MESH_RESOLVE_SLIP, 0,
+             HUGE_VAL};
   t = seg[1];
   seg[1].e = least_grading(&t, &t.e, 0, END_SHARE_MAX, cnt[1], matches, &m);
   if (cnt[0] <= 0) return;

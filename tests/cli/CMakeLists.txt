@@ -1007,7 +1007,7 @@ cli_refused(table_close "[profile] table = table_close.txt, line 6: profile tabl
 # mu as a percentage: said before the run, and first in the refusal it
 # causes (ahead of any hint on Q_star's unit).
 cli_expect(slip.mu_percent 1 "run|${DIR}/slips/mu_percent.ini"
-  STDERR "warning: line 9: mu = 50 is above 2, more than the friction coefficient of any metal pair (0.1 to 1.5): if it is a percentage, write mu = 0.5|mu_percent.ini: line 9: mu = 50 is above 2, |write mu = 0.5, which would explain this: line 16: nodes = 60 is too few"
+  STDERR "warning: line 9: mu = 50 is above 2, more than the friction coefficient of any metal pair (0.1 to 1.5): if it is a percentage, write mu = 0.5|mu_percent.ini: line 9: mu = 50 is above 2, |write mu = 0.5, which would explain this: line 16: nodes = 30 is too few"
   NOT_STDERR "Q*/(mu P)")
 # --strict: a warning refuses the case (status 1, nothing run or written);
 # without it the same case runs (status 0, above).

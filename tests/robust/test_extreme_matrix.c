@@ -91,11 +91,13 @@ static const row ROWS[] = {
     {"Hertz, Q*/(mu P) = 0.999999", 0,
      {KV(FW_Q_BAR, 1e-6 * P_BAR), KV(FW_D_BAR, 0.0), KV(FW_NODES, 200)}, RUNS,
      0, 0, CK_FINER, 1e5, 0.05, 0, 2.5e-4, 4.6e-4},
-    /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3), meshed from 91
-     * nodes on (110 before the stick side was graded towards c*) */
-    {"Q*/(mu P) = 1e-3, n = 60", 0,
-     {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 60)}, CREATE_REFUSED,
-     FW_ERR_MESH, "raise nodes to 91", CK_CLOSED, 0, 0, 0, 0, 0},
+    /* ---- Q* -> 0: a thin slip zone (3.4e-4 a(0) at 1e-3), meshed from 38
+     * nodes on (91 before the stick side's last element was graded to the
+     * slip zone's width it is refused above, 110 before the stick side
+     * was graded towards c*) */
+    {"Q*/(mu P) = 1e-3, n = 30", 0,
+     {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 30)}, CREATE_REFUSED,
+     FW_ERR_MESH, "raise nodes to 38", CK_CLOSED, 0, 0, 0, 0, 0},
     /* finer run at N = 1e3 (the running-in of the slip zone), n = 200 vs
      * 400: measured |da|/(a_inf - a0) 2.6e-3, |dW|/W 1.3e-2 (5.7e-2 before
      * the stick side was graded towards c*); asserted 1e-2, 0.1 (against
@@ -104,6 +106,15 @@ static const row ROWS[] = {
     {"Q*/(mu P) = 1e-3, n = 200", 0,
      {KV(FW_Q_BAR, (1 - 1e-3) * P_BAR), KV(FW_NODES, 200)}, RUNS, 0, 0,
      CK_FINER, 1e3, 0.05, 0, 1e-2, 0.1},
+    /* the thinnest slip zone accepted (5e-5 a(0)) at the default n = 200
+     * (meshed from 67 nodes on; 292 before the stick side's last element
+     * was graded to the slip zone's width): finer run at N = 1e3, n = 200
+     * vs 400: measured |da|/(a_inf - a0) 9.5e-3, |dW|/W 6.8e-2; asserted
+     * 2e-2, 0.15 (against n = 800, W(1e3) is 9.1 % off at n = 200, 1.7 %
+     * at 400, second order; the mesh-error estimate says 20 % at 200) */
+    {"Q*/(mu P) = 1e-4, n = 200", 0,
+     {KV(FW_Q_BAR, (1 - 1e-4) * P_BAR), KV(FW_NODES, 200)}, RUNS, 0, 0,
+     CK_FINER, 1e3, 0.05, 0, 2e-2, 0.15},
     /* the bound itself, Q_bar = (1 - 1e-4) P_bar, whose P_bar - Q_bar
      * rounds to 0.99999999999e-4 P_bar: accepted */
     {"Q*/(mu P) = 1e-4, n = 400", 0,

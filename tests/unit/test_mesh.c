@@ -185,8 +185,8 @@ static void test_mesh_thin_slip_zone(void **state) {
   const double P = 0.631e-5;
   geom g = paper_geom(P * (1 - 1e-3), 0.002);
   assert_true(1 - g.c < 4e-4);
-  int need = refused_needs(60, g);
-  assert_int_equal(need, 90);
+  int need = refused_needs(30, g);
+  assert_int_equal(need, 36);
   const int ns[3] = {need, 400, 2000};
   for (int k = 0; k < 3; k++) {
     check_mesh(g, ns[k], 0);

@@ -268,8 +268,8 @@ static void test_case_create_refusals(void **state) {
   /* ... and by the mesh when the slip zone is thinner than the mesh
    * (Q* -> 0: a(0) - c* = 5e-5 a(0) at Q_bar = 0.9999 P_bar) */
   assert_int_equal(fw_params_set(p, FW_Q_BAR, 0.9999 * FWT_P_BAR), FW_OK);
-  assert_int_equal(fw_params_set(p, FW_NODES, 100), FW_OK);
-  expect_create_fails(p, FW_ERR_MESH, "nodes", "100");
+  assert_int_equal(fw_params_set(p, FW_NODES, 60), FW_OK);
+  expect_create_fails(p, FW_ERR_MESH, "nodes = 60", "raise nodes to 67");
   /* ... and closer still (Q* / (mu P) = 5e-5) the asymptotic closed forms
    * are refused before the mesh is built */
   assert_int_equal(fw_params_set(p, FW_Q_BAR, 0.99995 * FWT_P_BAR), FW_OK);
