@@ -274,6 +274,29 @@ static void test_thin_slip_zone_initial_slip(void **state) {
   }
 }
 
+/* The thinnest slip zone accepted, Q* / (mu P) = 1e-4 (a(0) - c* = 5e-5
+ * a(0) for Hertz, 3.4e-5 for the punch), at the default n = 200 and up:
+ * its stick side's last element graded to 2/3 of the slip zone (mesh.c;
+ * before, n = 200 was refused, the punch up to 291 nodes, Hertz up to
+ * 209), the finer meshes plain. Measured at n = 200, 400, 800, 1600:
+ * Hertz 2.56e-2, 6.45e-3, 1.62e-3, 4.04e-4 (orders 1.99, 2.00, 2.00);
+ * punch 5.24e-2, 1.35e-2, 3.42e-3, 8.61e-4 (1.96, 1.98, 1.99). Same
+ * assertions as above. */
+static void test_thinnest_slip_zone_initial_slip(void **state) {
+  (void)state;
+  const int ns[NMESH] = {200, 400, 800, 1600};
+  const double ds[2] = {0.0, FWT_D_BAR};
+  const double meas[2][NMESH] = {{2.56e-2, 6.45e-3, 1.62e-3, 4.04e-4},
+                                 {5.24e-2, 1.35e-2, 3.42e-3, 8.61e-4}};
+  for (int id = 0; id < 2; id++) {
+    double e[NMESH];
+    for (int k = 0; k < NMESH; k++)
+      e[k] = slip0_error((1 - 1e-4) * FWT_P_BAR, ds[id], ns[k]);
+    check_second_order(id ? "thinnest slip zone, punch s(x,0)"
+                          : "thinnest slip zone, Hertz s(x,0)", ns, e, meas[id]);
+  }
+}
+
 /* ------------------------------------------------------------ shear */
 
 /* int_0^a q dx by the trapezoid rule on the case's nodes. */
@@ -373,6 +396,7 @@ int main(void) {
       cmocka_unit_test(test_hertz_initial_slip),
       cmocka_unit_test(test_punch_initial_slip),
       cmocka_unit_test(test_thin_slip_zone_initial_slip),
+      cmocka_unit_test(test_thinnest_slip_zone_initial_slip),
       cmocka_unit_test(test_shear_integrates_to_q_star),
       cmocka_unit_test(test_sigma_against_plain_product),
   };
