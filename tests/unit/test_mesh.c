@@ -278,10 +278,13 @@ static void test_mesh_flat_punch(void **state) {
  * FW_NODES_MAX elements are refused naming them. */
 static void test_mesh_refine_nests(void **state) {
   (void)state;
-  const geom gs[5] = {paper_geom(0.31e-5, 0.002), paper_geom(0.631e-7, 0.002),
+  /* the last: Q* / (mu P) = 1e-4, its stick side's last element graded to
+   * the slip zone's width at n = 200 */
+  const geom gs[6] = {paper_geom(0.31e-5, 0.002), paper_geom(0.631e-7, 0.002),
                       paper_geom(0.31e-5, 0.0), paper_geom(0.631e-11, 0.002),
-                      paper_geom(0.631e-11, 0.0)};
-  for (int k = 0; k < 5; k++) {
+                      paper_geom(0.631e-11, 0.0),
+                      paper_geom(0.631e-5 * (1 - 1e-4), 0.002)};
+  for (int k = 0; k < 6; k++) {
     char msg[FW_MSG_LEN] = "";
     fw_mesh m0 = {0}, m1 = {0}, mc = {0};
     geom g = gs[k];
