@@ -246,10 +246,12 @@ static void grade_ends(segment *seg, int *cnt, double d, double c) {
   if (extra > cnt[3] - seg[3].min) extra = cnt[3] - seg[3].min;
   cnt[2] += extra;
   cnt[3] -= extra;
-  /* the last element as resolves asks: a mesh it refuses before the
-   * grading is graded until it would not (Q* / (mu P) = 1e-3 from n = 38
-   * on instead of 91, 1e-4 from 67 instead of 292); where the plain
-   * spacing already meets it, the grading is the one matches alone asks */
+  /* the last element as resolves asks: where the plain spacing misses
+   * it, the end is graded until it meets it, if half of [d, c*] can
+   * (Q* / (mu P) = 1e-3 is meshed from n = 38 on instead of 91, 1e-4 from
+   * 67 instead of 292); where the plain spacing meets it, the bisection
+   * sees the same answers as with matches alone and the grading is the
+   * same bit for bit */
   match m = {c, 1.0 - c, cnt[2] * tot, (1.0 - c) / FW_MESH_RESOLVE_SLIP, 0,
              HUGE_VAL};
   t = seg[1];
