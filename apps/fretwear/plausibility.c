@@ -8,7 +8,7 @@
  * (Kw = 2 k: specific wear rates k of metals, ceramics and polymers, 1e-9
  * to 1e-1 mm^3/(N m), are Kw = 2e-18 to 2e-10), and a contact that reaches
  * over its rounded edge no more than 0.3 R (a slope of 0.3 there; the
- * half-space theory needs small slopes), a contact at least 50 um wide
+ * half-space theory needs small slopes), a contact at least 100 um wide
  * whose mean pressure P/(2 a(0)) is from 1e-5 E to E/20. In both unit
  * systems: a smoothing cutoff at most 3 times the slip zone's width
  * a(0) - c* (the filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5
@@ -42,7 +42,7 @@
 #define KW_MIN 1e-20
 #define KW_MAX 1e-10
 #define EDGE_REACH 0.3
-#define A0_MIN 50e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
+#define A0_MIN 100e-6 /* fretting tests: a(0) of 0.1 to 2 mm */
 #define PRESSURE_OVER_E 20.0
 /* The points near +-c* named in its warning, at most. */
 #define SINGULAR_SHOWN 5
@@ -274,7 +274,7 @@ static void load_fixes(char *what, size_t cap, size_t k, const case_file *cf,
 }
 
 /* The contact that P makes, in SI cases: wider than 0.1 m, narrower than
- * 50 um, or a mean pressure above E/20 (no elastic contact carries that)
+ * 100 um, or a mean pressure above E/20 (no elastic contact carries that)
  * or below 1e-5 E (a light load): P's unit. */
 static void warn_load(const char *path, const case_file *cf, double a0,
                       FILE *fp) {
@@ -303,7 +303,7 @@ static void warn_load(const char *path, const case_file *cf, double a0,
     warn(fp, path, line, what);
   } else if (a0 < A0_MIN) {
     size_t k = (size_t)snprintf(what, sizeof what, "the contact half-width "
-             "a(0) = %g m (%.3g um) is below 50 um, narrower than fretting "
+             "a(0) = %g m (%.3g um) is below 100 um, narrower than fretting "
              "tests make (0.1 to 2 mm): P and Q_star are in N per metre of "
              "contact length; ", a0, a0 * 1e6);
     load_fixes(what, sizeof what, k, cf, P);

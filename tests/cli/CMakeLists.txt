@@ -791,7 +791,8 @@ cli_expect(no_wear.stress_inf 1
   STDERR "--N inf: Kw = 0, nothing wears: |give --N 0")
 # Unit slips found by the contact a run makes, by [fatigue] L and by the
 # fatigue points; the smoothing cutoff against the slip zone.
-cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m (18.2 um) is below 50 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length; if they are in N/mm, multiply them by 1000: P = 600000, Q_star = 180000 (line 9); if they are forces in N on a pad of length t along the contact, divide them by t in m (P = 600 N on t = 0.01 m is P = 60000 N/m)")
+cli_slip(P_Nmm_hertz 0 "warning: line 8: the contact half-width a(0) = 1.81946e-05 m (18.2 um) is below 100 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length; if they are in N/mm, multiply them by 1000: P = 600000, Q_star = 180000 (line 9); if they are forces in N on a pad of length t along the contact, divide them by t in m (P = 600 N on t = 0.01 m is P = 60000 N/m)")
+cli_slip(P_force_al 0 "warning: line 9: the contact half-width a(0) = 5.62566e-05 m (56.3 um) is below 100 um, narrower than fretting tests make (0.1 to 2 mm): P and Q_star are in N per metre of contact length;")
 cli_slip(P_Nmm_ti 0 "warning: line 9: the contact half-width a(0) = 2.3")
 cli_expect(slip.P_Nmm_ti_fix 0 "run|${DIR}/slips/P_Nmm_ti.ini"
   STDERR "multiply them by 1000: P = 543000, Q_star = 120000 (line 10)")
