@@ -414,7 +414,7 @@ static int check_contact(void *ctx, double a0, double c_star, char *err,
 static int run_file(const char *path, const run_options *opt, int strict,
                     case_file *cf, run_result *res, char **warnings,
                     run_outputs *o) {
-  char err[2 * CLI_ERR_LEN] = ""; /* room for table_hint */
+  char err[4 * CLI_ERR_LEN] = ""; /* room for table_hint and the hints */
   char *buf = NULL;
   size_t len = 0;
   FILE *mem = NULL;
