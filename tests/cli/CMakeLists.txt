@@ -649,6 +649,8 @@ cli_refused(table_staircase "the stepping could not go on beyond N = |monotone =
 # slip zone caps it: smooth = 0.2, which draws no warning); or, where the
 # slip zone is too thin for the spacing, says that none is and what to do;
 # before a(0) is known, both rules in words.
+# The longest run-failure message, every hint in full to its end.
+cli_refused(table_staircase_long "the stepping could not go on beyond N = |filter the trace with smooth = 120 in [profile]|the profile table spans x = 0 to 2000 um = 0.002 m and f = 0 to 25.03 um = 2.503e-05 m above its centre\n")
 cli_expect(refused.table_staircase_capped 1 "run|${DIR}/refused/table_staircase_capped.ini"
   STDERR "which the stepping cannot follow: filter the trace with smooth = 0.2 in [profile] (the cutoff wavelength in the unit of x: at least 10 times the spacing of the points, 0.1 mm, to filter their noise, and at most 3 times the slip zone's width a(0) - c*, 0.2 mm, not to change the contact)")
 cli_expect(slip.smooth_proposed 0 "run|${DIR}/slips/smooth_proposed.ini"
