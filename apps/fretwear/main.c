@@ -257,14 +257,19 @@ static double auto_N(const case_file *cf) {
 
 /* A number cell in fmt; 0 as "0" in every column, so that a zero (Kw = 0,
  * nothing wears) reads the same in W's and in the errors'. */
+/* A cell of the table: 0, or v in fmt (%#.5g keeps 5 significant digits,
+ * 1.0000e+05, without the point it leaves after a whole number: 38089). */
 static void print_cell(const char *fmt, double v) {
-  if (v == 0)
+  char text[64];
+  if (v == 0) {
     printf(" 0 |");
-  else {
-    putchar(' ');
-    printf(fmt, v);
-    printf(" |");
+    return;
   }
+  snprintf(text, sizeof text, fmt, v);
+  size_t n = strlen(text);
+  if (n > 0 && text[n - 1] == '.')
+    text[n - 1] = '\0';
+  printf(" %s |", text);
 }
 
 static void print_row(const char *name, const case_file *cf,

@@ -628,6 +628,10 @@ foreach(case_units "small_si|m|m^2|Pa" "small_auto|R|R^2|pi E*/2")
   set_tests_properties(cli.json_units.${case} PROPERTIES LABELS cli
     ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+# Every table cell 5 significant digits and no point left after them
+# (N_steady = 21765, not 21765.).
+cli_expect(table.N_steady_digits 0 "run|${DIR}/small_si_fast_wear.ini"
+  STDOUT " 21765 " NOT_STDOUT "21765.")
 # steady after the last report N: at about 10 x N_steady, both steppings.
 foreach(growing 0 1)
   add_test(NAME cli.steady_row.${growing}
