@@ -604,6 +604,8 @@ static void check_section(parser *ps, const char *line) {
     if (strcasecmp(name, known[i]) == 0)
       lower = 0;
   }
+  if (!lower && ps->known_line == 0)
+    ps->known_line = ps->line; /* [Case]: a case file's section all the same */
   fail(ps, "unknown section [%s]%s", name,
        lower ? " (the sections are [case], [solver], [profile] and "
                "[fatigue])"

@@ -70,7 +70,11 @@ cli_refused(number "line 4: P_bar = '0.631e-5x': not a number")
 cli_refused(nan "line 6: Kw_bar = 'nan': not a finite number")
 cli_refused(inf "line 7: d_bar = 'inf': not a finite number")
 cli_refused(section "line 10: unknown section [solvr] (the sections are [case], [solver], [profile] and [fatigue])")
-cli_refused(section_case "line 10: unknown section [Solver] (section names are lower case)")
+cli_expect(refused.section_case 1 "run|${DIR}/refused/section_case.ini"
+  STDERR "line 10: unknown section [Solver] (section names are lower case)" NOT_STDERR "section before it")
+# A case file whose first section is [Case]: a case file all the same.
+cli_expect(refused.section_case_first 1 "run|${DIR}/refused/section_case_first.ini"
+  STDERR "line 2: unknown section [Case] (section names are lower case)" NOT_STDERR "section before it")
 cli_refused(section_empty "line 14: unknown section [fatigue2]")
 cli_refused(report_limit "line 12: report entry 1e16: beyond the largest cycle count, 1e15 (for the end of the running-in write steady, for the asymptotic state inf)")
 cli_expect(refused.fatigue_in_run 1 "run|${DIR}/refused/fatigue_key.ini"
