@@ -135,6 +135,37 @@ static double history(const fw_disc *c, int i, double x, int m) {
  * fields of a converged state (no r). */
 enum { R_ONLY, R_JACOBIAN, R_FIELDS };
 
+/* The Jacobian columns in p of (6.2) at the point residual has just
+ * evaluated: with d_i = dR_i/dw_i dw_i/dsigma_i (dsl; 0 in the stick zone)
+ * and the kernel of the slip (6.4) K_ij - kc_j,
+ *   dR_i/dp_j = ka_j - K_ij + d_i (K_ij - kc_j)
+ *               + [i = j] (dR_i/dw_i dw_i/dp_i + kappa gamma w_i);
+ * the stick rows' own columns are the case's (J_SS, newton_matrix.c), so
+ * rows i < s take only the columns of the moving nodes. Column by column,
+ * as the matrix is stored. */
+static void jacobian_p(fw_disc *c, int m, int s) {
+  fw_work *wk = &c->wk;
+  int n = m + 1;
+  const double *ka = wk->ka, *kc = wk->kc, *d = wk->dsl;
+  for (int j = s < m - 1 ? s : m - 1; j < n; j++) {
+    const double *Kj = wk->K + (size_t)j * n;
+    int i0 = j < m - 1 ? s : 0;
+    double *Jj = fw_newton_matrix_entry(wk, m, s, i0, j);
+    if (i0 < s) { /* the stick rows (Jsf), then the rest (J) */
+      for (int i = 0; i < s; i++)
+        Jj[i] = ka[j] - Kj[i] + d[i] * (Kj[i] - kc[j]);
+      Jj = fw_newton_matrix_entry(wk, m, s, s, j);
+    }
+    for (int i = s; i < n; i++)
+      Jj[i - s] = ka[j] - Kj[i] + d[i] * (Kj[i] - kc[j]);
+  }
+  for (int i = s; i < n; i++) {
+    double cw = c->kappa * c->gamma * wk->pc[i] + (1 - c->gamma);
+    *fw_newton_matrix_entry(wk, m, s, i, i) +=
+        cw * wk->dwp[i] + c->kappa * c->gamma * wk->wc[i];
+  }
+}
+
 /* Residual (and, for R_JACOBIAN, the Jacobian columns in p as
  * newton_matrix.c stores them, with d_i in dsl) of the cycle equations at
  * the trial (pc, a); fills wc, sc, rb at the collocation points. Returns -1
@@ -183,19 +214,13 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
            c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
-    if (what == R_JACOBIAN) { /* the stick rows' own columns are the case's (J_SS) */
+    if (what == R_JACOBIAN) {
       wk->dsl[i] = cw * wk->dws[i];
-      for (int j = i < s ? m - 1 : s; j < n; j++) {
-        double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
-        double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
-        *fw_newton_matrix_entry(wk, m, s, i, j) =
-            wk->ka[j] - wk->K[i + (size_t)j * n] + cw * dwdp +
-            (i == j ? c->kappa * c->gamma * w : 0);
-      }
       if (i >= s) *fw_newton_matrix_entry(wk, m, s, n, i) = 0.5 * hl;
     }
   }
   if (what != R_FIELDS) r[n] = load - 0.5 * c->P;
+  if (what == R_JACOBIAN) jacobian_p(c, m, s);
   return 0;
 }
 
