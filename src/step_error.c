@@ -137,9 +137,10 @@ double fw_step_error_local(const fw_integ *ig, fw_disc *d,
   return fmax(ratio(ew1, tol), ratio(ew_all, EDGE_SLACK * tol));
 }
 
-/* Decay of the carried error over a step of h after one of h1. */
+/* Decay of the carried error over a step of h after one of h1 (none where
+ * the rate did not fall: the power is then at least 1). */
 static double decay(double v_new, double v_old, double h, double h1) {
-  if (!(v_old > 0) || !(h1 > 0)) return 1.0;
+  if (!(v_old > 0) || !(h1 > 0) || !(v_new < v_old)) return 1.0;
   return fmin(1.0, pow(v_new / v_old, 2.0 * h / (h + h1)));
 }
 
