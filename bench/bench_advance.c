@@ -97,6 +97,10 @@ int main(int argc, char **argv) {
   printf("stepping error against rtol = 1e-7 (max over N = 1e3..1e6):\n");
   printf("  a           %8.2e (target 3e-5)\n", ea);
   printf("  (1-g) W     %8.2e (target 3e-4)\n", eW);
+  printf("  %8s %10s %10s\n", "N", "err a", "err W");
+  for (int k = 0; k < NREP; k++)
+    printf("  %8.0e %10.2e %10.2e\n", report_N[k],
+           fabs(def.a[k] / ref.a[k] - 1), fabs(def.W[k] / ref.W[k] - 1));
   printf("\nproportionality (error / rtol, max over the report N):\n");
   printf("%8s %8s %10s %10s %10s %10s %8s\n", "rtol", "blocks", "err a",
          "err W", "err a/rtol", "err W/rtol", "dgesv");
