@@ -12,39 +12,37 @@
  * the controller then grows the block from there.
  *
  * Newton starts from the last two states extrapolated to the block's end
- * and stops at a thousandth of rtol (as CVODE predicts, and ties its
- * nonlinear tolerance to the error test), not at the rounding floor. */
+ * and stops at FW_NEWTON_SHARE of rtol (as CVODE predicts, and ties its
+ * nonlinear tolerance to the error test), not at the rounding floor; the
+ * state fw_advance returns with, the one a user reads, is then solved once
+ * more from itself to FW_POLISH_SHARE of rtol (its block's stage equation),
+ * as integrators keep the nonlinear tolerance of a step apart from the
+ * accuracy of their output. */
 #include <math.h>
 #include "fw_integ.h"
 
-/* Newton's tolerance over rtol: the iteration error (p, a ~ 1 in the scaled
- * units) a thousandth of what the block may commit. A hundredth leaves the
- * stepping errors of a and W as they are and saves 7 % of the work (the
- * paper's case), but the results then satisfy the cycle equations only to
- * about 1e-6 of the peak shear, which the load cycle's continuity at its
- * branch ends shows (tests/unit/test_cycle.c). */
-#define NEWTON_SHARE 1e-3
-
 /* Solve a step of dN into ig->trial and estimate its local error (*err: 1 =
- * at the tolerance) into ig->est_trial; the committed state is untouched. */
+ * at the tolerance) into ig->est_trial; the committed state is untouched.
+ * The stage equation is kept in ig->stage (for polish). */
 static int trial_step(fw_integ *ig, fw_disc *d, double dN, int scheme,
                       double tol, int predict, double *err, char *msg) {
   fw_step_coef k;
   fw_scheme_get(scheme)->coef(ig->hist.dN, ig->hist.n, dN, &k);
-  fw_stage stg;
-  stg.n = k.n;
+  fw_stage *stg = &ig->stage;
+  stg->n = k.n;
   for (int j = 0; j < k.n; j++) {
-    stg.coef[j] = k.c[j];
-    stg.past[j] = j == 0 ? ig->cur : ig->hist.past[j - 1];
+    stg->coef[j] = k.c[j];
+    stg->past[j] = j == 0 ? ig->cur : ig->hist.past[j - 1];
   }
   double rate_dN = 2.0 * d->Kw * dN; /* f = 2 K_w |s| p */
-  stg.h = k.b0 * rate_dN;
-  stg.hr = k.br * rate_dN;
+  stg->h = k.b0 * rate_dN;
+  stg->hr = k.br * rate_dN;
+  ig->stage_dN = dN;
   fw_fields_copy(ig->trial, ig->cur, ig->M);
   if (predict && ig->hist.n >= 1)
     fw_fields_predict(d, ig->cur, ig->hist.past[0], dN / ig->hist.dN[0],
                       ig->trial);
-  int st = fw_stage_solve(d, &stg, ig->trial, dN, tol, &ig->work.solver, msg);
+  int st = fw_stage_solve(d, stg, ig->trial, dN, tol, &ig->work.solver, msg);
   if (st) return st;
   *err = fw_step_error_local(ig, d, &k, ig->trial, dN, &ig->est_trial);
   return FW_OK;
@@ -74,6 +72,23 @@ static void commit(fw_integ *ig, const fw_disc *d, double dN) {
                     fw_step_error_tol(ig, d, s->W, s->a));
 }
 
+/* The committed state solved again from itself to tol, by the stage
+ * equation of its block (ig->stage: the states it names are the history's,
+ * untouched by the commit), and swapped in for it: the same N, the history
+ * and the estimates as they were. A polish that fails (it starts at a
+ * solution to a looser tolerance) leaves the state as it was. */
+static void polish(fw_integ *ig, fw_disc *d, double tol) {
+  char msg[FW_MSG_LEN];
+  fw_fields_copy(ig->trial, ig->cur, ig->M);
+  if (fw_stage_solve(d, &ig->stage, ig->trial, ig->stage_dN, tol,
+                     &ig->work.solver, msg))
+    return;
+  ig->trial->N = ig->cur->N;
+  fw_fields *f = ig->cur;
+  ig->cur = ig->trial;
+  ig->trial = f;
+}
+
 int fw_integ_step(fw_integ *ig, fw_disc *d, double dN, int scheme,
                   char *msg) {
   double err;
@@ -97,8 +112,8 @@ static double first_block(const fw_integ *ig, const fw_disc *d) {
   return ig->rtol * wscale / rmax;
 }
 
-int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
-                     int to_steady, char *msg) {
+static int advance(fw_integ *ig, fw_disc *d, double N_target, int to_steady,
+                   double newton_tol, int *committed, char *msg) {
   fw_steady *sm = &ig->steady;
   if (!(N_target >= ig->cur->N))
     return fw_error(msg, FW_ERR_BAD_ARGUMENT,
@@ -118,7 +133,6 @@ int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
   }
   int order = fw_scheme_get(ig->scheme)->order;
   double h = ig->h_next > 0 ? ig->h_next : first_block(ig, d);
-  double newton_tol = fmax(FW_NEWTON_TOL, NEWTON_SHARE * ig->rtol);
   int fails = 0;
   for (long blocks = 0; ig->cur->N < N_target && !(to_steady && sm->found);
        blocks++) {
@@ -141,11 +155,13 @@ int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
     int st = trial_step(ig, d, dN, ig->scheme, newton_tol, 1, &err, msg);
     if (st == FW_OK && err <= 1.0) {
       commit(ig, d, dN);
+      *committed = 1;
       if (dN == left) ig->cur->N = N_target; /* N + (T - N) may miss T */
       if (!clipped) h = fw_control_accepted(dN, err, order, fails);
       fails = 0;
       continue;
     }
+    *committed = 0;
     if (st && st != FW_ERR_STEP_REJECTED && st != FW_ERR_NO_CONVERGENCE &&
         st != FW_ERR_SINGULAR)
       return st;
@@ -172,4 +188,14 @@ int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
                     "no steady state to rtol = %.3g by N_max = %.6g",
                     ig->rtol, N_target);
   return FW_OK;
+}
+
+int fw_integ_advance(fw_integ *ig, fw_disc *d, double N_target,
+                     int to_steady, char *msg) {
+  double newton_tol = fmax(FW_NEWTON_TOL, FW_NEWTON_SHARE * ig->rtol);
+  double polish_tol = fmax(FW_NEWTON_TOL, FW_POLISH_SHARE * ig->rtol);
+  int committed = 0; /* the last step tried is the committed state */
+  int st = advance(ig, d, N_target, to_steady, newton_tol, &committed, msg);
+  if (committed && polish_tol < newton_tol) polish(ig, d, polish_tol);
+  return st;
 }

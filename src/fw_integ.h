@@ -87,6 +87,8 @@ typedef struct {
   int scheme;            /* fw_scheme of fw_step_block and fw_advance */
   double rtol, atol_w;   /* tolerances, atol_w on the scaled wear */
   double h_next;         /* block fw_advance tries next; 0: not chosen */
+  fw_stage stage;        /* the stage equation of the last step tried ... */
+  double stage_dN;       /* ... and its dN */
   int M;                 /* the fixed mesh's elements */
   double *lerr;          /* local error of a step's wear at the fixed nodes */
 } fw_integ;
@@ -131,6 +133,22 @@ int fw_control_give_up(int fails, double dN, double N);
 #define FW_CONTROL_MAX_BLOCKS 20000 /* per call */
 
 /* ---- driver.c: steps and runs */
+/* Newton's tolerance over rtol while stepping: the iteration error (p, a ~
+ * 1 in the scaled units) FW_NEWTON_SHARE of what a block may commit; and
+ * FW_POLISH_SHARE for the state fw_advance returns with (driver.c solves
+ * its block once more from it), so that the states a user reads satisfy
+ * the cycle equations as closely as the load cycle's continuity at its
+ * branch ends needs (tests/unit/test_cycle.c) and the equations' own checks
+ * measure (tests/verify). On the paper's case (n = 200, rtol 1e-4, N = 0
+ * to 1e6, four reports) 3e-3 takes 457 Newton iterations, the polishes'
+ * included, where 1e-3 throughout took 490: 2.8 % of the instructions.
+ * Looser was measured and left: at 5e-3 (435 iterations) the running-in's
+ * end is seen a block later (tests/cli, steady_row), at 1e-2 (412) the runs
+ * with and without the stick block eliminated differ by 1.3e-8 in W
+ * (tests/unit/test_newton_matrix.c: the stepping's Newton error is carried
+ * by the history, which no polish at the end removes). */
+#define FW_NEWTON_SHARE 3e-3
+#define FW_POLISH_SHARE 1e-3
 /* One step of dN with a scheme, Newton to FW_NEWTON_TOL from the committed
  * state, committed when it succeeded, whatever its local error (the single
  * steps of the API). */

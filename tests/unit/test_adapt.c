@@ -1,8 +1,9 @@
 /* fw_advance and fw_advance_to_steady_state (driver.c, control.c, steady.c), with the time-error
  * estimates of step_error.c: adaptive runs against the paper's scheme (one
  * cycle at a time, the trapezoid rule), the K_w N invariance, the steady
- * state against the closed-form asymptote, N = infinity, bad arguments. The
- * paper's case on n = 60 elements keeps the reference runs short. */
+ * state against the closed-form asymptote, N = infinity, bad arguments, the
+ * polish of the returned state against Newton to rounding. The paper's case
+ * on n = 60 elements keeps the reference runs short. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -11,6 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "fw_case.h"
 #include "fw_test_cases.h"
 #include "fw_test_util.h"
 
@@ -209,6 +211,54 @@ static void test_work_counters(void **state) {
   fw_case_destroy(c);
 }
 
+/* Largest difference in the unknowns of Newton (nodal p, p at b, a; scaled
+ * units, p and a about 1) of two states on the same node set. */
+static double newton_distance(const fw_fields *f, const fw_fields *g) {
+  assert_int_equal(f->m, g->m);
+  double d = fmax(fabs(f->a - g->a), fabs(f->pb - g->pb));
+  for (int i = 0; i < f->m; i++) d = fmax(d, fabs(f->p[i] - g->p[i]));
+  return d;
+}
+
+/* The state fw_advance returns with is polished (driver.c): its block's
+ * stage equation solved once more from it, to FW_POLISH_SHARE of rtol,
+ * where the stepping stops Newton at FW_NEWTON_SHARE. The reference: the
+ * same stage equation solved from it to FW_NEWTON_TOL (1e-12). At each
+ * report N the returned state is within FW_POLISH_SHARE rtol of the
+ * reference in p and a, the stepping's own state (swapped out, into the
+ * trial fields) within FW_NEWTON_SHARE rtol, and the polish moved it
+ * closer (measured at N = 100, 1e3, 3e3: 2.2e-9, 1.7e-8, 3.6e-13 against
+ * 2.9e-8, 5.5e-8, 4.6e-11). */
+static void test_polish(void **state) {
+  (void)state;
+  const double rtol = 1e-4;
+  fw_case *c = make(1, rtol);
+  fw_integ *ig = &c->integ;
+  fw_fields ref;
+  assert_int_equal(fw_fields_alloc(&ref, ig->M), FW_OK);
+  double worst_polished = 0, worst_stepped = 0;
+  for (int k = 0; k < N_REPORT; k++) {
+    assert_int_equal(fw_advance(c, REPORT[k]), FW_OK);
+    fw_fields_copy(&ref, ig->cur, ig->M);
+    fw_solver_stats stats = {0};
+    char msg[FW_MSG_LEN];
+    assert_int_equal(fw_stage_solve(&c->disc, &ig->stage, &ref, ig->stage_dN,
+                                    FW_NEWTON_TOL, &stats, msg),
+                     FW_OK);
+    double dp = newton_distance(ig->cur, &ref);
+    double ds = newton_distance(ig->trial, &ref);
+    print_message("N = %g: polished %.2e, stepped %.2e from the solution\n",
+                  REPORT[k], dp, ds);
+    assert_true(dp < ds);
+    worst_polished = fmax(worst_polished, dp);
+    worst_stepped = fmax(worst_stepped, ds);
+  }
+  assert_true(worst_polished <= FW_POLISH_SHARE * rtol);
+  assert_true(worst_stepped <= FW_NEWTON_SHARE * rtol);
+  fw_fields_free(&ref);
+  fw_case_destroy(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_meets_tolerance),
@@ -217,6 +267,7 @@ int main(void) {
       cmocka_unit_test(test_infinity),
       cmocka_unit_test(test_bad_arguments),
       cmocka_unit_test(test_work_counters),
+      cmocka_unit_test(test_polish),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
