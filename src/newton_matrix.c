@@ -86,9 +86,11 @@ static void schur(fw_work *wk, int m, int s) {
   double *vb = lam + r, *vl = vb + s, *Pf = vl + s;
   /* X = B^-1 J_SR: the fixed columns from the table, the last three
    * solved (Jsf) */
-  for (int j = s; j <= m - 2; j++)
-    for (int i = 0; i < s; i++)
-      Y[i + (size_t)(j - s) * s] = ka[j] * g[i] + wk->C[i + (size_t)(j - s) * s];
+  for (int j = s; j <= m - 2; j++) {
+    double kj = ka[j], *Yj = Y + (size_t)(j - s) * s;
+    const double *Cj = wk->C + (size_t)(j - s) * s;
+    for (int i = 0; i < s; i++) Yj[i] = kj * g[i] + Cj[i];
+  }
   double *Y3 = Y + (size_t)(m - 1 - s) * s; /* X, then Y */
   dgemm_("N", "N", &s, &three, &s, &minus, wk->F, &s, wk->Jsf, &s, &zero, Y3,
          &s, 1, 1);
@@ -97,8 +99,9 @@ static void schur(fw_work *wk, int m, int s) {
   for (int i = 0; i < s; i++) den += ka[i] * g[i];
   dgemv_("T", &s, &r, &unit, Y, &s, ka, &one, &zero, beta, &one, 1);
   for (int j = 0; j < r; j++) {
-    beta[j] /= den;
-    for (int i = 0; i < s; i++) Y[i + (size_t)j * s] -= beta[j] * g[i];
+    double bj = beta[j] /= den; /* a local: the loop vectorises */
+    double *Yj = Y + (size_t)j * s;
+    for (int i = 0; i < s; i++) Yj[i] -= bj * g[i];
   }
   wk->sm_den = den;
   memcpy(wk->kaS, ka, (size_t)s * sizeof *ka);
@@ -119,12 +122,12 @@ static void schur(fw_work *wk, int m, int s) {
   for (int j = 0; j < r; j++) {
     int jj = j + s, fixed = jj <= m - 2;
     /* Kfix_iS Y_j = cj v_i + Pj_i */
-    double cj = fixed ? ka[jj] - beta[j] : 0;
+    double cj = fixed ? ka[jj] - beta[j] : 0, bj = beta[j], gj = gam[j];
     const double *Pj = fixed ? wk->T + (size_t)(jj - s) * nr
                              : Pf + (size_t)(jj - (m - 1)) * nfix;
     double *Jj = J + (size_t)j * r;
     for (int i = 0; i < nfix; i++)
-      Jj[i] -= beta[j] - (1 - dsl[i]) * (cj * v[i] + Pj[i]) - dsl[i] * gam[j];
+      Jj[i] -= bj - (1 - dsl[i]) * (cj * v[i] + Pj[i]) - dsl[i] * gj;
     double d = wk->dsl[m];
     J[(m - s) + (size_t)j * r] -= beta[j] - (1 - d) * kbY[j] - d * gam[j];
     J[(n - s) + (size_t)j * r] -= lam[j];
