@@ -109,7 +109,8 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   wk->K_m = m;
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
-    for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
+    if (m > 1) wk->grow[m - 2] = gi[m - 2]; /* the fixed nodes' entries */
+    wk->grow[m - 1] = gi[m - 1];             /* log_entry reads */
     wk->grow[m] = wk->gb[i] = fw_kernel_g_near(&wk->nb[i], wk->t[i], wk->t[m]);
     wk->grow[m + 1] = wk->ga[i] =
         fw_kernel_g_near(&wk->na[i], wk->t[i], wk->t[m + 1]);
