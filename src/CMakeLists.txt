@@ -7,7 +7,7 @@ set(FW_SOURCES
   # parameters
   params.c
   # discretisation: mesh, kernel, fields, the stage of a step
-  mesh.c kernel.c kernel_near.c fields.c slip.c wear.c contact.c newton_matrix.c stage.c
+  mesh.c kernel.c kernel_near.c fields.c slip.c wear.c contact.c contact_da.c newton_matrix.c stage.c
   stress.c
   # integrator: schemes, step control, error estimate, steady state, driver
   scheme.c control.c step_error.c steady.c integ.c driver.c

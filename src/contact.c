@@ -18,8 +18,7 @@
  *   R_m = sum_j L_j p_j - P/2,  L_j = int phi_j                     (load)
  * where K_ij = int ln|x_i^2 - t^2| phi_j (kernel.c), ka the same at x = a,
  * and w_i(p) is the pointwise solution of (6.3) with the slip (6.4) at x_i.
- * The Jacobian in p is exact; the column in a is a difference quotient (the
- * residual itself is exact, so Newton still converges to rounding).
+ * The Jacobian is exact: in p here, in a by contact_da.c.
  * The active node set follows b with hysteresis: a fixed node joins when b
  * passes it by JOIN of the element before it, the last one leaves when b
  * comes within LEAVE of an element of it, so no element gets degenerate. */
@@ -41,7 +40,8 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->rb, &wk->pc, &wk->qc,
                     &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga,
-                    &wk->dsl};
+                    &wk->dsl, &wk->da_gb, &wk->da_ga, &wk->da_g, &wk->da_dg,
+                    &wk->da_row};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -69,7 +69,8 @@ void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->rb, wk->pc, wk->qc, wk->wc, wk->sc,
                    wk->bhist, wk->kp, wk->gb, wk->ga, wk->G, wk->Kfix, wk->K,
-                   wk->J, wk->dsl, wk->F, wk->g, wk->C, wk->v, wk->T, wk->Y,
+                   wk->J, wk->dsl, wk->da_gb, wk->da_ga, wk->da_g, wk->da_dg,
+                   wk->da_row, wk->F, wk->g, wk->C, wk->v, wk->T, wk->Y,
                    wk->E, wk->Jsf, wk->kaS, wk->nmw};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
@@ -292,20 +293,21 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
  * residual on entry and the update on return. */
 enum { FRESH, CHORD };
 
-/* The residual into rhs and the Jacobian (the a-column by a difference
- * quotient of the exact residual); the work arrays are left at tr's point,
- * where the Jacobian is factorised. */
+/* The residual into rhs and the Jacobian (the a-column by contact_da.c);
+ * the work arrays are left at tr's point, where the Jacobian is
+ * factorised. */
 static int jacobian(fw_disc *c, fw_fields *tr, double h) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, s = fw_newton_matrix_stick(wk, m);
-  fw_fields ta = *tr;
-  double da = 1e-7 * tr->a;
-  ta.a += da;
-  if (residual(c, &ta, h, wk->r0, R_ONLY)) return -1;
   if (residual(c, tr, h, wk->rhs, R_JACOBIAN)) return -1;
+  fw_contact_da(c, tr, wk->r0);
   for (int i = 0; i <= n; i++)
-    *fw_newton_matrix_entry(wk, m, s, i, n) = (wk->r0[i] - wk->rhs[i]) / da;
+    *fw_newton_matrix_entry(wk, m, s, i, n) = wk->r0[i];
   return 0;
+}
+
+int fw_contact_residual(fw_disc *c, const fw_fields *tr, double h, double *r) {
+  return residual(c, tr, h, r, R_ONLY);
 }
 
 static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,

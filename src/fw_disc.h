@@ -86,6 +86,8 @@ typedef struct {
  * value. */
 double fw_kernel_g_near(fw_kernel_near *k, double x, double t);
 void fw_kernel_near_reset(fw_kernel_near *k);
+/* dg/dt at (x, t), by k's logarithms when t is near its t0 (k unchanged). */
+double fw_kernel_g_near_dt(const fw_kernel_near *k, double x, double t);
 /* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
  * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */
 double fw_kernel_hilbert(int m, const double *t, const double *q, double x);
@@ -113,6 +115,9 @@ typedef struct {
   double *t;    /* current nodes t[0..m+1]: X_0..X_{m-1}, b, a */
   double *grow; /* g(x, t_k) for one x */
   double *gb, *ga; /* g(t_i, b), g(t_i, a) at the active fixed nodes */
+  double *da_gb, *da_ga; /* their derivatives in a (contact_da.c) */
+  double *da_g, *da_dg, *da_row; /* a kernel row's values, their
+                                    derivatives in a, its own (the same) */
   fw_kernel_near *nb, *na; /* their logarithms at each fixed node */
   double *K;    /* n x n (n = m+1), column-major: int ln|x_i^2-t^2| phi_j */
   double *ka;   /* the same row at x = a */
@@ -290,6 +295,16 @@ int fw_contact_solve(fw_disc *d, const fw_fields *cs, fw_fields *trial,
  * untouched) when no factors of the state's size are at hand. */
 int fw_contact_response(fw_disc *d, const fw_fields *tr, double *dw,
                         double *da);
+/* The residual of the cycle equations (the m + 1 collocation rows, then the
+ * load) at the pressures d->wk.pc and tr's half-width and node set, with
+ * the stage as for fw_contact_solve; -1 where the pointwise wear equation
+ * has no solution. The work arrays are left at that point. */
+int fw_contact_residual(fw_disc *d, const fw_fields *tr, double h, double *r);
+
+/* ---- contact_da.c: the Newton matrix's column in a */
+/* dR/da (m + 2 values, as fw_contact_residual's) at the point the last
+ * residual evaluated, from its work arrays. */
+void fw_contact_da(fw_disc *d, const fw_fields *tr, double *col);
 
 /* ---- newton_matrix.c: contact.c's Newton matrix through its stick block */
 /* The case's factors of the stick block (after Kfix); FW_ERR_NOMEM, else

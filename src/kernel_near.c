@@ -48,3 +48,17 @@ void fw_kernel_near_reset(fw_kernel_near *k) {
   k->t0 = NAN;
   k->lm = k->lp = k->rm = k->rp = 0.0;
 }
+
+double fw_kernel_g_near_dt(const fw_kernel_near *k, double x, double t) {
+  double um = x - t, up = x + t;
+  double e = t - k->t0, zm = -e * k->rm, zp = e * k->rp;
+  int near = fabs(zm) <= NEAR_MAX && fabs(zp) <= NEAR_MAX;
+  /* dg/dt = G2'(x + t) - G2'(x - t), G2'(u) = u (ln|u| - 1) */
+  double dm = um == 0.0 ? 0.0
+                        : um * ((near ? k->lm + log1p_series(zm)
+                                      : log(fabs(um))) - 1);
+  double dp = up == 0.0 ? 0.0
+                        : up * ((near ? k->lp + log1p_series(zp)
+                                      : log(fabs(up))) - 1);
+  return dp - dm;
+}
