@@ -75,8 +75,9 @@ static void commit(fw_integ *ig, const fw_disc *d, double dN) {
 /* The committed state solved again from itself to tol, by the stage
  * equation of its block (ig->stage: the states it names are the history's,
  * untouched by the commit), and swapped in for it: the same N, the history
- * and the estimates as they were. A polish that fails (it starts at a
- * solution to a looser tolerance) leaves the state as it was. */
+ * and the estimates as they were, its Newton iterations the block's and the
+ * polish's. A polish that fails (it starts at a solution to a looser
+ * tolerance) leaves the state as it was. */
 static void polish(fw_integ *ig, fw_disc *d, double tol) {
   char msg[FW_MSG_LEN];
   fw_fields_copy(ig->trial, ig->cur, ig->M);
@@ -84,6 +85,7 @@ static void polish(fw_integ *ig, fw_disc *d, double tol) {
                      &ig->work.solver, msg))
     return;
   ig->trial->N = ig->cur->N;
+  ig->trial->newton_iters += ig->cur->newton_iters;
   fw_fields *f = ig->cur;
   ig->cur = ig->trial;
   ig->trial = f;

@@ -103,7 +103,8 @@ typedef struct {
   double pb, wb, sb; /* p, w, s at the moving node b = a - delta */
   double s_edge; /* slip at the moving edge x = a */
   double W;      /* wear volume (one side) */
-  int newton_iters; /* of the solve that gave this state */
+  int newton_iters; /* of the solves that gave this state (a polished
+                       one's: its block's and the polish's) */
 } fw_fields;
 
 /* Work arrays of the contact solver, sized for all fixed nodes plus b, a. */
