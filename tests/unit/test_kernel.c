@@ -314,9 +314,50 @@ static void test_g_near_against_direct(void **state) {
                fw_kernel_g(0.5, 0.5 + 1e-6), 0, g_rounding(0.5, 0.5 + 1e-6));
 }
 
+/* fw_kernel_g_near_dt (dg/dt, the column in a of the Newton matrix,
+ * contact_da.c) against the Richardson extrapolation of central quotients
+ * of fw_kernel_g with steps e and e/2, e = 1e-3 of the distance to the
+ * nearer singularity: truncation e^4 g^(5) (about 1e-12 u^2 relative to
+ * g'), rounding 4 eps |g| / e. At the logarithms of a fresh t0, moved by
+ * the series (t0 + 1e-4 of x - t0) and past its range (1e-2: taken
+ * afresh), x on both sides, x = 0 and t = x (G2'(0) = 0). Measured: within
+ * 2.5e-13 of max(|g'|, |g| / |u|); TOL 2e-12. A 1 % error of the ln term
+ * of G2'(u) = u (ln|u| - 1) moves it by 1e-2 |u ln|u||. */
+static void test_g_near_dt_against_quotient(void **state) {
+  (void)state;
+  const double xt[][2] = {{0.40625, 1.0}, {1.3, 1.0}, {0.0, 1.07},
+                          {0.99, 1.0}, {5e-3, 5.2e-3}, {2.5, 0.3}};
+  const double rel[] = {0, 1e-4, -1e-2};
+  double worst = 0;
+  for (size_t i = 0; i < sizeof xt / sizeof *xt; i++)
+    for (size_t k = 0; k < sizeof rel / sizeof *rel; k++) {
+      double x = xt[i][0], t0 = xt[i][1], dist = fabs(x - t0);
+      double t = t0 + rel[k] * dist, u = fmin(fabs(x - t), fabs(x + t));
+      fw_kernel_near near;
+      fw_kernel_near_reset(&near);
+      fw_kernel_g_near(&near, x, t0);
+      double got = fw_kernel_g_near_dt(&near, x, t);
+      double e = 1e-3 * u, D[2];
+      for (int j = 0; j < 2; j++, e *= 0.5)
+        D[j] = (fw_kernel_g(x, t + e) - fw_kernel_g(x, t - e)) / (2 * e);
+      double want = (4 * D[1] - D[0]) / 3;
+      double scale = fmax(fabs(want), fabs(fw_kernel_g(x, t)) / u);
+      worst = fmax(worst, fabs(got - want) / scale);
+    }
+  /* t = x: G2(0)'s slope 0, the other term's only */
+  fw_kernel_near near;
+  fw_kernel_near_reset(&near);
+  fw_kernel_g_near(&near, 0.5, 0.5);
+  assert_close(fw_kernel_g_near_dt(&near, 0.5, 0.5), log(1.0) - 1.0, 0,
+               4 * FW_EPS);
+  print_message("dg/dt: worst %.2e of the scale\n", worst);
+  assert_true(worst <= 2e-12);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_g_near_against_direct),
+      cmocka_unit_test(test_g_near_dt_against_quotient),
       cmocka_unit_test(test_log_row_against_quadrature),
       cmocka_unit_test(test_log_row_short_elements),
       cmocka_unit_test(test_hilbert_against_quadrature),
