@@ -76,17 +76,18 @@ void fw_kernel_log_row(int m, const double *t, const double *gk, double x,
 double fw_kernel_log_entry(int j, const double *t, const double *gk,
                            double x);
 /* ---- kernel_near.c: g(x, t) for a t that moves little between calls */
-/* The logarithms of g(x, t0) for one x (t0 = NaN: none yet). */
+/* g(x, t) near t0 for one x, by its Taylor polynomial there. */
 typedef struct {
-  double t0, lm, lp; /* t0, ln|x - t0|, ln|x + t0| */
-  double rm, rp;     /* 1 / (x - t0), 1 / (x + t0) */
+  double t0;   /* the reference (NaN: none yet) */
+  double emax; /* the largest |t - t0| its polynomial serves */
+  double c[7]; /* g(x, t0 + e) = sum_k c[k] e^k */
 } fw_kernel_near;
-/* g(x, t) from the logarithms at t0 when t is near it (relative to x -+ t0),
- * else taken afresh at t, which becomes k's t0; at t0 itself fw_kernel_g's
- * value. */
+/* g(x, t) from the polynomial at t0 when t is near it (relative to x -+
+ * t0), else from logarithms taken afresh at t, which becomes k's t0; at t0
+ * itself fw_kernel_g's value. */
 double fw_kernel_g_near(fw_kernel_near *k, double x, double t);
 void fw_kernel_near_reset(fw_kernel_near *k);
-/* dg/dt at (x, t), by k's logarithms when t is near its t0 (k unchanged). */
+/* dg/dt at (x, t), by k's polynomial when t is near its t0 (k unchanged). */
 double fw_kernel_g_near_dt(const fw_kernel_near *k, double x, double t);
 /* int_{-a}^{a} q(t)/(t - x) dt (principal value) of the even extension of
  * q linear on t[0..m], q(t[m]) = 0, given nodal q[0..m-1]. */

@@ -259,8 +259,9 @@ static void test_g_second_t_derivative(void **state) {
 }
 
 /* Rounding of g(x, t) = G2(x - t) + G2(x + t) computed either way: each
- * logarithm within 2 eps of |ln| + 1 (the series' remainder is below 2^-54
- * of its sum), times u^2 / 2, and the products' rounding. */
+ * logarithm within 2 eps of |ln| + 1 (the Taylor polynomial's remainder is
+ * below 2^-56 u^2 / 210, its terms' rounding below that of G2), times
+ * u^2 / 2, and the products' rounding. */
 static double g_rounding(double x, double t) {
   double um = fabs(x - t), up = fabs(x + t);
   return 4 * FW_EPS * (um * um * (fabs(log(um)) + 1) +
@@ -269,19 +270,21 @@ static double g_rounding(double x, double t) {
 
 /* fw_kernel_g_near against fw_kernel_g: at t0 itself bit for bit (the
  * logarithms are taken there); for t = t0 + e with e / (x - t0) from 1e-12
- * (three terms of the series) over 1e-4 (five) to past the series' range
- * 2^-11 (the logarithms taken again), each from a fresh t0 and as a walk
- * of t that keeps t0 while it can, as Newton's iterates do; x on both
- * sides of t, x = 0 (g = 2 G2(t)), and t = x (G2(0) = 0, no logarithm).
- * A mistake in the series shows: its z^2 coefficient 1 % off moves g by
- * 2.5e-3 z^2 u^2 (u = x - t0), asserted above the tolerance at the moves
- * of 1e-4 to 4.8e-4 of u for |u| >= 0.1 (most of the contact's rows). */
+ * over 1e-4 to past the polynomial's range 2^-8 (the logarithms taken
+ * again), each from a fresh t0 and as a walk of t that keeps t0 while it
+ * can, as Newton's iterates do; x on both sides of t, x = 0 (g = 2 G2(t)),
+ * and t = x (G2(0) = 0, no logarithm). A mistake in the polynomial shows:
+ * its e^2 coefficient (ln|x - t0| + ln|x + t0|) / 2 1 % off moves g by 1e-2
+ * of c2 e^2, asserted above the tolerance at the moves of 1e-4 to 3e-3 of
+ * u = x - t0 for |u| >= 0.1 (most of the contact's rows) where |c2| >= 0.1
+ * (the last terms, below the rounding, are there for the remainder bound:
+ * kernel_near.c). */
 static void test_g_near_against_direct(void **state) {
   (void)state;
   const double xt[][2] = {{0.40625, 1.0}, {1.3, 1.0}, {0.0, 1.07},
                           {0.99, 1.0}, {5e-3, 5.2e-3}, {2.5, 0.3}};
-  const double rel[] = {0,    1e-12, -3e-9, 1e-6,    -2e-5,  1e-4,
-                        -4e-4, 4.8e-4, 5e-4, -2e-3, 3e-2,   -0.2};
+  const double rel[] = {0,    1e-12, -3e-9, 1e-6,  -2e-5, 1e-4,
+                        -4e-4, 4.8e-4, 3e-3, -3.8e-3, 3e-2, -0.2};
   for (size_t i = 0; i < sizeof xt / sizeof *xt; i++) {
     double x = xt[i][0], t0 = xt[i][1], dist = fabs(x - t0);
     for (size_t k = 0; k < sizeof rel / sizeof *rel; k++) {
@@ -292,9 +295,11 @@ static void test_g_near_against_direct(void **state) {
       double t = t0 + rel[k] * dist;
       double got = fw_kernel_g_near(&near, x, t), want = fw_kernel_g(x, t);
       assert_close(got, want, 0, g_rounding(x, t));
-      if (dist >= 0.1 && fabs(rel[k]) >= 1e-4 && fabs(rel[k]) <= 4.8e-4)
-        assert_true(g_rounding(x, t) <
-                    5e-3 * rel[k] * rel[k] * dist * dist * 0.5 * 0.5);
+      double e = rel[k] * dist;
+      double c2 = 0.5 * (log(fabs(x - t0)) + log(fabs(x + t0)));
+      if (dist >= 0.1 && fabs(c2) >= 0.1 && fabs(rel[k]) >= 1e-4 &&
+          fabs(rel[k]) <= 3e-3)
+        assert_true(g_rounding(x, t) < 1e-2 * fabs(c2) * e * e);
     }
     /* a walk of t: steps shrinking as Newton's do, t0 kept */
     fw_kernel_near near;
