@@ -140,8 +140,9 @@ int fw_control_give_up(int fails, double dN, double N);
  * the cycle equations as closely as the load cycle's continuity at its
  * branch ends needs (tests/unit/test_cycle.c) and the equations' own checks
  * measure (tests/verify). On the paper's case (n = 200, rtol 1e-4, N = 0
- * to 1e6, four reports) 3e-3 takes 457 Newton iterations, the polishes'
- * included, where 1e-3 throughout took 490: 2.8 % of the instructions.
+ * to 1e6, four reports) 3e-3 took 457 Newton iterations, the polishes'
+ * included, where 1e-3 throughout took 490: 173.0e6 instructions instead
+ * of 177.9e6 when it was measured.
  * Looser was measured and left: at 5e-3 (435 iterations) the running-in's
  * end is seen a block later (tests/cli, steady_row), at 1e-2 (412) the runs
  * with and without the stick block eliminated differ by 1.3e-8 in W
