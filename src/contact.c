@@ -18,8 +18,7 @@
  *   R_m = sum_j L_j p_j - P/2,  L_j = int phi_j                     (load)
  * where K_ij = int ln|x_i^2 - t^2| phi_j (kernel.c), ka the same at x = a,
  * and w_i(p) is the pointwise solution of (6.3) with the slip (6.4) at x_i.
- * The Jacobian in p is exact; the column in a is a difference quotient (the
- * residual itself is exact, so Newton still converges to rounding).
+ * The Jacobian is exact: in p here, in a by contact_da.c.
  * The active node set follows b with hysteresis: a fixed node joins when b
  * passes it by JOIN of the element before it, the last one leaves when b
  * comes within LEAVE of an element of it, so no element gets degenerate. */
@@ -41,7 +40,8 @@ int fw_work_alloc(fw_work *wk, const fw_mesh *mesh) {
   double **vec[] = {&wk->t, &wk->grow, &wk->ka, &wk->kc, &wk->rhs, &wk->r0,
                     &wk->sig, &wk->row, &wk->dws, &wk->dwp, &wk->rb, &wk->pc, &wk->qc,
                     &wk->wc, &wk->sc, &wk->bhist, &wk->kp, &wk->gb, &wk->ga,
-                    &wk->dsl};
+                    &wk->dsl, &wk->da_gb, &wk->da_ga, &wk->da_g, &wk->da_dg,
+                    &wk->da_row};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++)
     if (!(*vec[i] = malloc(n * sizeof **vec[i]))) return FW_ERR_NOMEM;
   size_t nf = (size_t)mesh->M + 1;
@@ -69,7 +69,8 @@ void fw_work_free(fw_work *wk) {
   double *vec[] = {wk->t, wk->grow, wk->ka, wk->kc, wk->rhs, wk->r0, wk->sig,
                    wk->row, wk->dws, wk->dwp, wk->rb, wk->pc, wk->qc, wk->wc, wk->sc,
                    wk->bhist, wk->kp, wk->gb, wk->ga, wk->G, wk->Kfix, wk->K,
-                   wk->J, wk->dsl, wk->F, wk->g, wk->C, wk->v, wk->T, wk->Y,
+                   wk->J, wk->dsl, wk->da_gb, wk->da_ga, wk->da_g, wk->da_dg,
+                   wk->da_row, wk->F, wk->g, wk->C, wk->v, wk->T, wk->Y,
                    wk->E, wk->Jsf, wk->kaS, wk->nmw};
   for (size_t i = 0; i < sizeof vec / sizeof vec[0]; i++) free(vec[i]);
   free(wk->ipiv);
@@ -109,7 +110,8 @@ static void assemble_kernel(fw_disc *c, const fw_fields *tr) {
   wk->K_m = m;
   for (int i = 0; i < m; i++) {
     const double *gi = wk->G + (size_t)i * nf;
-    for (int k = m > 1 ? m - 2 : 0; k < m; k++) wk->grow[k] = gi[k];
+    if (m > 1) wk->grow[m - 2] = gi[m - 2]; /* the fixed nodes' entries */
+    wk->grow[m - 1] = gi[m - 1];             /* log_entry reads */
     wk->grow[m] = wk->gb[i] = fw_kernel_g_near(&wk->nb[i], wk->t[i], wk->t[m]);
     wk->grow[m + 1] = wk->ga[i] =
         fw_kernel_g_near(&wk->na[i], wk->t[i], wk->t[m + 1]);
@@ -134,6 +136,37 @@ static double history(const fw_disc *c, int i, double x, int m) {
 /* What residual computes: the residual r, also the Jacobian, or only the
  * fields of a converged state (no r). */
 enum { R_ONLY, R_JACOBIAN, R_FIELDS };
+
+/* The Jacobian columns in p of (6.2) at the point residual has just
+ * evaluated: with d_i = dR_i/dw_i dw_i/dsigma_i (dsl; 0 in the stick zone)
+ * and the kernel of the slip (6.4) K_ij - kc_j,
+ *   dR_i/dp_j = ka_j - K_ij + d_i (K_ij - kc_j)
+ *               + [i = j] (dR_i/dw_i dw_i/dp_i + kappa gamma w_i);
+ * the stick rows' own columns are the case's (J_SS, newton_matrix.c), so
+ * rows i < s take only the columns of the moving nodes. Column by column,
+ * as the matrix is stored. */
+static void jacobian_p(fw_disc *c, int m, int s) {
+  fw_work *wk = &c->wk;
+  int n = m + 1;
+  const double *ka = wk->ka, *kc = wk->kc, *d = wk->dsl;
+  for (int j = s < m - 1 ? s : m - 1; j < n; j++) {
+    const double *Kj = wk->K + (size_t)j * n;
+    int i0 = j < m - 1 ? s : 0;
+    double *Jj = fw_newton_matrix_entry(wk, m, s, i0, j);
+    if (i0 < s) { /* the stick rows (Jsf), then the rest (J) */
+      for (int i = 0; i < s; i++)
+        Jj[i] = ka[j] - Kj[i] + d[i] * (Kj[i] - kc[j]);
+      Jj = fw_newton_matrix_entry(wk, m, s, s, j);
+    }
+    for (int i = s; i < n; i++)
+      Jj[i - s] = ka[j] - Kj[i] + d[i] * (Kj[i] - kc[j]);
+  }
+  for (int i = s; i < n; i++) {
+    double cw = c->kappa * c->gamma * wk->pc[i] + (1 - c->gamma);
+    *fw_newton_matrix_entry(wk, m, s, i, i) +=
+        cw * wk->dwp[i] + c->kappa * c->gamma * wk->wc[i];
+  }
+}
 
 /* Residual (and, for R_JACOBIAN, the Jacobian columns in p as
  * newton_matrix.c stores them, with d_i in dsl) of the cycle equations at
@@ -183,19 +216,13 @@ static int residual(fw_disc *c, const fw_fields *tr, double h, double *r,
            c->prof.ops->f(c->prof.data, wk->t[i]);
     double hl = (i > 0 ? wk->t[i] - wk->t[i - 1] : 0) + wk->t[i + 1] - wk->t[i];
     load += 0.5 * hl * p[i];
-    if (what == R_JACOBIAN) { /* the stick rows' own columns are the case's (J_SS) */
+    if (what == R_JACOBIAN) {
       wk->dsl[i] = cw * wk->dws[i];
-      for (int j = i < s ? m - 1 : s; j < n; j++) {
-        double S = wk->K[i + (size_t)j * n] - wk->kc[j]; /* (6.4) kernel */
-        double dwdp = (i > ic ? wk->dws[i] * S : 0) + (i == j ? wk->dwp[i] : 0);
-        *fw_newton_matrix_entry(wk, m, s, i, j) =
-            wk->ka[j] - wk->K[i + (size_t)j * n] + cw * dwdp +
-            (i == j ? c->kappa * c->gamma * w : 0);
-      }
       if (i >= s) *fw_newton_matrix_entry(wk, m, s, n, i) = 0.5 * hl;
     }
   }
   if (what != R_FIELDS) r[n] = load - 0.5 * c->P;
+  if (what == R_JACOBIAN) jacobian_p(c, m, s);
   return 0;
 }
 
@@ -266,20 +293,21 @@ static int finish(fw_disc *c, const fw_fields *cs, fw_fields *tr, double h) {
  * residual on entry and the update on return. */
 enum { FRESH, CHORD };
 
-/* The residual into rhs and the Jacobian (the a-column by a difference
- * quotient of the exact residual); the work arrays are left at tr's point,
- * where the Jacobian is factorised. */
+/* The residual into rhs and the Jacobian (the a-column by contact_da.c);
+ * the work arrays are left at tr's point, where the Jacobian is
+ * factorised. */
 static int jacobian(fw_disc *c, fw_fields *tr, double h) {
   fw_work *wk = &c->wk;
   int m = tr->m, n = m + 1, s = fw_newton_matrix_stick(wk, m);
-  fw_fields ta = *tr;
-  double da = 1e-7 * tr->a;
-  ta.a += da;
-  if (residual(c, &ta, h, wk->r0, R_ONLY)) return -1;
   if (residual(c, tr, h, wk->rhs, R_JACOBIAN)) return -1;
+  fw_contact_da(c, tr, wk->r0);
   for (int i = 0; i <= n; i++)
-    *fw_newton_matrix_entry(wk, m, s, i, n) = (wk->r0[i] - wk->rhs[i]) / da;
+    *fw_newton_matrix_entry(wk, m, s, i, n) = wk->r0[i];
   return 0;
+}
+
+int fw_contact_residual(fw_disc *c, const fw_fields *tr, double h, double *r) {
+  return residual(c, tr, h, r, R_ONLY);
 }
 
 static int newton_direction(fw_disc *c, fw_fields *tr, double h, int mode,
