@@ -170,12 +170,17 @@ static void test_wear_zero_in_stick_zone(void **state) {
 static const int MESHES[NMESH] = {50, 100, 200, 400};
 #define NS 401
 
-/* Largest |s - s_exact| on NS points of [c*, a0], relative to max s_exact. */
+/* Largest |s - s_exact| on NS points of [c*, a0], relative to max s_exact;
+ * a0 the closed form's, or the discrete one where that is less (a fine
+ * mesh's a(0) can fall short of the closed form's by rounding, 3e-13 of
+ * it for Q* / (mu P) = 1e-4 at n = 1600, and s there is 0: outside). */
 static double slip0_error(double Q, double d, int n) {
   fw_case *c = make(Q, d, n, FW_SCHEME_TRAPEZOID);
-  double a0, cs, x[NS], s[NS], e = 0, smax = 0;
+  double a0, a0d, cs, x[NS], s[NS], e = 0, smax = 0;
   assert_int_equal(fw_get_scalar(c, FW_SCALAR_A0, &a0), FW_OK);
+  assert_int_equal(fw_get_scalar(c, FW_SCALAR_A0_DISCRETE, &a0d), FW_OK);
   assert_int_equal(fw_get_stick_half_width(c, &cs), FW_OK);
+  a0 = fmin(a0, a0d);
   for (int i = 0; i < NS; i++) x[i] = cs + (a0 - cs) * i / (NS - 1.0);
   assert_int_equal(fw_get_slip(c, NS, x, s), FW_OK);
   for (int i = 0; i < NS; i++) {
