@@ -117,6 +117,10 @@ static double first_block(const fw_integ *ig, const fw_disc *d) {
 static int advance(fw_integ *ig, fw_disc *d, double N_target, int to_steady,
                    double newton_tol, int *committed, char *msg) {
   fw_steady *sm = &ig->steady;
+  if (isnan(N_target))
+    return fw_error(msg, FW_ERR_BAD_ARGUMENT,
+                    "N_target is NaN, not a number of cycles: give the N "
+                    "to advance to (>= the current N = %.17g)", ig->cur->N);
   if (!(N_target >= ig->cur->N))
     return fw_error(msg, FW_ERR_BAD_ARGUMENT,
                     "N_target = %.17g must be >= the current N = %.17g",

@@ -175,6 +175,9 @@ static void test_bad_arguments(void **state) {
   for (int i = 0; i < 3; i++) {
     assert_int_equal(fw_advance(c, bad[i]), FW_ERR_BAD_ARGUMENT);
     assert_non_null(strstr(fw_case_errmsg(c), "N_target"));
+    /* NaN said in words, not as a comparison that NaN fails */
+    assert_true((strstr(fw_case_errmsg(c), "not a number") != NULL) ==
+                isnan(bad[i]));
     assert_true(fwt_scalar(c, FW_SCALAR_N) == 100);
   }
   assert_int_equal(fw_advance_to_steady_state(c, HUGE_VAL),
