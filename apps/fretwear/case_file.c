@@ -1124,8 +1124,11 @@ static int build_profile(parser *ps) {
          "tables are in x/R, f/R)");
     return -1;
   }
-  if (ps->table_line)
+  if (ps->table_line) {
     find_outlier(ps);
+    table_spike_find(ps->px.v, ps->pf.v, ps->plines.v, ps->px.n,
+                     &ps->cf->table.spike);
+  }
   ps->cf->table.spacing = ps->px.n > 1 ? fabs(ps->px.v[ps->px.n - 1] -
                                               ps->px.v[0]) /
                                              (double)(ps->px.n - 1)

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "fretwear.h"
+#include "table_spike.h"
 
 /* The largest cycle count a run goes to (report entries, steady, the
  * --N of stress and fatigue). */
@@ -44,6 +45,7 @@ typedef struct {
                        from the mean of its two neighbours (0: none) */
   double outlier_x, outlier_f, outlier_off; /* that point's x, f and f less
                        the mean of its neighbours, in the file's units */
+  table_spike spike; /* a point far off the others (table_spike.h) */
   int reversed;   /* x fell from point to point: read in reverse order */
   char file[2048]; /* table = FILE as opened (relative to the case file's
                       directory); "" for the inline lists */

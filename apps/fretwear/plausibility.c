@@ -13,7 +13,9 @@
  * systems: a smoothing cutoff at most 3 times the slip zone's width
  * a(0) - c* (the filter's error is 1.7 % of W at 1.7 times, 26 % at 5.5
  * times), a critical distance L at most 5 a(0), fatigue points not all
- * farther than 10 a(0) from the contact.
+ * farther than 10 a(0) from the contact, no point of a table file off
+ * the median of the points around it by more than half the table's rise
+ * (table_spike.h).
  */
 #include "plausibility.h"
 #include "table_length.h"
@@ -140,6 +142,18 @@ static void warn_coarse_mesh(const char *path, const case_file *cf,
   warn(fp, path, case_file_key_line(cf, "solver", "nodes"), what);
 }
 
+/* A point of the table file far off the others (table_spike.h; both
+ * unit systems). */
+static void warn_spike(const char *path, const case_file *cf, FILE *fp) {
+  const case_table *t = &cf->table;
+  char what[2 * CLI_ERR_LEN];
+  if (!cf->profile_table || t->spike.line == 0)
+    return;
+  table_spike_words(&t->spike, t->file, cf->units == FW_UNITS_SI,
+                    t->x_scale, t->f_scale, what, sizeof what);
+  warn(fp, path, case_file_key_line(cf, "profile", "table"), what);
+}
+
 /* mu above MU_MAX, likely a percentage: said in text, with its line. */
 static int mu_percent(const case_file *cf, char *text, size_t cap,
                       int *line) {
@@ -195,6 +209,7 @@ int plausibility_warn_inputs(const char *path, const case_file *cf,
   double v;
   warn_third_body(path, cf, fp);
   warn_coarse_mesh(path, cf, fp);
+  warn_spike(path, cf, fp);
   if (mu_percent(cf, what, sizeof what, &line))
     warn(fp, path, line, what);
   if (cf->units != FW_UNITS_SI)

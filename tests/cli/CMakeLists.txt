@@ -738,6 +738,11 @@ cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
 cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
   STDERR "warning: line 14: [profile] the table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre: for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]"
   NOT_STDERR "unit of P")
+# One bad point in a table file: warned of before the run, with its line,
+# its values and how far off it is; with --strict a refusal.
+cli_slip(table_spike 0 "warning: line 15: [profile] table = ${DIR}/slips/table_spike.txt, line 14: the point x = 1 mm = 0.001 m, f = 20 um = 2e-05 m stands 20 um = 2e-05 m above the median of the points around it (lines 12 to 16), f = 0 um = 0 m: 1.39 times the table's rise without it (14.4 um = 1.44e-05 m, from its lowest f to its highest). A single bad point changes the contact and the wear, and smooth and monotone do not remove it: check that line of the file, and if it is no measurement, delete it or make it a comment (# at its start)")
+cli_expect(slip.table_spike_strict 1 "run|--strict|${DIR}/slips/table_spike.ini"
+  STDERR "table_spike.txt, line 14: the point x = 1 mm|--strict: the warning above is a refusal")
 # Conservative: no hint on the shipped examples nor on the SI test cases.
 cli_expect(slip.none 0
   "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"

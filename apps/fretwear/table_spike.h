@@ -1,0 +1,44 @@
+/*
+ * A single bad point of a profile table file (a spike of the instrument, a
+ * mistyped value): a point whose f stands off the median of the points
+ * around it by more than half the table's rise, warned of before the run.
+ */
+#ifndef FRETWEAR_CLI_TABLE_SPIKE_H
+#define FRETWEAR_CLI_TABLE_SPIKE_H
+
+#include <stddef.h>
+
+/* The share of the table's rise (the range of f of its other points) by
+ * which a point's f may stand off the median of the 5 points around it
+ * (3 next to an end): measured, 0.033 at most on the noisy traces of the
+ * tests, 0 on every table without noise (a median of points that rise or
+ * fall in turn is the middle one), 0.33 at the lowest point of the
+ * coarsest trace across a pad (table_short.tsv, 6 points); 1.6 for one
+ * point of 50 um in the flat of a trace rising 27 um, which made W(1e6)
+ * 31 % low. */
+#define SPIKE_OVER_RISE 0.5
+
+/* The table's point that stands farthest off, if beyond SPIKE_OVER_RISE
+ * (else line is 0). In the file's units. */
+typedef struct {
+  int line;              /* its line in the file (0: none) */
+  double x, f;           /* its x and f */
+  double median;         /* the median f of the points around it */
+  int first, last;       /* the lines of those points */
+  double rise;           /* the range of f of the other points */
+  size_t more;           /* other points beyond SPIKE_OVER_RISE */
+} table_spike;
+
+/* The spike of the n points x, f (as read) at file lines lines, into s. */
+void table_spike_find(const double *x, const double *f, const double *lines,
+                      size_t n, table_spike *s);
+
+/* The warning on s, into buf: "[profile] table = FILE, line L: the point
+ * x = ..., f = ... stands ... above the median ...: check that line ...";
+ * lengths in the file's units (x_scale, f_scale: their factors to m) and
+ * in m (si), or in R. */
+void table_spike_words(const table_spike *s, const char *file, int si,
+                       double x_scale, double f_scale, char *buf,
+                       size_t cap);
+
+#endif /* FRETWEAR_CLI_TABLE_SPIKE_H */
