@@ -1101,8 +1101,9 @@ static int build_profile(parser *ps) {
     else
       snprintf(full, cap, "%.*s/%s", (int)(slash - ps->path), ps->path,
                ps->table);
-    if (profile_file_read(full, ps->col_x, ps->col_f, 0, &ps->px, &ps->pf,
-                          &ps->plines, ps->err, ps->errlen) != 0)
+    if (profile_table_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
+                           &ps->plines, &ps->cf->table.footer, ps->err,
+                           ps->errlen) != 0)
       return -1;
     if (ps->px.n == 0) {
       ps->line = ps->table_line;
@@ -1343,6 +1344,19 @@ void case_file_notes(const case_file *cf, FILE *fp) {
             "point (a trace from right to left): its points are read in "
             "reverse order\n", cf->path, cf->table.file[0] != '\0' ? "table = "
             : "x", cf->table.file);
+  if (cf->profile_table && cf->table.footer.first > 0) {
+    const table_footer *t = &cf->table.footer;
+    char lines[64];
+    if (t->last > t->first)
+      snprintf(lines, sizeof lines, "lines %d to %d", t->first, t->last);
+    else
+      snprintf(lines, sizeof lines, "line %d", t->first);
+    fprintf(fp, "fretwear: %s: note: [profile] table = %s: %s, after the "
+            "last point, %s no point%s (the first: '%s'): skipped, as the "
+            "header lines before the first point are\n", cf->path,
+            cf->table.file, lines, t->last > t->first ? "are" : "is",
+            t->last > t->first ? "s" : "", t->text);
+  }
 }
 
 int case_file_key_line(const case_file *cf, const char *section,

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "fretwear.h"
+#include "profile_input.h"
 #include "table_spike.h"
 
 /* The largest cycle count a run goes to (report entries, steady, the
@@ -46,6 +47,7 @@ typedef struct {
   double outlier_x, outlier_f, outlier_off; /* that point's x, f and f less
                        the mean of its neighbours, in the file's units */
   table_spike spike; /* a point far off the others (table_spike.h) */
+  table_footer footer; /* lines after the last point, skipped */
   int reversed;   /* x fell from point to point: read in reverse order */
   char file[2048]; /* table = FILE as opened (relative to the case file's
                       directory); "" for the inline lists */
@@ -102,7 +104,8 @@ void case_file_free(case_file *cf);
 
 /* How the file was read where the user did not say so, as notes
  * "fretwear: <path>: note: ..." to fp: a profile table read in reverse
- * order (its x fell from point to point). */
+ * order (its x fell from point to point), lines after its last point that
+ * are no points, skipped. */
 void case_file_notes(const case_file *cf, FILE *fp);
 
 /* How many records a run of cf makes: N = 0, every report entry. */

@@ -253,16 +253,113 @@ static int point_of(const char *line, int col_x, int col_f, int max_cols,
   return 0;
 }
 
+/* The kinds of decimal separator of the cells col_x, col_f of a point
+ * line whose commas are decimal commas (a ';'- or tab-separated file):
+ * bit 1 a cell with a decimal point (copied to point, its column to
+ * col[0]), bit 2 a cell with a decimal comma (copied to comma, its column
+ * to col[1]); 0 for other lines. */
+static int decimal_kinds(const char *line, int col_x, int col_f,
+                         char *point, char *comma, size_t cap, int col[2]) {
+  const char *start[64];
+  size_t len[64], n = split_fields(line, start, len, 64);
+  int decimal, kinds = 0, j;
+  separators(line, &decimal);
+  for (j = 0; decimal && j < 2; j++) {
+    size_t c = (size_t)(j == 0 ? col_x : col_f) - 1, l;
+    const char *cell;
+    if (c >= n)
+      continue;
+    cell = start[c] + strspn(start[c], " \t");
+    l = len[c] - (size_t)(cell - start[c]);
+    while (l > 0 && isspace((unsigned char)cell[l - 1]))
+      l--;
+    if (memchr(cell, '.', l) != NULL && !(kinds & 1)) {
+      snprintf(point, cap, "%.*s", (int)l, cell);
+      col[0] = (int)c + 1;
+      kinds |= 1;
+    }
+    if (memchr(cell, ',', l) != NULL && !(kinds & 2)) {
+      snprintf(comma, cap, "%.*s", (int)l, cell);
+      col[1] = (int)c + 1;
+      kinds |= 2;
+    }
+  }
+  return kinds;
+}
+
+/* The lines of a table file with a kind of decimal separator: how many,
+ * and the first (its number, the cell, its column and the whole line,
+ * cut). */
+typedef struct {
+  int count, line, col;
+  char cell[32], whole[160];
+} separator_use;
+
+static void note_use(separator_use *u, int lineno, const char *cell,
+                     int col, const char *line) {
+  char cut[64];
+  size_t end = strcspn(line, "\r\n");
+  if (u->count++ > 0)
+    return;
+  u->line = lineno;
+  u->col = col;
+  snprintf(u->cell, sizeof u->cell, "%s", cell);
+  snprintf(cut, sizeof cut, "%.*s%s", (int)(end < 56 ? end : 56), line,
+           end > 56 ? "..." : "");
+  readable(cut, u->whole, sizeof u->whole);
+}
+
+/* A file of decimal commas with a cell of a decimal point, or the other
+ * way round: the fewer named, with one of the others. 0, or -1 with
+ * "FILE, line L: ..." in err. */
+static int mixed_separators(const char *path, const separator_use *point,
+                            const separator_use *comma, char *err,
+                            size_t errlen) {
+  int odd_point = point->count <= comma->count;
+  const separator_use *odd = odd_point ? point : comma;
+  const separator_use *usual = odd_point ? comma : point;
+  char fixed[32];
+  size_t k;
+  if (point->count == 0 || comma->count == 0)
+    return 0;
+  for (k = 0; odd->cell[k] != '\0'; k++)
+    fixed[k] = odd->cell[k] == '.' ? ',' : odd->cell[k] == ',' ? '.'
+                                                             : odd->cell[k];
+  fixed[k] = '\0';
+  snprintf(err, errlen, "%s, line %d: column %d ('%s') of the line '%s' has a "
+           "decimal %s, and the file's other numbers have decimal %ss (line "
+           "%d: '%s'): a %s there is ambiguous (in some languages 1%s234 is "
+           "1234): write %s, with a decimal %s as the others", path,
+           odd->line, odd->col,
+           odd->cell, odd->whole, odd_point ? "point" : "comma",
+           odd_point ? "comma" : "point", usual->line, usual->whole,
+           odd_point ? "point" : "comma", odd_point ? "." : ",", fixed,
+           odd_point ? "comma" : "point");
+  return -1;
+}
+
 int line_is_blank(const char *line) {
   return line[strspn(line, ",; \t\r\n")] == '\0';
 }
 
-int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
-                      number_list *x, number_list *f, number_list *lines,
-                      char *err, size_t errlen) {
+/* A line that is no point after the table's points, as quoted. */
+static void no_point(const char *path, int lineno, const char *text,
+                     const char *follow, char *err, size_t errlen) {
+  snprintf(err, errlen, "%s, line %d: the line '%s' is no point (it does "
+           "not start with a number)%s: make it a comment line (# at its "
+           "start), or delete it", path, lineno, text, follow);
+}
+
+/* profile_file_read and profile_table_read: footer NULL refuses lines
+ * after the last point that are no points. */
+static int read_points(const char *path, int col_x, int col_f, int max_cols,
+                       number_list *x, number_list *f, number_list *lines,
+                       table_footer *footer, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[CSV_LINE], why[512];
   int lineno = 0, rc = 0, commas = 0;
+  table_footer after = {0}; /* the lines since the last point, no points */
+  separator_use point = {0}, comma = {0};
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return -1;
@@ -285,6 +382,8 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
     const char *p = line;
     double vx = 0, vf = 0;
     size_t len = strlen(line);
+    char cell_point[32], cell_comma[32];
+    int kinds, col[2] = {0, 0};
     lineno++;
     if (len + 1 == sizeof line && line[len - 1] != '\n') {
       snprintf(err, errlen, "%s, line %d: longer than %d characters", path,
@@ -296,8 +395,25 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
       p++;
     if (line_is_blank(p) || *p == '#' || (x->n == 0 && !starts_numeric(p)))
       continue; /* blank, comment or header */
-    if (point_of(p, col_x, col_f, max_cols, commas, &vx, &vf, why,
-                 sizeof why) != 0) {
+    if (!starts_numeric(p)) { /* a footer, if no point follows */
+      if (after.first == 0) {
+        char cut[64];
+        size_t end = strcspn(p, "\r\n");
+        snprintf(cut, sizeof cut, "%.*s%s", (int)(end < 40 ? end : 40), p,
+                 end > 40 ? "..." : "");
+        readable(cut, after.text, sizeof after.text);
+        after.first = lineno;
+      }
+      after.last = lineno;
+      continue;
+    }
+    if (after.first > 0) {
+      snprintf(why, sizeof why, ", and points follow it (line %d is one)",
+               lineno);
+      no_point(path, after.first, after.text, why, err, errlen);
+      rc = -1;
+    } else if (point_of(p, col_x, col_f, max_cols, commas, &vx, &vf, why,
+                        sizeof why) != 0) {
       snprintf(err, errlen, "%s, line %d: %s", path, lineno, why);
       rc = -1;
     } else if (push(x, vx) != 0 || push(f, vf) != 0 ||
@@ -305,7 +421,15 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
       snprintf(err, errlen, "out of memory");
       rc = -1;
     }
-    if (rc == 0 && digit_comma(p)) {
+    if (rc != 0)
+      break;
+    kinds = decimal_kinds(p, col_x, col_f, cell_point, cell_comma,
+                          sizeof cell_point, col);
+    if (kinds & 1)
+      note_use(&point, lineno, cell_point, col[0], p);
+    if (kinds & 2)
+      note_use(&comma, lineno, cell_comma, col[1], p);
+    if (digit_comma(p)) {
       int decimal;
       separators(p, &decimal);
       commas = commas || decimal;
@@ -315,8 +439,30 @@ int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
     snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
     rc = -1;
   }
+  if (rc == 0 && mixed_separators(path, &point, &comma, err, errlen) != 0)
+    rc = -1;
+  if (rc == 0 && after.first > 0 && footer == NULL) {
+    no_point(path, after.first, after.text, "", err, errlen);
+    rc = -1;
+  }
+  if (footer != NULL)
+    *footer = after;
   fclose(fp);
   return rc;
+}
+
+int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
+                      number_list *x, number_list *f, number_list *lines,
+                      char *err, size_t errlen) {
+  return read_points(path, col_x, col_f, max_cols, x, f, lines, NULL, err,
+                     errlen);
+}
+
+int profile_table_read(const char *path, int col_x, int col_f,
+                       number_list *x, number_list *f, number_list *lines,
+                       table_footer *footer, char *err, size_t errlen) {
+  return read_points(path, col_x, col_f, 0, x, f, lines, footer, err,
+                     errlen);
 }
 
 int file_looks_binary(FILE *fp) {

@@ -28,12 +28,29 @@ int number_list_append(number_list *l, const char *text, char *err,
  * comment line;
  * blank lines (and lines of empty cells only, as a spreadsheet's ",,,")
  * and the lines before the first point that do not start with
- * a number (headers) are skipped. lines gets the file line of each point.
- * 0, or -1 with "FILE, line L: reason" in err ("FILE: not a text file"
- * for a binary file). */
+ * a number (headers) are skipped; a line that does not start with a
+ * number after the first point is refused (make it a comment, or delete
+ * it), as is a file of decimal commas with a cell of a decimal point (or
+ * the other way round). lines gets the file line of each point. 0, or -1
+ * with "FILE, line L: reason" in err ("FILE: not a text file" for a
+ * binary file). */
 int profile_file_read(const char *path, int col_x, int col_f, int max_cols,
                       number_list *x, number_list *f, number_list *lines,
                       char *err, size_t errlen);
+
+/* The lines after a table's last point that are no points (statistics
+ * an instrument writes below its data). */
+typedef struct {
+  int first, last; /* their first and last line (0: none) */
+  char text[64];   /* the first of them (cut, a tab written <tab>) */
+} table_footer;
+
+/* profile_file_read for a [profile] table: lines after the last point
+ * that do not start with a number are skipped too, and said in footer
+ * (a non-point line among the points is refused, with the fix). */
+int profile_table_read(const char *path, int col_x, int col_f,
+                       number_list *x, number_list *f, number_list *lines,
+                       table_footer *footer, char *err, size_t errlen);
 
 /* Whether line has nothing but blanks, commas and semicolons: no cell
  * with anything in it (a spreadsheet writes ",,," below its data). */

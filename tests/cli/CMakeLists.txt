@@ -285,6 +285,17 @@ cli_expect(refused.table_tab_point_dash 1 "run|${DIR}/refused/table_tab_point_da
   NOT_STDERR "decimal comma")
 cli_expect(refused.table_tab_comma_dash 1 "run|${DIR}/refused/table_tab_comma_dash.ini"
   STDERR "${DIR}/refused/table_tab_comma_dash.txt, line 4: column 1 ('--') of the line '--<tab>0,004': not a number; the file's decimal commas are read as such (3,217 is 3.217)")
+# A cell of a decimal point in a file of decimal commas: refused, the
+# point may be a thousands separator.
+cli_refused(table_mixed "${DIR}/refused/table_mixed.txt, line 13: column 3 ('0.0') of the line '1,0;1;0.0' has a decimal point, and the file's other numbers have decimal commas (line 4: '0,1;1;0'): a point there is ambiguous (in some languages 1.234 is 1234): write 0,0, with a decimal comma as the others")
+# Statistics below the data are skipped, as header lines are (the numbers
+# of small_si_semicolon.ini), and said in a note; a line that is no point
+# between points is refused, with the fix.
+cli_expect(table_footer 0 "run|${DIR}/small_si_footer.ini"
+  STDOUT "| small_si_footer | 0.0023244 | 0.0021789 | 0.0023264 | 2.1419e-13 |"
+  STDERR "fretwear: ${DIR}/small_si_footer.ini: note: [profile] table = ${DIR}/small_pad_footer.txt: lines 38 to 40, after the last point, are no points (the first: 'Statistics'): skipped, as the header lines before the first point are"
+  NOT_STDERR "warning")
+cli_refused(table_footer_between "${DIR}/refused/table_footer_between.txt, line 20: the line 'Statistics' is no point (it does not start with a number), and points follow it (line 21 is one): make it a comment line (# at its start), or delete it")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
