@@ -469,6 +469,11 @@ cli_expect(fatigue.near_cstar_unworn 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cstar_points.csv|--out|-"
   NOT_STDERR "mesh elements of the stick-slip boundary"
   STDOUT "x,z,swt,")
+# A line that is no point below the points: refused, with the fix (only a
+# profile table skips an instrument's statistics there).
+cli_expect(stress.end_line 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/end_points.csv|--out|${WORK}/x.csv"
+  STDERR "end_points.csv, line 5: the line 'End' is no point (it does not start with a number): make it a comment line (# at its start), or delete it")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
