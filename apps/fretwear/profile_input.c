@@ -358,7 +358,8 @@ static int read_points(const char *path, int col_x, int col_f, int max_cols,
   FILE *fp = fopen(path, "r");
   char line[CSV_LINE], why[512];
   int lineno = 0, rc = 0, commas = 0;
-  table_footer after = {0}; /* the lines since the last point, no points */
+  table_footer after = {0}; /* lines after the last point so far that are
+                               no points */
   separator_use point = {0}, comma = {0};
   if (fp == NULL) {
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));

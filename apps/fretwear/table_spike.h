@@ -10,12 +10,12 @@
 
 /* The share of the table's rise (the range of f of its other points) by
  * which a point's f may stand off the median of the 5 points around it
- * (3 next to an end): measured, 0.033 at most on the noisy traces of the
- * tests, 0 on every table without noise (a median of points that rise or
- * fall in turn is the middle one), 0.33 at the lowest point of the
- * coarsest trace across a pad (table_short.tsv, 6 points); 1.6 for one
- * point of 50 um in the flat of a trace rising 27 um, which made W(1e6)
- * 31 % low. */
+ * (3 next to an end): measured, 0.027 at most on the noisy traces of the
+ * tests, 0 on every table without noise, the coarse ones of steep edges
+ * too (a median of points that rise, or fall, in turn is the middle one),
+ * 0.33 at the lowest point of the coarsest trace across a pad
+ * (table_short.tsv, 6 points); 1.57 for one point of 50 um in the flat of
+ * a trace rising 27 um, which made W(1e6) 31 % low. */
 #define SPIKE_OVER_RISE 0.5
 
 /* The table's point that stands farthest off, if beyond SPIKE_OVER_RISE
