@@ -289,6 +289,17 @@ cli_expect(refused.table_tab_point_dash 1 "run|${DIR}/refused/table_tab_point_da
   NOT_STDERR "decimal comma")
 cli_expect(refused.table_tab_comma_dash 1 "run|${DIR}/refused/table_tab_comma_dash.ini"
   STDERR "${DIR}/refused/table_tab_comma_dash.txt, line 4: column 1 ('--') of the line '--<tab>0,004': not a number; the file's decimal commas are read as such (3,217 is 3.217)")
+# A cell of a decimal point in a file of decimal commas: refused, the
+# point may be a thousands separator.
+cli_refused(table_mixed "${DIR}/refused/table_mixed.txt, line 13: column 3 ('0.0') of the line '1,0;1;0.0' has a decimal point, and the file's other numbers have decimal commas (line 4: '0,1;1;0'): a point there is ambiguous (in some languages 1.234 is 1234): write 0,0, with a decimal comma as the others")
+# Statistics below the data are skipped, as header lines are (the numbers
+# of small_si_semicolon.ini), and said in a note; a line that is no point
+# between points is refused, with the fix.
+cli_expect(table_footer 0 "run|${DIR}/small_si_footer.ini"
+  STDOUT "| small_si_footer | 0.0023244 | 0.0021789 | 0.0023264 | 2.1419e-13 |"
+  STDERR "fretwear: ${DIR}/small_si_footer.ini: note: [profile] table = ${DIR}/small_pad_footer.txt: lines 38 to 40, after the last point, are no points (the first: 'Statistics'): skipped, as the header lines before the first point are"
+  NOT_STDERR "warning")
+cli_refused(table_footer_between "${DIR}/refused/table_footer_between.txt, line 20: the line 'Statistics' is no point (it does not start with a number), and points follow it (line 21 is one): make it a comment line (# at its start), or delete it")
 
 # Help, init, progress.
 cli_expect(help_commands 0 "--help"
@@ -462,6 +473,11 @@ cli_expect(fatigue.near_cstar_unworn 0
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cstar_points.csv|--out|-"
   NOT_STDERR "mesh elements of the stick-slip boundary"
   STDOUT "x,z,swt,")
+# A line that is no point below the points: refused, with the fix (only a
+# profile table skips an instrument's statistics there).
+cli_expect(stress.end_line 1
+  "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/end_points.csv|--out|${WORK}/x.csv"
+  STDERR "end_points.csv, line 5: the line 'End' is no point (it does not start with a number): make it a comment line (# at its start), or delete it")
 cli_expect(stress.negative_z 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/neg_points.csv|--out|${WORK}/x.csv"
   STDERR "neg_points.csv, line 3: z = -0.002: the depth z must be >= 0")
@@ -748,6 +764,11 @@ cli_expect(slip.d_mm_not_P 1 "run|${DIR}/slips/d_mm.ini" NOT_STDERR "unit of P")
 cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
   STDERR "warning: line 14: [profile] the table spans x = 0 to 3.2 m and f = 0 to 14.4 m above its centre: for the size of a contact pad, x looks like mm (write x_unit = mm) and f like um (write f_unit = um) in [profile]"
   NOT_STDERR "unit of P")
+# One bad point in a table file: warned of before the run, with its line,
+# its values and how far off it is; with --strict a refusal.
+cli_slip(table_spike 0 "warning: line 15: [profile] table = ${DIR}/slips/table_spike.txt, line 14: the point x = 1 mm = 0.001 m, f = 20 um = 2e-05 m stands 20 um = 2e-05 m above the median of the points around it (lines 12 to 16), f = 0 um = 0 m: 1.39 times the table's rise without it (14.4 um = 1.44e-05 m, from its lowest f to its highest). A single bad point changes the contact and the wear, and smooth and monotone do not remove it: check that line of the file, and if it is no measurement, delete it or make it a comment (# at its start)")
+cli_expect(slip.table_spike_strict 1 "run|--strict|${DIR}/slips/table_spike.ini"
+  STDERR "table_spike.txt, line 14: the point x = 1 mm|--strict: the warning above is a refusal")
 # Conservative: no hint on the shipped examples nor on the SI test cases.
 cli_expect(slip.none 0
   "table|${PROJECT_SOURCE_DIR}/examples/si_steel.ini|${PROJECT_SOURCE_DIR}/examples/pad_measured.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_punch_si.ini|${PROJECT_SOURCE_DIR}/examples/fatigue_hertz_si.ini|${DIR}/small_si.ini|${DIR}/small_si_table.ini|${DIR}/small_si_full.ini|${DIR}/small_si_noisy.ini|${DIR}/small_si_smooth.ini"
