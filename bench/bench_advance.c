@@ -1,7 +1,11 @@
 /* The integrator's cost and accuracy on the paper's case (gamma = 0.5,
  * Q-bar = 0.31e-5, n = 200) from N = 0 to 1e6, as `fretwear run` does it
  * with its defaults (BDF2 under fw_advance, reports at 1e3 .. 1e6):
- *   - run time in units of one dgesv(200), timed side by side in this run;
+ *   - run time in units of one dgesv(200), timed side by side in this run:
+ *     TIMINGS runs, each followed by a dgesv timing: the least run time
+ *     over the least dgesv time (each one's cost, as timeit reports the
+ *     best of its repeats: a loaded machine only adds to a time), and the
+ *     median of the runs' own ratios;
  *   - blocks, rejections, Newton iterations and factorisations;
  *   - the stepping error of a(N) and (1 - gamma) W(N) at the report N
  *     against an rtol = 1e-7 run on the same mesh;
@@ -70,6 +74,14 @@ static void errors(const run_result *r, const run_result *ref, double *ea,
   }
 }
 
+/* Timed runs of the case at rtol. */
+#define TIMINGS 7
+
+static int by_value(const void *x, const void *y) {
+  double a = *(const double *)x, b = *(const double *)y;
+  return (a > b) - (a < b);
+}
+
 int main(int argc, char **argv) {
   int nodes = argc > 1 ? atoi(argv[1]) : 200;
   double rtol = argc > 2 ? atof(argv[2]) : 1e-4;
@@ -82,15 +94,22 @@ int main(int argc, char **argv) {
   }
   bench_dgesv_seconds(8, 1, 0); /* OpenBLAS's buffers: before the timing */
   if (run(nodes, 1e-7, &ref)) return 1;
-  double unit = bench_dgesv_seconds(nodes, 200, 0.2);
-  if (run(nodes, rtol, &def)) return 1;
-  unit = 0.5 * (unit + bench_dgesv_seconds(nodes, 200, 0.2));
+  double ratio[TIMINGS], unit = HUGE_VAL, least = HUGE_VAL;
+  for (int k = 0; k < TIMINGS; k++) {
+    if (run(nodes, rtol, &def)) return 1;
+    double u = bench_dgesv_seconds(nodes, 200, 0.05);
+    ratio[k] = def.seconds / u;
+    unit = fmin(unit, u);
+    least = fmin(least, def.seconds);
+  }
+  qsort(ratio, TIMINGS, sizeof *ratio, by_value);
   double ea, eW;
   errors(&def, &ref, &ea, &eW);
   printf("paper case g05_q310, n = %d, N = 0 to 1e6, BDF2, rtol = %.0e\n",
          nodes, rtol);
-  printf("run time      %8.1f dgesv(%d) (%.4f s; one dgesv %.3g s)\n",
-         def.seconds / unit, nodes, def.seconds, unit);
+  printf("run time      %8.1f dgesv(%d): the least of %d runs, %.4f s, over "
+         "the least dgesv, %.3g s (median of the runs' ratios %.1f)\n",
+         least / unit, nodes, TIMINGS, least, unit, ratio[TIMINGS / 2]);
   printf("blocks        %8.0f  rejected %.0f\n", def.blocks, def.rejected);
   printf("iterations    %8.0f  factorisations %.0f\n", def.iterations,
          def.factorizations);
