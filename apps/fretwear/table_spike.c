@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "table_length.h"
 
@@ -19,6 +20,31 @@ static double median_of(const double *v, size_t m) {
     s[j] = t;
   }
   return s[m / 2];
+}
+
+/* The stand-off of point k of f from the median of the points around it. */
+static double stand_off(const double *f, size_t n, size_t k) {
+  size_t h = k == 1 || k + 2 == n ? 1 : 2;
+  return fabs(f[k] - median_of(f + k - h, 2 * h + 1));
+}
+
+static int by_value(const void *x, const void *y) {
+  double a = *(const double *)x, b = *(const double *)y;
+  return (a > b) - (a < b);
+}
+
+/* The stand-off 90 % of the inner points of f stay within; -1 if out of
+ * memory (the noise test is then left out). */
+static double trace_noise(const double *f, size_t n) {
+  double *d = malloc((n - 2) * sizeof *d), q;
+  if (d == NULL)
+    return -1.0;
+  for (size_t k = 1; k + 1 < n; k++)
+    d[k - 1] = stand_off(f, n, k);
+  qsort(d, n - 2, sizeof *d, by_value);
+  q = d[(size_t)(0.9 * (double)(n - 3))];
+  free(d);
+  return q;
 }
 
 void table_spike_find(const double *x, const double *f, const double *lines,
@@ -44,12 +70,17 @@ void table_spike_find(const double *x, const double *f, const double *lines,
     if (k != lo && f[k] < f[lo2])
       lo2 = k;
   }
+  s->noise = n >= SPIKE_TRACE_POINTS ? trace_noise(f, n) : 0.0;
   for (k = 1; k + 1 < n; k++) {
     size_t h = k == 1 || k + 2 == n ? 1 : 2;
     double med = median_of(f + k - h, 2 * h + 1);
     double rise = f[k == hi ? hi2 : hi] - f[k == lo ? lo2 : lo];
-    double ratio = fabs(f[k] - med) / rise;
-    if (!(rise > 0) || !(ratio > SPIKE_OVER_RISE))
+    double off = fabs(f[k] - med), ratio = off / rise;
+    int spike = ratio > SPIKE_OVER_RISE ||
+                (s->noise >= 0 && n >= SPIKE_TRACE_POINTS &&
+                 off > SPIKE_OVER_NOISE * s->noise &&
+                 ratio > SPIKE_MIN_RISE);
+    if (!(rise > 0) || !spike)
       continue;
     if (s->line > 0)
       s->more++;
@@ -78,15 +109,23 @@ void table_spike_words(const table_spike *s, const char *file, int si,
   table_length(si, s->rise * f_scale, f_scale, 4, rise, sizeof rise);
   if (s->more > 0)
     snprintf(more, sizeof more, " (and %zu other point%s of the table "
-             "stand%s off by more than half its rise)", s->more,
+             "stand%s off so)", s->more,
              s->more == 1 ? "" : "s", s->more == 1 ? "s" : "");
+  char noise[160] = "", nz[64];
+  if (s->noise > 0) {
+    table_length(si, s->noise * f_scale, f_scale, 3, nz, sizeof nz);
+    double times = fabs(d) / s->noise; /* 1002, not 1e+03 */
+    snprintf(noise, sizeof noise, ", and %.*g times the trace's noise (%s: "
+             "9 of 10 of its points stand off less)", times < 1e3 ? 3 : 6,
+             times < 1e3 ? times : round(times), nz);
+  }
   snprintf(buf, cap, "[profile] table = %.200s, line %d: the point x = %s, "
            "f = %s stands %s %s the median of the points around it (lines "
            "%d to %d), f = %s: %.3g times the table's rise without it "
-           "(%s, from its lowest f to its highest)%s. A single bad point "
+           "(%s, from its lowest f to its highest)%s%s. A single bad point "
            "changes the contact and the wear, and smooth and monotone do "
            "not remove it: check that line of the file, and if it is no "
            "measurement, delete it or make it a comment (# at its start)",
            file, s->line, x, f, off, d < 0 ? "below" : "above", s->first,
-           s->last, med, fabs(d) / s->rise, rise, more);
+           s->last, med, fabs(d) / s->rise, rise, noise, more);
 }

@@ -18,15 +18,29 @@
  * a trace rising 27 um, which made W(1e6) 31 % low. */
 #define SPIKE_OVER_RISE 0.5
 
-/* The table's point that stands farthest off, if beyond SPIKE_OVER_RISE
- * (else line is 0). In the file's units. */
+/* In a measured trace (at least SPIKE_TRACE_POINTS points) a point is also
+ * a spike when it stands off by more than SPIKE_OVER_NOISE times the
+ * trace's noise (the stand-off that 90 % of its points stay within) and by
+ * more than SPIKE_MIN_RISE of its rise: measured, the largest stand-off of
+ * the tests' and examples' traces of 50 points or more is 2.9 times their
+ * noise where they have noise, and 0.0051 of the rise where they have
+ * none (the bottom of a trace across a pad); one point 5 um high
+ * on a trace of 1000 points rising 56 um with 5 nm noise (0.089 of the
+ * rise, over 100 times the noise) made W(1e6) 14 % low. */
+#define SPIKE_TRACE_POINTS 50
+#define SPIKE_OVER_NOISE 20.0
+#define SPIKE_MIN_RISE 0.02
+
+/* The table's point that stands farthest off, if a spike (else line is
+ * 0). In the file's units. */
 typedef struct {
   int line;              /* its line in the file (0: none) */
   double x, f;           /* its x and f */
   double median;         /* the median f of the points around it */
   int first, last;       /* the lines of those points */
   double rise;           /* the range of f of the other points */
-  size_t more;           /* other points beyond SPIKE_OVER_RISE */
+  double noise;          /* the trace's noise (0: not a measured trace) */
+  size_t more;           /* other spikes */
 } table_spike;
 
 /* The spike of the n points x, f (as read) at file lines lines, into s. */

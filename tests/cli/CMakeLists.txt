@@ -766,6 +766,12 @@ cli_expect(slip.table_mm 1 "run|${DIR}/refused/table_mm.ini"
   NOT_STDERR "unit of P")
 # One bad point in a table file: warned of before the run, with its line,
 # its values and how far off it is; with --strict a refusal.
+# A spike far above the noise of a fine measured trace, if well within the
+# rise (0.13 of it): warned of; the same trace without it is not.
+cli_expect(slip.table_trace_spike 0 "run|${DIR}/slips/table_trace_spike.ini"
+  STDERR "table_trace_spike.txt, line 254: the point x = 2.5 mm = 0.0025 m, f = 4.5 um = 4.5e-06 m stands 1.894 um = 1.894e-06 m above the median|0.131 times the table's rise without it|474 times the trace's noise (0.004 um = 4e-09 m: 9 of 10 of its points stand off less)")
+cli_expect(slip.table_trace_clean 0 "run|${DIR}/slips/table_trace_clean.ini"
+  NOT_STDERR "warning")
 cli_slip(table_spike 0 "warning: line 15: [profile] table = ${DIR}/slips/table_spike.txt, line 14: the point x = 1 mm = 0.001 m, f = 20 um = 2e-05 m stands 20 um = 2e-05 m above the median of the points around it (lines 12 to 16), f = 0 um = 0 m: 1.39 times the table's rise without it (14.4 um = 1.44e-05 m, from its lowest f to its highest). A single bad point changes the contact and the wear, and smooth and monotone do not remove it: check that line of the file, and if it is no measurement, delete it or make it a comment (# at its start)")
 cli_expect(slip.table_spike_strict 1 "run|--strict|${DIR}/slips/table_spike.ini"
   STDERR "table_spike.txt, line 14: the point x = 1 mm|--strict: the warning above is a refusal")

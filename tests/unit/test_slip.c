@@ -264,19 +264,27 @@ static void test_punch_initial_slip(void **state) {
  * were 4.4x and 4.3x larger at n = 200 (2.48e-2, 4.63e-2). Same assertions
  * as above. (Before the slip zone got its minimum of elements these cases
  * were refused at every n.) */
-static void test_thin_slip_zone_initial_slip(void **state) {
-  (void)state;
+/* The initial slip of Q* / (mu P) = ratio at n = 200 to 1600, Hertz and
+ * the punch, second order and within 1.5 times meas. */
+static void thin_initial_slip(double ratio, const char *const what[2],
+                              const double meas[2][NMESH]) {
   const int ns[NMESH] = {200, 400, 800, 1600};
   const double ds[2] = {0.0, FWT_D_BAR};
-  const double meas[2][NMESH] = {{5.65e-3, 1.47e-3, 3.61e-4, 8.51e-5},
-                                 {1.07e-2, 2.74e-3, 6.95e-4, 1.76e-4}};
   for (int id = 0; id < 2; id++) {
     double e[NMESH];
     for (int k = 0; k < NMESH; k++)
-      e[k] = slip0_error((1 - 1e-3) * FWT_P_BAR, ds[id], ns[k]);
-    check_second_order(id ? "thin slip zone, punch s(x,0)"
-                          : "thin slip zone, Hertz s(x,0)", ns, e, meas[id]);
+      e[k] = slip0_error((1 - ratio) * FWT_P_BAR, ds[id], ns[k]);
+    check_second_order(what[id], ns, e, meas[id]);
   }
+}
+
+static void test_thin_slip_zone_initial_slip(void **state) {
+  (void)state;
+  const double meas[2][NMESH] = {{5.65e-3, 1.47e-3, 3.61e-4, 8.51e-5},
+                                 {1.07e-2, 2.74e-3, 6.95e-4, 1.76e-4}};
+  const char *const what[2] = {"thin slip zone, Hertz s(x,0)",
+                               "thin slip zone, punch s(x,0)"};
+  thin_initial_slip(1e-3, what, meas);
 }
 
 /* The thinnest slip zone accepted, Q* / (mu P) = 1e-4 (a(0) - c* = 5e-5
@@ -289,17 +297,11 @@ static void test_thin_slip_zone_initial_slip(void **state) {
  * assertions as above. */
 static void test_thinnest_slip_zone_initial_slip(void **state) {
   (void)state;
-  const int ns[NMESH] = {200, 400, 800, 1600};
-  const double ds[2] = {0.0, FWT_D_BAR};
   const double meas[2][NMESH] = {{2.56e-2, 6.45e-3, 1.62e-3, 4.04e-4},
                                  {5.24e-2, 1.35e-2, 3.42e-3, 8.61e-4}};
-  for (int id = 0; id < 2; id++) {
-    double e[NMESH];
-    for (int k = 0; k < NMESH; k++)
-      e[k] = slip0_error((1 - 1e-4) * FWT_P_BAR, ds[id], ns[k]);
-    check_second_order(id ? "thinnest slip zone, punch s(x,0)"
-                          : "thinnest slip zone, Hertz s(x,0)", ns, e, meas[id]);
-  }
+  const char *const what[2] = {"thinnest slip zone, Hertz s(x,0)",
+                               "thinnest slip zone, punch s(x,0)"};
+  thin_initial_slip(1e-4, what, meas);
 }
 
 /* ------------------------------------------------------------ shear */
