@@ -682,14 +682,18 @@ static int entry(parser *ps, const char *section, const char *name,
   if (ps->fail_line != 0)
     return 1; /* only the first problem is reported */
   ps->entries++;
+  int first = case_file_key_line(ps->cf, section, name);
   note_key_line(ps, section, name);
   if (strcmp(section, "profile") == 0)
     return handle_profile(ps, name, value);
-  if (strcmp(section, "fatigue") == 0) /* values: fatigue_section.c */
-    return is_fatigue_key(name)
-               ? 1
-               : unknown_key(ps, "fatigue", name,
-                             "its keys: nu, k_findley, k_fs, sigma_y, L");
+  if (strcmp(section, "fatigue") == 0) { /* values: fatigue_section.c */
+    if (!is_fatigue_key(name))
+      return unknown_key(ps, "fatigue", name,
+                         "its keys: nu, k_findley, k_fs, sigma_y, L");
+    return first != 0
+               ? fail(ps, "%s given twice (first on line %d)", name, first)
+               : 1;
+  }
   if (strcmp(section, "case") != 0 && strcmp(section, "solver") != 0)
     return section[0] == '\0'
                ? fail(ps, "key '%s' outside a section", name)
