@@ -23,6 +23,15 @@ const char *option_nearest(const char *arg, const char *const *names) {
       best = names[i];
     }
   }
+  if (best != NULL || len < 3)
+    return best;
+  /* else the one name it begins (--hist: --history), if only one */
+  for (i = 0; names[i] != NULL; i++)
+    if (strncmp(names[i], name, len) == 0) {
+      if (best != NULL)
+        return NULL;
+      best = names[i];
+    }
   return best;
 }
 

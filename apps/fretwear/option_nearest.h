@@ -8,7 +8,8 @@
 #include <stdio.h>
 
 /* The one of names (a NULL-terminated list) within 2 edits of arg (its
- * part before '='), the nearest; NULL if none is. */
+ * part before '='), the nearest; else the one name that arg, 3 characters
+ * or more, begins (--hist: --history); NULL if none is. */
 const char *option_nearest(const char *arg, const char *const *names);
 
 /* "fretwear[ cmd]: unknown option ARG (did you mean --OPT?)" to fp; the

@@ -257,6 +257,9 @@ cli_expect(fatigue_help_units 0 "fatigue|--help"
 cli_expect(usage.option_nearest 2 "run|${DIR}/small_g0.ini|--jsn|x"
   STDERR "unknown option --jsn (did you mean --json?)\nusage: fretwear run CASE.ini"
   NOT_STDERR "fretwear table|fretwear plot")
+# An option cut short: the one it begins.
+cli_expect(usage.option_prefix 2 "run|x.ini|--hist|h.csv"
+  STDERR "unknown option --hist (did you mean --history?)")
 cli_expect(usage.plot_option_nearest 2 "plot|x.csv|--ot|p"
   STDERR "unknown option --ot (did you mean --out?)\nusage: fretwear plot FILE.csv"
   NOT_STDERR "fretwear table|fretwear run")
