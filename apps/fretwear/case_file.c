@@ -885,7 +885,9 @@ static void profile_refused(parser *ps) {
               "fits the nearest non-decreasing f";
   else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)
     way_out = "; a trace across the whole pad: symmetrize = yes in "
-              "[profile] folds it about its middle";
+              "[profile] folds it about its middle; a half trace from the "
+              "pad's centre: its x must be 0 there (subtract the centre's x "
+              "from every x of the file: there is no key for an offset)";
   if (ps->table_line && at != NULL && sscanf(at, "point %lu", &k) == 1 &&
       k >= 1 && k <= ps->plines.n)
     snprintf(ps->err, ps->errlen, "[profile] table = %s, line %.0f: %s",

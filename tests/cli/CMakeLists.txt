@@ -195,7 +195,7 @@ cli_expect(table_reversed_note 0 "table|${DIR}/small_si_reversed.ini"
 cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
   NOT_STDERR "note:")
 cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
-cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0")
+cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0 (the profile is symmetric); a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle; a half trace from the pad's centre: its x must be 0 there (subtract the centre's x from every x of the file: there is no key for an offset)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
           -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_micro.ini,${DIR}/small_si_reversed.ini
