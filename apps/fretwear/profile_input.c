@@ -246,7 +246,9 @@ static int point_of(const char *line, int col_x, int col_f, int max_cols,
                : decimal_comma(line) ? " (the numbers seem to have decimal "
                "commas, as 3,217: write decimal points, 3.217; columns are "
                "separated by commas, tabs or blanks, or by semicolons or tabs "
-               "with decimal commas)" : "");
+               "with decimal commas)"
+               : ": give that cell a number, or make the line a comment (# "
+                 "at its start)");
       return -1;
     }
   }

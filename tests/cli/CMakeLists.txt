@@ -289,7 +289,7 @@ cli_expect(refused.table_tab_dash 1 "run|${DIR}/refused/table_tab_dash.ini"
 # The same cell in a file of decimal points: no word of decimal commas;
 # in one of decimal commas, on a line without a comma: that hint.
 cli_expect(refused.table_tab_point_dash 1 "run|${DIR}/refused/table_tab_point_dash.ini"
-  STDERR "${DIR}/refused/table_tab_point_dash.txt, line 4: column 2 ('--') of the line '0.400<tab>--': not a number\n"
+  STDERR "${DIR}/refused/table_tab_point_dash.txt, line 4: column 2 ('--') of the line '0.400<tab>--': not a number: give that cell a number, or make the line a comment (# at its start)\n"
   NOT_STDERR "decimal comma")
 cli_expect(refused.table_tab_comma_dash 1 "run|${DIR}/refused/table_tab_comma_dash.ini"
   STDERR "${DIR}/refused/table_tab_comma_dash.txt, line 4: column 1 ('--') of the line '--<tab>0,004': not a number; the file's decimal commas are read as such (3,217 is 3.217)")
