@@ -64,8 +64,8 @@ static int read_fatigue(const char *path, const case_file *cf,
 /* The first line of the points file that is not blank or a '#' comment
  * must be the header: the names x and z, separated by a comma, a
  * semicolon (blanks around it allowed) or by blanks or tabs. 0, or -1
- * with err. */
-static int check_header(const char *path, char *err, size_t errlen) {
+ * with err (si: the case's length unit is m, else R). */
+static int check_header(const char *path, int si, char *err, size_t errlen) {
   FILE *fp = fopen(path, "r");
   char line[512];
   int ln = 0;
@@ -93,7 +93,9 @@ static int check_header(const char *path, char *err, size_t errlen) {
     if (k == 2 && strcmp(name[0], "x") == 0 && strcmp(name[1], "z") == 0)
       return 0;
     snprintf(err, errlen, "%s, line %d: the header must be x,z (x and z "
-             "separated by a comma, a semicolon, blanks or a tab)", path, ln);
+             "separated by a comma, a semicolon, blanks or a tab; the column "
+             "x first; no unit in the header: x and z are in the case's "
+             "length unit, %s)", path, ln, si ? "m" : "R");
     return -1;
   }
   fclose(fp);
@@ -105,8 +107,8 @@ static int check_header(const char *path, char *err, size_t errlen) {
 /* The points (x, z) of a points file: the header x,z, then one point a
  * line, as a profile table (columns separated by commas, tabs or blanks,
  * or by semicolons with decimal commas; '#' comments); z >= 0. 0, or -1 with "FILE, line L: reason" in err. */
-static int read_points(const char *path, double **x, double **z, size_t *n,
-                       char *err, size_t errlen) {
+static int read_points(const char *path, int si, double **x, double **z,
+                       size_t *n, char *err, size_t errlen) {
   number_list px = {0}, pz = {0}, lines = {0};
   struct stat st;
   *x = *z = NULL;
@@ -117,7 +119,7 @@ static int read_points(const char *path, double **x, double **z, size_t *n,
              "to a file and give its name", path);
     return -1;
   }
-  if (check_header(path, err, errlen) != 0 ||
+  if (check_header(path, si, err, errlen) != 0 ||
       profile_file_read(path, 1, 2, 2, &px, &pz, &lines, err, errlen) != 0)
     goto fail;
   if (px.n == 0) {
@@ -366,7 +368,8 @@ static int prepare(const cycle_options *o, cycle_run *r) {
     cycle_run_free(r);
     return EXIT_REFUSED;
   }
-  if (read_points(o->points, &r->x, &r->z, &r->n, err, sizeof err) != 0) {
+  if (read_points(o->points, r->cf.units == FW_UNITS_SI, &r->x, &r->z, &r->n,
+                  err, sizeof err) != 0) {
     fprintf(stderr, "fretwear: %s\n", err);
     cycle_run_free(r);
     return EXIT_REFUSED;

@@ -439,7 +439,7 @@ cli_expect(stress.header 1
   STDERR "line 1: the header must be x,z")
 cli_expect(stress.header_words 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
-  STDERR "line 1: the header must be x,z (x and z separated by a comma, a semicolon, blanks or a tab)")
+  STDERR "line 1: the header must be x,z (x and z separated by a comma, a semicolon, blanks or a tab; the column x first; no unit in the header: x and z are in the case's length unit, R)")
 # A European CSV (';' and decimal commas) gives the same rows as the
 # points with decimal points.
 add_test(NAME cli.stress.points_semicolon
