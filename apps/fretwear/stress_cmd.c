@@ -275,8 +275,13 @@ static int parse_options(int argc, char **argv, int stress,
       char *end;
       if (v == NULL) return usage(cmd, "--instants needs a number");
       o->instants = strtol(v, &end, 10);
-      if (end == v || *end != '\0' || o->instants < 2 || o->instants > 100000)
-        return usage(cmd, "--instants: a whole number from 2 to 100000");
+      if (end == v || *end != '\0' || o->instants < 2 ||
+          o->instants > 100000) {
+        char what[CLI_ERR_LEN];
+        snprintf(what, sizeof what, "--instants %.40s: a whole number from 2 "
+                 "to 100000", v);
+        return usage(cmd, what);
+      }
     } else if (strcmp(argv[i], "--progress") == 0) {
       o->progress = 1;
     } else if (strcmp(argv[i], "--strict") == 0) {

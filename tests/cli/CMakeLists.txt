@@ -433,7 +433,7 @@ cli_expect(stress.no_N 2
   STDERR "--N is needed")
 cli_expect(stress.instants 2
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv|--instants|1"
-  STDERR "--instants: a whole number from 2")
+  STDERR "--instants 1: a whole number from 2 to 100000")
 cli_expect(stress.header 1
   "stress|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/bad_points.csv|--out|${WORK}/x.csv"
   STDERR "line 1: the header must be x,z")
@@ -889,7 +889,7 @@ cli_cycle(fatigue.instants 4 ${FATIGUE_HEADER}
   "fatigue|${DIR}/small_fatigue.ini|--N|300|--points|${DIR}/cycle_points.csv|--out|${WORK}/fatigue.instants.csv|--instants|3")
 cli_expect(fatigue.instants_bad 2
   "fatigue|${DIR}/small_fatigue.ini|--N|0|--points|${DIR}/cycle_points.csv|--out|${WORK}/x.csv|--instants|1"
-  STDERR "--instants: a whole number from 2")
+  STDERR "--instants 1: a whole number from 2 to 100000")
 # The third-body refusal names what can be computed, and that works.
 cli_expect(fatigue.third_body_way_out 1
   "fatigue|${DIR}/small_si_third_body.ini|--N|0|--points|${DIR}/cycle_points_si.csv|--out|${WORK}/x.csv"
