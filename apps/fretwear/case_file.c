@@ -11,6 +11,7 @@
 #include "number_format.h"
 #include "profile_fix.h"
 #include "table_hint.h"
+#include "unit_suffix.h"
 #include "profile_input.h"
 #include "table_length.h"
 
@@ -286,7 +287,7 @@ static int set_units(parser *ps, const char *value) {
 static int set_positive(parser *ps, const char *name, const char *value,
                         double *out) {
   const char *why = parse_number(value, out);
-  char hint[128];
+  char hint[256];
   if (why != NULL)
     return fail(ps, "%s = '%s': %s%s", name, value, why,
                 number_hint(ps, name, value, hint, sizeof hint));
@@ -530,7 +531,10 @@ static const char *number_hint(const parser *ps, const char *name,
   const char *unit = unit_hint(ps, name);
   if (decimal_comma_hint(value, hint, cap))
     return hint;
-  if (unit[0] != '\0')
+  char fix[128];
+  if (unit[0] != '\0' && unit_suffix_fix(name, value, unit, fix, sizeof fix))
+    snprintf(hint, cap, " (write the number alone, in %s: %s)", unit, fix);
+  else if (unit[0] != '\0')
     snprintf(hint, cap, " (write the number alone, in %s; a comment "
              "after it starts with ' ;')", unit);
   else
@@ -541,7 +545,7 @@ static const char *number_hint(const parser *ps, const char *name,
 static int handle_param(parser *ps, const param_spec *spec,
                         const char *value) {
   const char *name = fw_param_name(spec->key);
-  char hint[128];
+  char hint[256];
   pending_value *pv;
   const char *why;
   size_t i;
