@@ -23,6 +23,10 @@
 #define FW_NODES_MAX 4000
 #define FW_NODES_MIN 16 /* the smallest (FW_NODES' lower bound) */
 
+/* v in the fewest significant digits that read back as v (0.6, not
+ * 0.59999999999999998), into buf; returns buf. For messages. */
+const char *fw_shortest(double v, char buf[32]);
+
 /* Format a message into buf (FW_MSG_LEN bytes) and return status. */
 int fw_error(char *buf, int status, const char *fmt, ...)
 #ifdef __GNUC__

@@ -157,13 +157,16 @@ int fw_params_set(fw_params *prm, fw_param key, double value) {
   if (!(value >= k->lo && value <= k->hi)) {
     char range[96];
     bounds_in_words(k, range, sizeof range);
-    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %.17g: %s must be %s",
-                    k->name, value, k->name, range);
+    char v[32];
+    return fw_error(prm->msg, FW_ERR_BAD_PARAM, "%s = %s: %s must be %s",
+                    k->name, fw_shortest(value, v), k->name, range);
   }
-  if (k->integer && value != floor(value))
+  if (k->integer && value != floor(value)) {
+    char v[32];
     return fw_error(prm->msg, FW_ERR_BAD_PARAM,
-                    "%s = %.17g: %s must be a whole number", k->name, value,
-                    k->name);
+                    "%s = %s: %s must be a whole number", k->name,
+                    fw_shortest(value, v), k->name);
+  }
   prm->value[i] = value;
   prm->set[i] = 1;
   prm->msg[0] = '\0';

@@ -75,13 +75,6 @@ static const key_row KEYS[] = {
 };
 #define NKEYS (sizeof KEYS / sizeof KEYS[0])
 
-/* The message names the value: its %.17g or %g spelling occurs in it. */
-static int names_value(const char *msg, double v) {
-  char b1[64], b2[64];
-  snprintf(b1, sizeof b1, "%.17g", v);
-  snprintf(b2, sizeof b2, "%g", v);
-  return strstr(msg, b1) != NULL || strstr(msg, b2) != NULL;
-}
 
 /* Every key of each of its systems, with every kind of bad value: refused
  * with FW_ERR_BAD_PARAM (the value outside fw_param_bounds, or not finite,
@@ -125,10 +118,10 @@ static void test_every_key_every_bad_value(void **state) {
             print_error("%s = %g: status %d\n", name, v, st);
           assert_int_equal(st, FW_ERR_BAD_PARAM);
           const char *msg = fw_params_errmsg(p);
-          if (!strstr(msg, name) || !names_value(msg, v))
+          if (!strstr(msg, name) || !fwt_names_value(msg, v))
             print_error("\"%s\" does not name %s = %.17g\n", msg, name, v);
           assert_non_null(strstr(msg, name));
-          assert_true(names_value(msg, v));
+          assert_true(fwt_names_value(msg, v));
           assert_int_equal(fw_params_get(p, k->key, &got), FW_OK);
           assert_true(got == lo); /* as it was */
         }
@@ -407,7 +400,7 @@ static void test_scalar_nodes_step(void **state) {
   for (size_t i = 0; i < sizeof badN / sizeof badN[0]; i++) {
     outcome want = {FW_ERR_BAD_ARGUMENT, "block dN = "};
     check_outcome(c, fw_step_block(c, badN[i]), &want, "bad dN");
-    assert_true(names_value(fw_case_errmsg(c), badN[i]));
+    assert_true(fwt_names_value(fw_case_errmsg(c), badN[i]));
     CALLS++;
   }
   assert_int_equal(quiet_end(q), 0);

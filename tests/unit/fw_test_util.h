@@ -9,6 +9,9 @@
 #include <stddef.h>
 #include <setjmp.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <ctype.h>
 #include <cmocka.h>
 #include "fretwear.h"
 
@@ -33,6 +36,28 @@ static inline double fwt_scalar(fw_case *c, fw_scalar key) {
   double v = NAN;
   assert_int_equal(fw_get_scalar(c, key, &v), FW_OK);
   return v;
+}
+
+/* The message names the value v: its %g spelling occurs in it, or a
+ * number in it reads back as v exactly (in whatever digits it is written:
+ * 0.6, 0.59999999999999998). */
+static inline int fwt_names_value(const char *msg, double v) {
+  char g[64];
+  snprintf(g, sizeof g, "%g", v);
+  if (strstr(msg, g) != NULL)
+    return 1;
+  if (!isfinite(v))
+    return 0;
+  for (const char *s = msg; *s != '\0'; s++) {
+    char *end;
+    if ((s > msg && (isalnum((unsigned char)s[-1]) || s[-1] == '.' ||
+                     s[-1] == '-' || s[-1] == '+')) ||
+        !(isdigit((unsigned char)*s) || *s == '-' || *s == '+' || *s == '.'))
+      continue;
+    if (strtod(s, &end) == v && end > s)
+      return 1;
+  }
+  return 0;
 }
 
 /* Machine epsilon multiples used across the tests. */

@@ -47,13 +47,6 @@ static fw_params *new_set(fw_units u) {
   return p;
 }
 
-/* The message names the value v: its %.17g or %g spelling occurs in msg. */
-static int names_value(const char *msg, double v) {
-  char b1[64], b2[64];
-  snprintf(b1, sizeof b1, "%.17g", v);
-  snprintf(b2, sizeof b2, "%g", v);
-  return strstr(msg, b1) != NULL || strstr(msg, b2) != NULL;
-}
 
 /* fw_params_set refuses value for key with FW_ERR_BAD_PARAM, a message
  * naming the key and the value, and leaves the stored value (keep) as it
@@ -66,11 +59,11 @@ static void expect_refused(fw_params *p, const key_row *k, double value,
                 value, st);
   assert_int_equal(st, FW_ERR_BAD_PARAM);
   const char *msg = fw_params_errmsg(p);
-  if (!strstr(msg, k->name) || !names_value(msg, value))
+  if (!strstr(msg, k->name) || !fwt_names_value(msg, value))
     print_error("message \"%s\" does not name %s = %.17g\n", msg, k->name,
                 value);
   assert_non_null(strstr(msg, k->name));
-  assert_true(names_value(msg, value));
+  assert_true(fwt_names_value(msg, value));
   double got = NAN;
   assert_int_equal(fw_params_get(p, k->key, &got), FW_OK);
   assert_true(got == keep); /* the refused set is unchanged */
@@ -114,6 +107,22 @@ static void test_bounds_enforced_for_every_key(void **state) {
 }
 
 /* Integer keys (nodes, scheme, mesh_refine) refuse a non-integer inside their bounds. */
+/* A refused value is written in the fewest digits that read back as it:
+ * nu = 0.6 as 0.6 (not 0.59999999999999998), 0.5 + 3 eps in its 16; whole
+ * numbers without an exponent. */
+static void test_refused_value_digits(void **state) {
+  (void)state;
+  fw_params *p = new_set(FW_UNITS_SI);
+  assert_int_equal(fw_params_set(p, FW_NU, 0.6), FW_ERR_BAD_PARAM);
+  assert_non_null(strstr(fw_params_errmsg(p), "nu = 0.6: "));
+  double v = 0.5 + 3 * FW_EPS; /* 16 digits */
+  assert_int_equal(fw_params_set(p, FW_NU, v), FW_ERR_BAD_PARAM);
+  assert_non_null(strstr(fw_params_errmsg(p), "nu = 0.5000000000000007: "));
+  assert_int_equal(fw_params_set(p, FW_P, -5e5), FW_ERR_BAD_PARAM);
+  assert_non_null(strstr(fw_params_errmsg(p), "P = -500000: "));
+  fw_params_destroy(p);
+}
+
 static void test_integer_keys_refuse_fractions(void **state) {
   (void)state;
   fw_params *p = new_set(FW_UNITS_DIMENSIONLESS);
@@ -591,6 +600,7 @@ static void test_messages_in_words(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_bounds_enforced_for_every_key),
+      cmocka_unit_test(test_refused_value_digits),
       cmocka_unit_test(test_integer_keys_refuse_fractions),
       cmocka_unit_test(test_wrong_unit_system_key),
       cmocka_unit_test(test_messages_in_words),
