@@ -885,8 +885,12 @@ static void profile_refused(parser *ps) {
              ps->columns_line ? "" : ", columns = 1, 2 by default");
     way_out = ps->table_line ? constant : "";
   } else if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
-    way_out = "; a measured trace with noise: monotone = yes in [profile] "
-              "fits the nearest non-decreasing f";
+    way_out = ps->smooth > 0
+                  ? "; these f are the filtered ones of smooth, not the "
+                    "file's: monotone = yes in [profile] fits the nearest "
+                    "non-decreasing f after the filter"
+                  : "; a measured trace with noise: monotone = yes in "
+                    "[profile] fits the nearest non-decreasing f";
   else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)
     way_out = "; a trace across the whole pad: symmetrize = yes in "
               "[profile] folds it about its middle; a half trace from the "

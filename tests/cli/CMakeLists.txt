@@ -90,6 +90,8 @@ cli_refused(report_empty "line 12: report = '1e2,, 1e3': empty")
 cli_refused(no_report "[solver] report is missing: add for example report = ")
 cli_refused(nodes "line 11: nodes = 60.5")
 cli_refused(duplicate "line 9: P_bar given twice (first on line 4)")
+# A filtered trace that still falls: its f named as the filter's.
+cli_refused(smooth_no_monotone "[profile] table = ../small_pad_trace_noisy.txt, line 332: profile table: point 8 has f = 0.007279 um, below f = 0.007494 um of point 7 (f must not decrease from the centre outwards); these f are the filtered ones of smooth, not the file's: monotone = yes in [profile] fits the nearest non-decreasing f after the filter")
 # A value written with its unit: the number in the key's SI unit.
 cli_refused(value_with_unit "line 7: R = '50 mm': not a number (write the number alone, in m: 50 mm is R = 0.05)")
 cli_refused(kw_with_unit "line 11: Kw = '2.75e-4 mm^3/(N m)': not a number (write the number alone, in 1/Pa: a measured k = 2.75e-4 mm^3/(N m) is Kw = 5.5e-13 (Kw = 2e-9 k))")
