@@ -293,16 +293,18 @@ static void reference(FILE *gp, double v) {
   fprintf(gp, ", %.17g with lines dt 2 lc rgb 'gray40' notitle", v);
 }
 
-/* ...and its name inside the frame at the left end, where a(N) and W(N)
- * start low: the lower line's above it, the upper line's below it (at the
- * right end the curves reach the upper line, whose label would sit on
- * them); the y range has room above and below. */
+/* ...and its name inside the frame, the lower line's above it, the upper
+ * line's below it: at the right end (right) for the line the curve starts
+ * on (a(0): its first point would sit on a label at the left), at the
+ * left end for the line it reaches (a_inf, W_inf: at the right the curve
+ * would sit on it); the y range has room above and below. */
 static void reference_label(FILE *gp, double v, const char *name,
-                            int upper) {
+                            int upper, int right) {
   if (isnan(v))
     return;
-  fprintf(gp, "set label '%s' at graph 0.03, first %.17g left offset 0,%s "
-          "front\n", name, v, upper ? "-0.8" : "0.8");
+  fprintf(gp, "set label '%s' at graph %s, first %.17g %s offset 0,%s "
+          "front\n", name, right ? "0.97" : "0.03", v,
+          right ? "right" : "left", upper ? "-0.8" : "0.8");
 }
 
 /* The name of a file without its directory and .csv, quoted for gnuplot
@@ -363,8 +365,10 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fprintf(gp, "set ylabel 'a(N), contact half-width [%s]'\n"
           "set format y '%%.%dg'\n", u->a, axis_digits(a_lo, a_hi));
   /* without a_inf, a(0) is the lower line: a(N) grows from it */
-  reference_label(gp, a0, "a(0)", a0 > a_inf);
-  reference_label(gp, a_inf, "a_inf", !(a0 > a_inf));
+  /* a(0) where a(N) has left it (the right end), a_inf where a(N) has not
+   * reached it yet (the left end) */
+  reference_label(gp, a0, "a(0)", a0 > a_inf, 1);
+  reference_label(gp, a_inf, "a_inf", !(a0 > a_inf), 0);
   fputs("plot ", gp);
   quoted(gp, file);
   fprintf(gp, " skip 1 using (finite($1)):($2*%g) with linespoints pt 7",
@@ -374,7 +378,7 @@ static void history_script(FILE *gp, const char *png, const char *file,
   fprintf(gp, "\nunset label\nset offsets 0, 0, graph 0.05, 0\n"
           "set format y '%% h'\nset ylabel '(1-gamma)W(N), one side [%s]'\n",
           u->W);
-  reference_label(gp, W_inf, "(1-gamma)W_inf", 1);
+  reference_label(gp, W_inf, "(1-gamma)W_inf", 1, 0);
   fputs("plot ", gp);
   quoted(gp, file);
   fprintf(gp, " skip 1 using (finite($1)):($4*%g) with linespoints pt 7",

@@ -922,14 +922,14 @@ cli_expect(refused.data_file 1 "run|${PROJECT_SOURCE_DIR}/examples/pad_measured.
 # the left, clear of the points near the upper lines at the right; the key
 # below the plots; a --p-max far above the pressures.
 cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv|--p-max|1e12"
-  SCRIPT "set label 'a(0)' at graph 0.03, first 0.0023244751497085206 left offset 0,0.8|set label 'a_inf' at graph 0.03, first 0.0023947924089467044 left offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11 left offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
+  SCRIPT "set label 'a(0)' at graph 0.97, first 0.0023244751497085206 right offset 0,0.8|set label 'a_inf' at graph 0.03, first 0.0023947924089467044 left offset 0,-0.8|set label '(1-gamma)W_inf' at graph 0.03, first 5.439557162155823e-11 left offset 0,-0.8|, 0.0023244751497085206 with lines dt 2|set key outside below|title 'fretwear ${PROJECT_VERSION}: history_inf'|title 'fretwear ${PROJECT_VERSION}: profile_small'"
   NOT_SCRIPT "peaks above cut off"
   STDERR "warning: --p-max 1e+12 is 3.46e+03 times the largest pressure of the files plotted, 2.88836e+08")
 # The history of an interrupted run is marked as partial in the title;
 # without a_inf the a(0) label sits above its line at the left (a(N) grows
 # from it), away from the tick labels of the bottom right.
 cli_plot_script(plot_partial "${DIR}/plot/history_interrupted.csv"
-  SCRIPT "title 'fretwear ${PROJECT_VERSION}: history_interrupted (partial: the run was interrupted after N = 100)'|set label 'a(0)' at graph 0.03, first 0.0023246784388467347 left offset 0,0.8")
+  SCRIPT "title 'fretwear ${PROJECT_VERSION}: history_interrupted (partial: the run was interrupted after N = 100)'|set label 'a(0)' at graph 0.97, first 0.0023246784388467347 right offset 0,0.8")
 # The pressure axis cut below the peaks says so; the x labels unrotated,
 # at most 4 intervals (x from -0.0036 to 0.0036 m: every 0.002 m).
 cli_plot_script(plot_cut "${DIR}/plot/pad_peak_N1000000.csv"
