@@ -95,7 +95,8 @@ static int commas_decimal(const char *line) {
 }
 
 /* The separators of line's fields: semicolons if it has one (a European
- * CSV export, whose numbers have decimal commas); tabs and blanks if it
+ * CSV export, whose numbers have decimal commas); each tab if it has two
+ * in a row (an empty cell of a tab-separated export); tabs and blanks if it
  * has a tab and its commas can only be decimal commas (a European
  * tab-separated export); else commas if it has one (blanks around the
  * fields are trimmed later); else runs of blanks and tabs. *decimal: the
@@ -104,6 +105,12 @@ static const char *separators(const char *line, int *decimal) {
   *decimal = 1;
   if (strchr(line, ';') != NULL)
     return ";\r\n";
+  if (strstr(line, "\t\t") != NULL) {
+    /* a tab-separated export with an empty cell: each tab separates, so
+     * that the empty cell is not read from the next column */
+    *decimal = commas_decimal(line);
+    return "\t\r\n";
+  }
   if (strchr(line, '\t') != NULL && commas_decimal(line))
     return " \t\r\n";
   *decimal = 0;

@@ -201,9 +201,14 @@ cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
   NOT_STDERR "note:")
 cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0 (the profile is symmetric); a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle; a half trace from the pad's centre: its x must be 0 there (subtract the centre's x from every x of the file: there is no key for an offset)")
+# An empty cell of a tab-separated table (two tabs in a row) is empty, not
+# the next column's: in the column read as f, refused at its line; in an
+# unused column, the case is the same (cli.table_traces).
+cli_expect(refused.table_empty_cell 1 "run|${DIR}/refused/table_empty_cell.ini"
+  STDERR "small_pad_empty_cell.txt, line 9: column 2 ('') of the line '0.4<tab><tab>0': empty entry: give that cell a number, or make the line a comment (# at its start)")
 add_test(NAME cli.table_traces
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI}
-          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_micro.ini,${DIR}/small_si_reversed.ini
+          -DCASES=${DIR}/small_si.ini,${DIR}/small_si_table.ini,${DIR}/small_si_semicolon.ini,${DIR}/small_si_tab_comma.ini,${DIR}/small_si_full.ini,${DIR}/small_si_noisy.ini,${DIR}/small_si_bom.ini,${DIR}/small_si_excel.ini,${DIR}/small_si_micro.ini,${DIR}/small_si_reversed.ini,${DIR}/small_si_empty_cell.ini
           -P ${DIR}/check_same_rows.cmake)
 # The same contact as the closed form, an inline table, a profilometer
 # export, a full tilted trace, a noisy one, one saved as "CSV UTF-8"
