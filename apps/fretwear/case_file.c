@@ -905,7 +905,17 @@ static void profile_refused(parser *ps) {
              ps->table_line ? " table = " : "",
              ps->table_line ? ps->table : "", msg);
   n = strlen(ps->err);
-  if (n + 1 < ps->errlen)
+  const table_spike *sp = &ps->cf->table.spike;
+  if (ps->table_line && sp->line > 0) {
+    /* a spike of the file, the likelier cause, first (and no word of
+     * monotone, which does not remove it) */
+    char spike[2 * CLI_ERR_LEN], rest[2 * CLI_ERR_LEN];
+    table_spike_words(sp, ps->table, ps->cf->units == FW_UNITS_SI,
+                      ps->x_scale, ps->f_scale, spike, sizeof spike);
+    snprintf(rest, sizeof rest, "%s", ps->err);
+    snprintf(ps->err, ps->errlen, "%s; which would explain this: %s", spike,
+             rest);
+  } else if (n + 1 < ps->errlen)
     snprintf(ps->err + n, ps->errlen - n, "%s", way_out);
 }
 

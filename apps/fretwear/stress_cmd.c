@@ -364,7 +364,7 @@ static void third_body_refusal(const case_file *cf, char *msg, size_t cap);
 
 /* Read everything and run the case to N; 0, or the exit status. */
 static int prepare(const cycle_options *o, cycle_run *r) {
-  char err[2 * CLI_ERR_LEN] = ""; /* room for every missing key */
+  char err[4 * CLI_ERR_LEN] = ""; /* room for every missing key, a table's hints */
   int st;
   memset(r, 0, sizeof *r);
   if (case_file_read(o->path, &r->cf, err, sizeof err) != 0 ||

@@ -201,6 +201,9 @@ cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
   NOT_STDERR "note:")
 cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0 (the profile is symmetric); a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle; a half trace from the pad's centre: its x must be 0 there (subtract the centre's x from every x of the file: there is no key for an offset)")
+# A bad point of a trace across the pad makes the folded table fall: the
+# refusal names the point first, not monotone (which does not remove it).
+cli_refused(table_full_spike "[profile] table = table_full_spike.txt, line 48: the point x = 1 mm = 0.001 m, f = 2 um = 2e-06 m stands 0.9 um = 9e-07 m above the median of the points around it (lines 46 to 50)|delete it or make it a comment (# at its start); which would explain this: [profile] table = table_full_spike.txt, line 49: profile table: point 12 has f = 0 um, below f = 0.5 um of point 11 (f must not decrease from the centre outwards)\n")
 # An empty cell of a tab-separated table (two tabs in a row) is empty, not
 # the next column's: in the column read as f, refused at its line; in an
 # unused column, the case is the same (cli.table_traces).
