@@ -119,7 +119,7 @@ typedef enum {
                      (twice an Archard coefficient k per metre slid:
                      K_w = 2 k; not k itself) */
   FW_KAPPA = 39,  /* Winkler modulus of the third body, Pa; only if gamma > 0 */
-  FW_KT = 40,     /* tangential stiffness of the third body, Pa; only if gamma > 0 */
+  FW_KT = 40,     /* shear modulus of the third body, Pa; only if gamma > 0 */
   /* solver */
   FW_NODES = 64,  /* number of mesh elements n (an integer), default 200 */
   FW_SCHEME = 65, /* time scheme of fw_step_block and fw_advance, an

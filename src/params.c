@@ -240,8 +240,9 @@ static int from_dimensionless(const fw_params *prm, fw_model *m,
   NEED(FW_KW_BAR, "wear coefficient", m->Kw);
   NEED_SHAPE(FW_D_BAR, "flat half-width; 0 for the Hertz cylinder", m->d);
   if (m->gamma > 0) {
-    NEED(FW_KAPPA_BAR, "gamma > 0 needs the third-body modulus", m->kappa);
-    NEED(FW_KT_BAR, "gamma > 0 needs the third-body tangential stiffness",
+    NEED(FW_KAPPA_BAR, "gamma > 0 needs the third-body compression "
+         "compliance", m->kappa);
+    NEED(FW_KT_BAR, "gamma > 0 needs the third-body shear compliance",
          m->kt);
   }
   if (miss->n > 0)
@@ -267,8 +268,9 @@ static int from_si(const fw_params *prm, fw_model *m, missing_keys *miss) {
   NEED(FW_MU, "SI cases need the friction coefficient", m->mu);
   NEED(FW_KW, "wear coefficient", Kw);
   if (m->gamma > 0) {
-    NEED(FW_KAPPA, "gamma > 0 needs the third-body modulus", kappa);
-    NEED(FW_KT, "gamma > 0 needs the third-body tangential stiffness", kt);
+    NEED(FW_KAPPA, "gamma > 0 needs the third-body compression modulus",
+         kappa);
+    NEED(FW_KT, "gamma > 0 needs the third-body shear modulus", kt);
   }
   if (miss->n > 0)
     return FW_ERR_MISSING_PARAM;

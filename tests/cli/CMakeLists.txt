@@ -61,7 +61,7 @@ cli_refused(p_in_n_per_mm "line 8: Q_star = 180000 must be < mu P = 300 (Q_star 
 cli_refused(smooth_x_m "for the size of a contact pad, x looks like mm (write x_unit = mm) in [profile], which would explain this: line 20: [profile] smooth = 0.0001: too short for the spacing of the points (0.1 m on average;")
 cli_refused(p_force "line 8: Q_star = 180000 must be < mu P = 10000 (Q_star >= mu P is gross slip: no stick zone); Q_star is 18 times mu P: P is in N per metre of contact length, as Q_star (a force in N divided by the contact's length)")
 cli_refused(q_gt_p "line 5: Q_bar = 7e-06 must be <= P_bar = 6.31e-06")
-cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body modulus): add to [case] a line such as kappa_bar = 1.1")
+cli_refused(missing_kappa "kappa_bar is missing (gamma > 0 needs the third-body compression compliance): add to [case] a line such as kappa_bar = 1.1")
 cli_refused(missing_mu_si "mu is missing|: add to [case] a line such as mu = 0.5")
 cli_refused(missing_several "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also mu is missing (SI cases need the friction coefficient): add to [case] mu = 0.5; also Kw is missing (wear coefficient): add to [case] Kw = 5.5e-13 (fretwear run --help lists every key)")
 cli_refused(missing_and_report "nu is missing (Poisson's ratio): add to [case] a line such as nu = 0.3; also Q_star is missing (tangential load amplitude): add to [case] Q_star = 1.8e5; also [solver] report is missing: add for example report = 1e3, 1e4, 1e5, 1e6 (fretwear run --help lists every key)")
