@@ -186,15 +186,20 @@ static double contact_reach(const char *const *files, const int *kind,
 
 /* A tic step of 1, 2 or 5 times a power of 10 that cuts span into at most
  * X_TIC_INTERVALS intervals; 0 if span is not positive. */
-static double x_tic_step(double span) {
+static double x_tic_step(double lo, double hi) {
   static const double MULT[] = {1.0, 2.0, 5.0, 10.0};
-  double base;
+  double span = hi - lo, base;
   if (!(span > 0) || !isfinite(span))
     return 0.0;
   base = pow(10.0, floor(log10(span / X_TIC_INTERVALS)));
-  for (size_t k = 0; k < sizeof MULT / sizeof *MULT; k++)
-    if (span / (MULT[k] * base) <= X_TIC_INTERVALS + 1e-9)
-      return MULT[k] * base;
+  for (size_t k = 0; k < sizeof MULT / sizeof *MULT; k++) {
+    /* the intervals between the labels that fall inside [lo, hi] (a
+     * range of +-0.41 has 4 at a step of 0.2, where span / step is 4.1) */
+    double step = MULT[k] * base;
+    double gaps = floor(hi / step + 1e-9) - ceil(lo / step - 1e-9);
+    if (gaps <= X_TIC_INTERVALS)
+      return step;
+  }
   return 10.0 * base;
 }
 
@@ -565,7 +570,7 @@ static void profile_script(FILE *gp, const char *png,
   x_lo *= u->sx;
   x_hi *= u->sx;
   fprintf(gp, "set xrange [%.10g:%.10g]\n", x_lo, x_hi);
-  if ((step = x_tic_step(x_hi - x_lo)) > 0)
+  if ((step = x_tic_step(x_lo, x_hi)) > 0)
     fprintf(gp, "set xtics %.10g\n", step);
   for (size_t k = 0; k < 4; k++) {
     fputs(k < 2 ? "set key off\n" : "set key on\n", gp);

@@ -939,9 +939,14 @@ cli_plot_script(plot_references "${DIR}/history_inf.csv|${DIR}/profile_small.csv
 cli_plot_script(plot_partial "${DIR}/plot/history_interrupted.csv"
   SCRIPT "title 'fretwear ${PROJECT_VERSION}: history_interrupted (partial: the run was interrupted after N = 100)'|set label 'a(0)' at graph 0.97, first 0.0023246784388467347 right offset 0,0.8")
 # The pressure axis cut below the peaks says so; the x labels unrotated,
-# at most 4 intervals (x from -0.0036 to 0.0036 m: every 0.002 m).
+# at most 4 intervals between the labels inside the range (x from -0.00279
+# to 0.00279 m: every 0.001 m, -0.002 to 0.002).
 cli_plot_script(plot_cut "${DIR}/plot/pad_peak_N1000000.csv"
-  SCRIPT "peaks above cut off|set xtics 0.002\n" NOT_SCRIPT "rotate")
+  SCRIPT "peaks above cut off|set xtics 0.001\n" NOT_SCRIPT "rotate")
+# A contact under a millimetre (x from -0.41 to 0.41 mm): every 0.2 mm, not
+# 0.5 mm, which left the label 0 alone.
+cli_plot_script(plot_small_contact "${DIR}/plot/hertz_small_N0.csv|--units|si"
+  SCRIPT "set xtics 0.2\n")
 # A contact that hardly grows (a from 0.00125 to 0.0012509): labels of 6
 # significant digits, which differ; the legend by N, in distinct colours;
 # --x-range.
