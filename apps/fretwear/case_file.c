@@ -10,6 +10,7 @@
 #include "keys.h"
 #include "number_format.h"
 #include "profile_fix.h"
+#include "smooth_advice.h"
 #include "table_hint.h"
 #include "unit_suffix.h"
 #include "profile_input.h"
@@ -875,7 +876,7 @@ static void profile_refused(parser *ps) {
                                     sizeof exact);
   const char *at = strstr(msg, "point ");
   const char *way_out = "";
-  char constant[160];
+  char constant[160], noisy[2 * CLI_ERR_LEN];
   unsigned long k = 0;
   size_t n;
   if (strstr(msg, "f is constant") != NULL) {
@@ -884,13 +885,24 @@ static void profile_refused(parser *ps) {
              ps->col_f > 0 ? ps->col_f : 2,
              ps->columns_line ? "" : ", columns = 1, 2 by default");
     way_out = ps->table_line ? constant : "";
-  } else if (!ps->monotone && strstr(msg, "must not decrease") != NULL)
-    way_out = ps->smooth > 0
-                  ? "; these f are the filtered ones of smooth, not the "
-                    "file's: monotone = yes in [profile] fits the nearest "
-                    "non-decreasing f after the filter"
-                  : "; a measured trace with noise: monotone = yes in "
-                    "[profile] fits the nearest non-decreasing f";
+  } else if (!ps->monotone && strstr(msg, "must not decrease") != NULL) {
+    if (ps->smooth > 0)
+      way_out = "; these f are the filtered ones of smooth, not the file's: "
+                "monotone = yes in [profile] fits the nearest non-decreasing "
+                "f after the filter";
+    else {
+      /* the noise filtered first: monotone alone makes it into steps,
+       * which change the contact (W by a few per cent) */
+      char advice[CLI_ERR_LEN], unit[16];
+      snprintf(unit, sizeof unit, " %s", length_unit(ps, ps->x_scale));
+      smooth_advice(ps->cf->table.spacing, NAN, unit, advice,
+                    sizeof advice);
+      snprintf(noisy, sizeof noisy, "; a measured trace with noise: %s, "
+               "with monotone = yes (which alone makes the noise into "
+               "steps)", advice);
+      way_out = noisy;
+    }
+  }
   else if (!ps->symmetrize && strstr(msg, "must start at the centre") != NULL)
     way_out = "; a trace across the whole pad: symmetrize = yes in "
               "[profile] folds it about its middle; a half trace from the "
@@ -907,14 +919,14 @@ static void profile_refused(parser *ps) {
   n = strlen(ps->err);
   const table_spike *sp = &ps->cf->table.spike;
   if (ps->table_line && sp->line > 0) {
-    /* a spike of the file, the likelier cause, first (and no word of
+    /* a spike of the file named as the likelier cause (and no word of
      * monotone, which does not remove it) */
     char spike[2 * CLI_ERR_LEN], rest[2 * CLI_ERR_LEN];
     table_spike_words(sp, ps->table, ps->cf->units == FW_UNITS_SI,
                       ps->x_scale, ps->f_scale, spike, sizeof spike);
     snprintf(rest, sizeof rest, "%s", ps->err);
-    snprintf(ps->err, ps->errlen, "%s; which would explain this: %s", spike,
-             rest);
+    snprintf(ps->err, ps->errlen, "%s; the likelier cause, a single bad "
+             "point of the file: %s", rest, spike);
   } else if (n + 1 < ps->errlen)
     snprintf(ps->err + n, ps->errlen - n, "%s", way_out);
 }
@@ -1129,8 +1141,18 @@ static int build_profile(parser *ps) {
                ps->table);
     if (profile_table_read(full, ps->col_x, ps->col_f, &ps->px, &ps->pf,
                            &ps->plines, &ps->cf->table.footer, ps->err,
-                           ps->errlen) != 0)
+                           ps->errlen) != 0) {
+      const char *why = strstr(ps->err, ": cannot open: ");
+      if (why != NULL) { /* the file missing: named by its key and line */
+        char reason[128];
+        snprintf(reason, sizeof reason, "%s", why + strlen(": cannot open: "));
+        ps->line = ps->table_line;
+        ps->err[0] = '\0';
+        fail(ps, "[profile] table = %s: cannot open %s: %s", ps->table, full,
+             reason);
+      }
       return -1;
+    }
     if (ps->px.n == 0) {
       ps->line = ps->table_line;
       fail(ps, "[profile] table = %s: the file has no points", ps->table);

@@ -188,7 +188,7 @@ cli_expect(refused.table_f_unit 1 "run|${DIR}/refused/table_f_unit.ini"
 # Measured traces: refused with the way out named, and with symmetrize or
 # monotone the numbers of the closed form (a full trace of the same pad;
 # noise on the flat whose isotonic fit is the true f = 0).
-cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: monotone = yes in [profile] fits the nearest non-decreasing f")
+cli_refused(table_noisy "[profile] table = ../small_pad_noisy.txt, line 6: profile table: point 3 has f = -0.3 um, below f = 0.3 um of point 2 (f must not decrease from the centre outwards)|a measured trace with noise: filter the trace with smooth = CUTOFF in [profile], the cutoff wavelength in the unit of x, 10 to 30 times the spacing of the points (here 0.1 mm: smooth = 2.5)|, with monotone = yes (which alone makes the noise into steps)")
 cli_refused(table_full "[profile] table = ../small_pad_full.txt, lines 5 to 69: f falls from 11.2 um = 1.12e-05 m at x = -3.2 mm = -0.0032 m to -2 um = -2e-06 m at x = -2.1 mm = -0.0021 m and rises again to 17.6 um = 1.76e-05 m at x = 3.2 mm = 0.0032 m: a trace across the whole pad; symmetrize = yes in [profile] folds it about its middle")
 cli_refused(table_sym_order "[profile] table = table_line.txt, line 6: point 4 has x = 0.002 m, not above x = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
 cli_refused(table_sym_order_mm "[profile] table = table_line_mm.txt, line 6: point 4 has x = 2 mm = 0.002 m, not above x = 2.5 mm = 0.0025 m of point 3 (symmetrize = yes needs x increasing, or decreasing, across the trace)")
@@ -202,8 +202,10 @@ cli_expect(table_no_reversed_note 0 "table|${DIR}/small_si_full.ini"
 cli_refused(table_fall_order "[profile] table = table_fall.txt, line 6: point 4 has x = 0.0018 m, not below x = 0.0015 m of point 3 (x falls from point 1 to point 2: x must fall from point to point, a trace from right to left, or rise from point to point)")
 cli_refused(table_off_centre "[profile] table = table_off_centre.txt, line 2: profile table: point 1 has x = 0.01 mm = 1e-05 m; the table must start at the centre, x = 0 (the profile is symmetric); a trace across the whole pad: symmetrize = yes in [profile] folds it about its middle; a half trace from the pad's centre: its x must be 0 there (subtract the centre's x from every x of the file: there is no key for an offset)")
 # A bad point of a trace across the pad makes the folded table fall: the
-# refusal names the point first, not monotone (which does not remove it).
-cli_refused(table_full_spike "[profile] table = table_full_spike.txt, line 48: the point x = 1 mm = 0.001 m, f = 2 um = 2e-06 m stands 0.9 um = 9e-07 m above the median of the points around it (lines 46 to 50)|delete it or make it a comment (# at its start); which would explain this: [profile] table = table_full_spike.txt, line 49: profile table: point 12 has f = 0 um, below f = 0.5 um of point 11 (f must not decrease from the centre outwards)\n")
+# refusal names the point as the likelier cause, not monotone (which does
+# not remove it).
+cli_refused(table_full_spike "[profile] table = table_full_spike.txt, line 49: profile table: point 12 has f = 0 um, below f = 0.5 um of point 11 (f must not decrease from the centre outwards); the likelier cause, a single bad point of the file: [profile] table = table_full_spike.txt, line 48: the point x = 1 mm = 0.001 m, f = 2 um = 2e-06 m stands 0.9 um = 9e-07 m above the median of the points around it (lines 46 to 50)|delete it or make it a comment (# at its start)\n")
+cli_refused(table_missing "line 14: [profile] table = no_such_table.txt: cannot open ${DIR}/refused/no_such_table.txt: No such file or directory")
 # An empty cell of a tab-separated table (two tabs in a row) is empty, not
 # the next column's: in the column read as f, refused at its line; in an
 # unused column, the case is the same (cli.table_traces).
