@@ -6,6 +6,7 @@
 #include <ctype.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* How fretwear's outputs begin (the JSON summary as cJSON prints it), the
  * kind each is of, and the output in words. */
@@ -34,8 +35,19 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
   char head[64] = "", line[48];
   size_t got, i, len;
   FILE *fp;
-  if (path == NULL || strcmp(path, "-") == 0 ||
-      (fp = fopen(path, "rb")) == NULL)
+  struct stat st;
+  if (path == NULL || strcmp(path, "-") == 0)
+    return 0;
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "%s %s is a directory: give the name of a file "
+             "(%s/%s, say)", option, path, path,
+             kind == FOREIGN_JSON      ? "summary.json"
+             : kind == FOREIGN_HISTORY ? "history.csv"
+             : kind == FOREIGN_PLOT    ? "plot.png"
+                                       : "stress.csv");
+    return -1;
+  }
+  if ((fp = fopen(path, "rb")) == NULL)
     return 0; /* missing (or unreadable: out_open says why) */
   got = fread(head, 1, sizeof head - 1, fp);
   fclose(fp);

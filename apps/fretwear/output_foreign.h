@@ -19,7 +19,8 @@ typedef enum {
 
 /* 0 if path (given as option, e.g. "--out"; NULL or "-": nothing to
  * check) is free to be written as an output of kind: missing, empty, or
- * an earlier output of that kind; else -1 with err: "--out h.csv holds a
+ * an earlier output of that kind (not a directory); else -1 with err:
+ * "--history out is a directory: ...", "--out h.csv holds a
  * fretwear history CSV, not a stress or fatigue table: give it another
  * name, or remove h.csv first". */
 int output_foreign(const char *option, const char *path, foreign_kind kind,

@@ -92,3 +92,20 @@ if(rc EQUAL 0 OR NOT now STREQUAL "${notes}" OR NOT err MATCHES
    "the plot ${WORKDIR}/p-history.png holds something other than a PNG image \\(its first line: 'Lab notes, pad 3'\\): name the plots with --out PREFIX, or remove")
   message(FATAL_ERROR "plot over a foreign file: status ${rc}\n${err}")
 endif()
+
+# an output path that is a directory: refused before the run, nothing
+# written (not the profiles either)
+file(MAKE_DIRECTORY "${WORKDIR}/adir")
+foreach(c "--history|run|${CASE}|--history|${WORKDIR}/adir|--csv-dir|${WORKDIR}/dprof"
+          "--json|run|${CASE}|--json|${WORKDIR}/adir|--csv-dir|${WORKDIR}/dprof"
+          "--out|stress|${CASE}|--N|0|--points|${POINTS}|--out|${WORKDIR}/adir")
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 option)
+  list(SUBLIST parts 1 -1 args)
+  execute_process(COMMAND ${CLI} ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "${option} ${WORKDIR}/adir is a directory: give the name of a file \\(${WORKDIR}/adir/[a-z]+[.][a-z]+, say\\) \\(nothing was run\\)"
+     OR EXISTS "${WORKDIR}/dprof")
+    message(FATAL_ERROR "${option} a directory: status ${rc}\n${err}")
+  endif()
+endforeach()
