@@ -20,6 +20,7 @@ static const struct {
     {"x,z,branch,", FOREIGN_CYCLE, "a fretwear stress table"},
     {"x,z,swt,", FOREIGN_CYCLE, "a fretwear fatigue table"},
     {"\x89PNG", FOREIGN_PLOT, "a PNG image"},
+    {"x,p,q,s,w,", FOREIGN_PROFILE, "a fretwear profile CSV"},
 };
 
 /* What an output path of each kind may hold. */
@@ -28,6 +29,7 @@ static const char *const wanted[] = {
     [FOREIGN_HISTORY] = "a history CSV of fretwear",
     [FOREIGN_CYCLE] = "a stress or fatigue table of fretwear",
     [FOREIGN_PLOT] = "a PNG image",
+    [FOREIGN_PROFILE] = "a profile CSV of fretwear",
 };
 
 int output_foreign(const char *option, const char *path, foreign_kind kind,
@@ -44,6 +46,7 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
              kind == FOREIGN_JSON      ? "summary.json"
              : kind == FOREIGN_HISTORY ? "history.csv"
              : kind == FOREIGN_PLOT    ? "plot.png"
+             : kind == FOREIGN_PROFILE ? "case_N0.csv"
                                        : "stress.csv");
     return -1;
   }
@@ -54,7 +57,9 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
   if (got == 0)
     return 0;
   const char *fix = kind == FOREIGN_PLOT ? "name the plots with --out PREFIX"
-                                         : "give it another name";
+                    : kind == FOREIGN_PROFILE
+                        ? "give the run another --csv-dir"
+                        : "give it another name";
   for (i = 0; i < sizeof outputs / sizeof *outputs; i++) {
     len = strlen(outputs[i].start);
     if (got < len || memcmp(head, outputs[i].start, len) != 0)

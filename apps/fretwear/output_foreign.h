@@ -14,7 +14,8 @@ typedef enum {
   FOREIGN_JSON,    /* run --json */
   FOREIGN_HISTORY, /* run --history */
   FOREIGN_CYCLE,   /* stress, fatigue --out: a stress or fatigue table */
-  FOREIGN_PLOT     /* plot: a PNG image */
+  FOREIGN_PLOT,    /* plot: a PNG image */
+  FOREIGN_PROFILE  /* run --csv-dir: a profile CSV */
 } foreign_kind;
 
 /* 0 if path (given as option, e.g. "--out"; NULL or "-": nothing to

@@ -11,6 +11,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "output_foreign.h"
+
 unsigned profile_set_member(const char *name, const char *file) {
   size_t len = strlen(name);
   const char *rest;
@@ -39,11 +41,14 @@ static int kept(const char *path, const char *const *keep) {
   return 0;
 }
 
+/* What visit does with each profile CSV. */
+enum { COUNT, REMOVE, CHECK };
+
 /* Visit the profile CSVs of name in dir but those of keep: count them
- * and their kinds, and with remove unlink them (stopping at the first
- * that cannot be). */
+ * and their kinds, with REMOVE unlink them (stopping at the first that
+ * cannot be), with CHECK stop at the first that fretwear did not write. */
 static int visit(const char *dir, const char *name, const char *const *keep,
-                 int remove, size_t *n, unsigned *kinds, char *err,
+                 int what, size_t *n, unsigned *kinds, char *err,
                  size_t errlen) {
   DIR *d = opendir(dir);
   struct dirent *e;
@@ -60,7 +65,12 @@ static int visit(const char *dir, const char *name, const char *const *keep,
     snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
     if (kept(path, keep))
       continue;
-    if (remove) {
+    if (what == CHECK) {
+      char option[4200];
+      snprintf(option, sizeof option, "--csv-dir %s:", dir);
+      if (output_foreign(option, path, FOREIGN_PROFILE, err, errlen) != 0)
+        rc = -1;
+    } else if (what == REMOVE) {
       if (unlink(path) != 0 && errno != ENOENT) {
         snprintf(err, errlen, "%s: cannot remove this profile of an earlier "
                  "run: %s", path, strerror(errno));
@@ -79,13 +89,20 @@ size_t profile_set_count(const char *dir, const char *name,
                          const char *const *keep, unsigned *kinds) {
   size_t n;
   char err[8];
-  visit(dir, name, keep, 0, &n, kinds, err, sizeof err);
+  visit(dir, name, keep, COUNT, &n, kinds, err, sizeof err);
   return n;
+}
+
+int profile_set_check(const char *dir, const char *name,
+                      const char *const *keep, char *err, size_t errlen) {
+  size_t n;
+  unsigned kinds;
+  return visit(dir, name, keep, CHECK, &n, &kinds, err, errlen);
 }
 
 int profile_set_remove(const char *dir, const char *name,
                        const char *const *keep, size_t *removed, char *err,
                        size_t errlen) {
   unsigned kinds;
-  return visit(dir, name, keep, 1, removed, &kinds, err, errlen);
+  return visit(dir, name, keep, REMOVE, removed, &kinds, err, errlen);
 }

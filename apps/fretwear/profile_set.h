@@ -34,4 +34,11 @@ int profile_set_remove(const char *dir, const char *name,
                        const char *const *keep, size_t *removed, char *err,
                        size_t errlen);
 
+/* Whether every profile CSV of the case named name in dir (but those of
+ * keep) is one fretwear wrote (empty, or begun as a profile CSV is): 0,
+ * or -1 with the first that is not in err ("--csv-dir prof: prof/c_N0.csv
+ * holds something other than a profile CSV of fretwear (...)"). */
+int profile_set_check(const char *dir, const char *name,
+                      const char *const *keep, char *err, size_t errlen);
+
 #endif /* FRETWEAR_CLI_PROFILE_SET_H */

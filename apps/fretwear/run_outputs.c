@@ -236,7 +236,9 @@ int run_outputs_open(run_outputs *o, const char *path, const case_file *cf,
       (o->history != NULL &&
        out_open(&o->history_out, o->history, err, sizeof err) != 0) ||
       (opt->csv_dir != NULL &&
-       (out_make_dir(opt->csv_dir, err, sizeof err) != 0 ||
+       (profile_set_check(opt->csv_dir, cf->name, keep, err, sizeof err) !=
+            0 ||
+        out_make_dir(opt->csv_dir, err, sizeof err) != 0 ||
         (o->earlier_profiles > 0 &&
          other_source(path, cf, opt->csv_dir, err, sizeof err) != 0) ||
         profile_staging_open(opt->csv_dir, cf->name, path,

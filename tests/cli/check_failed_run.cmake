@@ -69,7 +69,7 @@ endif()
 
 # 2. the same run again: the files of the first are now the earlier run's
 file(REMOVE "${WORKDIR}/csv/${name}_N0.csv")
-file(WRITE "${WORKDIR}/csv/${name}_N7.csv" "earlier\n")
+file(WRITE "${WORKDIR}/csv/${name}_N7.csv" "x,p,q,s,w,earlier\n")
 file(WRITE "${WORKDIR}/x.json" "{\n\t\"version\":\t\"earlier\"\n}\n")
 file(WRITE "${WORKDIR}/h.csv" "N,a,W,earlier\n")
 file(GLOB before RELATIVE "${WORKDIR}" "${WORKDIR}/*" "${WORKDIR}/csv/*")

@@ -109,3 +109,24 @@ foreach(c "--history|run|${CASE}|--history|${WORKDIR}/adir|--csv-dir|${WORKDIR}/
     message(FATAL_ERROR "${option} a directory: status ${rc}\n${err}")
   endif()
 endforeach()
+
+# a file of the user's named as a profile of the case in --csv-dir:
+# refused before the run and kept; a profile of an earlier run is replaced
+get_filename_component(name "${CASE}" NAME_WLE)
+file(MAKE_DIRECTORY "${WORKDIR}/own")
+file(WRITE "${WORKDIR}/own/${name}_N0.csv" "${notes}")
+execute_process(COMMAND ${CLI} run ${CASE} --csv-dir ${WORKDIR}/own
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${WORKDIR}/own/${name}_N0.csv" now)
+if(NOT rc EQUAL 1 OR NOT now STREQUAL "${notes}" OR NOT err MATCHES
+   "--csv-dir ${WORKDIR}/own: ${WORKDIR}/own/${name}_N0.csv holds something other than a profile CSV of fretwear \\(its first line: 'Lab notes, pad 3'\\): give the run another --csv-dir, or remove ${WORKDIR}/own/${name}_N0.csv first \\(nothing was run\\)")
+  message(FATAL_ERROR "a profile name holding notes: status ${rc}\n${err}")
+endif()
+file(REMOVE "${WORKDIR}/own/${name}_N0.csv")
+foreach(round first again)
+  execute_process(COMMAND ${CLI} run ${CASE} --csv-dir ${WORKDIR}/own
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "profiles, ${round} run: status ${rc}\n${err}")
+  endif()
+endforeach()
