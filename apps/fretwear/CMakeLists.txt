@@ -7,7 +7,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 
 add_executable(fretwear_cli main.c byte_order_mark.c case_file.c decimal_comma.c derived.c fatigue_section.c indented_key.c init.c interrupt.c keys.c number_format.c output.c output_clash.c output_foreign.c
   plausibility.c plot.c profile_fix.c profile_input.c profile_set.c profile_staging.c run.c run_outputs.c stress_cmd.c summary.c
-  option_nearest.c smooth_advice.c table_hint.c table_length.c table_spike.c table_names.c unit_suffix.c)
+  option_nearest.c smooth_advice.c table_hint.c table_length.c table_spike.c table_names.c sort_doubles.c unit_suffix.c)
 set_target_properties(fretwear_cli PROPERTIES OUTPUT_NAME fretwear
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # POSIX: sigaction, clock_gettime, isatty, setenv, execv, mkdir, mkstemp, popen, strcasecmp.

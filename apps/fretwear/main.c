@@ -34,6 +34,7 @@
 #include "plot.h"
 #include "run.h"
 #include "run_outputs.h"
+#include "sort_doubles.h"
 #include "stress_cmd.h"
 #include "summary.h"
 #include "table_hint.h"
@@ -183,11 +184,6 @@ static void single_threaded_blas(char **argv) {
 
 /* ------------------------------------------------------------ table */
 
-static int compare_doubles(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* The sorted union of the report lists of the cases; NULL if out of
  * memory. */
 static double *report_union(const case_file *cf, size_t n_cases, size_t *n) {
@@ -201,7 +197,7 @@ static double *report_union(const case_file *cf, size_t n_cases, size_t *n) {
   for (i = 0, total = 0; i < n_cases; i++)
     for (k = 0; k < cf[i].n_report; k++)
       all[total++] = cf[i].report[k];
-  qsort(all, total, sizeof *all, compare_doubles);
+  sort_doubles(all, total);
   for (i = 0, k = 0; i < total; i++)
     if (k == 0 || all[i] != all[k - 1])
       all[k++] = all[i];

@@ -23,13 +23,21 @@ static const struct {
     {"x,p,q,s,w,", FOREIGN_PROFILE, "a fretwear profile CSV"},
 };
 
-/* What an output path of each kind may hold. */
-static const char *const wanted[] = {
-    [FOREIGN_JSON] = "a JSON summary of fretwear",
-    [FOREIGN_HISTORY] = "a history CSV of fretwear",
-    [FOREIGN_CYCLE] = "a stress or fatigue table of fretwear",
-    [FOREIGN_PLOT] = "a PNG image",
-    [FOREIGN_PROFILE] = "a profile CSV of fretwear",
+/* Of each kind of output path: what it may hold, a file name to give for
+ * a directory, and the fix for a file of something else. */
+static const struct {
+  const char *wanted, *example, *fix;
+} kinds[] = {
+    [FOREIGN_JSON] = {"a JSON summary of fretwear", "summary.json",
+                      "give it another name"},
+    [FOREIGN_HISTORY] = {"a history CSV of fretwear", "history.csv",
+                         "give it another name"},
+    [FOREIGN_CYCLE] = {"a stress or fatigue table of fretwear", "stress.csv",
+                       "give it another name"},
+    [FOREIGN_PLOT] = {"a PNG image", "plot.png",
+                      "name the plots with --out PREFIX"},
+    [FOREIGN_PROFILE] = {"a profile CSV of fretwear", "case_N0.csv",
+                         "give the run another --csv-dir"},
 };
 
 int output_foreign(const char *option, const char *path, foreign_kind kind,
@@ -42,12 +50,7 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
     return 0;
   if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
     snprintf(err, errlen, "%s %s is a directory: give the name of a file "
-             "(%s/%s, say)", option, path, path,
-             kind == FOREIGN_JSON      ? "summary.json"
-             : kind == FOREIGN_HISTORY ? "history.csv"
-             : kind == FOREIGN_PLOT    ? "plot.png"
-             : kind == FOREIGN_PROFILE ? "case_N0.csv"
-                                       : "stress.csv");
+             "(%s/%s, say)", option, path, path, kinds[kind].example);
     return -1;
   }
   if ((fp = fopen(path, "rb")) == NULL)
@@ -56,10 +59,7 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
   fclose(fp);
   if (got == 0)
     return 0;
-  const char *fix = kind == FOREIGN_PLOT ? "name the plots with --out PREFIX"
-                    : kind == FOREIGN_PROFILE
-                        ? "give the run another --csv-dir"
-                        : "give it another name";
+  const char *fix = kinds[kind].fix;
   for (i = 0; i < sizeof outputs / sizeof *outputs; i++) {
     len = strlen(outputs[i].start);
     if (got < len || memcmp(head, outputs[i].start, len) != 0)
@@ -67,7 +67,7 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
     if (outputs[i].kind == kind)
       return 0;
     snprintf(err, errlen, "%s %s holds %s, not %s: %s, or remove %s first",
-             option, path, outputs[i].what, wanted[kind], fix, path);
+             option, path, outputs[i].what, kinds[kind].wanted, fix, path);
     return -1;
   }
   /* its first line, if it is text */
@@ -81,7 +81,7 @@ int output_foreign(const char *option, const char *path, foreign_kind kind,
   snprintf(err, errlen,
            "%s %s holds something other than %s (%s%s%s): %s, or remove %s "
            "first",
-           option, path, wanted[kind],
+           option, path, kinds[kind].wanted,
            text ? "its first line: '" : "it is not text", text ? line : "",
            !text ? "" : end ? "'" : "...'", fix, path);
   return -1;

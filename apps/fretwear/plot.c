@@ -19,6 +19,7 @@
 #include "fretwear.h"
 #include "output.h"
 #include "output_foreign.h"
+#include "sort_doubles.h"
 #include "summary.h"
 
 #define PROFILE_HEADER "x,p,q,s,w,sigma_xx,p_err,w_err"
@@ -92,11 +93,6 @@ static const axis_units *units_of(int units) {
                                            : &UNITS[2];
 }
 
-static int by_value(const void *a, const void *b) {
-  double u = *(const double *)a, v = *(const double *)b;
-  return (u > v) - (u < v);
-}
-
 /* The quantile q of the values > 0 of column col (from 1: 2 is p, 3 is
  * q) of the profile files; 0 if there are none, NAN if out of memory. */
 static double column_quantile(const char *const *files, const int *kind,
@@ -133,7 +129,7 @@ static double column_quantile(const char *const *files, const int *kind,
     free(p);
     return 0.0;
   }
-  qsort(p, np, sizeof *p, by_value);
+  sort_doubles(p, np);
   res = p[(size_t)(q * (double)(np - 1))];
   free(p);
   return res;

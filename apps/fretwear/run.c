@@ -23,6 +23,7 @@
 #include "interrupt.h"
 #include "output.h"
 #include "profile_staging.h"
+#include "sort_doubles.h"
 
 /* A rejected block is halved down to this size, then the run gives up. */
 #define MIN_DN 1e-3
@@ -185,11 +186,6 @@ static int mirror_points(runner *r, double **xs, size_t *n) {
   return 0;
 }
 
-static int compare_doubles(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* SLIP_POINTS + 1 points from c* to a (without c* itself when
  * with_cstar is 0: p_inf is unbounded there) added to the points *xs,
  * which are then sorted, each once. */
@@ -210,7 +206,7 @@ static int add_slip_points(runner *r, double a, int with_cstar, double **xs,
                       ? a
                       : cs + (a - cs) * (double)k / (double)SLIP_POINTS;
   *n += m;
-  qsort(x, *n, sizeof *x, compare_doubles);
+  sort_doubles(x, *n);
   for (k = 0, m = 0; k < *n; k++)
     if (m == 0 || x[k] != x[m - 1])
       x[m++] = x[k];

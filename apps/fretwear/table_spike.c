@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "sort_doubles.h"
 #include "table_length.h"
 
 /* The median of the m <= 5 values v (m odd). */
@@ -22,15 +23,16 @@ static double median_of(const double *v, size_t m) {
   return s[m / 2];
 }
 
-/* The stand-off of point k of f from the median of the points around it. */
-static double stand_off(const double *f, size_t n, size_t k) {
-  size_t h = k == 1 || k + 2 == n ? 1 : 2;
-  return fabs(f[k] - median_of(f + k - h, 2 * h + 1));
+/* How many points either side of inner point k of n are around it: 2,
+ * or 1 next to an end. */
+static size_t half_around(size_t n, size_t k) {
+  return k == 1 || k + 2 == n ? 1 : 2;
 }
 
-static int by_value(const void *x, const void *y) {
-  double a = *(const double *)x, b = *(const double *)y;
-  return (a > b) - (a < b);
+/* The median f of the points around inner point k, k among them. */
+static double median_around(const double *f, size_t n, size_t k) {
+  size_t h = half_around(n, k);
+  return median_of(f + k - h, 2 * h + 1);
 }
 
 /* The stand-off 90 % of the inner points of f stay within; -1 if out of
@@ -40,8 +42,8 @@ static double trace_noise(const double *f, size_t n) {
   if (d == NULL)
     return -1.0;
   for (size_t k = 1; k + 1 < n; k++)
-    d[k - 1] = stand_off(f, n, k);
-  qsort(d, n - 2, sizeof *d, by_value);
+    d[k - 1] = fabs(f[k] - median_around(f, n, k));
+  sort_doubles(d, n - 2);
   q = d[(size_t)(0.9 * (double)(n - 3))];
   free(d);
   return q;
@@ -72,8 +74,8 @@ void table_spike_find(const double *x, const double *f, const double *lines,
   }
   s->noise = n >= SPIKE_TRACE_POINTS ? trace_noise(f, n) : 0.0;
   for (k = 1; k + 1 < n; k++) {
-    size_t h = k == 1 || k + 2 == n ? 1 : 2;
-    double med = median_of(f + k - h, 2 * h + 1);
+    size_t h = half_around(n, k);
+    double med = median_around(f, n, k);
     double rise = f[k == hi ? hi2 : hi] - f[k == lo ? lo2 : lo];
     double off = fabs(f[k] - med), ratio = off / rise;
     int spike = ratio > SPIKE_OVER_RISE ||

@@ -40,7 +40,7 @@ int unit_suffix_fix(const char *name, const char *value, const char *si_unit,
       continue;
     if (units[i].factor == 1)
       return 0; /* the unit itself: only to be left out */
-    int archard = strcmp(si_unit, "1/Pa") == 0 && units[i].factor != 1;
+    int archard = strcmp(si_unit, "1/Pa") == 0; /* 1/Pa itself: 0 above */
     snprintf(fix, cap, "%s%.*s is %s = %.6g%s", archard ? "a measured k = " : "",
              (int)(end - value + len), value, name, v * units[i].factor,
              !archard                  ? ""

@@ -14,6 +14,7 @@ add_executable(fuzz_case_file fuzz_case_file.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/smooth_advice.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/table_hint.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/table_length.c
+               ${PROJECT_SOURCE_DIR}/apps/fretwear/sort_doubles.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/table_spike.c
                ${PROJECT_SOURCE_DIR}/apps/fretwear/unit_suffix.c)
 target_include_directories(fuzz_case_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/fretwear)
